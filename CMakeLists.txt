@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.18)
+project(mpsfloat C)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+add_compile_options(-Wall -Wextra)
+
+find_package(MPI REQUIRED COMPONENTS C)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(PETSC REQUIRED IMPORTED_TARGET petsc)
+pkg_check_modules(HDF5 REQUIRED IMPORTED_TARGET hdf5-openmpi)
+pkg_check_modules(YAML REQUIRED IMPORTED_TARGET yaml-0.1)
+pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
+find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
+find_library(METIS_LIBRARY metis REQUIRED)
+
+# Git revision of the build, recorded in every run's summary for reproducibility.
+execute_process(COMMAND git describe --always --dirty --abbrev=12
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE MPS_GIT_REV
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT MPS_GIT_REV)
+  set(MPS_GIT_REV "unknown")
+endif()
+
+add_library(mpscore STATIC
+  src/log.c src/scene.c src/geometry.c src/particles.c src/grid.c
+  src/decomp.c src/halo.c src/operators.c src/boundary.c src/ppe.c
+  src/probes.c src/output.c src/sim.c)
+target_include_directories(mpscore PUBLIC include ${METIS_INCLUDE_DIR})
+target_compile_definitions(mpscore PRIVATE MPS_GIT_REV="${MPS_GIT_REV}")
+target_link_libraries(mpscore PUBLIC PkgConfig::PETSC PkgConfig::HDF5 PkgConfig::YAML
+  ${METIS_LIBRARY} MPI::MPI_C m)
+
+add_executable(mpsfloat src/main.c)
+target_link_libraries(mpsfloat PRIVATE mpscore)
+
+include(CTest)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,24 @@
+#pragma once
+#include "mps_compat.h"
+/* What a run leaves behind: parallel HDF5 snapshots with one XDMF index,
+ * series.csv, summary.json and the options used. */
+#include "mps_scene.h"
+#include "mps_particles.h"
+
+typedef struct {
+  MPI_Comm  comm;
+  char      dir[PETSC_MAX_PATH_LEN];
+  FILE     *series; /* rank 0 */
+  PetscInt  nsnap;
+  PetscReal *snap_time;
+  PetscInt  *snap_count;
+  PetscInt  snap_cap;
+} MpsOutput;
+
+/* Checks that DIR can be written and holds no earlier run (unless
+ * overwrite), creates it, records the options. Collective. */
+PetscErrorCode MpsOutputCreate(MPI_Comm, const char dir[], PetscBool overwrite, MpsOutput *);
+PetscErrorCode MpsOutputSeriesHeader(MpsOutput *, const MpsScene *);
+PetscErrorCode MpsOutputSeriesRow(MpsOutput *, PetscReal t, PetscReal dt, PetscInt its, PetscReal rnorm, PetscInt64 np, PetscInt nvalue, const PetscReal value[]);
+PetscErrorCode MpsOutputSnapshot(MpsOutput *, const MpsScene *, const MpsParticles *, PetscReal t);
+PetscErrorCode MpsOutputDestroy(MpsOutput *);

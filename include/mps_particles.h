@@ -1,0 +1,25 @@
+#pragma once
+#include "mps_compat.h"
+/* Particles as a struct of arrays: owned particles in [0, nown), read-only
+ * ghost copies of other ranks' particles in [nown, nown + nghost). Vectors
+ * are stored with three components whatever the dimension. */
+#include <petscsys.h>
+
+typedef enum { MPS_FLUID = 0, MPS_WALL = 1, MPS_DUMMY = 2 } MpsKind;
+
+/* Surface flag values. */
+enum { MPS_INNER = 0, MPS_SURFACE = 1 };
+
+typedef struct {
+  PetscInt   nown, nghost, cap;
+  PetscReal *x, *v, *p, *n;
+  PetscInt  *kind, *flag, *gidx; /* gidx: global PPE unknown or -1 */
+  PetscInt64 *id;
+} MpsParticles;
+
+PetscErrorCode MpsParticlesCreate(MpsParticles *);
+PetscErrorCode MpsParticlesReserve(MpsParticles *, PetscInt cap);
+PetscErrorCode MpsParticlesAppend(MpsParticles *, const PetscReal x[3], const PetscReal v[3], PetscInt kind, PetscInt64 id);
+PetscErrorCode MpsParticlesDestroy(MpsParticles *);
+/* Bytes held per particle slot (for the memory report). */
+size_t MpsParticlesBytes(const MpsParticles *);

@@ -1,0 +1,9 @@
+#pragma once
+#include "mps_compat.h"
+/* Probes evaluated on owned particles and reduced over ranks: pressure at a
+ * point (kernel average), free-surface elevation at a station, surge front. */
+#include "mps_scene.h"
+#include "mps_particles.h"
+#include "mps_operators.h"
+
+PetscErrorCode MpsProbesEvaluate(MPI_Comm, const MpsScene *, const MpsOperatorConstants *, const MpsParticles *, PetscReal value[]);

@@ -1,0 +1,35 @@
+#pragma once
+#include "mps_compat.h"
+/* The simulation: set-up from a scene and the time loop. */
+#include "mps_scene.h"
+#include "mps_grid.h"
+#include "mps_halo.h"
+#include "mps_ppe.h"
+#include "mps_output.h"
+
+typedef struct {
+  MPI_Comm             comm;
+  PetscMPIInt          rank, size;
+  MpsScene             scene;
+  MpsOperatorConstants k;
+  MpsGrid              grid;
+  PetscInt            *owner, *cellw; /* cell -> rank, cell weights */
+  MpsParticles         P;
+  MpsNeighbours        nb;
+  MpsHalo              halo;
+  MpsPPE               ppe;
+  MpsOutput            out;
+  PetscInt            *count;   /* neighbour counts of owned particles */
+  PetscReal           *scratch; /* 3 per owned particle */
+  PetscInt             scratch_cap;
+  PetscReal            t, dt;
+  PetscInt             step, nrebalance;
+  PetscInt64           nglobal0, pstep, total_its;
+  double               setup_time, rss0;
+  PetscBool            quiet;
+  char                 status[64], message[512];
+} MpsSim;
+
+PetscErrorCode MpsSimCreate(MPI_Comm, const char scene_file[], const char outdir[], PetscBool overwrite, MpsSim *);
+PetscErrorCode MpsSimRun(MpsSim *);
+PetscErrorCode MpsSimDestroy(MpsSim *);

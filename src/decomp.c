@@ -1,0 +1,61 @@
+#include <metis.h>
+#include "mps_decomp.h"
+
+/* METIS returns METIS_OK on success. */
+#define MpsMetisCall(call) \
+  do { \
+    int _st = (call); \
+    PetscCheck(_st == METIS_OK, PETSC_COMM_SELF, PETSC_ERR_LIB, "METIS failed with status %d in %s", _st, #call); \
+  } while (0)
+
+PetscInt MpsKindWeight(PetscInt kind)
+{
+  return kind == MPS_FLUID ? 4 : kind == MPS_WALL ? 3 : 1;
+}
+
+static PetscErrorCode PartitionOnRoot(const MpsGrid *g, const PetscInt weight[], PetscInt nparts, PetscInt owner[])
+{
+  idx_t   nv = (idx_t)g->ncell, ncon = 1, np = (idx_t)nparts, objval, options[METIS_NOPTIONS];
+  idx_t  *xadj, *adj, *vw, *part;
+  PetscInt nn = 0;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMalloc4(nv + 1, &xadj, 2 * g->dim * nv, &adj, nv, &vw, nv, &part));
+  xadj[0] = 0;
+  for (PetscInt c = 0; c < g->ncell; c++) {
+    PetscInt cc[3];
+    MpsGridCellCoords(g, c, cc);
+    for (PetscInt d = 0; d < g->dim; d++)
+      for (PetscInt s = -1; s <= 1; s += 2) {
+        PetscInt q[3] = {cc[0], cc[1], cc[2]};
+        q[d] += s;
+        if (q[d] < 0 || q[d] >= g->nc[d]) continue;
+        adj[nn++] = (idx_t)((q[2] * g->nc[1] + q[1]) * g->nc[0] + q[0]);
+      }
+    xadj[c + 1] = (idx_t)nn;
+    vw[c]       = (idx_t)(weight[c] + 1); /* empty cells still cost a little */
+  }
+  MpsMetisCall(METIS_SetDefaultOptions(options));
+  options[METIS_OPTION_SEED]    = 42; /* deterministic partitions */
+  options[METIS_OPTION_NUMBERING] = 0;
+  MpsMetisCall(METIS_PartGraphKway(&nv, &ncon, xadj, adj, vw, NULL, NULL, &np, NULL, NULL, options, &objval, part));
+  for (PetscInt c = 0; c < g->ncell; c++) owner[c] = (PetscInt)part[c];
+  PetscCall(PetscFree4(xadj, adj, vw, part));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsDecompPartition(MPI_Comm comm, const MpsGrid *g, const PetscInt weight[], PetscInt owner[])
+{
+  PetscMPIInt size, rank;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (size == 1 || g->ncell < size) {
+    for (PetscInt c = 0; c < g->ncell; c++) owner[c] = c % size;
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  if (rank == 0) PetscCall(PartitionOnRoot(g, weight, size, owner));
+  PetscCallMPI(MPI_Bcast(owner, (PetscMPIInt)g->ncell, MPIU_INT, 0, comm));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

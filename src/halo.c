@@ -1,0 +1,274 @@
+#include "mps_halo.h"
+
+/* Packed particle record: x[3] v[3] p n kind id (+ owner's index for ghosts). */
+enum { REC = 10, GREC = 11 };
+
+PetscErrorCode MpsHaloCreate(MPI_Comm comm, MpsHalo *h)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(h, sizeof(*h)));
+  h->comm = comm;
+  PetscCallMPI(MPI_Type_contiguous(3, MPIU_REAL, &h->vec3));
+  PetscCallMPI(MPI_Type_commit(&h->vec3));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsHaloDestroy(MpsHalo *h)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscSFDestroy(&h->sf));
+  if (h->vec3 != MPI_DATATYPE_NULL && h->vec3) PetscCallMPI(MPI_Type_free(&h->vec3));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static void Pack(const MpsParticles *P, PetscInt i, PetscReal *r)
+{
+  for (int d = 0; d < 3; d++) {
+    r[d]     = P->x[3 * i + d];
+    r[3 + d] = P->v[3 * i + d];
+  }
+  r[6] = P->p[i];
+  r[7] = P->n[i];
+  r[8] = (PetscReal)P->kind[i];
+  r[9] = (PetscReal)P->id[i]; /* exact below 2^53 */
+}
+
+static void Unpack(MpsParticles *P, PetscInt i, const PetscReal *r)
+{
+  for (int d = 0; d < 3; d++) {
+    P->x[3 * i + d] = r[d];
+    P->v[3 * i + d] = r[3 + d];
+  }
+  P->p[i]    = r[6];
+  P->n[i]    = r[7];
+  P->kind[i] = (PetscInt)r[8];
+  P->id[i]   = (PetscInt64)r[9];
+  P->flag[i] = 0;
+  P->gidx[i] = -1;
+}
+
+/* Sends count[r] records of width w from sbuf (grouped by rank); returns the
+ * received records in a new buffer. */
+static PetscErrorCode Exchange(MPI_Comm comm, int w, const int *count, const PetscReal *sbuf, PetscInt *nrecv, PetscReal **rbuf, int **rcount_out)
+{
+  PetscMPIInt size;
+  int        *rcount, *sc, *sd, *rc, *rd;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_size(comm, &size));
+  PetscCall(PetscMalloc5(size, &rcount, size, &sc, size, &sd, size, &rc, size, &rd));
+  PetscCallMPI(MPI_Alltoall(count, 1, MPI_INT, rcount, 1, MPI_INT, comm));
+  int so = 0, ro = 0;
+  for (int r = 0; r < size; r++) {
+    sc[r] = w * count[r];
+    sd[r] = so;
+    so += sc[r];
+    rc[r] = w * rcount[r];
+    rd[r] = ro;
+    ro += rc[r];
+  }
+  PetscCall(PetscMalloc1(ro + 1, rbuf));
+  PetscCallMPI(MPI_Alltoallv(sbuf, sc, sd, MPIU_REAL, *rbuf, rc, rd, MPIU_REAL, comm));
+  *nrecv = ro / w;
+  if (rcount_out) {
+    PetscCall(PetscMalloc1(size, rcount_out));
+    PetscCall(PetscArraycpy(*rcount_out, rcount, size));
+  }
+  PetscCall(PetscFree5(rcount, sc, sd, rc, rd));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Owned particles sorted by cell, then id: cache locality, and an order that
+ * does not depend on the rank count. */
+static PetscErrorCode SortByCell(MpsParticles *P, const MpsGrid *g)
+{
+  const PetscInt n = P->nown;
+  PetscInt      *start, *perm, *cell;
+  PetscReal     *tr;
+  PetscInt      *ti;
+  PetscInt64    *tl;
+
+  PetscFunctionBegin;
+  if (n < 2) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscCalloc1(g->ncell + 1, &start));
+  PetscCall(PetscMalloc2(n, &perm, n, &cell));
+  for (PetscInt i = 0; i < n; i++) {
+    cell[i] = MpsGridCell(g, &P->x[3 * i]);
+    start[cell[i] + 1]++;
+  }
+  for (PetscInt c = 0; c < g->ncell; c++) start[c + 1] += start[c];
+  for (PetscInt i = 0; i < n; i++) perm[start[cell[i]]++] = i;
+  /* insertion sort by id inside runs of one cell */
+  for (PetscInt k = 1; k < n; k++) {
+    PetscInt j = k, pk = perm[k];
+    while (j > 0 && cell[perm[j - 1]] == cell[pk] && P->id[perm[j - 1]] > P->id[pk]) {
+      perm[j] = perm[j - 1];
+      j--;
+    }
+    perm[j] = pk;
+  }
+  PetscCall(PetscMalloc3(3 * n, &tr, n, &ti, n, &tl));
+#define PERMUTE(arr, tmp, w) \
+  do { \
+    for (PetscInt i = 0; i < n; i++) \
+      for (int d = 0; d < (w); d++) tmp[(w) * i + d] = arr[(w) * perm[i] + d]; \
+    PetscCall(PetscArraycpy(arr, tmp, (w) * n)); \
+  } while (0)
+  PERMUTE(P->x, tr, 3);
+  PERMUTE(P->v, tr, 3);
+  PERMUTE(P->p, tr, 1);
+  PERMUTE(P->n, tr, 1);
+  PERMUTE(P->kind, ti, 1);
+  PERMUTE(P->flag, ti, 1);
+  PERMUTE(P->gidx, ti, 1);
+  PERMUTE(P->id, tl, 1);
+#undef PERMUTE
+  PetscCall(PetscFree3(tr, ti, tl));
+  PetscCall(PetscFree2(perm, cell));
+  PetscCall(PetscFree(start));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsHaloMigrate(MpsHalo *h, MpsParticles *P, const MpsGrid *g, const PetscInt owner[])
+{
+  PetscMPIInt rank, size;
+  int        *count, *off;
+  PetscInt   *dest, nrecv, keep = 0, lost = 0, nsend = 0, lostall;
+  PetscReal  *sbuf, *rbuf;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_rank(h->comm, &rank));
+  PetscCallMPI(MPI_Comm_size(h->comm, &size));
+  P->nghost = 0;
+  PetscCall(PetscSFDestroy(&h->sf));
+  PetscCall(PetscCalloc2(size, &count, size + 1, &off));
+  PetscCall(PetscMalloc1(P->nown + 1, &dest));
+  for (PetscInt i = 0; i < P->nown; i++) {
+    const PetscInt c = MpsGridCell(g, &P->x[3 * i]);
+    dest[i]          = c < 0 ? -1 : owner[c];
+    if (dest[i] >= 0 && dest[i] != rank) {
+      count[dest[i]]++;
+      nsend++;
+    }
+  }
+  for (int r = 0; r < size; r++) off[r + 1] = off[r] + count[r];
+  PetscCall(PetscMalloc1(REC * nsend + 1, &sbuf));
+  for (PetscInt i = 0; i < P->nown; i++) {
+    if (dest[i] >= 0 && dest[i] != rank) Pack(P, i, &sbuf[REC * off[dest[i]]++]);
+    else if (dest[i] == rank) {
+      if (keep != i) { /* compact in place */
+        PetscReal r[REC];
+        Pack(P, i, r);
+        Unpack(P, keep, r);
+      }
+      keep++;
+    } else lost++;
+  }
+  PetscCall(Exchange(h->comm, REC, count, sbuf, &nrecv, &rbuf, NULL));
+  P->nown = keep;
+  PetscCall(MpsParticlesReserve(P, keep + nrecv));
+  for (PetscInt k = 0; k < nrecv; k++) Unpack(P, P->nown++, &rbuf[REC * k]);
+  PetscCall(PetscFree(rbuf));
+  PetscCall(PetscFree(sbuf));
+  PetscCall(PetscFree(dest));
+  PetscCall(PetscFree2(count, off));
+  PetscCall(MPIU_Allreduce(&lost, &lostall, 1, MPIU_INT, MPI_SUM, h->comm));
+  h->lost += lostall;
+  PetscCall(SortByCell(P, g));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Ranks other than this one that own a cell adjacent to cell c (at most 26). */
+static PetscInt NeighbourRanks(const MpsGrid *g, const PetscInt owner[], PetscInt c, PetscMPIInt rank, PetscInt out[27])
+{
+  PetscInt cc[3], n = 0;
+  MpsGridCellCoords(g, c, cc);
+  const PetscInt dz = g->dim > 2 ? 1 : 0;
+  for (PetscInt k = cc[2] - dz; k <= cc[2] + dz; k++)
+    for (PetscInt j = cc[1] - 1; j <= cc[1] + 1; j++)
+      for (PetscInt i = cc[0] - 1; i <= cc[0] + 1; i++) {
+        if (i < 0 || j < 0 || k < 0 || i >= g->nc[0] || j >= g->nc[1] || k >= g->nc[2]) continue;
+        const PetscInt r = owner[(k * g->nc[1] + j) * g->nc[0] + i];
+        PetscBool      seen = (PetscBool)(r == rank);
+        for (PetscInt q = 0; q < n && !seen; q++) seen = (PetscBool)(out[q] == r);
+        if (!seen) out[n++] = r;
+      }
+  return n;
+}
+
+PetscErrorCode MpsHaloBuildGhosts(MpsHalo *h, MpsParticles *P, const MpsGrid *g, const PetscInt owner[])
+{
+  PetscMPIInt  rank, size;
+  int         *count, *off, *rcount;
+  PetscInt     nrecv, nsend = 0, nr, rr[27], *ilocal;
+  PetscReal   *sbuf, *rbuf;
+  PetscSFNode *iremote;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_rank(h->comm, &rank));
+  PetscCallMPI(MPI_Comm_size(h->comm, &size));
+  P->nghost = 0;
+  PetscCall(PetscSFDestroy(&h->sf));
+  PetscCall(PetscCalloc2(size, &count, size + 1, &off));
+  for (PetscInt i = 0; i < P->nown; i++) {
+    nr = NeighbourRanks(g, owner, MpsGridCell(g, &P->x[3 * i]), rank, rr);
+    for (PetscInt q = 0; q < nr; q++) count[rr[q]]++;
+    nsend += nr;
+  }
+  for (int r = 0; r < size; r++) off[r + 1] = off[r] + count[r];
+  PetscCall(PetscMalloc1(GREC * nsend + 1, &sbuf));
+  for (PetscInt i = 0; i < P->nown; i++) {
+    nr = NeighbourRanks(g, owner, MpsGridCell(g, &P->x[3 * i]), rank, rr);
+    for (PetscInt q = 0; q < nr; q++) {
+      PetscReal *rec = &sbuf[GREC * off[rr[q]]++];
+      Pack(P, i, rec);
+      rec[REC] = (PetscReal)i;
+    }
+  }
+  PetscCall(Exchange(h->comm, GREC, count, sbuf, &nrecv, &rbuf, &rcount));
+  h->nsent = nsend;
+  PetscCall(MpsParticlesReserve(P, P->nown + nrecv));
+  PetscCall(PetscMalloc1(nrecv, &ilocal));
+  PetscCall(PetscMalloc1(nrecv, &iremote));
+  for (PetscInt k = 0, src = 0, left = size ? rcount[0] : 0; k < nrecv; k++) {
+    while (left == 0) left = rcount[++src];
+    left--;
+    Unpack(P, P->nown + k, &rbuf[GREC * k]);
+    ilocal[k]        = P->nown + k;
+    iremote[k].rank  = (PetscInt)src;
+    iremote[k].index = (PetscInt)rbuf[GREC * k + REC];
+  }
+  P->nghost = nrecv;
+  PetscCall(PetscSFCreate(h->comm, &h->sf));
+  PetscCall(PetscSFSetGraph(h->sf, P->nown, nrecv, ilocal, PETSC_OWN_POINTER, iremote, PETSC_OWN_POINTER));
+  PetscCall(PetscSFSetUp(h->sf));
+  PetscCall(PetscFree(rcount));
+  PetscCall(PetscFree(rbuf));
+  PetscCall(PetscFree(sbuf));
+  PetscCall(PetscFree2(count, off));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsHaloRefreshReal(MpsHalo *h, PetscReal *f)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscSFBcastBegin(h->sf, MPIU_REAL, f, f, MPI_REPLACE));
+  PetscCall(PetscSFBcastEnd(h->sf, MPIU_REAL, f, f, MPI_REPLACE));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsHaloRefreshVec(MpsHalo *h, PetscReal *f)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscSFBcastBegin(h->sf, h->vec3, f, f, MPI_REPLACE));
+  PetscCall(PetscSFBcastEnd(h->sf, h->vec3, f, f, MPI_REPLACE));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsHaloRefreshInt(MpsHalo *h, PetscInt *f)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscSFBcastBegin(h->sf, MPIU_INT, f, f, MPI_REPLACE));
+  PetscCall(PetscSFBcastEnd(h->sf, MPIU_INT, f, f, MPI_REPLACE));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

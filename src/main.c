@@ -1,0 +1,57 @@
+/* mpsfloat: mpiexec -n N mpsfloat -scene FILE.yaml -output_dir DIR [options] */
+#include "mps_sim.h"
+#include "mps_log.h"
+#include <sys/resource.h>
+
+static PetscErrorCode Run(int *status)
+{
+  char      scene[PETSC_MAX_PATH_LEN] = "", outdir[PETSC_MAX_PATH_LEN] = "";
+  PetscBool set, help, overwrite;
+  MpsSim    sim;
+  double    t0 = MPI_Wtime();
+  struct rusage u;
+
+  PetscFunctionBegin;
+  getrusage(RUSAGE_SELF, &u);
+  PetscCall(PetscOptionsHasHelp(NULL, &help));
+  if (help) {
+    PetscCall(MpsSceneHelp(PETSC_COMM_WORLD));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-scene", scene, sizeof(scene), &set));
+  PetscCheck(set && scene[0], PETSC_COMM_SELF, PETSC_ERR_USER, "missing option -scene FILE.yaml (see -help)");
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-output_dir", outdir, sizeof(outdir), &set));
+  PetscCheck(set && outdir[0], PETSC_COMM_SELF, PETSC_ERR_USER, "missing option -output_dir DIR (see -help)");
+  PetscCall(PetscOptionsHasName(NULL, NULL, "-overwrite", &overwrite));
+  PetscCall(MpsLogRegister());
+  PetscCall(MpsSimCreate(PETSC_COMM_WORLD, scene, outdir, overwrite, &sim));
+  sim.setup_time = MPI_Wtime() - t0;
+  sim.rss0       = 1024.0 * (double)u.ru_maxrss;
+  PetscCall(MpsSimRun(&sim));
+  *status = strcmp(sim.status, "ok") ? 2 : 0;
+  PetscCall(MpsSimDestroy(&sim));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+int main(int argc, char **argv)
+{
+  int            status = 0;
+  PetscErrorCode ierr;
+  PetscBool      trace;
+
+  PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
+  /* Input errors are reported as one clean line; -traceback keeps PETSc's trace. */
+  PetscCall(PetscOptionsHasName(NULL, NULL, "-traceback", &trace));
+  if (!trace) PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
+  ierr = Run(&status);
+  if (!trace) PetscCall(PetscPopErrorHandler());
+  if (ierr) {
+    const char *text;
+    char       *specific;
+    PetscErrorMessage(ierr, &text, &specific);
+    fprintf(stderr, "mpsfloat: error: %s\n", specific && specific[0] ? specific : text);
+    MPI_Abort(PETSC_COMM_WORLD, 1);
+  }
+  PetscCall(PetscFinalize());
+  return status;
+}

@@ -1,0 +1,168 @@
+#include "mps_operators.h"
+#include "mps_kernel.h"
+
+PetscErrorCode MpsLatticeConstants(PetscInt dim, PetscReal l0, PetscReal re, PetscReal *n0, PetscReal *lambda0, PetscInt *count)
+{
+  const PetscInt m  = (PetscInt)PetscCeilReal(re / l0) + 1, mz = dim > 2 ? m : 0;
+  PetscReal      sw = 0, sr = 0;
+  PetscInt       c  = 0;
+
+  PetscFunctionBegin;
+  for (PetscInt k = -mz; k <= mz; k++)
+    for (PetscInt j = -m; j <= m; j++)
+      for (PetscInt i = -m; i <= m; i++) {
+        const PetscReal r = l0 * PetscSqrtReal((PetscReal)(i * i + j * j + k * k)), w = MpsKernelW(r, re);
+        if (w <= 0) continue;
+        sw += w;
+        sr += r * r * w;
+        c++;
+      }
+  if (n0) *n0 = sw;
+  if (lambda0) *lambda0 = sr / sw;
+  if (count) *count = c;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsOperatorConstantsSetUp(MpsOperatorConstants *k, PetscInt dim, PetscReal l0, PetscReal re_n, PetscReal re_lap)
+{
+  PetscFunctionBegin;
+  k->dim    = dim;
+  k->l0     = l0;
+  k->re_n   = re_n;
+  k->re_lap = re_lap;
+  PetscCall(MpsLatticeConstants(dim, l0, re_n, &k->n0, NULL, &k->count0));
+  PetscCall(MpsLatticeConstants(dim, l0, re_lap, &k->n0_lap, &k->lambda0, NULL));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static inline PetscBool HasPressure(PetscInt kind)
+{
+  return (PetscBool)(kind == MPS_FLUID || kind == MPS_WALL);
+}
+
+PetscErrorCode MpsNumberDensity(const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, PetscInt count[])
+{
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < P->nown; i++) {
+    PetscReal n = 0;
+    PetscInt  c = 0;
+    for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
+      const PetscReal r = PetscSqrtReal(MpsDist2(&P->x[3 * i], &P->x[3 * nb->idx[q]]));
+      const PetscReal w = MpsKernelW(r, k->re_n);
+      n += w;
+      c += w > 0;
+    }
+    P->n[i] = n;
+    if (count) count[i] = c;
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+void MpsGradient(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, const PetscReal phi[], PetscBool use_min, PetscInt i, PetscReal g[3])
+{
+  const PetscReal *xi  = &P->x[3 * i];
+  PetscReal        ref = phi[i];
+  g[0] = g[1] = g[2] = 0;
+  if (use_min)
+    for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
+      const PetscInt j = nb->idx[q];
+      if (HasPressure(P->kind[j]) && phi[j] < ref && MpsDist2(xi, &P->x[3 * j]) < k->re_n * k->re_n) ref = phi[j];
+    }
+  for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
+    const PetscInt  j  = nb->idx[q];
+    const PetscReal r2 = MpsDist2(xi, &P->x[3 * j]);
+    if (!HasPressure(P->kind[j])) continue;
+    const PetscReal w = MpsKernelW(PetscSqrtReal(r2), k->re_n);
+    if (w > 0) MpsGradientPair(xi, &P->x[3 * j], phi[j] - ref, w, r2, g);
+  }
+  for (int d = 0; d < 3; d++) g[d] *= k->dim / k->n0;
+}
+
+void MpsLaplacianVec(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, const PetscReal f[], PetscInt i, PetscReal lap[3])
+{
+  const PetscReal c = 2.0 * k->dim / (k->lambda0 * k->n0_lap);
+  lap[0] = lap[1] = lap[2] = 0;
+  for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
+    const PetscInt j = nb->idx[q];
+    if (!HasPressure(P->kind[j])) continue;
+    const PetscReal w = MpsKernelW(PetscSqrtReal(MpsDist2(&P->x[3 * i], &P->x[3 * j])), k->re_lap);
+    for (int d = 0; d < 3; d++) lap[d] += w * (f[3 * j + d] - f[3 * i + d]);
+  }
+  for (int d = 0; d < 3; d++) lap[d] *= c;
+}
+
+PetscReal MpsDivergence(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, PetscInt i)
+{
+  const PetscReal *xi = &P->x[3 * i], *ui = &P->v[3 * i];
+  PetscReal        div = 0;
+  for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
+    const PetscInt  j  = nb->idx[q];
+    const PetscReal r2 = MpsDist2(xi, &P->x[3 * j]);
+    if (!HasPressure(P->kind[j])) continue;
+    const PetscReal w = MpsKernelW(PetscSqrtReal(r2), k->re_n);
+    const PetscReal *xj = &P->x[3 * j], *uj = &P->v[3 * j];
+    div += w / r2 * ((uj[0] - ui[0]) * (xj[0] - xi[0]) + (uj[1] - ui[1]) * (xj[1] - xi[1]) + (uj[2] - ui[2]) * (xj[2] - xi[2]));
+  }
+  return div * k->dim / k->n0;
+}
+
+PetscErrorCode MpsExplicitStep(const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, PetscReal nu, const PetscReal g[3], PetscReal dt)
+{
+  PetscReal *acc = NULL;
+
+  PetscFunctionBegin;
+  if (nu > 0) { /* all Laplacians from the old velocities first */
+    PetscCall(PetscMalloc1(3 * P->nown + 1, &acc));
+    for (PetscInt i = 0; i < P->nown; i++)
+      if (P->kind[i] == MPS_FLUID) MpsLaplacianVec(k, nb, P, P->v, i, &acc[3 * i]);
+  }
+  for (PetscInt i = 0; i < P->nown; i++) {
+    if (P->kind[i] != MPS_FLUID) continue;
+    for (int d = 0; d < 3; d++) {
+      P->v[3 * i + d] += dt * (g[d] + (acc ? nu * acc[3 * i + d] : 0));
+      P->x[3 * i + d] += dt * P->v[3 * i + d];
+    }
+  }
+  PetscCall(PetscFree(acc));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsCollision(const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, PetscReal dist, PetscReal e, PetscReal dt, PetscReal *du)
+{
+  const PetscReal d2 = dist * dist;
+
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < P->nown; i++) {
+    PetscReal *dui = &du[3 * i];
+    dui[0] = dui[1] = dui[2] = 0;
+    if (P->kind[i] != MPS_FLUID) continue;
+    for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
+      const PetscInt j = nb->idx[q];
+      if (MpsDist2(&P->x[3 * i], &P->x[3 * j]) >= d2) continue;
+      MpsCollisionPair(&P->x[3 * i], &P->x[3 * j], &P->v[3 * i], &P->v[3 * j], e, P->kind[j] == MPS_FLUID ? 0.5 : 1.0, dui);
+    }
+  }
+  for (PetscInt i = 0; i < P->nown; i++)
+    for (int d = 0; d < 3; d++) {
+      P->v[3 * i + d] += du[3 * i + d];
+      P->x[3 * i + d] += dt * du[3 * i + d];
+    }
+  (void)k;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsPressureCorrection(const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, PetscReal rho, PetscReal dt, PetscReal *du)
+{
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < P->nown; i++) {
+    PetscReal g[3] = {0, 0, 0};
+    if (P->kind[i] == MPS_FLUID) MpsGradient(k, nb, P, P->p, PETSC_TRUE, i, g);
+    for (int d = 0; d < 3; d++) du[3 * i + d] = -dt / rho * g[d];
+  }
+  for (PetscInt i = 0; i < P->nown; i++)
+    for (int d = 0; d < 3; d++) {
+      P->v[3 * i + d] += du[3 * i + d];
+      P->x[3 * i + d] += dt * du[3 * i + d];
+    }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

@@ -1,0 +1,240 @@
+#include <errno.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <hdf5.h>
+#include <petscviewer.h>
+#include "mps_output.h"
+
+/* HDF5 calls return a negative value on failure. */
+#define MpsH5Call(call) \
+  do { \
+    if ((call) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call failed: %s", #call); \
+  } while (0)
+
+static const char *earlier[] = {"summary.json", "series.csv", "particles.xmf", "options.txt"};
+
+static int MkdirP(const char *dir)
+{
+  char   buf[PETSC_MAX_PATH_LEN];
+  size_t n = strlen(dir);
+  if (n >= sizeof(buf)) return ENAMETOOLONG;
+  memcpy(buf, dir, n + 1);
+  for (size_t i = 1; i <= n; i++)
+    if (buf[i] == '/' || buf[i] == 0) {
+      const char c = buf[i];
+      buf[i]       = 0;
+      if (mkdir(buf, 0775) && errno != EEXIST) return errno;
+      buf[i] = c;
+    }
+  return 0;
+}
+
+/* Rank 0 prepares the directory; every rank learns the verdict. */
+static void Prepare(const char *dir, PetscBool overwrite, char *msg, size_t len)
+{
+  char path[PETSC_MAX_PATH_LEN + 64];
+  msg[0] = 0;
+  for (size_t i = 0; i < sizeof(earlier) / sizeof(earlier[0]); i++) {
+    snprintf(path, sizeof(path), "%s/%s", dir, earlier[i]);
+    if (access(path, F_OK) == 0 && !overwrite) {
+      snprintf(msg, len, "output directory '%s' holds an earlier run (%s); choose another directory or pass -overwrite", dir, earlier[i]);
+      return;
+    }
+  }
+  int err = MkdirP(dir);
+  if (err) {
+    snprintf(msg, len, "cannot create output directory '%s': %s", dir, strerror(err));
+    return;
+  }
+  snprintf(path, sizeof(path), "%s/.mpsfloat_write_test", dir);
+  FILE *fp = fopen(path, "w");
+  if (!fp) {
+    snprintf(msg, len, "cannot write in output directory '%s': %s", dir, strerror(errno));
+    return;
+  }
+  fclose(fp);
+  remove(path);
+  if (overwrite) { /* never mix two runs: drop what the earlier one left */
+    for (size_t i = 0; i < sizeof(earlier) / sizeof(earlier[0]); i++) {
+      snprintf(path, sizeof(path), "%s/%s", dir, earlier[i]);
+      remove(path);
+    }
+    for (int k = 0;; k++) {
+      snprintf(path, sizeof(path), "%s/snap_%05d.h5", dir, k);
+      if (remove(path)) break;
+    }
+  }
+}
+
+PetscErrorCode MpsOutputCreate(MPI_Comm comm, const char dir[], PetscBool overwrite, MpsOutput *o)
+{
+  PetscMPIInt rank;
+  char        msg[PETSC_MAX_PATH_LEN + 256], path[PETSC_MAX_PATH_LEN + 32];
+  PetscViewer v;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(o, sizeof(*o)));
+  o->comm = comm;
+  PetscCall(PetscStrncpy(o->dir, dir, sizeof(o->dir)));
+  PetscCallMPI(MPI_Comm_rank(comm, &rank));
+  if (rank == 0) Prepare(dir, overwrite, msg, sizeof(msg));
+  PetscCallMPI(MPI_Bcast(msg, sizeof(msg), MPI_CHAR, 0, comm));
+  PetscCheck(!msg[0], PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "%s", msg);
+  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/options.txt", dir));
+  PetscCall(PetscViewerASCIIOpen(comm, path, &v));
+  PetscCall(PetscOptionsView(NULL, v));
+  PetscCall(PetscViewerDestroy(&v));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsOutputSeriesHeader(MpsOutput *o, const MpsScene *sc)
+{
+  PetscMPIInt rank;
+  char        path[PETSC_MAX_PATH_LEN + 32];
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_rank(o->comm, &rank));
+  if (rank) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/series.csv", o->dir));
+  o->series = fopen(path, "w");
+  PetscCheck(o->series, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write '%s': %s", path, strerror(errno));
+  fprintf(o->series, "t,dt,ksp_its,ksp_rnorm,n_particles");
+  for (PetscInt q = 0; q < sc->nprobe; q++) {
+    const char *suffix[] = {"_p", "_eta", "_x"};
+    fprintf(o->series, ",%s%s", sc->probe[q].name, suffix[sc->probe[q].type]);
+  }
+  fprintf(o->series, "\n");
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsOutputSeriesRow(MpsOutput *o, PetscReal t, PetscReal dt, PetscInt its, PetscReal rnorm, PetscInt64 np, PetscInt nv, const PetscReal v[])
+{
+  PetscFunctionBegin;
+  if (!o->series) PetscFunctionReturn(PETSC_SUCCESS);
+  fprintf(o->series, "%.10g,%.6g,%" PetscInt_FMT ",%.6g,%" PetscInt64_FMT, (double)t, (double)dt, its, (double)rnorm, np);
+  for (PetscInt q = 0; q < nv; q++) fprintf(o->series, ",%.8g", (double)v[q]);
+  fprintf(o->series, "\n");
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode WriteDataset(hid_t file, const char *name, hid_t type, hsize_t nglob, hsize_t off, hsize_t nloc, hsize_t ncomp, const void *data)
+{
+  hsize_t gdims[2] = {nglob, ncomp}, ldims[2] = {nloc, ncomp}, start[2] = {off, 0};
+  hid_t   fs, ms, ds, dx;
+
+  PetscFunctionBegin;
+  const int rank = ncomp > 1 ? 2 : 1;
+  MpsH5Call(fs = H5Screate_simple(rank, gdims, NULL));
+  MpsH5Call(ms = H5Screate_simple(rank, ldims, NULL));
+  MpsH5Call(ds = H5Dcreate2(file, name, type, fs, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  if (nloc) MpsH5Call(H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, ldims, NULL));
+  else {
+    MpsH5Call(H5Sselect_none(fs));
+    MpsH5Call(H5Sselect_none(ms));
+  }
+  MpsH5Call(dx = H5Pcreate(H5P_DATASET_XFER));
+  MpsH5Call(H5Pset_dxpl_mpio(dx, H5FD_MPIO_COLLECTIVE));
+  MpsH5Call(H5Dwrite(ds, type, ms, fs, dx, data));
+  MpsH5Call(H5Pclose(dx));
+  MpsH5Call(H5Dclose(ds));
+  MpsH5Call(H5Sclose(ms));
+  MpsH5Call(H5Sclose(fs));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode WriteXdmf(MpsOutput *o)
+{
+  char  path[PETSC_MAX_PATH_LEN + 32], tmp[PETSC_MAX_PATH_LEN + 40];
+  FILE *fp;
+
+  PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/particles.xmf", o->dir));
+  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
+  fp = fopen(tmp, "w");
+  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write '%s': %s", tmp, strerror(errno));
+  fprintf(fp, "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n <Domain>\n  <Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n");
+  for (PetscInt s = 0; s < o->nsnap; s++) {
+    const long long n = (long long)o->snap_count[s];
+    char            f[32];
+    snprintf(f, sizeof(f), "snap_%05d.h5", (int)s);
+    fprintf(fp, "   <Grid Name=\"step\" GridType=\"Uniform\">\n    <Time Value=\"%.9g\"/>\n", (double)o->snap_time[s]);
+    fprintf(fp, "    <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"%lld\" NodesPerElement=\"1\"/>\n", n);
+    fprintf(fp, "    <Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"%lld 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:/position</DataItem></Geometry>\n", n, f);
+    fprintf(fp, "    <Attribute Name=\"velocity\" AttributeType=\"Vector\" Center=\"Node\"><DataItem Dimensions=\"%lld 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">%s:/velocity</DataItem></Attribute>\n", n, f);
+    const char *sc[][3] = {{"pressure", "Float", "8"}, {"number_density", "Float", "8"}, {"kind", "Int", "4"}, {"id", "Int", "8"}, {"rank", "Int", "4"}};
+    for (int a = 0; a < 5; a++)
+      fprintf(fp, "    <Attribute Name=\"%s\" AttributeType=\"Scalar\" Center=\"Node\"><DataItem Dimensions=\"%lld\" NumberType=\"%s\" Precision=\"%s\" Format=\"HDF\">%s:/%s</DataItem></Attribute>\n", sc[a][0], n, sc[a][1], sc[a][2], f, sc[a][0]);
+    fprintf(fp, "   </Grid>\n");
+  }
+  fprintf(fp, "  </Grid>\n </Domain>\n</Xdmf>\n");
+  fclose(fp);
+  PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename '%s': %s", tmp, strerror(errno));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsOutputSnapshot(MpsOutput *o, const MpsScene *sc, const MpsParticles *P, PetscReal t)
+{
+  PetscMPIInt rank;
+  PetscInt64  nloc = P->nown, off = 0, nglob = 0;
+  char        path[PETSC_MAX_PATH_LEN + 32], tmp[PETSC_MAX_PATH_LEN + 40];
+  hid_t       fapl, file, as, at;
+  int        *rk;
+
+  PetscFunctionBegin;
+  (void)sc;
+  PetscCallMPI(MPI_Comm_rank(o->comm, &rank));
+  PetscCallMPI(MPI_Exscan(&nloc, &off, 1, MPIU_INT64, MPI_SUM, o->comm));
+  if (rank == 0) off = 0;
+  PetscCall(MPIU_Allreduce(&nloc, &nglob, 1, MPIU_INT64, MPI_SUM, o->comm));
+  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/snap_%05d.h5", o->dir, (int)o->nsnap));
+  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
+  MpsH5Call(fapl = H5Pcreate(H5P_FILE_ACCESS));
+  MpsH5Call(H5Pset_fapl_mpio(fapl, o->comm, MPI_INFO_NULL));
+  file = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
+  PetscCheck(file >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create snapshot '%s'", tmp);
+  MpsH5Call(H5Pclose(fapl));
+  PetscCall(PetscMalloc1(nloc + 1, &rk));
+  for (PetscInt64 i = 0; i < nloc; i++) rk[i] = rank;
+  PetscCall(WriteDataset(file, "position", H5T_NATIVE_DOUBLE, nglob, off, nloc, 3, P->x));
+  PetscCall(WriteDataset(file, "velocity", H5T_NATIVE_DOUBLE, nglob, off, nloc, 3, P->v));
+  PetscCall(WriteDataset(file, "pressure", H5T_NATIVE_DOUBLE, nglob, off, nloc, 1, P->p));
+  PetscCall(WriteDataset(file, "number_density", H5T_NATIVE_DOUBLE, nglob, off, nloc, 1, P->n));
+  PetscCall(WriteDataset(file, "kind", H5T_NATIVE_INT, nglob, off, nloc, 1, P->kind));
+  PetscCall(WriteDataset(file, "id", H5T_NATIVE_INT64, nglob, off, nloc, 1, P->id));
+  PetscCall(WriteDataset(file, "rank", H5T_NATIVE_INT, nglob, off, nloc, 1, rk));
+  PetscCall(PetscFree(rk));
+  {
+    double tt = (double)t;
+    MpsH5Call(as = H5Screate(H5S_SCALAR));
+    MpsH5Call(at = H5Acreate2(file, "time", H5T_NATIVE_DOUBLE, as, H5P_DEFAULT, H5P_DEFAULT));
+    MpsH5Call(H5Awrite(at, H5T_NATIVE_DOUBLE, &tt));
+    MpsH5Call(H5Aclose(at));
+    MpsH5Call(H5Sclose(as));
+  }
+  MpsH5Call(H5Fclose(file));
+  PetscCallMPI(MPI_Barrier(o->comm));
+  if (o->nsnap == o->snap_cap) {
+    o->snap_cap = 2 * o->snap_cap + 16;
+    PetscCall(PetscRealloc(sizeof(PetscReal) * o->snap_cap, &o->snap_time));
+    PetscCall(PetscRealloc(sizeof(PetscInt) * o->snap_cap, &o->snap_count));
+  }
+  o->snap_time[o->nsnap]  = t;
+  o->snap_count[o->nsnap] = (PetscInt)nglob;
+  o->nsnap++;
+  if (rank == 0) { /* the XDMF index names complete snapshots only */
+    PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename '%s': %s", tmp, strerror(errno));
+    PetscCall(WriteXdmf(o));
+    if (o->series) fflush(o->series);
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsOutputDestroy(MpsOutput *o)
+{
+  PetscFunctionBegin;
+  if (o->series) fclose(o->series);
+  o->series = NULL;
+  PetscCall(PetscFree(o->snap_time));
+  PetscCall(PetscFree(o->snap_count));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

@@ -1,0 +1,570 @@
+#include <ctype.h>
+#include <errno.h>
+#include <yaml.h>
+#include "mps_scene.h"
+
+/* ---------- schema ---------- */
+
+typedef enum { T_INT, T_REAL, T_BOOL, T_STRING, T_REALS, T_CHOICE } KeyType;
+
+typedef struct {
+  const char *key; /* '#' stands for a list index */
+  KeyType     type;
+  const char *def; /* NULL: required */
+  const char *choices;
+  const char *help;
+} KeySpec;
+
+static const KeySpec schema[] = {
+  {"name", T_STRING, "scene", NULL, "scene name, used in output metadata"},
+  {"description", T_STRING, "", NULL, "free text"},
+  {"dimension", T_INT, NULL, NULL, "2 or 3; the last axis is vertical"},
+  {"spacing", T_REAL, NULL, NULL, "initial particle spacing l0 [m]"},
+  {"density", T_REAL, "1000", NULL, "fluid density [kg/m^3]"},
+  {"gravity", T_REALS, "auto", NULL, "gravity vector [m/s^2] (auto: -9.81 along the last axis)"},
+  {"viscosity", T_REAL, "0", NULL, "kinematic viscosity [m^2/s]; 0 switches the viscous term off"},
+  {"end_time", T_REAL, NULL, NULL, "simulated end time [s]"},
+  {"output_interval", T_REAL, "0.05", NULL, "simulated time between snapshots [s]"},
+  {"courant", T_REAL, "0.2", NULL, "Courant number u_max dt / l0 of the adaptive time step"},
+  {"dt_max", T_REAL, "1e-3", NULL, "largest time step [s]"},
+  {"radius_n", T_REAL, "2.1", NULL, "influence radius of number density and gradient [l0]"},
+  {"radius_lap", T_REAL, "3.1", NULL, "influence radius of the Laplacian [l0]"},
+  {"surface_beta", T_REAL, "0.97", NULL, "free surface where n* < beta n0 ..."},
+  {"surface_count_ratio", T_REAL, "0.85", NULL, "... and neighbour count < ratio * full count"},
+  {"collision_distance", T_REAL, "0.5", NULL, "collision model acts on pairs closer than this [l0]; 0 = off"},
+  {"collision_restitution", T_REAL, "0.2", NULL, "coefficient of restitution of the collision model"},
+  {"compressibility", T_REAL, "4.5e-10", NULL, "artificial compressibility of the PPE [1/Pa] (Ikeda et al. 2001); keeps a closed tank solvable"},
+  {"clamp_negative_pressure", T_BOOL, "true", NULL, "set negative pressures to zero after the solve"},
+  {"source", T_CHOICE, "standard", "standard|mixed", "PPE source: number density (standard) or mixed with velocity divergence (Tanaka & Masunaga 2010)"},
+  {"source_relaxation", T_REAL, "0.2", NULL, "relaxation factor of the number-density source (0.2 as in Koshizuka's MPS codes)"},
+  {"mixed_gamma", T_REAL, "0.01", NULL, "weight of the number-density term in the mixed source"},
+  {"rebalance_threshold", T_REAL, "1.2", NULL, "repartition with METIS when max/mean load exceeds this"},
+  {"rebalance_every", T_INT, "20", NULL, "steps between load-imbalance checks"},
+  {"max_speed", T_REAL, "100", NULL, "stop with a diagnosis when a particle is faster than this [m/s]"},
+  {"fluid_#_min", T_REALS, NULL, NULL, "fluid block: lower corner [m]"},
+  {"fluid_#_max", T_REALS, NULL, NULL, "fluid block: upper corner [m]"},
+  {"walls_#_type", T_CHOICE, NULL, "tank|box|polygon", "wall kind: tank (container around min..max), box (solid block), polygon (2D solid)"},
+  {"walls_#_min", T_REALS, NULL, NULL, "tank interior / box: lower corner [m]"},
+  {"walls_#_max", T_REALS, NULL, NULL, "tank interior / box: upper corner [m]"},
+  {"walls_#_vertices", T_REALS, NULL, NULL, "polygon vertices, counter-clockwise [[x,y],...] [m]"},
+  {"walls_#_wall_layers", T_INT, "1", NULL, "layers of wall particles (in the PPE)"},
+  {"walls_#_dummy_layers", T_INT, "3", NULL, "layers of dummy particles (number density only)"},
+  {"walls_#_open_top", T_BOOL, "true", NULL, "tank without a lid"},
+  {"probes_#_name", T_STRING, NULL, NULL, "probe name (column prefix in series.csv)"},
+  {"probes_#_type", T_CHOICE, NULL, "pressure|gauge|front", "pressure at a point, free-surface elevation at a station, surge front"},
+  {"probes_#_at", T_REALS, NULL, NULL, "pressure: point; gauge: horizontal position(s) [m]"},
+  {"probes_#_axis", T_INT, "0", NULL, "front: axis along which the front advances"},
+};
+static const int nschema = sizeof(schema) / sizeof(schema[0]);
+
+/* Does key match pattern, '#' standing for one or more digits? */
+static PetscBool Matches(const char *pat, const char *key)
+{
+  while (*pat && *key) {
+    if (*pat == '#') {
+      if (!isdigit((unsigned char)*key)) return PETSC_FALSE;
+      while (isdigit((unsigned char)*key)) key++;
+      pat++;
+    } else if (*pat++ != *key++) return PETSC_FALSE;
+  }
+  return (*pat == 0 && *key == 0) ? PETSC_TRUE : PETSC_FALSE;
+}
+
+static const KeySpec *FindSpec(const char *key)
+{
+  for (int i = 0; i < nschema; i++)
+    if (Matches(schema[i].key, key)) return &schema[i];
+  return NULL;
+}
+
+static int EditDistance(const char *a, const char *b)
+{
+  int la = (int)strlen(a), lb = (int)strlen(b), d[64][64];
+  if (la > 63 || lb > 63) return 99;
+  for (int i = 0; i <= la; i++) d[i][0] = i;
+  for (int j = 0; j <= lb; j++) d[0][j] = j;
+  for (int i = 1; i <= la; i++)
+    for (int j = 1; j <= lb; j++) {
+      int c = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
+      if (d[i - 1][j] + 1 < c) c = d[i - 1][j] + 1;
+      if (d[i][j - 1] + 1 < c) c = d[i][j - 1] + 1;
+      d[i][j] = c;
+    }
+  return d[la][lb];
+}
+
+/* The schema key closest to an unknown one, with list indices kept. */
+static void Suggest(const char *key, char *out, size_t len)
+{
+  int best = 4;
+  out[0]   = 0;
+  for (int i = 0; i < nschema; i++) {
+    char        cand[128];
+    const char *p = schema[i].key, *k = key;
+    size_t      n = 0;
+    while (*p && n < sizeof(cand) - 8) { /* substitute the key's own indices */
+      if (*p == '#') {
+        while (*k && !isdigit((unsigned char)*k)) k++;
+        if (isdigit((unsigned char)*k))
+          while (isdigit((unsigned char)*k)) cand[n++] = *k++;
+        else cand[n++] = '0';
+        p++;
+      } else cand[n++] = *p++;
+    }
+    cand[n] = 0;
+    int d   = EditDistance(key, cand);
+    if (d < best) {
+      best = d;
+      PetscCallAbort(PETSC_COMM_SELF, PetscStrncpy(out, cand, len));
+    }
+  }
+}
+
+static PetscBool ParseReal(const char *s, PetscReal *v)
+{
+  char *end;
+  errno    = 0;
+  double d = strtod(s, &end);
+  while (*end == ' ') end++;
+  if (end == s || *end || errno || !isfinite(d)) return PETSC_FALSE;
+  *v = (PetscReal)d;
+  return PETSC_TRUE;
+}
+
+static PetscErrorCode CheckValue(const char *file, size_t line, const KeySpec *spec, const char *key, const char *val)
+{
+  PetscFunctionBegin;
+  switch (spec->type) {
+  case T_INT: {
+    char *end;
+    errno = 0;
+    long v = strtol(val, &end, 10);
+    (void)v;
+    PetscCheck(end != val && !*end && !errno, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' expects an integer, got '%s'", file, line, key, val);
+  } break;
+  case T_REAL: {
+    PetscReal v;
+    PetscCheck(ParseReal(val, &v), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' expects a number, got '%s'", file, line, key, val);
+  } break;
+  case T_BOOL: {
+    const char *ok[] = {"true", "false", "yes", "no", "1", "0", "on", "off"};
+    PetscBool   good = PETSC_FALSE;
+    for (int i = 0; i < 8; i++) good = good || !strcasecmp(val, ok[i]);
+    PetscCheck(good, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' expects true or false, got '%s'", file, line, key, val);
+  } break;
+  case T_CHOICE: {
+    char        buf[256];
+    PetscBool   good = PETSC_FALSE;
+    const char *c    = spec->choices;
+    while (*c && !good) {
+      size_t n = strcspn(c, "|");
+      good     = (strlen(val) == n && !strncmp(val, c, n)) ? PETSC_TRUE : PETSC_FALSE;
+      c += n + (c[n] == '|');
+    }
+    PetscCall(PetscStrncpy(buf, spec->choices, sizeof(buf)));
+    PetscCheck(good, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' must be one of %s, got '%s'", file, line, key, buf, val);
+  } break;
+  case T_REALS: {
+    char  buf[8192], *save, *tok;
+    PetscCall(PetscStrncpy(buf, val, sizeof(buf)));
+    PetscCheck(buf[0], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' expects a list of numbers, got an empty value", file, line, key);
+    for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+      PetscReal v;
+      PetscCheck(ParseReal(tok, &v), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' expects a list of numbers, got '%s'", file, line, key, val);
+    }
+  } break;
+  case T_STRING: break;
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* ---------- YAML -> options ---------- */
+
+static PetscErrorCode SetLeaf(const char *file, size_t line, const char *key, const char *val, PetscBool passthrough)
+{
+  char      opt[300];
+  PetscBool set;
+
+  PetscFunctionBegin;
+  if (!passthrough) {
+    const KeySpec *spec = FindSpec(key);
+    if (!spec) {
+      char sug[128];
+      Suggest(key, sug, sizeof(sug));
+      PetscCheck(PETSC_FALSE, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: unknown key '%s'%s%s%s", file, line, key, sug[0] ? " (did you mean '" : "", sug, sug[0] ? "'?)" : "");
+    }
+    PetscCall(CheckValue(file, line, spec, key, val));
+  }
+  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%s", key));
+  PetscCall(PetscOptionsHasName(NULL, NULL, opt, &set));
+  if (!set) PetscCall(PetscOptionsSetValue(NULL, opt, val));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Appends the scalars of a (possibly nested) sequence as a comma list. */
+static PetscErrorCode JoinScalars(const char *file, const char *key, yaml_document_t *doc, yaml_node_t *seq, char *buf, size_t len)
+{
+  PetscFunctionBegin;
+  for (yaml_node_item_t *it = seq->data.sequence.items.start; it < seq->data.sequence.items.top; it++) {
+    yaml_node_t *n = yaml_document_get_node(doc, *it);
+    if (n->type == YAML_SEQUENCE_NODE) PetscCall(JoinScalars(file, key, doc, n, buf, len));
+    else {
+      PetscCheck(n->type == YAML_SCALAR_NODE, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' mixes maps into a list of values", file, (size_t)n->start_mark.line + 1, key);
+      size_t l = strlen(buf);
+      PetscCheck(l + n->data.scalar.length + 2 < len, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' has too long a list", file, (size_t)n->start_mark.line + 1, key);
+      if (l) buf[l++] = ',';
+      memcpy(buf + l, n->data.scalar.value, n->data.scalar.length);
+      buf[l + n->data.scalar.length] = 0;
+    }
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode Flatten(const char *file, yaml_document_t *doc, yaml_node_t *node, const char *prefix, PetscBool passthrough)
+{
+  PetscFunctionBegin;
+  size_t line = (size_t)node->start_mark.line + 1;
+  if (node->type == YAML_SCALAR_NODE) {
+    PetscCall(SetLeaf(file, line, prefix, (const char *)node->data.scalar.value, passthrough));
+  } else if (node->type == YAML_SEQUENCE_NODE) {
+    yaml_node_item_t *first = node->data.sequence.items.start;
+    yaml_node_t      *n0    = first < node->data.sequence.items.top ? yaml_document_get_node(doc, *first) : NULL;
+    if (n0 && n0->type == YAML_MAPPING_NODE) {
+      int idx = 0;
+      for (yaml_node_item_t *it = first; it < node->data.sequence.items.top; it++, idx++) {
+        yaml_node_t *n = yaml_document_get_node(doc, *it);
+        char         key[256];
+        PetscCheck(n->type == YAML_MAPPING_NODE, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: every entry of '%s' must be a map", file, (size_t)n->start_mark.line + 1, prefix);
+        PetscCall(PetscSNPrintf(key, sizeof(key), "%s_%d", prefix, idx));
+        PetscCall(Flatten(file, doc, n, key, passthrough));
+      }
+    } else {
+      char *buf;
+      PetscCall(PetscCalloc1(65536, &buf));
+      PetscCall(JoinScalars(file, prefix, doc, node, buf, 65536));
+      PetscCall(SetLeaf(file, line, prefix, buf, passthrough));
+      PetscCall(PetscFree(buf));
+    }
+  } else if (node->type == YAML_MAPPING_NODE) {
+    for (yaml_node_pair_t *pr = node->data.mapping.pairs.start; pr < node->data.mapping.pairs.top; pr++) {
+      yaml_node_t *k = yaml_document_get_node(doc, pr->key), *v = yaml_document_get_node(doc, pr->value);
+      char         key[256];
+      PetscCheck(k->type == YAML_SCALAR_NODE, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: keys must be plain words", file, (size_t)k->start_mark.line + 1);
+      const char *ks = (const char *)k->data.scalar.value;
+      for (yaml_node_pair_t *q = node->data.mapping.pairs.start; q < pr; q++) {
+        yaml_node_t *kq = yaml_document_get_node(doc, q->key);
+        PetscCheck(kq->type != YAML_SCALAR_NODE || strcmp((const char *)kq->data.scalar.value, ks), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' given twice", file, (size_t)k->start_mark.line + 1, ks);
+      }
+      if (!prefix[0] && !strcmp(ks, "petsc")) { /* PETSc options pass through unchecked */
+        PetscCheck(v->type == YAML_MAPPING_NODE, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: 'petsc' must be a map of PETSc options", file, line);
+        PetscCall(Flatten(file, doc, v, "", PETSC_TRUE));
+        continue;
+      }
+      PetscCall(PetscSNPrintf(key, sizeof(key), "%s%s%s", prefix, prefix[0] ? "_" : "", ks));
+      PetscCall(Flatten(file, doc, v, key, passthrough));
+    }
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsSceneLoad(const char file[])
+{
+  FILE           *fp;
+  yaml_parser_t   parser;
+  yaml_document_t doc;
+  PetscErrorCode  ierr;
+
+  PetscFunctionBegin;
+  fp = fopen(file, "rb");
+  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot read scene file '%s': %s", file, strerror(errno));
+  PetscCheck(yaml_parser_initialize(&parser), PETSC_COMM_SELF, PETSC_ERR_MEM, "libyaml: cannot initialise a parser");
+  yaml_parser_set_input_file(&parser, fp);
+  if (!yaml_parser_load(&parser, &doc)) {
+    char msg[512];
+    PetscCall(PetscSNPrintf(msg, sizeof(msg), "scene '%s', line %zu, column %zu: not valid YAML: %s", file, (size_t)parser.problem_mark.line + 1, (size_t)parser.problem_mark.column + 1, parser.problem ? parser.problem : "syntax error"));
+    yaml_parser_delete(&parser);
+    fclose(fp);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "%s", msg);
+  }
+  yaml_node_t *root = yaml_document_get_root_node(&doc);
+  if (!root || root->type != YAML_MAPPING_NODE) {
+    yaml_document_delete(&doc);
+    yaml_parser_delete(&parser);
+    fclose(fp);
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': not a YAML map of scene keys", file);
+  }
+  ierr = Flatten(file, &doc, root, "", PETSC_FALSE);
+  yaml_document_delete(&doc);
+  yaml_parser_delete(&parser);
+  fclose(fp);
+  PetscCall(ierr);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* ---------- options -> scene ---------- */
+
+static const KeySpec *Spec(const char *key)
+{
+  const KeySpec *s = FindSpec(key);
+  PetscCallAbort(PETSC_COMM_SELF, s ? PETSC_SUCCESS : PETSC_ERR_PLIB);
+  return s;
+}
+
+static PetscErrorCode Has(const char *key, PetscBool *set)
+{
+  char opt[300];
+  PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%s", key));
+  PetscCall(PetscOptionsHasName(NULL, NULL, opt, set));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Value of key as a string: the option, else the schema default; missing
+ * required keys are an error naming the file. */
+static PetscErrorCode GetString(const char *file, const char *key, char *val, size_t len)
+{
+  char           opt[300];
+  PetscBool      set;
+  const KeySpec *s = Spec(key);
+
+  PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%s", key));
+  PetscCall(PetscOptionsGetString(NULL, NULL, opt, val, len, &set));
+  if (!set) {
+    PetscCheck(s->def, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': missing required key '%s' (%s)", file, key, s->help);
+    PetscCall(PetscStrncpy(val, s->def, len));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode GetReal(const char *file, const char *key, PetscReal *v)
+{
+  char buf[256];
+  PetscFunctionBegin;
+  PetscCall(GetString(file, key, buf, sizeof(buf)));
+  PetscCheck(ParseReal(buf, v), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' expects a number, got '%s'", file, key, buf);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode GetInt(const char *file, const char *key, PetscInt *v)
+{
+  char  buf[256], *end;
+  PetscFunctionBegin;
+  PetscCall(GetString(file, key, buf, sizeof(buf)));
+  long l = strtol(buf, &end, 10);
+  PetscCheck(end != buf && !*end, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' expects an integer, got '%s'", file, key, buf);
+  *v = (PetscInt)l;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode GetBool(const char *file, const char *key, PetscBool *v)
+{
+  char buf[64];
+  PetscFunctionBegin;
+  PetscCall(GetString(file, key, buf, sizeof(buf)));
+  if (!strcasecmp(buf, "true") || !strcasecmp(buf, "yes") || !strcmp(buf, "1") || !strcasecmp(buf, "on") || !buf[0]) *v = PETSC_TRUE;
+  else if (!strcasecmp(buf, "false") || !strcasecmp(buf, "no") || !strcmp(buf, "0") || !strcasecmp(buf, "off")) *v = PETSC_FALSE;
+  else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' expects true or false, got '%s'", file, key, buf);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* A list of exactly want numbers (want < 0: any even count, returned in *n). */
+static PetscErrorCode GetReals(const char *file, const char *key, PetscInt want, PetscReal *v, PetscInt cap, PetscInt *n)
+{
+  char     *buf, *save, *tok;
+  PetscInt  k = 0;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMalloc1(65536, &buf));
+  PetscCall(GetString(file, key, buf, 65536));
+  for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+    PetscCheck(k < cap, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' has more than %" PetscInt_FMT " numbers", file, key, cap);
+    PetscCheck(ParseReal(tok, &v[k]), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' expects numbers, got '%s'", file, key, tok);
+    k++;
+  }
+  PetscCall(PetscFree(buf));
+  if (want >= 0) PetscCheck(k == want, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' needs %" PetscInt_FMT " numbers (one per dimension), got %" PetscInt_FMT, file, key, want, k);
+  if (n) *n = k;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode CheckPositive(const char *file, const char *key, PetscReal v)
+{
+  PetscFunctionBegin;
+  PetscCheck(v > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' must be positive, got %g", file, key, (double)v);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode CountEntries(const char *list, const char *field, PetscInt *n)
+{
+  PetscFunctionBegin;
+  for (*n = 0;; (*n)++) {
+    char      key[128];
+    PetscBool set;
+    PetscCall(PetscSNPrintf(key, sizeof(key), "%s_%" PetscInt_FMT "_%s", list, *n, field));
+    PetscCall(Has(key, &set));
+    if (!set) break;
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode GetBox(const char *file, const char *prefix, PetscInt dim, PetscReal lo[3], PetscReal hi[3])
+{
+  char key[128];
+  PetscFunctionBegin;
+  lo[2] = hi[2] = 0;
+  PetscCall(PetscSNPrintf(key, sizeof(key), "%s_min", prefix));
+  PetscCall(GetReals(file, key, dim, lo, 3, NULL));
+  PetscCall(PetscSNPrintf(key, sizeof(key), "%s_max", prefix));
+  PetscCall(GetReals(file, key, dim, hi, 3, NULL));
+  for (PetscInt d = 0; d < dim; d++) PetscCheck(hi[d] > lo[d], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': '%s_max' must exceed '%s_min' in every component", file, prefix, prefix);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
+{
+  char key[128], buf[256];
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(s, sizeof(*s)));
+  PetscCall(PetscStrncpy(s->file, file, sizeof(s->file)));
+  PetscCall(GetString(file, "name", s->name, sizeof(s->name)));
+  PetscCall(GetString(file, "description", buf, sizeof(buf)));
+  PetscCall(GetInt(file, "dimension", &s->dim));
+  PetscCheck(s->dim == 2 || s->dim == 3, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'dimension' must be 2 or 3, got %" PetscInt_FMT, file, s->dim);
+  PetscCall(GetReal(file, "spacing", &s->l0));
+  PetscCall(CheckPositive(file, "spacing", s->l0));
+  PetscCall(GetReal(file, "density", &s->rho));
+  PetscCall(CheckPositive(file, "density", s->rho));
+  PetscCall(GetString(file, "gravity", buf, sizeof(buf)));
+  if (!strcmp(buf, "auto")) s->g[s->dim - 1] = -9.81;
+  else PetscCall(GetReals(file, "gravity", s->dim, s->g, 3, NULL));
+  PetscCall(GetReal(file, "viscosity", &s->nu));
+  PetscCheck(s->nu >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'viscosity' must not be negative", file);
+  PetscCall(GetReal(file, "end_time", &s->end_time));
+  PetscCall(CheckPositive(file, "end_time", s->end_time));
+  PetscCall(GetReal(file, "output_interval", &s->output_interval));
+  PetscCall(CheckPositive(file, "output_interval", s->output_interval));
+  PetscCall(GetReal(file, "courant", &s->courant));
+  PetscCheck(s->courant > 0 && s->courant <= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'courant' must lie in (0, 1], got %g", file, (double)s->courant);
+  PetscCall(GetReal(file, "dt_max", &s->dt_max));
+  PetscCall(CheckPositive(file, "dt_max", s->dt_max));
+  PetscCall(GetReal(file, "radius_n", &s->re_n));
+  PetscCall(GetReal(file, "radius_lap", &s->re_lap));
+  PetscCheck(s->re_n > 1 && s->re_lap > 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': keys 'radius_n' and 'radius_lap' must exceed 1 (units of l0)", file);
+  PetscCall(GetReal(file, "surface_beta", &s->surface_beta));
+  PetscCheck(s->surface_beta > 0 && s->surface_beta < 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'surface_beta' must lie in (0, 1)", file);
+  PetscCall(GetReal(file, "surface_count_ratio", &s->surface_count_ratio));
+  PetscCall(CheckPositive(file, "surface_count_ratio", s->surface_count_ratio));
+  PetscCall(GetReal(file, "collision_distance", &s->collision_distance));
+  PetscCheck(s->collision_distance >= 0 && s->collision_distance < 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'collision_distance' must lie in [0, 1) (units of l0)", file);
+  PetscCall(GetReal(file, "collision_restitution", &s->restitution));
+  PetscCheck(s->restitution >= 0 && s->restitution <= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'collision_restitution' must lie in [0, 1]", file);
+  PetscCall(GetReal(file, "compressibility", &s->compressibility));
+  PetscCheck(s->compressibility >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'compressibility' must not be negative", file);
+  PetscCall(GetBool(file, "clamp_negative_pressure", &s->clamp_negative));
+  PetscCall(GetString(file, "source", buf, sizeof(buf)));
+  if (!strcmp(buf, "standard")) s->source = MPS_SOURCE_STANDARD;
+  else if (!strcmp(buf, "mixed")) s->source = MPS_SOURCE_MIXED;
+  else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'source' must be standard or mixed, got '%s'", file, buf);
+  PetscCall(GetReal(file, "source_relaxation", &s->relaxation));
+  PetscCheck(s->relaxation > 0 && s->relaxation <= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'source_relaxation' must lie in (0, 1]", file);
+  PetscCall(GetReal(file, "mixed_gamma", &s->mixed_gamma));
+  PetscCheck(s->mixed_gamma > 0 && s->mixed_gamma <= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'mixed_gamma' must lie in (0, 1]", file);
+  PetscCall(GetReal(file, "rebalance_threshold", &s->rebalance_threshold));
+  PetscCheck(s->rebalance_threshold >= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'rebalance_threshold' must be at least 1", file);
+  PetscCall(GetInt(file, "rebalance_every", &s->rebalance_every));
+  PetscCheck(s->rebalance_every > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'rebalance_every' must be positive", file);
+  PetscCall(GetReal(file, "max_speed", &s->max_speed));
+  PetscCall(CheckPositive(file, "max_speed", s->max_speed));
+
+  PetscCall(CountEntries("fluid", "min", &s->nfluid));
+  {
+    PetscInt nmax;
+    PetscCall(CountEntries("fluid", "max", &nmax));
+    if (nmax > s->nfluid) s->nfluid = nmax;
+  }
+  PetscCheck(s->nfluid > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': missing required key 'fluid' (a list of blocks with min and max)", file);
+  PetscCall(PetscCalloc1(s->nfluid, &s->fluid));
+  for (PetscInt i = 0; i < s->nfluid; i++) {
+    PetscCall(PetscSNPrintf(key, sizeof(key), "fluid_%" PetscInt_FMT, i));
+    PetscCall(GetBox(file, key, s->dim, s->fluid[i].min, s->fluid[i].max));
+  }
+
+  PetscCall(CountEntries("walls", "type", &s->nsolid));
+  PetscCheck(s->nsolid > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': missing required key 'walls' (a list with at least a tank)", file);
+  PetscCall(PetscCalloc1(s->nsolid, &s->solid));
+  for (PetscInt i = 0; i < s->nsolid; i++) {
+    MpsSolid *w = &s->solid[i];
+    PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_type", i));
+    PetscCall(GetString(file, key, buf, sizeof(buf)));
+    w->type = !strcmp(buf, "tank") ? MPS_SOLID_TANK : !strcmp(buf, "box") ? MPS_SOLID_BOX : MPS_SOLID_POLYGON;
+    PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT, i));
+    if (w->type == MPS_SOLID_POLYGON) {
+      PetscReal *v;
+      PetscInt   n;
+      PetscCheck(s->dim == 2, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': 'walls_%" PetscInt_FMT "' is a polygon, which needs dimension 2", file, i);
+      PetscCall(PetscMalloc1(4096, &v));
+      PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_vertices", i));
+      PetscCall(GetReals(file, key, -1, v, 4096, &n));
+      PetscCheck(n >= 6 && n % 2 == 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' needs at least 3 vertices [x, y]", file, key);
+      w->nvert = n / 2;
+      PetscCall(PetscMalloc1(n, &w->vert));
+      PetscCall(PetscArraycpy(w->vert, v, n));
+      PetscCall(PetscFree(v));
+    } else PetscCall(GetBox(file, key, s->dim, w->min, w->max));
+    PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_wall_layers", i));
+    PetscCall(GetInt(file, key, &w->wall_layers));
+    PetscCheck(w->wall_layers >= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' must be at least 1", file, key);
+    PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_dummy_layers", i));
+    PetscCall(GetInt(file, key, &w->dummy_layers));
+    PetscCheck(w->dummy_layers >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' must not be negative", file, key);
+    PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_open_top", i));
+    PetscCall(GetBool(file, key, &w->open_top));
+  }
+
+  PetscCall(CountEntries("probes", "name", &s->nprobe));
+  PetscCall(PetscCalloc1(s->nprobe + 1, &s->probe));
+  for (PetscInt i = 0; i < s->nprobe; i++) {
+    MpsProbe *p = &s->probe[i];
+    PetscInt  n, want;
+    PetscCall(PetscSNPrintf(key, sizeof(key), "probes_%" PetscInt_FMT "_name", i));
+    PetscCall(GetString(file, key, p->name, sizeof(p->name)));
+    for (PetscInt j = 0; j < i; j++) PetscCheck(strcmp(p->name, s->probe[j].name), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': probe name '%s' used twice", file, key, p->name);
+    PetscCall(PetscSNPrintf(key, sizeof(key), "probes_%" PetscInt_FMT "_type", i));
+    PetscCall(GetString(file, key, buf, sizeof(buf)));
+    p->type = !strcmp(buf, "pressure") ? MPS_PROBE_PRESSURE : !strcmp(buf, "gauge") ? MPS_PROBE_GAUGE : MPS_PROBE_FRONT;
+    if (p->type != MPS_PROBE_FRONT) {
+      want = p->type == MPS_PROBE_PRESSURE ? s->dim : s->dim - 1;
+      PetscCall(PetscSNPrintf(key, sizeof(key), "probes_%" PetscInt_FMT "_at", i));
+      PetscCall(GetReals(file, key, -1, p->at, 3, &n));
+      PetscCheck(n == want, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' needs %" PetscInt_FMT " numbers for a %s probe, got %" PetscInt_FMT, file, key, want, buf, n);
+    }
+    PetscCall(PetscSNPrintf(key, sizeof(key), "probes_%" PetscInt_FMT "_axis", i));
+    PetscCall(GetInt(file, key, &p->axis));
+    PetscCheck(p->axis >= 0 && p->axis < s->dim, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' must be an axis in [0, %" PetscInt_FMT ")", file, key, s->dim);
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsSceneDestroy(MpsScene *s)
+{
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < s->nsolid; i++) PetscCall(PetscFree(s->solid[i].vert));
+  PetscCall(PetscFree(s->solid));
+  PetscCall(PetscFree(s->fluid));
+  PetscCall(PetscFree(s->probe));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsSceneHelp(MPI_Comm comm)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscPrintf(comm, "mpsfloat: MPS solver for free-surface flow\n"
+                              "usage: mpiexec -n N mpsfloat -scene FILE.yaml -output_dir DIR [-end_time T] [-quiet] [-overwrite] [-KEY VALUE ...]\n"
+                              "Scene keys (YAML; lists of maps are numbered, e.g. fluid: [{min: ..}] -> -fluid_0_min; any key can be given on the command line):\n"));
+  for (int i = 0; i < nschema; i++) PetscCall(PetscPrintf(comm, "  %-28s %-12s %s\n", schema[i].key, schema[i].def ? (schema[i].def[0] ? schema[i].def : "\"\"") : "(required)", schema[i].help));
+  PetscCall(PetscPrintf(comm, "A map 'petsc:' in the scene passes PETSc options through (e.g. ppe_ksp_rtol: 1e-8).\n"
+                              "PPE solver options take the prefix ppe_ (default -ppe_ksp_type cg -ppe_pc_type gamg).\n"));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

@@ -1,0 +1,337 @@
+#include <sys/resource.h>
+#include <unistd.h>
+#include "mps_sim.h"
+#include "mps_boundary.h"
+#include "mps_decomp.h"
+#include "mps_geometry.h"
+#include "mps_log.h"
+#include "mps_probes.h"
+
+#ifndef MPS_GIT_REV
+  #define MPS_GIT_REV "unknown"
+#endif
+
+typedef struct {
+  MpsSim   *sim;
+  PetscBool keep; /* pass 2: keep own particles; pass 1: count cell weights */
+} GenCtx;
+
+static PetscErrorCode Visit(void *ctx, const PetscReal x[3], PetscInt kind, PetscInt64 id)
+{
+  GenCtx         *g    = (GenCtx *)ctx;
+  MpsSim         *s    = g->sim;
+  const PetscInt  cell = MpsGridCell(&s->grid, x);
+  const PetscReal v[3] = {0, 0, 0};
+
+  PetscFunctionBegin;
+  PetscCheck(cell >= 0, PETSC_COMM_SELF, PETSC_ERR_PLIB, "generated particle outside the grid");
+  if (!g->keep) s->cellw[cell] += MpsKindWeight(kind);
+  else if (s->owner[cell] == s->rank) PetscCall(MpsParticlesAppend(&s->P, x, v, kind, id));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static double RssBytes(void)
+{
+  struct rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return 1024.0 * (double)u.ru_maxrss;
+}
+
+static PetscErrorCode EnsureScratch(MpsSim *s)
+{
+  PetscFunctionBegin;
+  if (s->P.nown + 1 > s->scratch_cap) {
+    s->scratch_cap = s->P.nown + s->P.nown / 4 + 16;
+    PetscCall(PetscFree(s->scratch));
+    PetscCall(PetscFree(s->count));
+    PetscCall(PetscMalloc1(3 * s->scratch_cap, &s->scratch));
+    PetscCall(PetscMalloc1(s->scratch_cap, &s->count));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Migration, ghosts and neighbour lists at the current positions. */
+static PetscErrorCode Rebuild(MpsSim *s)
+{
+  PetscFunctionBegin;
+  PetscCall(MpsPhaseBegin(MPS_PH_HALO));
+  PetscCall(MpsHaloMigrate(&s->halo, &s->P, &s->grid, s->owner));
+  PetscCall(MpsHaloBuildGhosts(&s->halo, &s->P, &s->grid, s->owner));
+  PetscCall(MpsPhaseEnd(MPS_PH_HALO));
+  PetscCall(MpsPhaseBegin(MPS_PH_NEIGHBOUR));
+  PetscCall(MpsNeighboursBuild(&s->nb, s->scene.dim, &s->P, PetscMax(s->k.re_n, s->k.re_lap)));
+  PetscCall(MpsPhaseEnd(MPS_PH_NEIGHBOUR));
+  PetscCall(EnsureScratch(s));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode Repartition(MpsSim *s)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscArrayzero(s->cellw, s->grid.ncell));
+  for (PetscInt i = 0; i < s->P.nown; i++) {
+    const PetscInt c = MpsGridCell(&s->grid, &s->P.x[3 * i]);
+    if (c >= 0) s->cellw[c] += MpsKindWeight(s->P.kind[i]);
+  }
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, s->cellw, s->grid.ncell, MPIU_INT, MPI_SUM, s->comm));
+  PetscCall(MpsDecompPartition(s->comm, &s->grid, s->cellw, s->owner));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Load imbalance max/mean of the kind-weighted owned particles. */
+static PetscErrorCode Imbalance(MpsSim *s, PetscReal *ratio)
+{
+  PetscReal w = 0, wmax, wsum;
+
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < s->P.nown; i++) w += MpsKindWeight(s->P.kind[i]);
+  PetscCall(MPIU_Allreduce(&w, &wmax, 1, MPIU_REAL, MPI_MAX, s->comm));
+  PetscCall(MPIU_Allreduce(&w, &wsum, 1, MPIU_REAL, MPI_SUM, s->comm));
+  *ratio = wsum > 0 ? wmax * s->size / wsum : 1;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[], PetscBool overwrite, MpsSim *s)
+{
+  PetscReal lo[3], hi[3];
+  GenCtx    gen = {s, PETSC_FALSE};
+  PetscInt64 n;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMemzero(s, sizeof(*s)));
+  s->comm = comm;
+  PetscCallMPI(MPI_Comm_rank(comm, &s->rank));
+  PetscCallMPI(MPI_Comm_size(comm, &s->size));
+  PetscCall(PetscStrncpy(s->status, "running", sizeof(s->status)));
+  PetscCall(PetscOptionsHasName(NULL, NULL, "-quiet", &s->quiet));
+  PetscCall(PetscInfo(NULL, "reading scene %s\n", file));
+  PetscCall(MpsSceneLoad(file));
+  PetscCall(MpsSceneFromOptions(file, &s->scene));
+  const MpsScene *sc = &s->scene;
+  PetscCall(MpsOperatorConstantsSetUp(&s->k, sc->dim, sc->l0, sc->re_n * sc->l0, sc->re_lap * sc->l0));
+
+  /* grid over the particles with room above the fluid for splashes */
+  PetscCall(MpsGeometryBounds(sc, lo, hi));
+  const PetscReal h = PetscMax(s->k.re_n, s->k.re_lap);
+  for (PetscInt d = 0; d < sc->dim; d++) {
+    lo[d] -= 2 * h;
+    hi[d] += 2 * h + (d == sc->dim - 1 ? 0.5 * (hi[d] - lo[d]) : 0);
+  }
+  PetscCall(MpsGridSetUp(&s->grid, sc->dim, lo, hi, h));
+  PetscCall(PetscCalloc2(s->grid.ncell, &s->owner, s->grid.ncell, &s->cellw));
+
+  if (!s->quiet) PetscCall(PetscPrintf(comm, "mpsfloat: scene '%s' (%s), %" PetscInt_FMT "D, l0 = %g m; generating particles and partitioning %" PetscInt_FMT " cells over %d ranks\n", file, sc->name, sc->dim, (double)sc->l0, s->grid.ncell, s->size));
+  PetscCall(MpsGeometryGenerate(sc, Visit, &gen)); /* validates the geometry too */
+  PetscCall(MpsDecompPartition(comm, &s->grid, s->cellw, s->owner));
+  PetscCall(MpsOutputCreate(comm, outdir, overwrite, &s->out));
+  gen.keep = PETSC_TRUE;
+  PetscCall(MpsParticlesCreate(&s->P));
+  PetscCall(MpsGeometryGenerate(sc, Visit, &gen));
+  n = s->P.nown;
+  PetscCall(MPIU_Allreduce(&n, &s->nglobal0, 1, MPIU_INT64, MPI_SUM, comm));
+  PetscCall(MpsHaloCreate(comm, &s->halo));
+  PetscCall(MpsPPECreate(comm, &s->ppe));
+  PetscCall(Rebuild(s));
+  PetscCall(MpsNumberDensity(&s->k, &s->nb, &s->P, s->count));
+  if (!s->quiet) PetscCall(PetscPrintf(comm, "mpsfloat: %" PetscInt64_FMT " particles; n0 = %.4f, lambda0/l0^2 = %.4f; output in %s\n", s->nglobal0, (double)s->k.n0, (double)(s->k.lambda0 / (sc->l0 * sc->l0)), outdir));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode TimeStep(MpsSim *s, PetscReal t_next, PetscReal *dt, PetscReal *umax)
+{
+  const MpsScene *sc = &s->scene;
+  PetscReal       u2 = 0;
+
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < s->P.nown; i++) {
+    const PetscReal *v = &s->P.v[3 * i];
+    const PetscReal  q = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+    if (!(q <= u2)) u2 = q; /* NaN propagates */
+  }
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &u2, 1, MPIU_REAL, MPI_MAX, s->comm));
+  *umax = PetscSqrtReal(u2);
+  *dt   = sc->dt_max;
+  if (*umax > 0) *dt = PetscMin(*dt, sc->courant * sc->l0 / *umax);
+  if (sc->nu > 0) *dt = PetscMin(*dt, 0.2 * sc->l0 * sc->l0 / sc->nu);
+  if (t_next - s->t < *dt * (1 + 1e-6)) *dt = t_next - s->t; /* land on output times */
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double rss0)
+{
+  double      ph[MPS_PH_COUNT], rss = RssBytes(), rss_sum, rss0_sum, named = 0;
+  PetscInt64  n = s->P.nown, nfinal;
+  char        path[PETSC_MAX_PATH_LEN + 32], tmp[PETSC_MAX_PATH_LEN + 40], mpiver[MPI_MAX_LIBRARY_VERSION_STRING], petscver[128];
+  int         len;
+
+  PetscFunctionBegin;
+  for (int p = 0; p < MPS_PH_COUNT; p++) ph[p] = MpsPhaseSeconds((MpsPhase)p);
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, ph, MPS_PH_COUNT, MPI_DOUBLE, MPI_MAX, s->comm));
+  PetscCall(MPIU_Allreduce(&rss, &rss_sum, 1, MPI_DOUBLE, MPI_SUM, s->comm));
+  PetscCall(MPIU_Allreduce(&rss0, &rss0_sum, 1, MPI_DOUBLE, MPI_SUM, s->comm));
+  PetscCall(MPIU_Allreduce(&n, &nfinal, 1, MPIU_INT64, MPI_SUM, s->comm));
+  if (s->rank) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCallMPI(MPI_Get_library_version(mpiver, &len));
+  for (int i = 0; i < len; i++)
+    if (mpiver[i] == '\n' || mpiver[i] == '"' || mpiver[i] == ',') mpiver[i] = i < len - 1 && mpiver[i] == ',' ? ',' : ' ';
+  mpiver[strcspn(mpiver, ",")] = 0;
+  PetscCall(PetscGetVersion(petscver, sizeof(petscver)));
+  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/summary.json", s->out.dir));
+  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
+  FILE *fp = fopen(tmp, "w");
+  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write '%s'", tmp);
+  for (int p = MPS_PH_NEIGHBOUR; p <= MPS_PH_OUTPUT; p++) named += ph[p];
+  fprintf(fp, "{\n  \"status\": \"%s\",\n  \"message\": \"%s\",\n  \"scene\": \"%s\",\n  \"dimension\": %d,\n  \"ranks\": %d,\n", s->status, s->message, s->scene.file, (int)s->scene.dim, s->size);
+  fprintf(fp, "  \"particles\": %lld,\n  \"particles_final\": %lld,\n  \"particles_lost\": %d,\n  \"steps\": %d,\n  \"sim_time\": %.9g,\n", (long long)s->nglobal0, (long long)nfinal, (int)s->halo.lost, (int)s->step, (double)s->t);
+  fprintf(fp, "  \"wall_time_s\": %.6g,\n  \"setup_time_s\": %.6g,\n  \"particle_steps_per_s\": %.6g,\n", wall, setup, wall > 0 ? (double)s->pstep / wall : 0.0);
+  fprintf(fp, "  \"us_per_particle_step\": %.6g,\n  \"mean_ksp_its\": %.4g,\n  \"rebalances\": %d,\n", s->pstep ? 1e6 * wall / (double)s->pstep : 0.0, s->step ? (double)s->total_its / s->step : 0.0, (int)s->nrebalance);
+  fprintf(fp, "  \"peak_rss_bytes\": %.0f,\n  \"baseline_rss_bytes\": %.0f,\n", rss_sum, rss0_sum);
+  fprintf(fp, "  \"phases_s\": {\"neighbour_search\": %.6g, \"halo_migration\": %.6g, \"ppe_assembly\": %.6g, \"ppe_solve\": %.6g, \"output\": %.6g, \"other\": %.6g},\n", ph[MPS_PH_NEIGHBOUR], ph[MPS_PH_HALO], ph[MPS_PH_ASSEMBLY], ph[MPS_PH_SOLVE], ph[MPS_PH_OUTPUT], PetscMax(0.0, wall - named));
+  fprintf(fp, "  \"phases_detail_s\": {");
+  for (int p = 0; p < MPS_PH_COUNT; p++) fprintf(fp, "%s\"%s\": %.6g", p ? ", " : "", MpsPhaseName((MpsPhase)p), ph[p]);
+  fprintf(fp, "},\n  \"modules\": {\"viscosity\": %s, \"collision\": %s, \"mixed_source\": %s, \"bodies\": false, \"wave_maker\": false, \"probes\": %d},\n", s->scene.nu > 0 ? "true" : "false", s->scene.collision_distance > 0 ? "true" : "false", s->scene.source == MPS_SOURCE_MIXED ? "true" : "false", (int)s->scene.nprobe);
+  fprintf(fp, "  \"snapshots\": %d,\n  \"git_revision\": \"%s\",\n  \"petsc_version\": \"%s\",\n  \"mpi_version\": \"%s\"\n}\n", (int)s->out.nsnap, MPS_GIT_REV, petscver, mpiver);
+  fclose(fp);
+  PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename '%s'", tmp);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static void FormatEta(double s, char *buf, size_t n)
+{
+  if (!(s >= 0) || s > 1e7) snprintf(buf, n, "--");
+  else if (s < 60) snprintf(buf, n, "%.0fs", s);
+  else if (s < 3600) snprintf(buf, n, "%dm%02ds", (int)(s / 60), (int)s % 60);
+  else snprintf(buf, n, "%dh%02dm", (int)(s / 3600), ((int)s % 3600) / 60);
+}
+
+/* Stops the run: records why, keeps the last state on disk. */
+static PetscErrorCode Stop(MpsSim *s, const char *status, const char *msg)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscStrncpy(s->status, status, sizeof(s->status)));
+  PetscCall(PetscStrncpy(s->message, msg, sizeof(s->message)));
+  PetscCall(PetscPrintf(s->comm, "\nmpsfloat: stopped: %s\n", msg));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsSimRun(MpsSim *s)
+{
+  const MpsScene *sc = &s->scene;
+  PetscReal      *val, t_out = sc->output_interval, umax = 0;
+  double          t0 = MPI_Wtime(), last = 0;
+  PetscInt64      ncur = s->nglobal0;
+  char            msg[512];
+  const PetscBool tty = (PetscBool)isatty(2);
+
+  PetscFunctionBegin;
+  PetscCall(PetscCalloc1(sc->nprobe + 1, &val));
+  PetscCall(MpsOutputSeriesHeader(&s->out, sc));
+  PetscCall(MpsPhaseBegin(MPS_PH_OUTPUT));
+  PetscCall(MpsProbesEvaluate(s->comm, sc, &s->k, &s->P, val));
+  PetscCall(MpsOutputSeriesRow(&s->out, s->t, 0, 0, 0, ncur, sc->nprobe, val));
+  PetscCall(MpsOutputSnapshot(&s->out, sc, &s->P, s->t));
+  PetscCall(MpsPhaseEnd(MPS_PH_OUTPUT));
+  MpsPhaseReset();
+  t0 = MPI_Wtime();
+  while (s->t < sc->end_time * (1 - 1e-12)) {
+    PetscCall(TimeStep(s, PetscMin(t_out, sc->end_time), &s->dt, &umax));
+    if (!(umax <= sc->max_speed)) {
+      PetscCall(PetscSNPrintf(msg, sizeof(msg), "step %" PetscInt_FMT ", t = %.6g s: maximum speed %g m/s exceeds max_speed = %g m/s (blow-up)", s->step, (double)s->t, (double)umax, (double)sc->max_speed));
+      PetscCall(Stop(s, "blowup", msg));
+      break;
+    }
+    const PetscReal dt = s->dt;
+    if (sc->nu > 0 && s->step > 0) PetscCall(Rebuild(s)); /* viscosity needs neighbours at r^n */
+    PetscCall(MpsPhaseBegin(MPS_PH_EXPLICIT));
+    PetscCall(MpsExplicitStep(&s->k, &s->nb, &s->P, sc->nu, sc->g, dt));
+    PetscCall(MpsPhaseEnd(MPS_PH_EXPLICIT));
+    PetscCall(Rebuild(s));
+    if (sc->collision_distance > 0) {
+      PetscCall(MpsPhaseBegin(MPS_PH_EXPLICIT));
+      PetscCall(MpsCollision(&s->k, &s->nb, &s->P, sc->collision_distance * sc->l0, sc->restitution, dt, s->scratch));
+      PetscCall(MpsPhaseEnd(MPS_PH_EXPLICIT));
+      PetscCall(MpsPhaseBegin(MPS_PH_HALO));
+      PetscCall(MpsHaloRefreshVec(&s->halo, s->P.x));
+      PetscCall(MpsHaloRefreshVec(&s->halo, s->P.v));
+      PetscCall(MpsPhaseEnd(MPS_PH_HALO));
+    }
+    PetscCall(MpsPhaseBegin(MPS_PH_DENSITY));
+    PetscCall(MpsNumberDensity(&s->k, &s->nb, &s->P, s->count));
+    PetscCall(MpsFreeSurface(&s->k, &s->P, s->count, sc->surface_beta, sc->surface_count_ratio));
+    PetscCall(MpsPhaseEnd(MPS_PH_DENSITY));
+    PetscCall(MpsPhaseBegin(MPS_PH_ASSEMBLY));
+    PetscCall(MpsHaloRefreshInt(&s->halo, s->P.flag));
+    PetscCall(MpsPPEAssemble(&s->ppe, sc, &s->k, &s->nb, &s->P, &s->halo, dt));
+    PetscCall(MpsPhaseEnd(MPS_PH_ASSEMBLY));
+    PetscCall(MpsPhaseBegin(MPS_PH_SOLVE));
+    PetscCall(MpsPPESolve(&s->ppe, sc, &s->P, &s->halo));
+    PetscCall(MpsPhaseEnd(MPS_PH_SOLVE));
+    s->total_its += s->ppe.its;
+    if (s->ppe.reason < 0) {
+      PetscCall(PetscSNPrintf(msg, sizeof(msg), "step %" PetscInt_FMT ", t = %.6g s: pressure solve did not converge (%s) after %" PetscInt_FMT " iterations, residual %g", s->step, (double)s->t, KSPConvergedReasons[s->ppe.reason], s->ppe.its, (double)s->ppe.rnorm));
+      PetscCall(Stop(s, "ksp_diverged", msg));
+      break;
+    }
+    PetscCall(MpsPhaseBegin(MPS_PH_GRADIENT));
+    PetscCall(MpsPressureCorrection(&s->k, &s->nb, &s->P, sc->rho, dt, s->scratch));
+    PetscCall(MpsPhaseEnd(MPS_PH_GRADIENT));
+    s->t += dt;
+    s->step++;
+    s->pstep += ncur;
+
+    PetscCall(MpsPhaseBegin(MPS_PH_HALO));
+    if (s->size > 1 && s->step % sc->rebalance_every == 0) {
+      PetscReal ratio;
+      PetscCall(Imbalance(s, &ratio));
+      if (ratio > sc->rebalance_threshold) {
+        PetscCall(Repartition(s));
+        s->nrebalance++;
+        PetscCall(PetscInfo(NULL, "repartitioned at step %" PetscInt_FMT ": imbalance %g\n", s->step, (double)ratio));
+      }
+    }
+    PetscCall(MpsPhaseEnd(MPS_PH_HALO));
+
+    PetscCall(MpsPhaseBegin(MPS_PH_OUTPUT));
+    {
+      PetscInt64 n = s->P.nown;
+      PetscCall(MPIU_Allreduce(&n, &ncur, 1, MPIU_INT64, MPI_SUM, s->comm));
+    }
+    PetscCall(MpsProbesEvaluate(s->comm, sc, &s->k, &s->P, val));
+    PetscCall(MpsOutputSeriesRow(&s->out, s->t, dt, s->ppe.its, s->ppe.rnorm, ncur, sc->nprobe, val));
+    if (s->t >= t_out * (1 - 1e-9)) {
+      PetscCall(MpsOutputSnapshot(&s->out, sc, &s->P, s->t));
+      t_out += sc->output_interval;
+    }
+    PetscCall(MpsPhaseEnd(MPS_PH_OUTPUT));
+    const double now = MPI_Wtime() - t0;
+    if (!s->quiet && s->rank == 0 && (now - last > 1.0 || s->t >= sc->end_time * (1 - 1e-12))) {
+      char eta[32];
+      FormatEta(now * (sc->end_time - s->t) / s->t, eta, sizeof(eta));
+      fprintf(stderr, "%sstep %6d  t %.4f / %.4f s  dt %.2e  ksp %3d  ETA %-8s%s", tty ? "\r" : "", (int)s->step, (double)s->t, (double)sc->end_time, (double)dt, (int)s->ppe.its, eta, tty ? "" : "\n");
+      last = now;
+    }
+  }
+  if (!s->quiet && s->rank == 0 && tty) fprintf(stderr, "\n");
+  const double wall = MPI_Wtime() - t0;
+  if (!strcmp(s->status, "running")) PetscCall(PetscStrncpy(s->status, "ok", sizeof(s->status)));
+  else PetscCall(MpsOutputSnapshot(&s->out, sc, &s->P, s->t)); /* last state for the diagnosis */
+  PetscCall(WriteSummary(s, wall, s->setup_time, s->rss0));
+  if (!s->quiet) PetscCall(PetscPrintf(s->comm, "mpsfloat: %s after %" PetscInt_FMT " steps, t = %.4g s, %.3g s wall, %.3g us per particle-step\n", s->status, s->step, (double)s->t, wall, s->pstep ? 1e6 * wall / (double)s->pstep : 0.0));
+  PetscCall(PetscFree(val));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsSimDestroy(MpsSim *s)
+{
+  PetscFunctionBegin;
+  PetscCall(MpsOutputDestroy(&s->out));
+  PetscCall(MpsPPEDestroy(&s->ppe));
+  PetscCall(MpsHaloDestroy(&s->halo));
+  PetscCall(MpsNeighboursDestroy(&s->nb));
+  PetscCall(MpsParticlesDestroy(&s->P));
+  PetscCall(PetscFree2(s->owner, s->cellw));
+  PetscCall(PetscFree(s->scratch));
+  PetscCall(PetscFree(s->count));
+  PetscCall(MpsSceneDestroy(&s->scene));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
