@@ -1,1 +1,45 @@
+# Unit tests (cmocka), MPI tests at 1 and 2 ranks (label mpi), physics and
+# bad-input tests that run the executable.
+find_program(MPS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+set(MPS_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
 
+function(mps_unit name)
+  add_executable(${name} unit/${name}.c)
+  target_link_libraries(${name} PRIVATE mpscore PkgConfig::CMOCKA)
+  target_compile_definitions(${name} PRIVATE MPS_TEST_DATA="${MPS_DATA}")
+endfunction()
+
+# The same test at 1 and 2 ranks.
+function(mps_mpi_test name)
+  foreach(np 1 2)
+    add_test(NAME ${name}_np${np}
+      COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${MPIEXEC_PREFLAGS} $<TARGET_FILE:${name}> ${MPIEXEC_POSTFLAGS})
+    set_tests_properties(${name}_np${np} PROPERTIES LABELS "mpi" PROCESSORS ${np})
+  endforeach()
+endfunction()
+
+foreach(t test_operators test_neighbours)
+  mps_unit(${t})
+  add_test(NAME ${t} COMMAND ${t})
+  set_tests_properties(${t} PROPERTIES LABELS "unit")
+endforeach()
+foreach(t test_decomp test_halo test_ppe)
+  mps_unit(${t})
+  mps_mpi_test(${t})
+endforeach()
+
+# Physics against references (Python with numpy and h5py).
+set(MPS_PHYS ${CMAKE_CURRENT_SOURCE_DIR}/physics)
+set(MPS_ENV "MPS_EXE=$<TARGET_FILE:mpsfloat>;MPS_MPIEXEC=${MPIEXEC_EXECUTABLE};MPS_ROOT=${CMAKE_SOURCE_DIR};MPS_PYTHON=${MPS_PYTHON}")
+foreach(t hydrostatic dam_break ranks_agree dam_break_3d)
+  add_test(NAME physics_${t} COMMAND ${MPS_PYTHON} ${MPS_PHYS}/test_${t}.py)
+  set_tests_properties(physics_${t} PROPERTIES ENVIRONMENT "${MPS_ENV}" LABELS "physics;mpi" PROCESSORS 2)
+endforeach()
+
+# Bad input: one test per kind, each names the file, key and reason.
+file(GLOB MPS_BAD_CASES ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/*.case)
+foreach(c ${MPS_BAD_CASES})
+  get_filename_component(n ${c} NAME_WE)
+  add_test(NAME bad_input_${n} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/run_case.sh ${c})
+  set_tests_properties(bad_input_${n} PROPERTIES ENVIRONMENT "${MPS_ENV}" LABELS "input")
+endforeach()

@@ -1,0 +1,115 @@
+/* Migration and ghost invariants (count, ids, mass, momentum) and ghost
+ * refresh through PetscSF, at 1 and 2 ranks. */
+#include "mps_test.h"
+#include "mps_decomp.h"
+#include "mps_halo.h"
+
+#define N 3000
+
+static PetscReal X[N][3], V[N][3];
+
+static void Reduce(const MpsParticles *P, PetscReal out[6])
+{
+  PetscReal loc[6] = {0, 0, 0, 0, 0, 0};
+  for (PetscInt i = 0; i < P->nown; i++) {
+    loc[0] += 1;
+    loc[1] += (PetscReal)P->id[i];
+    loc[2] += (PetscReal)P->id[i] * (PetscReal)P->id[i];
+    for (int d = 0; d < 3; d++) loc[3 + d] += P->v[3 * i + d];
+  }
+  MPI_Allreduce(loc, out, 6, MPIU_REAL, MPI_SUM, PETSC_COMM_WORLD);
+}
+
+static void test_halo(void **state)
+{
+  MpsGrid      g;
+  MpsHalo      h;
+  MpsParticles P;
+  PetscMPIInt  rank, size;
+  PetscInt    *w, *owner;
+  PetscRandom  rnd;
+  PetscReal    s0[6], s1[6];
+  const PetscReal lo[3] = {0, 0, 0}, hi[3] = {1.0, 0.5, 0};
+  (void)state;
+  T(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  T(MPI_Comm_size(PETSC_COMM_WORLD, &size));
+  T(MpsGridSetUp(&g, 2, lo, hi, 0.05));
+  T(PetscMalloc2(g.ncell, &w, g.ncell, &owner));
+  for (PetscInt c = 0; c < g.ncell; c++) w[c] = 1;
+  T(MpsDecompPartition(PETSC_COMM_WORLD, &g, w, owner));
+  /* the same random set on every rank; rank r starts with ids = r mod size */
+  T(PetscRandomCreate(PETSC_COMM_SELF, &rnd));
+  T(PetscRandomSetSeed(rnd, 99));
+  T(PetscRandomSeed(rnd));
+  for (int i = 0; i < N; i++) {
+    for (int d = 0; d < 2; d++) T(PetscRandomGetValueReal(rnd, &X[i][d]));
+    X[i][0] *= 0.999;
+    X[i][1] *= 0.499;
+    X[i][2] = 0;
+    for (int d = 0; d < 3; d++) T(PetscRandomGetValueReal(rnd, &V[i][d]));
+  }
+  T(MpsParticlesCreate(&P));
+  for (int i = 0; i < N; i++)
+    if (i % size == rank) T(MpsParticlesAppend(&P, X[i], V[i], MPS_FLUID, i));
+  T(MpsHaloCreate(PETSC_COMM_WORLD, &h));
+  Reduce(&P, s0);
+  T(MpsHaloMigrate(&h, &P, &g, owner));
+  Reduce(&P, s1);
+  for (int q = 0; q < 6; q++) assert_float_equal(s1[q], s0[q], 1e-9 * (1 + PetscAbsReal(s0[q])));
+  assert_float_equal(s1[0], N, 0);
+  for (PetscInt i = 0; i < P.nown; i++) assert_int_equal(owner[MpsGridCell(&g, &P.x[3 * i])], rank);
+
+  /* ghosts: exactly the particles of other ranks in cells adjacent to our cells */
+  T(MpsHaloBuildGhosts(&h, &P, &g, owner));
+  PetscInt   expect = 0;
+  PetscReal  idsum = 0, gsum = 0;
+  for (int j = 0; j < N; j++) {
+    PetscInt c = MpsGridCell(&g, X[j]), cc[3];
+    if (owner[c] == rank) continue;
+    MpsGridCellCoords(&g, c, cc);
+    PetscBool adj = PETSC_FALSE;
+    for (PetscInt b = cc[1] - 1; b <= cc[1] + 1; b++)
+      for (PetscInt a = cc[0] - 1; a <= cc[0] + 1; a++)
+        if (a >= 0 && b >= 0 && a < g.nc[0] && b < g.nc[1] && owner[b * g.nc[0] + a] == rank) adj = PETSC_TRUE;
+    if (adj) {
+      expect++;
+      idsum += j;
+    }
+  }
+  assert_int_equal(P.nghost, expect);
+  for (PetscInt i = P.nown; i < P.nown + P.nghost; i++) gsum += (PetscReal)P.id[i];
+  assert_float_equal(gsum, idsum, 0);
+  /* refresh: ghosts receive their owners' values */
+  for (PetscInt i = 0; i < P.nown; i++) P.p[i] = (PetscReal)P.id[i];
+  for (PetscInt i = P.nown; i < P.nown + P.nghost; i++) {
+    P.p[i] = -1;
+    for (int d = 0; d < 3; d++) P.x[3 * i + d] = -7;
+  }
+  T(MpsHaloRefreshReal(&h, P.p));
+  T(MpsHaloRefreshVec(&h, P.x));
+  for (PetscInt i = P.nown; i < P.nown + P.nghost; i++) {
+    assert_float_equal(P.p[i], (PetscReal)P.id[i], 0);
+    for (int d = 0; d < 3; d++) assert_float_equal(P.x[3 * i + d], X[P.id[i]][d], 0);
+  }
+
+  /* move everything, one particle out of the domain: it is counted as lost */
+  for (PetscInt i = 0; i < P.nown; i++) {
+    PetscReal dx;
+    T(PetscRandomGetValueReal(rnd, &dx));
+    P.x[3 * i] = PetscMin(0.999, PetscMax(0.0, P.x[3 * i] + 0.1 * (dx - 0.5)));
+    if (P.id[i] == 7) P.x[3 * i] = 5.0;
+  }
+  Reduce(&P, s0);
+  T(MpsHaloMigrate(&h, &P, &g, owner));
+  Reduce(&P, s1);
+  assert_int_equal(h.lost, 1);
+  assert_float_equal(s1[0], N - 1, 0);
+  assert_float_equal(s1[1], s0[1] - 7, 0);
+  T(MpsHaloDestroy(&h));
+  T(MpsParticlesDestroy(&P));
+  T(PetscRandomDestroy(&rnd));
+  T(PetscFree2(w, owner));
+}
+
+static const struct CMUnitTest tests[] = {cmocka_unit_test(test_halo)};
+MPS_TEST_MAIN(tests)

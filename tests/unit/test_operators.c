@@ -1,0 +1,133 @@
+/* Kernel, lattice constants and MPS operators on polynomial fields, 2D and 3D. */
+#include "mps_test.h"
+#include "mps_kernel.h"
+#include "mps_operators.h"
+
+static void test_kernel(void **state)
+{
+  (void)state;
+  assert_float_equal(MpsKernelW(1.05, 2.1), 1.0, 1e-14);
+  assert_float_equal(MpsKernelW(2.1, 2.1), 0.0, 0);
+  assert_float_equal(MpsKernelW(3.0, 2.1), 0.0, 0);
+  assert_float_equal(MpsKernelW(0.0, 2.1), 0.0, 0); /* self excluded */
+}
+
+static void test_lattice_constants(void **state)
+{
+  PetscReal n0, lam;
+  PetscInt  c;
+  (void)state;
+  /* 2D, re = 2.1: 4 neighbours at 1, 4 at sqrt 2, 4 at 2 */
+  T(MpsLatticeConstants(2, 1.0, 2.1, &n0, &lam, &c));
+  assert_int_equal(c, 12);
+  const PetscReal w1 = 1.1, w2 = 2.1 / PetscSqrtReal(2.0) - 1, w3 = 0.05;
+  assert_float_equal(n0, 4 * (w1 + w2 + w3), 1e-12);
+  assert_float_equal(lam, 4 * (w1 + 2 * w2 + 4 * w3) / (4 * (w1 + w2 + w3)), 1e-12);
+  /* scales with l0^2 */
+  PetscReal n0b, lamb;
+  T(MpsLatticeConstants(2, 0.01, 0.021, &n0b, &lamb, NULL));
+  assert_float_equal(n0b, n0, 1e-10);
+  assert_float_equal(lamb, lam * 1e-4, 1e-14);
+  /* 3D, re = 2.1: 6 at 1, 12 at sqrt 2, 8 at sqrt 3, 6 at 2 */
+  T(MpsLatticeConstants(3, 1.0, 2.1, &n0, NULL, &c));
+  assert_int_equal(c, 32);
+}
+
+/* A full lattice of fluid particles, side m, spacing l0. */
+static void Lattice(PetscInt dim, PetscInt m, PetscReal l0, MpsParticles *P, PetscInt *centre)
+{
+  const PetscInt mz = dim > 2 ? m : 1;
+  PetscInt64     id = 0;
+  T(MpsParticlesCreate(P));
+  for (PetscInt k = 0; k < mz; k++)
+    for (PetscInt j = 0; j < m; j++)
+      for (PetscInt i = 0; i < m; i++) {
+        const PetscReal x[3] = {i * l0, j * l0, dim > 2 ? k * l0 : 0}, v[3] = {0, 0, 0};
+        if (i == m / 2 && j == m / 2 && (dim == 2 || k == m / 2)) *centre = P->nown;
+        T(MpsParticlesAppend(P, x, v, MPS_FLUID, id++));
+      }
+}
+
+static void CheckOperators(PetscInt dim)
+{
+  const PetscReal      l0 = 0.01;
+  MpsParticles         P;
+  MpsNeighbours        nb = {0};
+  MpsOperatorConstants k;
+  PetscInt             c = -1, *count;
+  PetscReal           *phi, *f, g[3], lap[3];
+
+  Lattice(dim, dim == 2 ? 13 : 9, l0, &P, &c);
+  T(MpsOperatorConstantsSetUp(&k, dim, l0, 2.1 * l0, 3.1 * l0));
+  T(MpsNeighboursBuild(&nb, dim, &P, 3.1 * l0));
+  T(PetscMalloc3(P.nown, &phi, 3 * P.nown, &f, P.nown, &count));
+  T(MpsNumberDensity(&k, &nb, &P, count));
+  assert_float_equal(P.n[c], k.n0, 1e-12 * k.n0);
+  assert_int_equal(count[c], k.count0);
+  /* gradient: constant -> 0, linear -> exact */
+  const PetscReal a[3] = {2.0, -3.0, dim > 2 ? 0.5 : 0};
+  for (PetscInt i = 0; i < P.nown; i++) phi[i] = 7.0;
+  MpsGradient(&k, &nb, &P, phi, PETSC_FALSE, c, g);
+  for (int d = 0; d < 3; d++) assert_float_equal(g[d], 0.0, 1e-9);
+  for (PetscInt i = 0; i < P.nown; i++) phi[i] = 1.0 + a[0] * P.x[3 * i] + a[1] * P.x[3 * i + 1] + a[2] * P.x[3 * i + 2];
+  MpsGradient(&k, &nb, &P, phi, PETSC_FALSE, c, g);
+  for (int d = 0; d < 3; d++) assert_float_equal(g[d], a[d], 1e-9);
+  /* Laplacian: linear -> 0, quadratic x^2 (each component) -> 2 */
+  for (PetscInt i = 0; i < P.nown; i++)
+    for (int d = 0; d < 3; d++) f[3 * i + d] = a[d] * P.x[3 * i + d];
+  MpsLaplacianVec(&k, &nb, &P, f, c, lap);
+  for (int d = 0; d < 3; d++) assert_float_equal(lap[d], 0.0, 1e-8);
+  for (PetscInt i = 0; i < P.nown; i++)
+    for (int d = 0; d < 3; d++) f[3 * i + d] = P.x[3 * i + d] * P.x[3 * i + d];
+  MpsLaplacianVec(&k, &nb, &P, f, c, lap);
+  for (int d = 0; d < dim; d++) assert_float_equal(lap[d], 2.0, 1e-8);
+  /* divergence of u = A x is the trace of A */
+  for (PetscInt i = 0; i < P.nown; i++)
+    for (int d = 0; d < 3; d++) P.v[3 * i + d] = a[d] * P.x[3 * i + d] + 0.3 * P.x[3 * i + (d + 1) % dim];
+  assert_float_equal(MpsDivergence(&k, &nb, &P, c), a[0] + a[1] + a[2], 1e-9);
+  /* the P_min gradient of a linear field is exact too (shifts the reference only) */
+  for (PetscInt i = 0; i < P.nown; i++) phi[i] = 1.0 + a[0] * P.x[3 * i] + a[1] * P.x[3 * i + 1] + a[2] * P.x[3 * i + 2];
+  MpsGradient(&k, &nb, &P, phi, PETSC_TRUE, c, g);
+  /* with phi_hat = min the gradient is (d/n0) sum (phi_j - phi_min) dr w / r^2: the
+   * linear part is exact; the constant offset adds (phi_i - phi_min) * (d/n0) sum dr w/r^2 = 0 */
+  for (int d = 0; d < 3; d++) assert_float_equal(g[d], a[d], 1e-9);
+  T(PetscFree3(phi, f, count));
+  T(MpsNeighboursDestroy(&nb));
+  T(MpsParticlesDestroy(&P));
+}
+
+static void test_operators_2d(void **state)
+{
+  (void)state;
+  CheckOperators(2);
+}
+
+static void test_operators_3d(void **state)
+{
+  (void)state;
+  CheckOperators(3);
+}
+
+static void test_collision_pair(void **state)
+{
+  const PetscReal xi[3] = {0, 0, 0}, xj[3] = {0.5, 0, 0}, ui[3] = {1, 0, 0}, uj[3] = {-1, 0, 0};
+  PetscReal       du[3] = {0, 0, 0};
+  (void)state;
+  MpsCollisionPair(xi, xj, ui, uj, 0.2, 0.5, du); /* equal masses, approaching */
+  assert_float_equal(du[0], -(1 + 0.2) * 0.5 * 2.0, 1e-14);
+  du[0] = 0;
+  MpsCollisionPair(xi, xj, uj, ui, 0.2, 0.5, du); /* separating: nothing */
+  assert_float_equal(du[0], 0.0, 0);
+}
+
+int main(int argc, char **argv)
+{
+  const struct CMUnitTest tests[] = {
+    cmocka_unit_test(test_kernel), cmocka_unit_test(test_lattice_constants), cmocka_unit_test(test_operators_2d), cmocka_unit_test(test_operators_3d), cmocka_unit_test(test_collision_pair),
+  };
+  int failed;
+  if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
+  failed = cmocka_run_group_tests(tests, NULL, NULL);
+  if (PetscFinalize()) return 1;
+  return failed ? 1 : 0;
+}
