@@ -39,7 +39,7 @@ int main(int argc, char **argv)
   PetscErrorCode ierr;
   PetscBool      trace;
 
-  PetscCall(PetscInitialize(&argc, &argv, NULL, NULL));
+  PetscCall(PetscInitialize(&argc, &argv, NULL, "mpsfloat: MPS solver for violent free-surface flow. Scene keys are listed after the PETSc options.\n"));
   /* Input errors are reported as one clean line; -traceback keeps PETSc's trace. */
   PetscCall(PetscOptionsHasName(NULL, NULL, "-traceback", &trace));
   if (!trace) PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
@@ -48,9 +48,16 @@ int main(int argc, char **argv)
   if (ierr) {
     const char *text;
     char       *specific;
+    PetscMPIInt rank;
+    /* input and output-directory errors are found by every rank alike: exit
+     * cleanly; anything else may have left ranks behind, so abort */
+    const PetscBool collective = (PetscBool)(ierr == PETSC_ERR_USER || ierr == PETSC_ERR_FILE_OPEN || ierr == PETSC_ERR_FILE_WRITE);
+    MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
     PetscErrorMessage(ierr, &text, &specific);
-    fprintf(stderr, "mpsfloat: error: %s\n", specific && specific[0] ? specific : text);
-    MPI_Abort(PETSC_COMM_WORLD, 1);
+    if (rank == 0 || !collective) fprintf(stderr, "mpsfloat: error: %s\n", specific && specific[0] ? specific : text);
+    if (!collective) MPI_Abort(PETSC_COMM_WORLD, 1);
+    PetscFinalize();
+    return 1;
   }
   PetscCall(PetscFinalize());
   return status;
