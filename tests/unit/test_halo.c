@@ -111,5 +111,40 @@ static void test_halo(void **state)
   T(PetscFree2(w, owner));
 }
 
-static const struct CMUnitTest tests[] = {cmocka_unit_test(test_halo)};
+/* All particles in one corner: at 2 ranks one rank ends up with none, which
+ * must work (empty arrays, no ghosts to send). */
+static void test_empty_rank(void **state)
+{
+  MpsGrid      g;
+  MpsHalo      h;
+  MpsParticles P;
+  PetscMPIInt  rank, size;
+  PetscInt    *w, *owner, nown, nall;
+  const PetscReal lo[3] = {0, 0, 0}, hi[3] = {1.0, 1.0, 0};
+  (void)state;
+  T(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  T(MPI_Comm_size(PETSC_COMM_WORLD, &size));
+  T(MpsGridSetUp(&g, 2, lo, hi, 0.1));
+  T(PetscMalloc2(g.ncell, &w, g.ncell, &owner));
+  for (PetscInt c = 0; c < g.ncell; c++) owner[c] = (c % g.nc[0]) < 5 ? 0 : size - 1;
+  T(MpsParticlesCreate(&P));
+  for (int i = 0; i < 50; i++) {
+    const PetscReal x[3] = {0.01 + 0.005 * (i % 10), 0.01 + 0.005 * (i / 10), 0}, v[3] = {1, 0, 0};
+    if (i % size == rank) T(MpsParticlesAppend(&P, x, v, MPS_FLUID, i));
+  }
+  T(MpsHaloCreate(PETSC_COMM_WORLD, &h));
+  T(MpsHaloMigrate(&h, &P, &g, owner));
+  T(MpsHaloBuildGhosts(&h, &P, &g, owner));
+  T(MpsHaloRefreshReal(&h, P.p));
+  nown = P.nown;
+  T(MPI_Allreduce(&nown, &nall, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
+  assert_int_equal(nall, 50);
+  if (rank == size - 1 && size > 1) assert_int_equal(P.nown, 0);
+  assert_int_equal(P.nghost, 0);
+  T(MpsHaloDestroy(&h));
+  T(MpsParticlesDestroy(&P));
+  T(PetscFree2(w, owner));
+}
+
+static const struct CMUnitTest tests[] = {cmocka_unit_test(test_halo), cmocka_unit_test(test_empty_rank)};
 MPS_TEST_MAIN(tests)
