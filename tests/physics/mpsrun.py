@@ -7,7 +7,7 @@ import numpy as np
 ROOT = os.environ.get("MPS_ROOT", os.path.join(os.path.dirname(__file__), "..", ".."))
 EXE = os.environ.get("MPS_EXE", os.path.join(ROOT, "build", "mpsfloat"))
 MPIEXEC = os.environ.get("MPS_MPIEXEC", "mpiexec")
-REF = os.path.join(ROOT, "..", "shared", "reference")
+REF = os.path.join(ROOT, "tests", "data", "reference")
 
 
 def run(scene, outdir, np_=2, *opts):
