@@ -38,6 +38,10 @@ target_link_libraries(mpscore PUBLIC PkgConfig::PETSC PkgConfig::HDF5 PkgConfig:
 add_executable(mpsfloat src/main.c)
 target_link_libraries(mpsfloat PRIVATE mpscore)
 
+# Cost floor of one PPE solve on a perfect lattice (scripts/bench).
+add_executable(mps_ppe_floor src/bench/ppe_floor.c)
+target_link_libraries(mps_ppe_floor PRIVATE mpscore)
+
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -1,7 +1,7 @@
 /* mps_ppe_floor: the cost floor of one MPS pressure solve.
  *
  * Builds the MPS pressure matrix of a perfect square lattice (2D, spacing
- * l0 = 1) of nx x ny unknowns: a_ij = w(r_ij) = re/r - 1 for r < re
+ * l0 = 1) of nx x ny unknowns (default nx = round(sqrt(n)), ny = round(n/nx)): a_ij = w(r_ij) = re/r - 1 for r < re
  * (re = -re, default 3.1 l0 like radius_lap), diagonal = sum of w over ALL
  * lattice neighbours, those outside the block included (they are Dirichlet
  * P = 0 and eliminated). Rows are numbered row-major and distributed over
@@ -142,8 +142,10 @@ int main(int argc, char **argv)
   PetscCall(PetscOptionsInt("-repeat", "timed solves; the minimum is reported", NULL, repeat, &repeat, NULL));
   PetscCall(PetscOptionsString("-rhs", "right-hand side: ones or random (fixed seed)", NULL, rhs, rhs, sizeof(rhs), &set));
   PetscOptionsEnd();
-  if (nx <= 0 && ny <= 0) nx = ny = PetscMax(1, (PetscInt)(PetscSqrtReal((PetscReal)n) + 0.5));
-  else if (nx <= 0) nx = PetscMax(1, (PetscInt)((PetscReal)n / ny + 0.5));
+  if (nx <= 0 && ny <= 0) { /* nearly square, nx * ny as close to n as the rounding allows */
+    nx = PetscMax(1, (PetscInt)(PetscSqrtReal((PetscReal)n) + 0.5));
+    ny = PetscMax(1, (PetscInt)((PetscReal)n / nx + 0.5));
+  } else if (nx <= 0) nx = PetscMax(1, (PetscInt)((PetscReal)n / ny + 0.5));
   else if (ny <= 0) ny = PetscMax(1, (PetscInt)((PetscReal)n / nx + 0.5));
   PetscCheck(repeat >= 1, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-repeat must be >= 1");
 

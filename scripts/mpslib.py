@@ -1,0 +1,200 @@
+"""Shared helpers of scripts/validate.py and scripts/bench.py: running
+mpsfloat, reading what a run leaves behind (summary.json, series.csv,
+options.txt, HDF5 snapshots), reference tables and machine facts."""
+import datetime
+import glob
+import json
+import os
+import platform
+import re
+import shlex
+import subprocess
+import sys
+import time
+
+import numpy as np
+
+ROOT = os.environ.get("MPS_ROOT") or os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+BUILD = os.environ.get("MPS_BUILD") or os.path.join(ROOT, "build")
+MPSFLOAT = os.path.join(BUILD, "mpsfloat")
+PPE_FLOOR = os.path.join(BUILD, "mps_ppe_floor")
+REFERENCE = os.environ.get("MPS_REFERENCE") or os.path.join(os.path.dirname(ROOT), "shared", "reference")
+if not os.path.isdir(REFERENCE):
+    REFERENCE = "/work/shared/reference"
+
+
+def log(msg):
+    print(f"[{time.strftime('%H:%M:%S')}] {msg}", flush=True)
+
+
+def mpiexec(ranks):
+    return ["mpiexec", "-n", str(ranks)]
+
+
+def run_mps(scene, outdir, ranks, opts, reuse=False, logfile=None):
+    """Runs mpsfloat on `ranks` ranks with extra options `opts` (a dict or a
+    list); returns the summary (dict). With reuse, an earlier run in outdir
+    made with the same command line and status ok is taken as it is."""
+    if isinstance(opts, dict):
+        args = []
+        for k, v in opts.items():
+            args += [f"-{k}"] + ([] if v is None else [str(v)])
+    else:
+        args = list(opts)
+    cmd = mpiexec(ranks) + [MPSFLOAT, "-scene", scene, "-output_dir", outdir, "-overwrite", "-quiet"] + args
+    stamp = os.path.join(outdir, "command.txt")
+    summ = os.path.join(outdir, "summary.json")
+    text = shlex.join(cmd)
+    if reuse and os.path.exists(stamp) and os.path.exists(summ):
+        with open(stamp) as f:
+            old = f.read().strip()
+        s = read_summary(outdir)
+        if old == text and s.get("status") == "ok":
+            log(f"reusing {outdir} ({s['particles']} particles, {s['steps']} steps, {s['wall_time_s']:.1f} s)")
+            return s
+    os.makedirs(os.path.dirname(os.path.abspath(outdir)), exist_ok=True)
+    log(f"run: {text}")
+    t0 = time.time()
+    p = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    if logfile:
+        with open(logfile, "w") as f:
+            f.write(text + "\n" + p.stdout)
+    if not os.path.exists(summ):
+        sys.stderr.write(p.stdout[-4000:])
+        raise RuntimeError(f"mpsfloat failed (exit {p.returncode}) without summary.json: {text}")
+    s = read_summary(outdir)
+    with open(stamp, "w") as f:
+        f.write(text + "\n")
+    log(f"  -> status {s['status']}, {s['particles']} particles, {s['steps']} steps, "
+        f"{s['wall_time_s']:.2f} s run wall ({time.time() - t0:.1f} s elapsed), exit {p.returncode}")
+    if s.get("status") != "ok":
+        sys.stderr.write(f"warning: run ended with status {s['status']}: {s.get('message')}\n")
+        sys.stderr.write(p.stdout[-2000:])
+    s["_command"] = text
+    s["_exit"] = p.returncode
+    return s
+
+
+def run_floor(ranks, n, extra=(), repeat=5):
+    cmd = mpiexec(ranks) + [PPE_FLOOR, "-n", str(n), "-repeat", str(repeat)] + list(extra)
+    log(f"run: {shlex.join(cmd)}")
+    p = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    line = [l for l in p.stdout.splitlines() if l.startswith("{")]
+    if not line:
+        sys.stderr.write(p.stdout + p.stderr)
+        raise RuntimeError(f"mps_ppe_floor failed (exit {p.returncode}): {shlex.join(cmd)}")
+    r = json.loads(line[-1])
+    r["_command"] = shlex.join(cmd)
+    log(f"  -> {r['unknowns']} unknowns, {r['its']} its, {r['seconds']:.4f} s ({r['pc_type']}, {r['converged_reason']})")
+    return r
+
+
+def read_summary(outdir):
+    with open(os.path.join(outdir, "summary.json")) as f:
+        return json.load(f)
+
+
+def read_series(outdir):
+    """series.csv as a dict of float arrays keyed by column name."""
+    path = os.path.join(outdir, "series.csv")
+    with open(path) as f:
+        head = f.readline().strip().split(",")
+    data = np.genfromtxt(path, delimiter=",", skip_header=1, dtype=float)
+    data = np.atleast_2d(data)
+    return {h: data[:, i] for i, h in enumerate(head)}
+
+
+def read_options(outdir):
+    """options.txt (the resolved scene keys of the run) as a dict of strings."""
+    opts = {}
+    with open(os.path.join(outdir, "options.txt")) as f:
+        for line in f:
+            line = line.strip()
+            if not line.startswith("-"):
+                continue
+            k, _, v = line[1:].partition(" ")
+            opts[k] = v
+    return opts
+
+
+def option_vec(opts, key, default=None):
+    if key not in opts:
+        return default
+    return [float(x) for x in re.split(r"[,\s]+", opts[key].strip("[] ")) if x]
+
+
+def snapshots(outdir):
+    return sorted(glob.glob(os.path.join(outdir, "snap_*.h5")))
+
+
+def read_snapshot(path, fields=("position", "pressure", "kind", "id")):
+    import h5py
+    with h5py.File(path, "r") as f:
+        d = {k: f[k][...] for k in fields}
+        d["time"] = float(f.attrs["time"])
+    return d
+
+
+def read_reference(name):
+    """A reference CSV: (comment lines without '# ', dict of columns)."""
+    path = os.path.join(REFERENCE, name)
+    comments, rows, head = [], [], None
+    with open(path) as f:
+        for line in f:
+            line = line.strip()
+            if not line:
+                continue
+            if line.startswith("#"):
+                comments.append(line.lstrip("#").strip())
+            elif head is None:
+                head = line.split(",")
+            else:
+                rows.append([float(x) for x in line.split(",")])
+    a = np.array(rows)
+    return comments, {h: a[:, i] for i, h in enumerate(head)}
+
+
+def _sh(cmd):
+    try:
+        return subprocess.run(cmd, shell=True, stdout=subprocess.PIPE, stderr=subprocess.DEVNULL,
+                              text=True, cwd=ROOT).stdout.strip()
+    except OSError:
+        return ""
+
+
+def machine():
+    model = _sh("lscpu | grep 'Model name'")
+    model = model.split(":", 1)[1].strip() if ":" in model else (model or platform.processor())
+    rev = _sh("git rev-parse --short=12 HEAD") or "unknown"
+    dirty = _sh("git status --porcelain --untracked-files=no -- src include CMakeLists.txt")
+    return {
+        "nproc": _sh("nproc"),
+        "cpu": model,
+        "date": datetime.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z"),
+        "git": rev + ("+local changes in src/include/CMakeLists.txt" if dirty else ""),
+        "kernel": platform.release(),
+        "mpi": _sh("mpiexec --version | head -1"),
+        "python": sys.executable,
+    }
+
+
+def md_table(headers, rows):
+    out = ["| " + " | ".join(headers) + " |", "|" + "|".join("---" for _ in headers) + "|"]
+    for r in rows:
+        out.append("| " + " | ".join(str(x) for x in r) + " |")
+    return "\n".join(out)
+
+
+def fmt(x, spec=".3g"):
+    if x is None or (isinstance(x, float) and not np.isfinite(x)):
+        return "n/a"
+    return format(x, spec)
+
+
+def revisions_note(summaries):
+    """A sentence on the solver revisions the runs were made with."""
+    revs = sorted({s.get("git_revision", "?") for s in summaries})
+    if len(revs) == 1:
+        return f"All runs were made with the same solver build (`{revs[0]}`)."
+    return ("**The runs were made with different solver builds** (" + ", ".join(f"`{r}`" for r in revs)
+            + "; src/ was being edited at the same time), so the cases are not strictly comparable.")
