@@ -5,12 +5,21 @@
  * wall, dummy or nothing. */
 #include "mps_scene.h"
 
-typedef PetscErrorCode (*MpsLatticeVisitor)(void *ctx, const PetscReal x[3], PetscInt kind, PetscInt64 id);
+/* group: -1 for fixed walls and fluid, else the rigid group (bodies first,
+ * then moving walls in scene order); r0: offset from the group's reference
+ * point in the upright body frame; nrm: body-frame normal into the solid of
+ * a surface particle of a body (zero otherwise). */
+typedef PetscErrorCode (*MpsLatticeVisitor)(void *ctx, const PetscReal x[3], PetscInt kind, PetscInt64 id, PetscInt group, const PetscReal r0[3], const PetscReal nrm[3]);
 
 /* Bounding box of every particle the scene generates. */
 PetscErrorCode MpsGeometryBounds(const MpsScene *, PetscReal lo[3], PetscReal hi[3]);
 /* Calls visit for every particle, in the same order on every rank; fails
  * with a message naming the keys when fluid overlaps a wall or leaves the tank. */
 PetscErrorCode MpsGeometryGenerate(const MpsScene *, MpsLatticeVisitor visit, void *ctx);
+/* Mass, moment of inertia about the centre of gravity and the centre of
+ * gravity of body b (defaults resolved: density times area, uniform solid). */
+void MpsBodyProperties(const MpsBodySpec *, PetscReal *mass, PetscReal *inertia, PetscReal cog[3]);
+/* Number of rigid groups: bodies, then walls with prescribed motion. */
+PetscInt MpsRigidGroupCount(const MpsScene *);
 /* Depth of x inside solid s (> 0 inside, <= 0 outside). */
 PetscReal MpsSolidDepth(const MpsSolid *, PetscInt dim, const PetscReal x[3]);

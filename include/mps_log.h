@@ -13,6 +13,7 @@ typedef enum {
   MPS_PH_EXPLICIT,  /* viscosity, gravity, collision */
   MPS_PH_DENSITY,   /* number density and free surface */
   MPS_PH_GRADIENT,  /* pressure gradient and correction */
+  MPS_PH_RIGID,     /* body forces, rank-0 integration, broadcast, placement */
   MPS_PH_COUNT
 } MpsPhase;
 

@@ -4,6 +4,7 @@
  * owned particles only. */
 #include "mps_particles.h"
 #include "mps_grid.h"
+#include "mps_scene.h"
 
 typedef struct {
   PetscInt  dim;
@@ -27,6 +28,8 @@ PetscReal MpsDivergence(const MpsOperatorConstants *, const MpsNeighbours *, con
 
 /* Explicit step of owned fluid: u* = u + dt (nu lap u + g); x* = x + dt u*. */
 PetscErrorCode MpsExplicitStep(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, PetscReal nu, const PetscReal g[3], PetscReal dt);
+/* Damping zones: u <- u / (1 + dt rate s^2), s rising 0 -> 1 from 'from' to 'to' along x. */
+PetscErrorCode MpsDampingApply(MpsParticles *, PetscInt n, const MpsDamping *, PetscReal dt);
 /* Collision model on owned fluid (K&O 1996): pairs closer than dist approach. */
 PetscErrorCode MpsCollision(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, PetscReal dist, PetscReal e, PetscReal dt, PetscReal *scratch);
 /* u = u* - dt/rho grad P; x += dt (u - u*), owned fluid. */

@@ -15,11 +15,19 @@ typedef struct {
   PetscReal *x, *v, *p, *n;
   PetscInt  *kind, *flag, *gidx; /* gidx: global PPE unknown or -1 */
   PetscInt64 *id;
+  /* rigid groups only (bodies, moving walls): group or -1, body-frame offset
+   * from the group's reference point, body-frame normal into the solid of a
+   * surface particle (zero elsewhere) */
+  PetscBool  rigid;
+  PetscInt  *group;
+  PetscReal *r0, *nrm;
 } MpsParticles;
 
 PetscErrorCode MpsParticlesCreate(MpsParticles *);
 PetscErrorCode MpsParticlesReserve(MpsParticles *, PetscInt cap);
 PetscErrorCode MpsParticlesAppend(MpsParticles *, const PetscReal x[3], const PetscReal v[3], PetscInt kind, PetscInt64 id);
 PetscErrorCode MpsParticlesDestroy(MpsParticles *);
+/* Sets group, offset and normal of the last appended particle. */
+void MpsParticlesSetRigid(MpsParticles *, PetscInt i, PetscInt group, const PetscReal r0[3], const PetscReal nrm[3]);
 /* Bytes held per particle slot (for the memory report). */
 size_t MpsParticlesBytes(const MpsParticles *);

@@ -14,7 +14,31 @@ typedef struct {
   PetscInt     nvert;
   PetscInt     wall_layers, dummy_layers;
   PetscBool    open_top;
+  /* prescribed motion (none when motion < 0) */
+  PetscInt     motion; /* MpsMotionMode, or -1 */
+  PetscReal    amplitude, period, ramp, hinge[3];
 } MpsSolid;
+
+/* A rigid body: box or polygon (2D), solid or a hollow shell with an opening. */
+typedef struct {
+  char         name[64];
+  MpsSolidType type; /* MPS_SOLID_BOX or MPS_SOLID_POLYGON, in the upright position */
+  PetscReal    min[3], max[3];
+  PetscReal   *vert;
+  PetscInt     nvert;
+  PetscInt     shell; /* 0: solid; else shell thickness in layers */
+  PetscInt     wall_layers, dummy_layers;
+  PetscReal    mass, inertia, cog[3], heel, velocity[3];
+  PetscBool    fix[3];
+  PetscInt     opening_side; /* 0 none, -1 left, +1 right */
+  PetscReal    opening_bottom, opening_size;
+} MpsBodySpec;
+
+/* Velocity relaxed towards rest with strength s(x)^2 * rate, s rising from 0
+ * at 'from' to 1 at 'to' along x (a damping beach). */
+typedef struct {
+  PetscReal from, to, rate;
+} MpsDamping;
 
 typedef struct {
   PetscReal min[3], max[3];
@@ -47,7 +71,9 @@ typedef struct {
   PetscReal     rebalance_threshold;
   PetscInt      rebalance_every;
   PetscReal     max_speed; /* blow-up guard, m/s */
-  PetscInt      nfluid, nsolid, nprobe;
+  PetscInt      nfluid, nsolid, nprobe, nbody, ndamping;
+  MpsBodySpec  *body;
+  MpsDamping   *damping;
   MpsBlock     *fluid;
   MpsSolid     *solid;
   MpsProbe     *probe;

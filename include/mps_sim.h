@@ -6,6 +6,7 @@
 #include "mps_halo.h"
 #include "mps_ppe.h"
 #include "mps_output.h"
+#include "mps_rigid.h"
 
 typedef struct {
   MPI_Comm             comm;
@@ -19,6 +20,8 @@ typedef struct {
   MpsHalo              halo;
   MpsPPE               ppe;
   MpsOutput            out;
+  PetscInt             ngroup; /* rigid groups: bodies, then moving walls */
+  MpsRigid            *rigid;
   PetscInt            *count;   /* neighbour counts of owned particles */
   PetscReal           *scratch; /* 3 per owned particle */
   PetscInt             scratch_cap;

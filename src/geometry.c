@@ -41,6 +41,163 @@ PetscReal MpsSolidDepth(const MpsSolid *s, PetscInt dim, const PetscReal x[3])
   return 0;
 }
 
+static MpsSolid BodyShape(const MpsBodySpec *b)
+{
+  MpsSolid s;
+  PetscMemzero(&s, sizeof(s));
+  s.type  = b->type;
+  s.nvert = b->nvert;
+  s.vert  = b->vert;
+  for (int d = 0; d < 3; d++) {
+    s.min[d] = b->min[d];
+    s.max[d] = b->max[d];
+  }
+  return s;
+}
+
+/* Area, centroid and polar second moment about the centroid of the shape. */
+static void ShapeMoments(const MpsBodySpec *b, PetscReal *area, PetscReal c[3], PetscReal *J)
+{
+  c[2] = 0;
+  if (b->type == MPS_SOLID_BOX) {
+    const PetscReal B = b->max[0] - b->min[0], D = b->max[1] - b->min[1];
+    *area = B * D;
+    c[0]  = 0.5 * (b->min[0] + b->max[0]);
+    c[1]  = 0.5 * (b->min[1] + b->max[1]);
+    *J    = *area * (B * B + D * D) / 12;
+    return;
+  }
+  PetscReal a = 0, cx = 0, cy = 0, ixx = 0, iyy = 0;
+  for (PetscInt i = 0, j = b->nvert - 1; i < b->nvert; j = i++) {
+    const PetscReal x0 = b->vert[2 * j], y0 = b->vert[2 * j + 1], x1 = b->vert[2 * i], y1 = b->vert[2 * i + 1];
+    const PetscReal cr = x0 * y1 - x1 * y0;
+    a += cr;
+    cx += (x0 + x1) * cr;
+    cy += (y0 + y1) * cr;
+    ixx += (y0 * y0 + y0 * y1 + y1 * y1) * cr;
+    iyy += (x0 * x0 + x0 * x1 + x1 * x1) * cr;
+  }
+  a *= 0.5;
+  c[0]  = cx / (6 * a);
+  c[1]  = cy / (6 * a);
+  *area = PetscAbsReal(a);
+  /* about the origin, then shifted to the centroid */
+  *J = PetscAbsReal((ixx + iyy) / 12) - *area * (c[0] * c[0] + c[1] * c[1]);
+}
+
+void MpsBodyProperties(const MpsBodySpec *b, PetscReal *mass, PetscReal *inertia, PetscReal cog[3])
+{
+  PetscReal area, c[3], J;
+  ShapeMoments(b, &area, c, &J);
+  *mass = b->mass > 0 ? b->mass : -b->mass * area;
+  for (int d = 0; d < 3; d++) cog[d] = b->cog[0] == PETSC_MAX_REAL ? c[d] : b->cog[d];
+  const PetscReal dx = c[0] - cog[0], dy = c[1] - cog[1];
+  *inertia = b->inertia > 0 ? b->inertia : *mass * (J / area + dx * dx + dy * dy);
+}
+
+PetscInt MpsRigidGroupCount(const MpsScene *sc)
+{
+  PetscInt n = sc->nbody;
+  for (PetscInt i = 0; i < sc->nsolid; i++) n += sc->solid[i].motion >= 0;
+  return n;
+}
+
+/* Body-frame normal into the solid at x (upright frame); inner: a surface
+ * facing the inside of a shell. Box corners go to the horizontal faces, so
+ * a box's bottom row carries the whole bottom area. */
+static void BodyNormal(const MpsSolid *s, const PetscReal *x, PetscBool inner, PetscReal n[3])
+{
+  n[0] = n[1] = n[2] = 0;
+  if (s->type == MPS_SOLID_BOX) {
+    PetscReal best = PETSC_MAX_REAL;
+    for (int d = 1; d >= 0; d--)
+      for (int side = 0; side < 2; side++) {
+        const PetscReal dist = side ? s->max[d] - x[d] : x[d] - s->min[d];
+        if (dist < best - 1e-12) {
+          best = dist;
+          n[0] = n[1] = 0;
+          n[d] = side ? -1 : 1; /* into the solid from the face */
+        }
+      }
+  } else {
+    const PetscReal h = 1e-6;
+    for (int d = 0; d < 2; d++) {
+      PetscReal a[3] = {x[0], x[1], 0}, b[3] = {x[0], x[1], 0};
+      a[d] += h;
+      b[d] -= h;
+      n[d] = (MpsSolidDepth(s, 2, a) - MpsSolidDepth(s, 2, b)) / (2 * h);
+    }
+    const PetscReal l = PetscSqrtReal(n[0] * n[0] + n[1] * n[1]);
+    if (l > 0) n[0] /= l, n[1] /= l;
+  }
+  if (inner) n[0] = -n[0], n[1] = -n[1];
+}
+
+static void Rotate(PetscReal th, const PetscReal *a, PetscReal *b)
+{
+  const PetscReal c = PetscCosReal(th), s = PetscSinReal(th);
+  b[0] = c * a[0] - s * a[1];
+  b[1] = s * a[0] + c * a[1];
+  b[2] = a[2];
+}
+
+/* Is x (world) within half a spacing of body b or inside it? Such fluid is displaced. */
+static PetscBool InBody(const MpsBodySpec *b, PetscReal l0, const PetscReal x[3])
+{
+  PetscReal m, inert, cog[3], d[3], u[3];
+  MpsSolid  s = BodyShape(b);
+  MpsBodyProperties(b, &m, &inert, cog);
+  for (int k = 0; k < 3; k++) d[k] = x[k] - cog[k];
+  Rotate(-b->heel, d, u);
+  for (int k = 0; k < 3; k++) u[k] += cog[k];
+  return (PetscBool)(MpsSolidDepth(&s, 2, u) > -0.5 * l0 * (1 - 1e-6));
+}
+
+static PetscErrorCode GenerateBody(const MpsScene *sc, PetscInt ib, MpsLatticeVisitor visit, void *ctx, PetscInt64 *id)
+{
+  const MpsBodySpec *b  = &sc->body[ib];
+  const MpsSolid     s  = BodyShape(b);
+  const PetscReal    l0 = sc->l0, T = b->shell * l0, wl = b->wall_layers * l0;
+  PetscReal          lo[3], hi[3], m, inert, cog[3];
+
+  PetscFunctionBegin;
+  MpsBodyProperties(b, &m, &inert, cog);
+  if (s.type == MPS_SOLID_BOX)
+    for (int d = 0; d < 2; d++) lo[d] = b->min[d], hi[d] = b->max[d];
+  else {
+    lo[0] = hi[0] = b->vert[0];
+    lo[1] = hi[1] = b->vert[1];
+    for (PetscInt i = 1; i < b->nvert; i++)
+      for (int d = 0; d < 2; d++) lo[d] = PetscMin(lo[d], b->vert[2 * i + d]), hi[d] = PetscMax(hi[d], b->vert[2 * i + d]);
+  }
+  const PetscInt ni = (PetscInt)PetscCeilReal((hi[0] - lo[0]) / l0), nj = (PetscInt)PetscCeilReal((hi[1] - lo[1]) / l0);
+  for (PetscInt j = 0; j < nj; j++)
+    for (PetscInt i = 0; i < ni; i++) {
+      const PetscReal p[3] = {lo[0] + (i + 0.5) * l0, lo[1] + (j + 0.5) * l0, 0};
+      const PetscReal depth = MpsSolidDepth(&s, 2, p);
+      PetscInt        kind  = -1;
+      PetscBool       inner = PETSC_FALSE;
+      if (depth <= 0) continue;
+      if (!b->shell) kind = depth < wl ? MPS_WALL : depth < wl + b->dummy_layers * l0 ? MPS_DUMMY : -1;
+      else if (depth < T) {
+        inner = (PetscBool)(depth > T - wl);
+        kind  = (depth < wl || inner) ? MPS_WALL : MPS_DUMMY;
+      }
+      if (kind < 0) continue;
+      if (b->opening_side) { /* the damage opening: a gap through the side of the shell */
+        const PetscBool side = b->opening_side > 0 ? (PetscBool)(p[0] > b->max[0] - T) : (PetscBool)(p[0] < b->min[0] + T);
+        const PetscReal z    = p[1] - b->min[1];
+        if (side && z > b->opening_bottom && z < b->opening_bottom + b->opening_size) continue;
+      }
+      PetscReal r0[3] = {p[0] - cog[0], p[1] - cog[1], 0}, n[3] = {0, 0, 0}, x[3];
+      if (kind == MPS_WALL) BodyNormal(&s, p, inner, n);
+      Rotate(b->heel, r0, x);
+      for (int d = 0; d < 3; d++) x[d] += cog[d];
+      PetscCall(visit(ctx, x, kind, (*id)++, ib, r0, n));
+    }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static void SolidBounds(const MpsSolid *s, PetscInt dim, PetscReal l0, PetscReal lo[3], PetscReal hi[3])
 {
   const PetscReal t = (s->wall_layers + s->dummy_layers) * l0;
@@ -125,6 +282,9 @@ PetscErrorCode MpsGeometryGenerate(const MpsScene *sc, MpsLatticeVisitor visit, 
   PetscInt        i0[3] = {0, 0, 0}, i1[3] = {0, 0, 0};
   PetscInt64      id    = 0;
   const PetscReal l0 = sc->l0, eps = 1e-9 * sc->l0;
+  PetscInt        wgroup[64];
+
+  for (PetscInt s = 0, g = sc->nbody; s < sc->nsolid && s < 64; s++) wgroup[s] = sc->solid[s].motion >= 0 ? g++ : -1;
 
   PetscFunctionBegin;
   PetscCall(CheckFluidInTank(sc));
@@ -158,9 +318,20 @@ PetscErrorCode MpsGeometryGenerate(const MpsScene *sc, MpsLatticeVisitor visit, 
             fluid = PETSC_TRUE;
           }
         }
-        if (fluid) kind = MPS_FLUID;
+        if (fluid) {
+          for (PetscInt b = 0; b < sc->nbody; b++)
+            if (InBody(&sc->body[b], l0, x)) fluid = PETSC_FALSE; /* displaced by a body */
+          if (!fluid) continue;
+          kind = MPS_FLUID;
+        }
         if (kind < 0) continue;
-        PetscCall(visit(ctx, x, kind, id++));
+        const PetscReal zero[3] = {0, 0, 0};
+        PetscReal       r0[3]   = {0, 0, 0};
+        const PetscInt  grp     = (!fluid && solid >= 0 && solid < 64) ? wgroup[solid] : -1;
+        if (grp >= 0)
+          for (int d = 0; d < 3; d++) r0[d] = x[d] - sc->solid[solid].hinge[d];
+        PetscCall(visit(ctx, x, kind, id++, grp, r0, zero));
       }
+  for (PetscInt b = 0; b < sc->nbody; b++) PetscCall(GenerateBody(sc, b, visit, ctx, &id));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -1,7 +1,9 @@
 #include "mps_halo.h"
 
-/* Packed particle record: x[3] v[3] p n kind id (+ owner's index for ghosts). */
-enum { REC = 10, GREC = 11 };
+/* Packed particle record: x[3] v[3] p n kind id, then group r0[3] nrm[3] for
+ * migrating particles of scenes with rigid groups; ghosts carry the base
+ * record and their owner's index. */
+enum { REC = 10, RIGID = 7 };
 
 PetscErrorCode MpsHaloCreate(MPI_Comm comm, MpsHalo *h)
 {
@@ -21,7 +23,12 @@ PetscErrorCode MpsHaloDestroy(MpsHalo *h)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static void Pack(const MpsParticles *P, PetscInt i, PetscReal *r)
+static int Width(const MpsParticles *P, PetscBool ghost)
+{
+  return ghost ? REC + 1 : REC + (P->rigid ? RIGID : 0);
+}
+
+static void Pack(const MpsParticles *P, PetscInt i, PetscReal *r, PetscBool ghost)
 {
   for (int d = 0; d < 3; d++) {
     r[d]     = P->x[3 * i + d];
@@ -31,9 +38,16 @@ static void Pack(const MpsParticles *P, PetscInt i, PetscReal *r)
   r[7] = P->n[i];
   r[8] = (PetscReal)P->kind[i];
   r[9] = (PetscReal)P->id[i]; /* exact below 2^53 */
+  if (P->rigid && !ghost) {
+    r[10] = (PetscReal)P->group[i];
+    for (int d = 0; d < 3; d++) {
+      r[11 + d] = P->r0[3 * i + d];
+      r[14 + d] = P->nrm[3 * i + d];
+    }
+  }
 }
 
-static void Unpack(MpsParticles *P, PetscInt i, const PetscReal *r)
+static void Unpack(MpsParticles *P, PetscInt i, const PetscReal *r, PetscBool ghost)
 {
   for (int d = 0; d < 3; d++) {
     P->x[3 * i + d] = r[d];
@@ -45,6 +59,11 @@ static void Unpack(MpsParticles *P, PetscInt i, const PetscReal *r)
   P->id[i]   = (PetscInt64)r[9];
   P->flag[i] = 0;
   P->gidx[i] = -1;
+  if (P->rigid) {
+    const PetscReal z[3] = {0, 0, 0};
+    if (ghost) MpsParticlesSetRigid(P, i, -1, z, z);
+    else MpsParticlesSetRigid(P, i, (PetscInt)r[10], &r[11], &r[14]);
+  }
 }
 
 /* Sends count[r] records of width w from sbuf (grouped by rank); returns the
@@ -122,6 +141,11 @@ static PetscErrorCode SortByCell(MpsParticles *P, const MpsGrid *g)
   PERMUTE(P->flag, ti, 1);
   PERMUTE(P->gidx, ti, 1);
   PERMUTE(P->id, tl, 1);
+  if (P->rigid) {
+    PERMUTE(P->group, ti, 1);
+    PERMUTE(P->r0, tr, 3);
+    PERMUTE(P->nrm, tr, 3);
+  }
 #undef PERMUTE
   PetscCall(PetscFree3(tr, ti, tl));
   PetscCall(PetscFree2(perm, cell));
@@ -152,22 +176,23 @@ PetscErrorCode MpsHaloMigrate(MpsHalo *h, MpsParticles *P, const MpsGrid *g, con
     }
   }
   for (int r = 0; r < size; r++) off[r + 1] = off[r] + count[r];
-  PetscCall(PetscMalloc1(REC * nsend + 1, &sbuf));
+  const int w = Width(P, PETSC_FALSE);
+  PetscCall(PetscMalloc1(w * nsend + 1, &sbuf));
   for (PetscInt i = 0; i < P->nown; i++) {
-    if (dest[i] >= 0 && dest[i] != rank) Pack(P, i, &sbuf[REC * off[dest[i]]++]);
+    if (dest[i] >= 0 && dest[i] != rank) Pack(P, i, &sbuf[w * off[dest[i]]++], PETSC_FALSE);
     else if (dest[i] == rank) {
       if (keep != i) { /* compact in place */
-        PetscReal r[REC];
-        Pack(P, i, r);
-        Unpack(P, keep, r);
+        PetscReal r[REC + RIGID];
+        Pack(P, i, r, PETSC_FALSE);
+        Unpack(P, keep, r, PETSC_FALSE);
       }
       keep++;
     } else lost++;
   }
-  PetscCall(Exchange(h->comm, REC, count, sbuf, &nrecv, &rbuf, NULL));
+  PetscCall(Exchange(h->comm, w, count, sbuf, &nrecv, &rbuf, NULL));
   P->nown = keep;
   PetscCall(MpsParticlesReserve(P, keep + nrecv));
-  for (PetscInt k = 0; k < nrecv; k++) Unpack(P, P->nown++, &rbuf[REC * k]);
+  for (PetscInt k = 0; k < nrecv; k++) Unpack(P, P->nown++, &rbuf[w * k], PETSC_FALSE);
   PetscCall(PetscFree(rbuf));
   PetscCall(PetscFree(sbuf));
   PetscCall(PetscFree(dest));
@@ -216,16 +241,17 @@ PetscErrorCode MpsHaloBuildGhosts(MpsHalo *h, MpsParticles *P, const MpsGrid *g,
     nsend += nr;
   }
   for (int r = 0; r < size; r++) off[r + 1] = off[r] + count[r];
-  PetscCall(PetscMalloc1(GREC * nsend + 1, &sbuf));
+  const int w = Width(P, PETSC_TRUE);
+  PetscCall(PetscMalloc1(w * nsend + 1, &sbuf));
   for (PetscInt i = 0; i < P->nown; i++) {
     nr = NeighbourRanks(g, owner, MpsGridCell(g, &P->x[3 * i]), rank, rr);
     for (PetscInt q = 0; q < nr; q++) {
-      PetscReal *rec = &sbuf[GREC * off[rr[q]]++];
-      Pack(P, i, rec);
+      PetscReal *rec = &sbuf[w * off[rr[q]]++];
+      Pack(P, i, rec, PETSC_TRUE);
       rec[REC] = (PetscReal)i;
     }
   }
-  PetscCall(Exchange(h->comm, GREC, count, sbuf, &nrecv, &rbuf, &rcount));
+  PetscCall(Exchange(h->comm, w, count, sbuf, &nrecv, &rbuf, &rcount));
   h->nsent = nsend;
   PetscCall(MpsParticlesReserve(P, P->nown + nrecv));
   PetscCall(PetscMalloc1(nrecv, &ilocal));
@@ -233,10 +259,10 @@ PetscErrorCode MpsHaloBuildGhosts(MpsHalo *h, MpsParticles *P, const MpsGrid *g,
   for (PetscInt k = 0, src = 0, left = size ? rcount[0] : 0; k < nrecv; k++) {
     while (left == 0) left = rcount[++src];
     left--;
-    Unpack(P, P->nown + k, &rbuf[GREC * k]);
+    Unpack(P, P->nown + k, &rbuf[w * k], PETSC_TRUE);
     ilocal[k]        = P->nown + k;
     iremote[k].rank  = (PetscInt)src;
-    iremote[k].index = (PetscInt)rbuf[GREC * k + REC];
+    iremote[k].index = (PetscInt)rbuf[w * k + REC];
   }
   P->nghost = nrecv;
   PetscCall(PetscSFCreate(h->comm, &h->sf));

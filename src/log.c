@@ -1,6 +1,6 @@
 #include "mps_log.h"
 
-static const char   *names[MPS_PH_COUNT] = {"Neighbours", "HaloMigrate", "PPEAssembly", "PPESolve", "Output", "Explicit", "NumberDensity", "PressureGrad"};
+static const char   *names[MPS_PH_COUNT] = {"Neighbours", "HaloMigrate", "PPEAssembly", "PPESolve", "Output", "Explicit", "NumberDensity", "PressureGrad", "RigidBodies"};
 static PetscLogEvent events[MPS_PH_COUNT];
 static double        started[MPS_PH_COUNT], total[MPS_PH_COUNT];
 

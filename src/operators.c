@@ -127,6 +127,21 @@ PetscErrorCode MpsExplicitStep(const MpsOperatorConstants *k, const MpsNeighbour
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+PetscErrorCode MpsDampingApply(MpsParticles *P, PetscInt n, const MpsDamping *z, PetscReal dt)
+{
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < P->nown; i++) {
+    if (P->kind[i] != MPS_FLUID) continue;
+    for (PetscInt q = 0; q < n; q++) {
+      const PetscReal s = PetscMax(0, PetscMin(1, (P->x[3 * i] - z[q].from) / (z[q].to - z[q].from)));
+      if (s <= 0) continue;
+      const PetscReal f = 1 / (1 + dt * z[q].rate * s * s);
+      for (int d = 0; d < 3; d++) P->v[3 * i + d] *= f;
+    }
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode MpsCollision(const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, PetscReal dist, PetscReal e, PetscReal dt, PetscReal *du)
 {
   const PetscReal d2 = dist * dist;

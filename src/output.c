@@ -103,6 +103,10 @@ PetscErrorCode MpsOutputSeriesHeader(MpsOutput *o, const MpsScene *sc)
     const char *suffix[] = {"_p", "_eta", "_x"};
     fprintf(o->series, ",%s%s", sc->probe[q].name, suffix[sc->probe[q].type]);
   }
+  for (PetscInt b = 0; b < sc->nbody; b++) {
+    const char *n = sc->body[b].name;
+    fprintf(o->series, ",%s_x,%s_z,%s_roll,%s_fx,%s_fz,%s_m", n, n, n, n, n, n);
+  }
   fprintf(o->series, "\n");
   PetscFunctionReturn(PETSC_SUCCESS);
 }

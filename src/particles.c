@@ -21,6 +21,11 @@ PetscErrorCode MpsParticlesReserve(MpsParticles *P, PetscInt cap)
   PetscCall(PetscRealloc(sizeof(PetscInt) * cap, &P->flag));
   PetscCall(PetscRealloc(sizeof(PetscInt) * cap, &P->gidx));
   PetscCall(PetscRealloc(sizeof(PetscInt64) * cap, &P->id));
+  if (P->rigid) {
+    PetscCall(PetscRealloc(sizeof(PetscInt) * cap, &P->group));
+    PetscCall(PetscRealloc(sizeof(PetscReal) * 3 * cap, &P->r0));
+    PetscCall(PetscRealloc(sizeof(PetscReal) * 3 * cap, &P->nrm));
+  }
   P->cap = cap;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -41,7 +46,20 @@ PetscErrorCode MpsParticlesAppend(MpsParticles *P, const PetscReal x[3], const P
   P->flag[i] = MPS_INNER;
   P->gidx[i] = -1;
   P->id[i]   = id;
+  if (P->rigid) {
+    const PetscReal z[3] = {0, 0, 0};
+    MpsParticlesSetRigid(P, i, -1, z, z);
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+void MpsParticlesSetRigid(MpsParticles *P, PetscInt i, PetscInt group, const PetscReal r0[3], const PetscReal nrm[3])
+{
+  P->group[i] = group;
+  for (int d = 0; d < 3; d++) {
+    P->r0[3 * i + d]  = r0[d];
+    P->nrm[3 * i + d] = nrm[d];
+  }
 }
 
 PetscErrorCode MpsParticlesDestroy(MpsParticles *P)
@@ -55,11 +73,14 @@ PetscErrorCode MpsParticlesDestroy(MpsParticles *P)
   PetscCall(PetscFree(P->flag));
   PetscCall(PetscFree(P->gidx));
   PetscCall(PetscFree(P->id));
+  PetscCall(PetscFree(P->group));
+  PetscCall(PetscFree(P->r0));
+  PetscCall(PetscFree(P->nrm));
   PetscCall(MpsParticlesCreate(P));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 size_t MpsParticlesBytes(const MpsParticles *P)
 {
-  return (size_t)P->cap * (8 * sizeof(PetscReal) + 3 * sizeof(PetscInt) + sizeof(PetscInt64));
+  return (size_t)P->cap * ((8 + (P->rigid ? 6 : 0)) * sizeof(PetscReal) + (3 + (P->rigid ? 1 : 0)) * sizeof(PetscInt) + sizeof(PetscInt64));
 }

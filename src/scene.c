@@ -2,6 +2,7 @@
 #include <errno.h>
 #include <yaml.h>
 #include "mps_scene.h"
+#include "mps_rigid.h"
 
 /* ---------- schema ---------- */
 
@@ -50,6 +51,34 @@ static const KeySpec schema[] = {
   {"walls_#_wall_layers", T_INT, "1", NULL, "layers of wall particles (in the PPE)"},
   {"walls_#_dummy_layers", T_INT, "3", NULL, "layers of dummy particles (number density only)"},
   {"walls_#_open_top", T_BOOL, "true", NULL, "tank without a lid"},
+  {"walls_#_motion", T_CHOICE, "none", "none|sway|heave|roll|piston", "prescribed motion of this wall; piston: a wave maker driven for a target wave height"},
+  {"walls_#_amplitude", T_REAL, "0", NULL, "motion amplitude [m] (roll: [deg]); half the stroke"},
+  {"walls_#_period", T_REAL, "1", NULL, "motion period [s]"},
+  {"walls_#_ramp", T_REAL, "-1", NULL, "ramp-up time of the motion [s] (negative: two periods)"},
+  {"walls_#_hinge", T_REALS, "auto", NULL, "roll: hinge point [m] (auto: bottom centre of the wall)"},
+  {"walls_#_wave_height", T_REAL, "0", NULL, "piston: target wave height H [m]; the stroke follows from Biesel's transfer"},
+  {"walls_#_depth", T_REAL, "0", NULL, "piston: still-water depth h [m]"},
+  {"bodies_#_name", T_STRING, NULL, NULL, "body name (column prefix in series.csv)"},
+  {"bodies_#_type", T_CHOICE, NULL, "box|polygon", "body shape in its upright position"},
+  {"bodies_#_min", T_REALS, NULL, NULL, "box: lower corner [m]"},
+  {"bodies_#_max", T_REALS, NULL, NULL, "box: upper corner [m]"},
+  {"bodies_#_vertices", T_REALS, NULL, NULL, "polygon (2D) vertices [[x,y],...] [m]"},
+  {"bodies_#_shell", T_INT, "0", NULL, "0: solid body; N: hollow shell N layers thick"},
+  {"bodies_#_wall_layers", T_INT, "1", NULL, "surface layers (in the PPE; their pressure makes the force)"},
+  {"bodies_#_dummy_layers", T_INT, "3", NULL, "dummy layers inside a solid body"},
+  {"bodies_#_mass", T_REAL, "0", NULL, "mass [kg] (per metre of span in 2D); or give density"},
+  {"bodies_#_density", T_REAL, "0", NULL, "mass / enclosed volume (area in 2D) [kg/m^3]"},
+  {"bodies_#_cog", T_REALS, "auto", NULL, "centre of gravity [m] (auto: centroid of the shape)"},
+  {"bodies_#_inertia", T_REAL, "0", NULL, "moment of inertia about the centre of gravity [kg m^2] (0: uniform solid shape)"},
+  {"bodies_#_heel", T_REAL, "0", NULL, "initial heel (roll) [deg], about the centre of gravity"},
+  {"bodies_#_velocity", T_REALS, "auto", NULL, "initial velocity [m/s] (auto: at rest)"},
+  {"bodies_#_fix", T_STRING, "", NULL, "degrees of freedom held fixed: a comma list of x, z, roll"},
+  {"bodies_#_opening_side", T_CHOICE, "none", "none|left|right", "damage opening: a gap in the shell on this side"},
+  {"bodies_#_opening_bottom", T_REAL, "0", NULL, "height of the opening's lower edge above the body's bottom [m]"},
+  {"bodies_#_opening_size", T_REAL, "0", NULL, "height of the opening [m]"},
+  {"damping_#_from", T_REAL, NULL, NULL, "damping zone: x where the relaxation starts [m]"},
+  {"damping_#_to", T_REAL, NULL, NULL, "damping zone: x where it reaches full strength [m]"},
+  {"damping_#_rate", T_REAL, "20", NULL, "damping zone: full relaxation rate [1/s]"},
   {"probes_#_name", T_STRING, NULL, NULL, "probe name (column prefix in series.csv)"},
   {"probes_#_type", T_CHOICE, NULL, "pressure|gauge|front", "pressure at a point, free-surface elevation at a station, surge front"},
   {"probes_#_at", T_REALS, NULL, NULL, "pressure: point; gauge: horizontal position(s) [m]"},
@@ -523,6 +552,129 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscCall(GetBool(file, key, &w->open_top));
   }
 
+  for (PetscInt i = 0; i < s->nsolid; i++) {
+    MpsSolid *w = &s->solid[i];
+    PetscReal amp, H, h;
+    PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_motion", i));
+    PetscCall(GetString(file, key, buf, sizeof(buf)));
+    w->motion = !strcmp(buf, "none") ? -1 : !strcmp(buf, "heave") ? 1 : !strcmp(buf, "roll") ? 2 : 0;
+    if (w->motion < 0) continue;
+    PetscCheck(w->type != MPS_SOLID_POLYGON || w->motion != 2, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': polygon walls cannot roll", file, key);
+    PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_period", i));
+    PetscCall(GetReal(file, key, &w->period));
+    PetscCall(CheckPositive(file, key, w->period));
+    PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_ramp", i));
+    PetscCall(GetReal(file, key, &w->ramp));
+    if (w->ramp < 0) w->ramp = 2 * w->period;
+    PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_amplitude", i));
+    PetscCall(GetReal(file, key, &amp));
+    w->amplitude = buf[0] == 'r' ? amp * PETSC_PI / 180 : amp;
+    if (!strcmp(buf, "piston")) {
+      PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_wave_height", i));
+      PetscCall(GetReal(file, key, &H));
+      PetscCall(CheckPositive(file, key, H));
+      PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_depth", i));
+      PetscCall(GetReal(file, key, &h));
+      PetscCall(CheckPositive(file, key, h));
+      w->amplitude = 0.5 * MpsPistonStroke(H, w->period, h, PetscAbsReal(s->g[s->dim - 1]), NULL);
+    }
+    PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_hinge", i));
+    PetscCall(GetString(file, key, buf, sizeof(buf)));
+    if (!strcmp(buf, "auto")) {
+      for (PetscInt d = 0; d < 3; d++) w->hinge[d] = d < s->dim ? 0.5 * (w->min[d] + w->max[d]) : 0;
+      if (w->type != MPS_SOLID_POLYGON) w->hinge[s->dim - 1] = w->min[s->dim - 1];
+    } else PetscCall(GetReals(file, key, s->dim, w->hinge, 3, NULL));
+  }
+
+  PetscCall(CountEntries("bodies", "name", &s->nbody));
+  PetscCall(PetscCalloc1(s->nbody + 1, &s->body));
+  for (PetscInt i = 0; i < s->nbody; i++) {
+    MpsBodySpec *b = &s->body[i];
+    PetscReal    dens;
+    PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_name", i));
+    PetscCall(GetString(file, key, b->name, sizeof(b->name)));
+    PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_type", i));
+    PetscCall(GetString(file, key, buf, sizeof(buf)));
+    b->type = !strcmp(buf, "box") ? MPS_SOLID_BOX : MPS_SOLID_POLYGON;
+    PetscCheck(s->dim == 2, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'bodies_%" PetscInt_FMT "': floating bodies need dimension 2 in this version", file, i);
+    PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT, i));
+    if (b->type == MPS_SOLID_BOX) PetscCall(GetBox(file, key, s->dim, b->min, b->max));
+    else {
+      PetscReal *v;
+      PetscInt   n;
+      PetscCall(PetscMalloc1(4096, &v));
+      PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_vertices", i));
+      PetscCall(GetReals(file, key, -1, v, 4096, &n));
+      PetscCheck(n >= 6 && n % 2 == 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' needs at least 3 vertices [x, y]", file, key);
+      b->nvert = n / 2;
+      PetscCall(PetscMalloc1(n, &b->vert));
+      PetscCall(PetscArraycpy(b->vert, v, n));
+      PetscCall(PetscFree(v));
+    }
+#define BODY_INT(field, name, lo) \
+  do { \
+    PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_" name, i)); \
+    PetscCall(GetInt(file, key, &b->field)); \
+    PetscCheck(b->field >= (lo), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' must be at least %d", file, key, (int)(lo)); \
+  } while (0)
+#define BODY_REAL(var, name) \
+  do { \
+    PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_" name, i)); \
+    PetscCall(GetReal(file, key, &(var))); \
+  } while (0)
+    BODY_INT(shell, "shell", 0);
+    BODY_INT(wall_layers, "wall_layers", 1);
+    BODY_INT(dummy_layers, "dummy_layers", 0);
+    PetscCheck(!b->shell || b->shell >= 2 * b->wall_layers, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'bodies_%" PetscInt_FMT "_shell' must be at least twice wall_layers (a surface on each face)", file, i);
+    BODY_REAL(b->mass, "mass");
+    BODY_REAL(dens, "density");
+    PetscCheck((b->mass > 0) != (dens > 0), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': body 'bodies_%" PetscInt_FMT "' needs exactly one positive value of 'mass' or 'density'", file, i);
+    if (dens > 0) b->mass = -dens; /* resolved from the shape's area in the geometry */
+    BODY_REAL(b->inertia, "inertia");
+    PetscCheck(b->inertia >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'bodies_%" PetscInt_FMT "_inertia' must not be negative", file, i);
+    BODY_REAL(b->heel, "heel");
+    b->heel *= PETSC_PI / 180;
+    BODY_REAL(b->opening_bottom, "opening_bottom");
+    BODY_REAL(b->opening_size, "opening_size");
+#undef BODY_INT
+#undef BODY_REAL
+    PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_cog", i));
+    PetscCall(GetString(file, key, buf, sizeof(buf)));
+    b->cog[0] = b->cog[1] = b->cog[2] = PETSC_MAX_REAL; /* auto: the geometry fills it */
+    if (strcmp(buf, "auto")) PetscCall(GetReals(file, key, s->dim, b->cog, 3, NULL));
+    PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_velocity", i));
+    PetscCall(GetString(file, key, buf, sizeof(buf)));
+    if (strcmp(buf, "auto")) PetscCall(GetReals(file, key, s->dim, b->velocity, 3, NULL));
+    PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_fix", i));
+    PetscCall(GetString(file, key, buf, sizeof(buf)));
+    {
+      char *save, *tok;
+      for (tok = strtok_r(buf, ", ", &save); tok; tok = strtok_r(NULL, ", ", &save)) {
+        if (!strcmp(tok, "x")) b->fix[0] = PETSC_TRUE;
+        else if (!strcmp(tok, "z") || !strcmp(tok, "y")) b->fix[1] = PETSC_TRUE;
+        else if (!strcmp(tok, "roll")) b->fix[2] = PETSC_TRUE;
+        else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': unknown degree of freedom '%s' (x, z, roll)", file, key, tok);
+      }
+    }
+    PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_opening_side", i));
+    PetscCall(GetString(file, key, buf, sizeof(buf)));
+    b->opening_side = !strcmp(buf, "left") ? -1 : !strcmp(buf, "right") ? 1 : 0;
+    PetscCheck(!b->opening_side || (b->shell && b->type == MPS_SOLID_BOX && b->opening_size > 0), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': an opening needs a box shell and a positive opening_size", file, key);
+  }
+
+  PetscCall(CountEntries("damping", "from", &s->ndamping));
+  PetscCall(PetscCalloc1(s->ndamping + 1, &s->damping));
+  for (PetscInt i = 0; i < s->ndamping; i++) {
+    PetscCall(PetscSNPrintf(key, sizeof(key), "damping_%" PetscInt_FMT "_from", i));
+    PetscCall(GetReal(file, key, &s->damping[i].from));
+    PetscCall(PetscSNPrintf(key, sizeof(key), "damping_%" PetscInt_FMT "_to", i));
+    PetscCall(GetReal(file, key, &s->damping[i].to));
+    PetscCheck(s->damping[i].to != s->damping[i].from, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': damping zone %" PetscInt_FMT ": 'from' and 'to' must differ", file, i);
+    PetscCall(PetscSNPrintf(key, sizeof(key), "damping_%" PetscInt_FMT "_rate", i));
+    PetscCall(GetReal(file, key, &s->damping[i].rate));
+    PetscCall(CheckPositive(file, key, s->damping[i].rate));
+  }
+
   PetscCall(CountEntries("probes", "name", &s->nprobe));
   PetscCall(PetscCalloc1(s->nprobe + 1, &s->probe));
   for (PetscInt i = 0; i < s->nprobe; i++) {
@@ -551,6 +703,9 @@ PetscErrorCode MpsSceneDestroy(MpsScene *s)
 {
   PetscFunctionBegin;
   for (PetscInt i = 0; i < s->nsolid; i++) PetscCall(PetscFree(s->solid[i].vert));
+  for (PetscInt i = 0; i < s->nbody; i++) PetscCall(PetscFree(s->body[i].vert));
+  PetscCall(PetscFree(s->body));
+  PetscCall(PetscFree(s->damping));
   PetscCall(PetscFree(s->solid));
   PetscCall(PetscFree(s->fluid));
   PetscCall(PetscFree(s->probe));

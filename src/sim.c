@@ -6,6 +6,7 @@
 #include "mps_geometry.h"
 #include "mps_log.h"
 #include "mps_probes.h"
+#include "mps_rigid.h"
 
 #ifndef MPS_GIT_REV
   #define MPS_GIT_REV "unknown"
@@ -16,7 +17,7 @@ typedef struct {
   PetscBool keep; /* pass 2: keep own particles; pass 1: count cell weights */
 } GenCtx;
 
-static PetscErrorCode Visit(void *ctx, const PetscReal x[3], PetscInt kind, PetscInt64 id)
+static PetscErrorCode Visit(void *ctx, const PetscReal x[3], PetscInt kind, PetscInt64 id, PetscInt group, const PetscReal r0[3], const PetscReal nrm[3])
 {
   GenCtx         *g    = (GenCtx *)ctx;
   MpsSim         *s    = g->sim;
@@ -26,7 +27,10 @@ static PetscErrorCode Visit(void *ctx, const PetscReal x[3], PetscInt kind, Pets
   PetscFunctionBegin;
   PetscCheck(cell >= 0, PETSC_COMM_SELF, PETSC_ERR_PLIB, "generated particle outside the grid");
   if (!g->keep) s->cellw[cell] += MpsKindWeight(kind);
-  else if (s->owner[cell] == s->rank) PetscCall(MpsParticlesAppend(&s->P, x, v, kind, id));
+  else if (s->owner[cell] == s->rank) {
+    PetscCall(MpsParticlesAppend(&s->P, x, v, kind, id));
+    if (s->P.rigid) MpsParticlesSetRigid(&s->P, s->P.nown - 1, group, r0, nrm);
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -91,6 +95,45 @@ static PetscErrorCode Imbalance(MpsSim *s, PetscReal *ratio)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* Rigid groups: the scene's bodies, then its walls with prescribed motion. */
+static PetscErrorCode SetUpRigid(MpsSim *s)
+{
+  const MpsScene *sc = &s->scene;
+
+  PetscFunctionBegin;
+  s->ngroup = MpsRigidGroupCount(sc);
+  if (!s->ngroup) PetscFunctionReturn(PETSC_SUCCESS);
+  s->P.rigid = PETSC_TRUE;
+  PetscCall(PetscCalloc1(s->ngroup, &s->rigid));
+  for (PetscInt b = 0; b < sc->nbody; b++) {
+    MpsRigid          *r  = &s->rigid[b];
+    const MpsBodySpec *bs = &sc->body[b];
+    PetscCall(PetscStrncpy(r->name, bs->name, sizeof(r->name)));
+    r->type = MPS_RIGID_FREE;
+    MpsBodyProperties(bs, &r->mass, &r->inertia, r->G);
+    for (int d = 0; d < 3; d++) {
+      r->G0[d] = r->G[d];
+      r->V[d]  = bs->velocity[d];
+      r->fix[d] = bs->fix[d];
+    }
+    r->theta = r->theta0 = bs->heel;
+  }
+  for (PetscInt w = 0, g = sc->nbody; w < sc->nsolid; w++) {
+    const MpsSolid *ws = &sc->solid[w];
+    MpsRigid       *r;
+    if (ws->motion < 0) continue;
+    r = &s->rigid[g++];
+    PetscCall(PetscSNPrintf(r->name, sizeof(r->name), "walls_%" PetscInt_FMT, w));
+    r->type      = MPS_RIGID_PRESCRIBED;
+    r->mode      = (MpsMotionMode)ws->motion;
+    r->amp       = ws->amplitude;
+    r->period    = ws->period;
+    r->ramp_time = ws->ramp;
+    for (int d = 0; d < 3; d++) r->G[d] = r->G0[d] = ws->hinge[d];
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[], PetscBool overwrite, MpsSim *s)
 {
   PetscReal lo[3], hi[3];
@@ -126,7 +169,9 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   PetscCall(MpsOutputCreate(comm, outdir, overwrite, &s->out));
   gen.keep = PETSC_TRUE;
   PetscCall(MpsParticlesCreate(&s->P));
+  PetscCall(SetUpRigid(s));
   PetscCall(MpsGeometryGenerate(sc, Visit, &gen));
+  PetscCall(MpsRigidPlace(s->ngroup, s->rigid, &s->P)); /* initial velocities */
   n = s->P.nown;
   PetscCall(MPIU_Allreduce(&n, &s->nglobal0, 1, MPIU_INT64, MPI_SUM, comm));
   PetscCall(MpsHaloCreate(comm, &s->halo));
@@ -189,11 +234,25 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   fprintf(fp, "  \"phases_s\": {\"neighbour_search\": %.6g, \"halo_migration\": %.6g, \"ppe_assembly\": %.6g, \"ppe_solve\": %.6g, \"output\": %.6g, \"other\": %.6g},\n", ph[MPS_PH_NEIGHBOUR], ph[MPS_PH_HALO], ph[MPS_PH_ASSEMBLY], ph[MPS_PH_SOLVE], ph[MPS_PH_OUTPUT], PetscMax(0.0, wall - named));
   fprintf(fp, "  \"phases_detail_s\": {");
   for (int p = 0; p < MPS_PH_COUNT; p++) fprintf(fp, "%s\"%s\": %.6g", p ? ", " : "", MpsPhaseName((MpsPhase)p), ph[p]);
-  fprintf(fp, "},\n  \"modules\": {\"viscosity\": %s, \"collision\": %s, \"mixed_source\": %s, \"bodies\": false, \"wave_maker\": false, \"probes\": %d},\n", s->scene.nu > 0 ? "true" : "false", s->scene.collision_distance > 0 ? "true" : "false", s->scene.source == MPS_SOURCE_MIXED ? "true" : "false", (int)s->scene.nprobe);
+  fprintf(fp, "},\n  \"modules\": {\"viscosity\": %s, \"collision\": %s, \"mixed_source\": %s, \"bodies\": %d, \"moving_walls\": %d, \"damping_zones\": %d, \"probes\": %d},\n", s->scene.nu > 0 ? "true" : "false", s->scene.collision_distance > 0 ? "true" : "false", s->scene.source == MPS_SOURCE_MIXED ? "true" : "false", (int)s->scene.nbody, (int)(s->ngroup - s->scene.nbody), (int)s->scene.ndamping, (int)s->scene.nprobe);
   fprintf(fp, "  \"snapshots\": %d,\n  \"git_revision\": \"%s\",\n  \"petsc_version\": \"%s\",\n  \"mpi_version\": \"%s\"\n}\n", (int)s->out.nsnap, MPS_GIT_REV, petscver, mpiver);
   fclose(fp);
   PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename '%s'", tmp);
   PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Series columns of the bodies: x, z, roll [deg], fluid force x, z, moment. */
+static void BodyValues(const MpsSim *s, PetscReal *v)
+{
+  for (PetscInt b = 0; b < s->scene.nbody; b++) {
+    const MpsRigid *r = &s->rigid[b];
+    v[6 * b]     = r->G[0];
+    v[6 * b + 1] = r->G[1];
+    v[6 * b + 2] = r->theta * 180 / PETSC_PI;
+    v[6 * b + 3] = r->F[0];
+    v[6 * b + 4] = r->F[1];
+    v[6 * b + 5] = r->M;
+  }
 }
 
 static void FormatEta(double s, char *buf, size_t n)
@@ -224,11 +283,13 @@ PetscErrorCode MpsSimRun(MpsSim *s)
   const PetscBool tty = (PetscBool)isatty(2);
 
   PetscFunctionBegin;
-  PetscCall(PetscCalloc1(sc->nprobe + 1, &val));
+  const PetscInt nval = sc->nprobe + 6 * sc->nbody;
+  PetscCall(PetscCalloc1(nval + 1, &val));
   PetscCall(MpsOutputSeriesHeader(&s->out, sc));
   PetscCall(MpsPhaseBegin(MPS_PH_OUTPUT));
   PetscCall(MpsProbesEvaluate(s->comm, sc, &s->k, &s->P, val));
-  PetscCall(MpsOutputSeriesRow(&s->out, s->t, 0, 0, 0, ncur, sc->nprobe, val));
+  BodyValues(s, val + sc->nprobe);
+  PetscCall(MpsOutputSeriesRow(&s->out, s->t, 0, 0, 0, ncur, nval, val));
   PetscCall(MpsOutputSnapshot(&s->out, sc, &s->P, s->t));
   PetscCall(MpsPhaseEnd(MPS_PH_OUTPUT));
   MpsPhaseReset();
@@ -244,6 +305,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     if (sc->nu > 0 && s->step > 0) PetscCall(Rebuild(s)); /* viscosity needs neighbours at r^n */
     PetscCall(MpsPhaseBegin(MPS_PH_EXPLICIT));
     PetscCall(MpsExplicitStep(&s->k, &s->nb, &s->P, sc->nu, sc->g, dt));
+    if (sc->ndamping) PetscCall(MpsDampingApply(&s->P, sc->ndamping, sc->damping, dt));
     PetscCall(MpsPhaseEnd(MPS_PH_EXPLICIT));
     PetscCall(Rebuild(s));
     if (sc->collision_distance > 0) {
@@ -275,6 +337,13 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     PetscCall(MpsPhaseBegin(MPS_PH_GRADIENT));
     PetscCall(MpsPressureCorrection(&s->k, &s->nb, &s->P, sc->rho, dt, s->scratch));
     PetscCall(MpsPhaseEnd(MPS_PH_GRADIENT));
+    if (s->ngroup) { /* forces at this step's pressure; rank 0 integrates; all place */
+      PetscCall(MpsPhaseBegin(MPS_PH_RIGID));
+      PetscCall(MpsRigidForces(s->comm, s->ngroup, s->rigid, &s->P, sc->dim, sc->l0));
+      PetscCall(MpsRigidAdvance(s->comm, s->ngroup, s->rigid, sc->g, s->t, dt));
+      PetscCall(MpsRigidPlace(s->ngroup, s->rigid, &s->P));
+      PetscCall(MpsPhaseEnd(MPS_PH_RIGID));
+    }
     s->t += dt;
     s->step++;
     s->pstep += ncur;
@@ -297,7 +366,8 @@ PetscErrorCode MpsSimRun(MpsSim *s)
       PetscCall(MPIU_Allreduce(&n, &ncur, 1, MPIU_INT64, MPI_SUM, s->comm));
     }
     PetscCall(MpsProbesEvaluate(s->comm, sc, &s->k, &s->P, val));
-    PetscCall(MpsOutputSeriesRow(&s->out, s->t, dt, s->ppe.its, s->ppe.rnorm, ncur, sc->nprobe, val));
+    BodyValues(s, val + sc->nprobe);
+    PetscCall(MpsOutputSeriesRow(&s->out, s->t, dt, s->ppe.its, s->ppe.rnorm, ncur, nval, val));
     if (s->t >= t_out * (1 - 1e-9)) {
       PetscCall(MpsOutputSnapshot(&s->out, sc, &s->P, s->t));
       t_out += sc->output_interval;
@@ -332,6 +402,7 @@ PetscErrorCode MpsSimDestroy(MpsSim *s)
   PetscCall(PetscFree2(s->owner, s->cellw));
   PetscCall(PetscFree(s->scratch));
   PetscCall(PetscFree(s->count));
+  PetscCall(PetscFree(s->rigid));
   PetscCall(MpsSceneDestroy(&s->scene));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

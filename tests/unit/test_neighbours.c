@@ -60,10 +60,13 @@ typedef struct {
   PetscInt64 last;
 } Count;
 
-static PetscErrorCode Counter(void *ctx, const PetscReal x[3], PetscInt kind, PetscInt64 id)
+static PetscErrorCode Counter(void *ctx, const PetscReal x[3], PetscInt kind, PetscInt64 id, PetscInt group, const PetscReal r0[3], const PetscReal nrm[3])
 {
   Count *c = (Count *)ctx;
   (void)x;
+  (void)group;
+  (void)r0;
+  (void)nrm;
   c->count[kind]++;
   if (id != c->last + 1) return PETSC_ERR_PLIB; /* ids are consecutive */
   c->last = id;

@@ -1,0 +1,23 @@
+# A box (B = 0.2 m, D = 0.1 m, density 500 kg/m^3) released at rest at its
+# analytic draft d = m/(rho B) = 0.05 m in water 0.2 m deep: it should stay.
+# Reference: tests/data/reference/floating_box_hydrostatics.csv (formulas).
+name: floating_box_2d
+dimension: 2
+spacing: 0.01
+viscosity: 1.0e-6
+end_time: 2.0
+output_interval: 0.05
+dt_max: 1.0e-3
+walls:
+  - {type: tank, min: [0, 0], max: [0.8, 0.4]}
+fluid:
+  - {min: [0, 0], max: [0.8, 0.2]}
+bodies:
+  - name: box
+    type: box
+    min: [0.3, 0.15]      # bottom at the draft below the still water level 0.2
+    max: [0.5, 0.25]
+    density: 500
+    fix: x, roll          # heave only: the Archimedes check
+probes:
+  - {name: level, type: gauge, at: [0.1]}
