@@ -2,6 +2,8 @@
 # bad-input tests that run the executable.
 find_program(MPS_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 set(MPS_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+# Open MPI refuses root without these (CI runs as root); harmless otherwise.
+set(MPS_MPI_ENV "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMPI_MCA_rmaps_base_oversubscribe=1")
 
 function(mps_unit name)
   add_executable(${name} unit/${name}.c)
@@ -14,7 +16,7 @@ function(mps_mpi_test name)
   foreach(np 1 2)
     add_test(NAME ${name}_np${np}
       COMMAND ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG} ${np} ${MPIEXEC_PREFLAGS} $<TARGET_FILE:${name}> ${MPIEXEC_POSTFLAGS})
-    set_tests_properties(${name}_np${np} PROPERTIES LABELS "mpi" PROCESSORS ${np})
+    set_tests_properties(${name}_np${np} PROPERTIES LABELS "mpi" PROCESSORS ${np} ENVIRONMENT "${MPS_MPI_ENV}")
   endforeach()
 endfunction()
 
@@ -30,7 +32,7 @@ endforeach()
 
 # Physics against references (Python with numpy and h5py).
 set(MPS_PHYS ${CMAKE_CURRENT_SOURCE_DIR}/physics)
-set(MPS_ENV "MPS_EXE=$<TARGET_FILE:mpsfloat>;MPS_MPIEXEC=${MPIEXEC_EXECUTABLE};MPS_ROOT=${CMAKE_SOURCE_DIR};MPS_PYTHON=${MPS_PYTHON}")
+set(MPS_ENV "${MPS_MPI_ENV};MPS_EXE=$<TARGET_FILE:mpsfloat>;MPS_MPIEXEC=${MPIEXEC_EXECUTABLE};MPS_ROOT=${CMAKE_SOURCE_DIR};MPS_PYTHON=${MPS_PYTHON}")
 foreach(t hydrostatic dam_break ranks_agree dam_break_3d stop_diagnosis)
   add_test(NAME physics_${t} COMMAND ${MPS_PYTHON} ${MPS_PHYS}/test_${t}.py)
   set_tests_properties(physics_${t} PROPERTIES ENVIRONMENT "${MPS_ENV}" LABELS "physics;mpi" PROCESSORS 2)
