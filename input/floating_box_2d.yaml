@@ -5,7 +5,7 @@ name: floating_box_2d
 dimension: 2
 spacing: 0.01
 viscosity: 1.0e-6
-end_time: 2.0
+end_time: 3.0
 output_interval: 0.05
 dt_max: 1.0e-3
 walls:
@@ -18,6 +18,9 @@ bodies:
     min: [0.3, 0.15]      # bottom at the draft below the still water level 0.2
     max: [0.5, 0.25]
     density: 500
-    fix: x, roll          # heave only: the Archimedes check
+    fix: x, roll          # heave only: the Archimedes check (fix: x, z, roll holds it)
+damping:                  # absorb the waves the box radiates
+  - {from: 0.15, to: 0.0, rate: 10}
+  - {from: 0.65, to: 0.8, rate: 10}
 probes:
   - {name: level, type: gauge, at: [0.1]}

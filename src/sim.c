@@ -198,7 +198,11 @@ static PetscErrorCode TimeStep(MpsSim *s, PetscReal t_next, PetscReal *dt, Petsc
   *dt   = sc->dt_max;
   if (*umax > 0) *dt = PetscMin(*dt, sc->courant * sc->l0 / *umax);
   if (sc->nu > 0) *dt = PetscMin(*dt, 0.2 * sc->l0 * sc->l0 / sc->nu);
-  if (t_next - s->t < *dt * (1 + 1e-6)) *dt = t_next - s->t; /* land on output times */
+  { /* land on output times in equal steps: a sliver of a step would make a
+     * pressure spike (the source scales like 1/dt^2) */
+    const PetscReal r = t_next - s->t, n = PetscCeilReal(r / *dt - 1e-9);
+    if (n <= 2) *dt = r / PetscMax(n, 1);
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -1,0 +1,29 @@
+# Numerical wave tank without a body: a piston wave maker at the right end
+# (as in Naito & Sueyoshi's tank) driven for a target height through Biesel's
+# transfer function, a damping beach at the left, gauges along the tank.
+# T = 1.0 s in h = 0.3 m: kh = 1.37, wavelength 1.37 m; H = 0.04 m.
+name: wave_tank_2d
+dimension: 2
+spacing: 0.01
+viscosity: 1.0e-6
+end_time: 10.0
+output_interval: 0.1
+dt_max: 1.0e-3
+walls:
+  - {type: tank, min: [0, 0], max: [4.2, 0.5]}
+  - type: box                  # the piston paddle
+    min: [4.0, 0.0]
+    max: [4.04, 0.5]
+    motion: piston
+    wave_height: 0.04
+    period: 1.0
+    depth: 0.3
+fluid:
+  - {min: [0, 0], max: [4.0, 0.3]}
+damping:
+  - {from: 1.4, to: 0.0, rate: 10}
+probes:
+  - {name: g1, type: gauge, at: [2.0]}
+  - {name: g2, type: gauge, at: [2.3]}
+  - {name: g3, type: gauge, at: [2.6]}
+  - {name: g4, type: gauge, at: [3.0]}
