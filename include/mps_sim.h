@@ -31,6 +31,7 @@ typedef struct {
   double               setup_time, rss0;
   PetscBool            quiet;
   char                 status[64], message[512];
+  char                 command[4096]; /* the command line, for the run log */
 } MpsSim;
 
 PetscErrorCode MpsSimCreate(MPI_Comm, const char scene_file[], const char outdir[], PetscBool overwrite, MpsSim *);

@@ -3,7 +3,7 @@
 #include "mps_log.h"
 #include <sys/resource.h>
 
-static PetscErrorCode Run(int *status)
+static PetscErrorCode Run(int argc, char **argv, int *status)
 {
   char      scene[PETSC_MAX_PATH_LEN] = "", outdir[PETSC_MAX_PATH_LEN] = "";
   PetscBool set, help, overwrite;
@@ -26,6 +26,13 @@ static PetscErrorCode Run(int *status)
   PetscCall(MpsLogRegister());
   PetscCall(MpsSimCreate(PETSC_COMM_WORLD, scene, outdir, overwrite, &sim));
   sim.setup_time = MPI_Wtime() - t0;
+  for (int i = 0; i < argc; i++) { /* JSON-safe: quotes and backslashes dropped */
+    size_t n = strlen(sim.command);
+    for (const char *c = argv[i]; *c && n + 2 < sizeof(sim.command); c++)
+      if (*c != '"' && *c != '\\') sim.command[n++] = *c;
+    if (n + 2 < sizeof(sim.command) && i + 1 < argc) sim.command[n++] = ' ';
+    sim.command[n] = 0;
+  }
   sim.rss0       = 1024.0 * (double)u.ru_maxrss;
   PetscCall(MpsSimRun(&sim));
   *status = strcmp(sim.status, "ok") ? 2 : 0;
@@ -43,7 +50,7 @@ int main(int argc, char **argv)
   /* Input errors are reported as one clean line; -traceback keeps PETSc's trace. */
   PetscCall(PetscOptionsHasName(NULL, NULL, "-traceback", &trace));
   if (!trace) PetscCall(PetscPushErrorHandler(PetscReturnErrorHandler, NULL));
-  ierr = Run(&status);
+  ierr = Run(argc, argv, &status);
   if (!trace) PetscCall(PetscPopErrorHandler());
   if (ierr) {
     const char *text;

@@ -7,7 +7,11 @@ The issue's target is 1% for both. Measured (docs/bodies.md): the force error
 is -4 to -6% at l0 = 0.01 m (draft 5 l0) and about +1% at l0 = 0.005 m; the
 free draft is +2 to +3% at l0 = 0.01 m. The test runs at the resolutions a
 test can afford and checks 2% (force, l0 = 0.005) and 5% (draft, l0 = 0.01),
-so a regression shows; the 1% target is checked in scripts at finer l0."""
+so a regression shows; the 1% target is checked in scripts at finer l0.
+(c) held at 5 degrees of heel, the time-mean fluid moment about G against the
+restoring moment -m g GM sin(theta) (GM = 0.0417 m). Measured: +24% at
+l0 = 0.01 m, +15% at l0 = 0.005 m (GM is a small difference of KB + BM and
+KG, resolved by few particles); checked here: the sign and 30% at 0.01 m."""
 import os, sys
 import numpy as np
 from mpsrun import run, series, check
@@ -34,4 +38,15 @@ print(f"free box, l0 = 0.01: mean draft {1e3*draft:.2f} mm against {50:.2f} mm (
 ok &= check(s["status"] == "ok" and s["particles_lost"] == 0, "free box: run finished")
 ok &= check(abs(draft / 0.05 - 1) < 0.05, f"free box: draft within 5% ({100*(draft/0.05-1):+.2f}%)")
 ok &= check(np.all(ser["box_x"] == ser["box_x"][0]) and np.all(ser["box_roll"] == 0), "held sway and roll stay put")
+
+out = os.path.abspath("phys_box_heel")
+s = run("input/floating_box_2d.yaml", out, 2, "-end_time", 1.0, "-output_interval", 0.5,
+        "-bodies_0_fix", "x,z,roll", "-bodies_0_heel", 5)
+ser = series(out)
+sel = ser["t"] >= 0.4
+GM = 0.025 + 0.2 ** 2 / (12 * 0.05) - 0.05
+Mref = -10.0 * 9.81 * GM * np.sin(np.radians(5))
+M = ser["box_m"][sel].mean()
+print(f"held at 5 deg, l0 = 0.01: mean moment {M:.4f} N m against -m g GM sin(5 deg) = {Mref:.4f} N m ({100*(M/Mref-1):+.1f}%)")
+ok &= check(M < 0 and abs(M / Mref - 1) < 0.3, "heeling moment restoring, within 30%")
 sys.exit(0 if ok else 1)
