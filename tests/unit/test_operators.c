@@ -120,10 +120,29 @@ static void test_collision_pair(void **state)
   assert_float_equal(du[0], 0.0, 0);
 }
 
+static void test_damping_zone(void **state)
+{
+  MpsParticles    P;
+  const MpsDamping z = {1.0, 0.0, 10.0}; /* full strength at x = 0, none from x = 1 */
+  const PetscReal  v[3] = {1, -2, 0}, dt = 0.01;
+  (void)state;
+  T(MpsParticlesCreate(&P));
+  for (int i = 0; i < 3; i++) {
+    const PetscReal x[3] = {0.5 * i, 0.5, 0};
+    T(MpsParticlesAppend(&P, x, v, i == 2 ? MPS_WALL : MPS_FLUID, i));
+  }
+  T(MpsDampingApply(&P, 1, &z, dt));
+  assert_float_equal(P.v[0], 1 / (1 + dt * 10), 1e-14);          /* x = 0: s = 1 */
+  assert_float_equal(P.v[3], 1 / (1 + dt * 10 * 0.25), 1e-14);   /* x = 0.5: s^2 = 1/4 */
+  assert_float_equal(P.v[4], -2 / (1 + dt * 10 * 0.25), 1e-14);
+  assert_float_equal(P.v[6], 1, 0);                              /* walls are not damped */
+  T(MpsParticlesDestroy(&P));
+}
+
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
-    cmocka_unit_test(test_kernel), cmocka_unit_test(test_lattice_constants), cmocka_unit_test(test_operators_2d), cmocka_unit_test(test_operators_3d), cmocka_unit_test(test_collision_pair),
+    cmocka_unit_test(test_kernel), cmocka_unit_test(test_lattice_constants), cmocka_unit_test(test_operators_2d), cmocka_unit_test(test_operators_3d), cmocka_unit_test(test_collision_pair), cmocka_unit_test(test_damping_zone),
   };
   int failed;
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;

@@ -1,0 +1,38 @@
+"""Prescribed wall motion at 2 ranks: every particle of a swaying tank is
+displaced by X(t) = A ramp(t) sin(2 pi t / T), every particle of a flap is
+rotated by theta(t) about its hinge, at every snapshot; the fluid stays in."""
+import os, sys
+import numpy as np
+from mpsrun import run, snapshots, check
+
+out = os.path.abspath("phys_moving_walls")
+s = run("tests/data/moving_walls.yaml", out, 2, "-output_interval", 0.05, "-end_time", 0.6)
+
+
+def motion(t, amp, period, ramp):
+    r = 1.0 if t >= ramp else 0.5 * (1 - np.cos(np.pi * t / ramp))
+    return amp * r * np.sin(2 * np.pi * t / period)
+
+
+snaps = list(snapshots(out))
+t0, d0 = snaps[0]
+order0 = np.argsort(d0["id"])
+x0, k0 = d0["position"][order0], d0["kind"][order0]
+# the flap: walls inside 0.04 < x < 0.08 at t = 0; the tank: the other walls
+flap = (k0 != 0) & (x0[:, 0] > 0.04) & (x0[:, 0] < 0.08) & (x0[:, 1] > -1e-9)
+tank = (k0 != 0) & ~flap
+hinge = np.array([0.06, 0.0])
+ok = check(s["status"] == "ok" and s["particles_lost"] == 0, "run finished, nothing lost")
+err_tank = err_flap = 0.0
+for t, d in snaps[1:]:
+    x = d["position"][np.argsort(d["id"])]
+    X = motion(t, 0.01, 0.8, 0.2)
+    err_tank = max(err_tank, np.abs(x[tank, 0] - x0[tank, 0] - X).max(), np.abs(x[tank, 1] - x0[tank, 1]).max())
+    th = np.radians(motion(t, 5.0, 0.5, 1.0))  # default ramp: two periods
+    r = x0[flap, :2] - hinge
+    rot = np.stack([np.cos(th) * r[:, 0] - np.sin(th) * r[:, 1], np.sin(th) * r[:, 0] + np.cos(th) * r[:, 1]], 1) + hinge
+    err_flap = max(err_flap, np.abs(x[flap, :2] - rot).max())
+print(f"{tank.sum()} tank and {flap.sum()} flap particles; max position error {err_tank:.2e} m (tank), {err_flap:.2e} m (flap)")
+ok &= check(tank.sum() > 100 and flap.sum() > 10, "both groups found")
+ok &= check(err_tank < 1e-9 and err_flap < 1e-9, "walls follow the prescribed motion exactly")
+sys.exit(0 if ok else 1)
