@@ -1,0 +1,51 @@
+# Naito & Sueyoshi (2002), Case D: reconstruction (docs/naito2002_reconstruction.md).
+# 2D tank, l0 = 2.5 mm, water depth h = 0.2 m; piston wave maker at the RIGHT wall
+# (Biesel stroke for H = 0.02 m, T = 0.8 s: kh = 1.415, wavelength 0.888 m);
+# stair-like beach + two blocks (plain walls) at the LEFT as the absorber, no damping zone.
+# Hull: box shell B = 0.15 m (60 l0), D = 0.1 m, 4 layers (1 cm), mass 7.50 kg/m (draft 0.05 m),
+# intact;
+# KG = 0.03 m (cog z = 0.180), I_G = m (0.35 B)^2 = 0.02067 kg m^2/m;
+# GM = d/2 + B^2/(12 d) - KG = 0.0325 m; with the added inertia pi rho (B/2)^4/16 = 0.00621
+# the linear roll period (intact) is 0.666 s.
+name: naito2002_caseD
+description: Naito & Sueyoshi 2002 Case D (reconstruction)
+dimension: 2
+spacing: 0.0025
+viscosity: 1.0e-6
+end_time: 10.0
+output_interval: 0.1
+dt_max: 1.0e-3
+walls:
+  - {type: tank, min: [0, 0], max: [1.0800, 0.34]}
+  - type: polygon              # stair-like beach, four steps rising to the left wall
+    vertices: [[0, 0], [0.3, 0], [0.3, 0.05], [0.24, 0.05], [0.24, 0.1], [0.16, 0.1], [0.16, 0.15], [0.08, 0.15], [0.08, 0.22], [0, 0.22]]
+  - {type: box, min: [0.36, 0.0], max: [0.40, 0.08]}   # blocks in front of the beach
+  - {type: box, min: [0.46, 0.0], max: [0.50, 0.12]}
+  - type: box                  # the piston wave maker (right wall)
+    min: [0.9800, 0.0]
+    max: [1.0000, 0.34]
+    motion: piston
+    wave_height: 0.02
+    period: 0.8
+    depth: 0.2
+fluid:
+  - {min: [0.08, 0.15], max: [0.16, 0.2]}
+  - {min: [0.16, 0.1], max: [0.24, 0.2]}
+  - {min: [0.24, 0.05], max: [0.3, 0.2]}
+  - {min: [0.3, 0], max: [0.36, 0.2]}
+  - {min: [0.36, 0.08], max: [0.40, 0.2]}
+  - {min: [0.40, 0], max: [0.46, 0.2]}
+  - {min: [0.46, 0.12], max: [0.50, 0.2]}
+  - {min: [0.50, 0], max: [0.9800, 0.2]}
+bodies:
+  - name: hull
+    type: box
+    min: [0.6600, 0.1500]
+    max: [0.8100, 0.2500]
+    shell: 4
+    mass: 7.5000
+    cog: [0.7350, 0.1800]
+    inertia: 0.020672
+probes:
+  - {name: up, type: gauge, at: [0.8950]}     # between hull and wave maker
+  - {name: down, type: gauge, at: [0.5800]}   # between blocks and hull

@@ -1,0 +1,614 @@
+#!/usr/bin/env python3
+"""Validation of mpsfloat's floating bodies, wave maker and absorbers, and the
+reconstruction of Naito & Sueyoshi's Cases A-E. Writes docs/bodies.md and
+docs/img/bodies_*.png. Every number in the report comes from the runs made
+(or reused, when the same command line already ran to the end) by this
+script; nothing is typed in by hand.
+
+  (a) Archimedes: input/floating_box_2d.yaml held at the analytic draft (time
+      mean of the vertical fluid force against m g) and free in heave (time
+      mean draft against m/(rho B)), at three spacings, error against run time.
+  (b) Roll decay: input/roll_decay_2d.yaml (10 deg heel): period from zero
+      crossings against linear theory, damping ratio from the logarithmic
+      decrement, at two spacings.
+  (c) Wave maker: input/wave_tank_2d.yaml (piston, Biesel stroke) with the
+      paddle moved to x = 3.0 m, T = 1.0 s and 1.6 s: incident wave height
+      from the first harmonic at two gauges (Goda & Suzuki 1976) against the
+      target, and the reflection coefficient of the damping zone and of a
+      stair-like beach made of plain walls (same length, no damping zone).
+  (d) Naito & Sueyoshi Cases A-E (input/naito2002_case?.yaml): roll against
+      time for all cases, snapshots of Case B every 1.0 s.
+
+Runs are independent, so they are made N at a time (--jobs), each on
+--ranks ranks (on a 2-core machine 2 jobs x 1 rank has the best throughput).
+"""
+import argparse
+import concurrent.futures as cf
+import math
+import os
+import shlex
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mpslib as M  # noqa: E402
+
+import matplotlib  # noqa: E402
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+G = 9.81
+RHO = 1000.0
+REFDIR = os.path.join(M.ROOT, "tests", "data", "reference")
+
+BOX = "input/floating_box_2d.yaml"
+ROLL = "input/roll_decay_2d.yaml"
+WAVE = "input/wave_tank_2d.yaml"
+NAITO = "input/naito2002_case{}.yaml"
+CASES = "ABCDE"
+
+# wave tank: the scene's tank shortened to 3.2 m (paddle face at 3.0 m) to fit the time budget
+WAVE_H, WAVE_DEPTH = 0.04, 0.3
+X_PADDLE = 3.0
+GAUGES = [1.6, 1.9, 2.2, 2.5]          # x [m]; the pair used is GAUGE_PAIR
+GAUGE_PAIR = (1, 2)                     # 1.9 and 2.2: 1.1 and 0.8 m (3.7 h, 2.7 h) from the paddle
+ABSORBER_LEN = 1.41                     # damping zone 1.41 -> 0 (the scene's 1.4, on the lattice), or the beach
+# stair-like beach: five steps of equal length rising from 0.06 m to 0.33 m (above the 0.3 m water)
+STAIR_X = [1.41, 1.13, 0.85, 0.56, 0.28, 0.0]
+STAIR_Z = [0.06, 0.12, 0.18, 0.24, 0.33]
+
+
+def box_consts():
+    B, D, rb = 0.2, 0.1, 500.0
+    m = rb * B * D
+    d = m / (RHO * B)
+    GM = d / 2 + B * B / (12 * d) - D / 2
+    IG = m * (B * B + D * D) / 12
+    A44 = math.pi * RHO * (B / 2) ** 4 / 16
+    return dict(B=B, D=D, m=m, d=d, GM=GM, IG=IG, A44=A44,
+                T_dry=2 * math.pi * math.sqrt(IG / (m * G * GM)),
+                T_est=2 * math.pi * math.sqrt((IG + A44) / (m * G * GM)))
+
+
+def wavenumber(T, h):
+    w = 2 * math.pi / T
+    k = w * w / G
+    for _ in range(200):
+        k = w * w / (G * math.tanh(k * h))
+    return k
+
+
+def group_velocity(T, h):
+    k = wavenumber(T, h)
+    c = 2 * math.pi / T / k
+    return c * 0.5 * (1 + 2 * k * h / math.sinh(2 * k * h))
+
+
+# ---------------------------------------------------------------- run plan
+def plan(args):
+    """(key, scene, outdir, options) of every run, in priority order."""
+    q = args.quick
+    held_end = {0.02: 0.3, 0.01: 2.0, 0.005: 1.5, 0.0025: 1.0}
+    free_end = {0.02: 0.3, 0.01: 3.0, 0.005: 2.0, 0.0025: 1.0}
+
+    def held(sp):
+        return (f"held_{sp:g}", BOX, {"spacing": sp, "end_time": 0.3 if q else held_end[sp], "output_interval": 0.5,
+                                      "bodies_0_fix": "x,z,roll"})
+
+    def free(sp):
+        return (f"free_{sp:g}", BOX, {"spacing": sp, "end_time": 0.3 if q else free_end[sp], "output_interval": 0.5})
+
+    def roll(sp, end):
+        return (f"roll_{sp:g}", ROLL, {"spacing": sp, "end_time": 0.3 if q else end, "output_interval": 0.5})
+
+    def wave(T, ab):
+        return (f"wave_T{T:g}_{ab}", WAVE, wave_opts(0.01, T, ab, q))
+
+    def naito(c, sp):
+        o = {"spacing": sp, "end_time": 0.3 if q else args.naito_end, "output_interval": 0.1}
+        if sp > 0.0025:
+            o["bodies_0_shell"] = max(2, int(round(0.01 / sp)))  # keep the 1 cm shell where the lattice allows
+        return (f"naito_{c}" + ("" if sp == args.naito_spacing else f"_{sp:g}"), NAITO.format(c), o)
+
+    if q:
+        runs = [held(0.02), free(0.02), roll(0.02, 0.3), wave(1.0, "damping"), wave(1.0, "beach"),
+                naito("A", 0.01), naito("B", 0.01)]
+    else:   # priority order: what is needed first runs first
+        runs = [held(0.01), free(0.01), roll(0.01, 4.0), roll(0.02, 4.0), held(0.005), free(0.005),
+                wave(1.0, "damping"), wave(1.0, "beach")]
+        runs += [naito(c, args.naito_spacing) for c in CASES]
+        runs += [wave(1.6, "damping"), held(0.0025), wave(1.6, "beach")]
+        if args.fine:
+            runs += [naito("B", 0.005), free(0.0025), roll(0.005, 3.0)]
+    return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
+
+
+def wave_end(T):
+    """Simulated time: incident and absorber-reflected waves steady at the far gauge of the pair
+    (reflection taken at the absorber's front, x = 1.41 m), then three more periods."""
+    return round(wave_window(T)[0] + 3 * T + 0.05, 2)
+
+
+def wave_window(T):
+    cg = group_velocity(T, WAVE_DEPTH)
+    ramp = 2 * T
+    xg = min(GAUGES[i] for i in GAUGE_PAIR)
+    # the reflected wave's steady part reaches the gauge after paddle -> absorber front -> gauge
+    t0 = ramp + ((X_PADDLE - ABSORBER_LEN) + (xg - ABSORBER_LEN)) / cg + 0.5 * T
+    # incident-only window: steady incident at the far gauge, before the first reflection returns
+    xfar = min(GAUGES[i] for i in GAUGE_PAIR)
+    ti = ramp + (X_PADDLE - xfar) / cg + 0.5 * T
+    tr = ((X_PADDLE - ABSORBER_LEN) + (max(GAUGES[i] for i in GAUGE_PAIR) - ABSORBER_LEN)) / cg  # first reflected front
+    return t0, ti, tr
+
+
+def wave_opts(sp, T, absorber, quick):
+    o = {"spacing": sp, "end_time": 0.3 if quick else wave_end(T), "output_interval": 0.5,
+         "walls_0_max": f"{X_PADDLE + 0.2:g},0.5", "walls_1_min": f"{X_PADDLE:g},0",
+         "walls_1_max": f"{X_PADDLE + 0.04:g},0.5", "walls_1_period": T,
+         "fluid_0_max": f"{X_PADDLE:g},{WAVE_DEPTH:g}", "damping_0_from": ABSORBER_LEN}
+    for i, x in enumerate(GAUGES):
+        o[f"probes_{i}_at"] = x
+    if absorber == "beach":
+        # no damping zone (a negligible rate: the key must be positive), plain walls instead
+        o["damping_0_rate"] = 1e-9
+        v = [(0, 0), (STAIR_X[0], 0)]
+        for i, z in enumerate(STAIR_Z):
+            v += [(STAIR_X[i], z), (STAIR_X[i + 1], z)]
+        v = v[:-1] + [(0.0, STAIR_Z[-1])]
+        o["walls_2_type"] = "polygon"
+        o["walls_2_vertices"] = ",".join(f"{a:g},{b:g}" for a, b in v)
+        o["fluid_0_min"] = f"{STAIR_X[0]:g},0"
+        for i in range(len(STAIR_Z) - 1):
+            o[f"fluid_{i + 1}_min"] = f"{STAIR_X[i + 1]:g},{STAIR_Z[i]:g}"
+            o[f"fluid_{i + 1}_max"] = f"{STAIR_X[i]:g},{WAVE_DEPTH:g}"
+    return o
+
+
+def command_text(args, scene, out, opts):
+    """The command line M.run_mps writes to command.txt for this run."""
+    a = []
+    for k, v in opts.items():
+        a += [f"-{k}"] + ([] if v is None else [str(v)])
+    return shlex.join(M.mpiexec(args.ranks) + [M.MPSFLOAT, "-scene", scene, "-output_dir", out, "-overwrite",
+                                               "-quiet"] + a)
+
+
+def execute(args, runs):
+    results = {}
+
+    def one(r):
+        key, scene, out, opts = r
+        try:
+            return key, M.run_mps(scene, out, args.ranks, opts, reuse=True, logfile=out + ".log")
+        except Exception as e:  # keep going: the report says which run failed
+            M.log(f"run {key} failed: {e}")
+            return key, None
+
+    with cf.ThreadPoolExecutor(max_workers=args.jobs) as ex:
+        for key, s in ex.map(one, runs):
+            results[key] = s
+    return results
+
+
+# ---------------------------------------------------------------- analyses
+def window_mean(t, y, t0, t1=None):
+    sel = (t >= t0) & (t <= (t1 if t1 is not None else t[-1]))
+    return float(np.mean(y[sel])), float(np.std(y[sel])), int(sel.sum())
+
+
+def time_mean(t, y, t0):
+    """Time-weighted mean (steps have variable dt) over t >= t0."""
+    sel = t >= t0
+    tt, yy = t[sel], y[sel]
+    if tt.size < 2:
+        return float("nan")
+    return float(np.trapz(yy, tt) / (tt[-1] - tt[0]))
+
+
+def archimedes(args, runs, res):
+    c = box_consts()
+    W = c["m"] * G
+    rows = []
+    for key, scene, out, opts in runs:
+        if not (key.startswith("held_") or key.startswith("free_")) or not res.get(key):
+            continue
+        s = res[key]
+        ser = M.read_series(out)
+        t = ser["t"]
+        tend = t[-1]
+        t0 = 0.5 * tend   # settled window: the second half of the run
+        if key.startswith("held_"):
+            fz = time_mean(t, ser["box_fz"], t0)
+            val, ref = fz, W
+            err = (fz - W) / W
+        else:
+            z = time_mean(t, ser["box_z"], t0)
+            val = c["d"] - (z - 0.2)
+            ref = c["d"]
+            err = (val - ref) / ref
+        rows.append(dict(key=key, kind=key.split("_")[0], sp=float(opts["spacing"]), val=val, ref=ref, err=err,
+                         t0=t0, tend=tend, wall=s["wall_time_s"], n=s["particles"], steps=s["steps"],
+                         status=s["status"], s=s, t=t,
+                         y=ser["box_fz"] if key.startswith("held_") else c["d"] - (ser["box_z"] - 0.2)))
+    return rows
+
+
+def zero_crossings(t, y):
+    s = np.sign(y)
+    idx = np.where((s[:-1] != 0) & (s[:-1] != s[1:]))[0]
+    return np.array([t[i] - y[i] * (t[i + 1] - t[i]) / (y[i + 1] - y[i]) for i in idx])
+
+
+def roll_analysis(out):
+    ser = M.read_series(out)
+    t, th = ser["t"], ser["box_roll"]
+    zc = zero_crossings(t, th)
+    res = {"t": t, "th": th, "zc": zc}
+    if zc.size >= 3:
+        halves = np.diff(zc)
+        res["T"] = float(2 * np.mean(halves))
+        res["T_first"] = float(2 * halves[0]) if halves.size else float("nan")
+    else:
+        res["T"] = float("nan")
+    # extremes: the initial heel, then the largest |theta| between successive crossings
+    amps, tp = [abs(th[0])], [t[0]]
+    for a, b in zip(zc[:-1], zc[1:]):
+        sel = (t > a) & (t < b)
+        if sel.any():
+            i = np.argmax(np.abs(th[sel]))
+            amps.append(abs(th[sel][i]))
+            tp.append(t[sel][i])
+    amps = np.array(amps)
+    res["amps"], res["tp"] = amps, np.array(tp)
+    if amps.size >= 3:
+        dh = np.log(amps[:-1] / amps[1:])          # half-cycle decrements
+        dh = dh[np.isfinite(dh)]
+        res["delta_half"] = dh
+        d = float(np.mean(dh[:4])) if dh.size else float("nan")   # first two cycles
+        res["zeta"] = d / math.sqrt(math.pi ** 2 + d * d)
+        res["delta_full"] = 2 * d
+    else:
+        res["zeta"] = res["delta_full"] = float("nan")
+    res["mean_after"] = float(np.mean(th[t > 0.5 * t[-1]]))
+    return res
+
+
+def first_harmonic(t, eta, T, t0, t1):
+    """Complex amplitude Z of eta = Re(Z exp(i w t)) over whole periods in [t0, t1]."""
+    n = int(math.floor((t1 - t0) / T + 1e-9))
+    if n < 1:
+        return complex("nan"), 0
+    tt = np.linspace(t0, t0 + n * T, 64 * n, endpoint=False)
+    e = np.interp(tt, t, eta)
+    e = e - e.mean()
+    w = 2 * math.pi / T
+    return complex(2 * np.mean(e * np.exp(-1j * w * tt))), n
+
+
+def goda_suzuki(Z1, Z2, x1, x2, k):
+    """Incident (travelling to -x, from the paddle at the right) and reflected amplitudes
+    from two gauges: eta = Re[(A_I e^{+ikx} + A_R e^{-ikx}) e^{iwt}]."""
+    A = np.array([[np.exp(1j * k * x1), np.exp(-1j * k * x1)], [np.exp(1j * k * x2), np.exp(-1j * k * x2)]])
+    aI, aR = np.linalg.solve(A, np.array([Z1, Z2]))
+    return abs(aI), abs(aR)
+
+
+def wave_analysis(out, T):
+    ser = M.read_series(out)
+    t = ser["t"]
+    k = wavenumber(T, WAVE_DEPTH)
+    t0, ti, tr = wave_window(T)
+    i1, i2 = GAUGE_PAIR
+    x1, x2 = GAUGES[i1], GAUGES[i2]
+    names = [f"g{i + 1}_eta" for i in range(len(GAUGES))]
+    e1, e2 = ser[names[i1]] - WAVE_DEPTH, ser[names[i2]] - WAVE_DEPTH
+    Z1, n = first_harmonic(t, e1, T, t0, t[-1])
+    Z2, _ = first_harmonic(t, e2, T, t0, t[-1])
+    aI, aR = goda_suzuki(Z1, Z2, x1, x2, k)
+    # incident-only window (before the first reflected front reaches the pair)
+    Zi1, ni = first_harmonic(t, e1, T, ti, tr)
+    Zi2, _ = first_harmonic(t, e2, T, ti, tr)
+    return dict(t=t, eta=[ser[nm] - WAVE_DEPTH for nm in names], k=k, kh=k * WAVE_DEPTH, dx=x2 - x1,
+                kdx=k * (x2 - x1), t0=t0, t1=t0 + n * T, n=n, HI=2 * aI, HR=2 * aR, KR=aR / aI if aI > 0 else np.nan,
+                H1=2 * abs(Z1), H2=2 * abs(Z2), ti=ti, tr=tr, ni=ni,
+                Hi1=2 * abs(Zi1) if ni else np.nan, Hi2=2 * abs(Zi2) if ni else np.nan)
+
+
+# ---------------------------------------------------------------- report
+def img(name):
+    return os.path.join(M.ROOT, "docs", "img", f"bodies_{name}.png")
+
+
+def report(args, runs, res):
+    c = box_consts()
+    mach = M.machine()
+    L = []
+    A = L.append
+    summaries = [s for s in res.values() if s]
+    A("# Floating bodies, wave maker and absorbers: validation\n")
+    A("Written by `scripts/validate_bodies` (`scripts/validate_bodies.py`); every number below comes from the "
+      "runs listed in the last section, made by that script. Re-running it reuses a run only when the same "
+      "command line already finished in the work directory.\n")
+    A(f"Machine: {mach['cpu']}, {mach['nproc']} cores; {mach['mpi']}; date {mach['date']}; "
+      f"repository revision `{mach['git']}`. {M.revisions_note(summaries)} "
+      f"Runs: {args.jobs} at a time, {args.ranks} MPI rank(s) each (on 2 cores this gives more throughput than "
+      "one 2-rank run); the wall times are those of `summary.json` and include the slowdown of sharing the "
+      "machine with the other run (and, for the first runs, with a benchmark another process was running).\n")
+
+    # (a)
+    A("## (a) Archimedes: the floating box at its analytic draft\n")
+    A(f"`{BOX}`: box B = {c['B']} m, D = {c['D']} m, density 500 kg/m³, m = {c['m']:g} kg/m, "
+      f"weight m g = {c['m'] * G:.3f} N/m, analytic draft d = m/(ρ B) = {c['d']:g} m, water 0.2 m deep. "
+      "*Held*: `-bodies_0_fix x,z,roll`, the time-mean of the vertical fluid force `box_fz` over the second "
+      "half of the run against m g. *Free in heave* (the scene's default, x and roll fixed): time-mean draft "
+      "d = 0.05 − (z̄ − 0.2) over the second half against 0.05 m. The issue's target is 1 %.\n")
+    rows = archimedes(args, runs, res)
+    tab = []
+    for r in rows:
+        tab.append([r["kind"], f"{r['sp']:g}", r["n"], f"{r['tend']:g}", f"[{r['t0']:.2f}, {r['tend']:.2f}]",
+                    f"{r['val']:.4f}", f"{r['ref']:.4f}", f"{100 * r['err']:+.2f} %",
+                    "yes" if abs(r["err"]) <= 0.01 else "no", f"{r['wall']:.0f}", r["status"]])
+    A(M.md_table(["case", "l0 [m]", "particles", "t_end [s]", "mean over [s]", "measured", "reference",
+                  "error", "≤ 1 %", "wall [s]", "status"], tab) + "\n")
+    A("Measured: N/m (held, time-mean `box_fz`) or m (free, mean draft). The force on a held box is noisy from "
+      "step to step (the pressure of the surface particles); only its time mean is meaningful.\n")
+    if rows:
+        fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+        for kind, mk in (("held", "o-"), ("free", "s-")):
+            rr = sorted([r for r in rows if r["kind"] == kind], key=lambda r: r["wall"])
+            if rr:
+                ax[0].loglog([r["wall"] for r in rr], [max(abs(r["err"]), 1e-5) * 100 for r in rr], mk,
+                             label={"held": "held: force", "free": "free heave: draft"}[kind])
+                for r in rr:
+                    ax[0].annotate(f"l0={r['sp']:g}", (r["wall"], max(abs(r["err"]), 1e-5) * 100), fontsize=8)
+        ax[0].axhline(1.0, color="k", ls="--", lw=0.8, label="target 1 %")
+        ax[0].set_xlabel("wall time [s]")
+        ax[0].set_ylabel("|error| [%]")
+        ax[0].legend()
+        ax[0].set_title("Archimedes: error against run time")
+        for r in rows:
+            if r["kind"] == "held":
+                ax[1].plot(r["t"], r["y"] / (c["m"] * G), lw=0.5, label=f"held l0={r['sp']:g}")
+        ax[1].axhline(1.0, color="k", lw=0.8)
+        ax[1].set_ylim(0, 2)
+        ax[1].set_xlabel("t [s]")
+        ax[1].set_ylabel("box_fz / (m g)")
+        ax[1].legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(img("archimedes"), dpi=110)
+        plt.close(fig)
+        A("![Archimedes](img/bodies_archimedes.png)\n")
+
+    # (b)
+    A("## (b) Roll decay\n")
+    A(f"`{ROLL}`: the same box released at 10° heel. Linear theory (formulas of "
+      "`tests/data/reference/floating_box_hydrostatics.csv`): "
+      f"GM = d/2 + B²/(12 d) − D/2 = {c['GM']:.4f} m, I_G = m (B² + D²)/12 = {c['IG']:.4f} kg m²/m, "
+      f"dry period 2π √(I_G/(m g GM)) = {c['T_dry']:.3f} s. Estimate with added inertia: that of a flat plate of "
+      f"breadth B rotating on a half-space, π ρ (B/2)⁴/16 = {c['A44']:.4f} kg m²/m, gives "
+      f"{c['T_est']:.3f} s (a rough estimate: the box's draft and the free surface change the added inertia; "
+      "a flat plate is the textbook deep-water limit). Period: twice the mean spacing of the zero crossings of "
+      "`box_roll`; damping ratio ζ = δ/√(π² + δ²) from the mean half-cycle decrement δ = ln(|θ_n|/|θ_n+1|) of "
+      "the first four successive extremes.\n")
+    tab, rr = [], []
+    for key, scene, out, opts in runs:
+        if key.startswith("roll_") and res.get(key):
+            a = roll_analysis(out)
+            rr.append((key, opts, a))
+            s = res[key]
+            tab.append([f"{float(opts['spacing']):g}", s["particles"], f"{a['t'][-1]:g}", len(a["zc"]),
+                        M.fmt(a["T"], ".3f"), f"{100 * (a['T'] / c['T_est'] - 1):+.1f} %",
+                        f"{100 * (a['T'] / c['T_dry'] - 1):+.1f} %",
+                        " ".join(f"{x:.2f}" for x in a["amps"][:6]), M.fmt(a["zeta"], ".3f"),
+                        f"{s['wall_time_s']:.0f}", s["status"]])
+    A(M.md_table(["l0 [m]", "particles", "t_end [s]", "zero crossings", "T [s]", "vs estimate",
+                  "vs dry", "|extremes| [deg]", "ζ", "wall [s]", "status"], tab) + "\n")
+    if rr:
+        fig, ax = plt.subplots(figsize=(8, 3.5))
+        for key, opts, a in rr:
+            ax.plot(a["t"], a["th"], lw=1, label=f"l0={float(opts['spacing']):g}, T={a['T']:.3f} s")
+        tt = np.linspace(0, max(a["t"][-1] for _, _, a in rr), 400)
+        ax.plot(tt, 10 * np.cos(2 * math.pi * tt / c["T_est"]), "k--", lw=0.7,
+                label=f"undamped, estimate {c['T_est']:.3f} s")
+        ax.set_xlabel("t [s]")
+        ax.set_ylabel("roll [deg]")
+        ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(img("roll_decay"), dpi=110)
+        plt.close(fig)
+        A("![roll decay](img/bodies_roll_decay.png)\n")
+
+    # (c)
+    A("## (c) Wave maker and absorbers\n")
+    i1, i2 = GAUGE_PAIR
+    A(f"`{WAVE}` with overrides: the tank shortened to 3.2 m (paddle face at x = {X_PADDLE} m, fluid 0–{X_PADDLE} m, "
+      f"depth h = {WAVE_DEPTH} m), piston driven for H = {WAVE_H} m through Biesel's transfer function (ramp two "
+      f"periods), gauges at x = {', '.join(f'{x:g}' for x in GAUGES)} m. Absorber over 0–{ABSORBER_LEN} m: either "
+      "the scene's damping zone (rate 10 1/s) or, with the damping rate set to 1e-9 1/s, a stair-like beach "
+      f"of plain geometry (a polygon wall, five steps of {STAIR_X[0] - STAIR_X[1]:.3f} m rising "
+      f"{', '.join(f'{z:g}' for z in STAIR_Z)} m, the last above the water). "
+      f"Incident and reflected first-harmonic amplitudes from the gauges at x = {GAUGES[i1]:g} and {GAUGES[i2]:g} m "
+      "(Goda & Suzuki 1976; the first-harmonic complex amplitude of each gauge from a Fourier sum over whole "
+      "periods, k from linear dispersion at the nominal T). Window: from the time the wave reflected at the "
+      "absorber's front (x = 1.41 m) is steady at the gauges (ramp + travel at the linear group velocity + T/2) "
+      "to the end of the run; the wave re-reflected by the paddle is then also present (a second-order effect "
+      "in K_R). In this short tank no window holds the steady incident wave alone: the front of the "
+      "reflected wave is back at the gauges before the incident wave is steady there.\n")
+    tab, wv = [], []
+    for key, scene, out, opts in runs:
+        if key.startswith("wave_") and res.get(key):
+            T = float(opts["walls_1_period"])
+            a = wave_analysis(out, T)
+            wv.append((key, T, a))
+            s = res[key]
+            tab.append([key.split("_")[2], f"{T:g}", f"{a['kh']:.3f}", f"{a['k']:.3f}", f"{a['dx']:g}",
+                        f"{a['kdx']:.2f}", f"{float(opts['spacing']):g}", s["particles"],
+                        f"[{a['t0']:.2f}, {a['t1']:.2f}] ({a['n']} T)", f"{a['HI']:.4f}",
+                        f"{100 * (a['HI'] / WAVE_H - 1):+.1f} %", f"{a['KR']:.3f}",
+                        f"{s['wall_time_s']:.0f}", s["status"]])
+    A(M.md_table(["absorber", "T [s]", "kh", "k [1/m]", "gauge spacing [m]", "kΔx", "l0 [m]", "particles",
+                  "window [s]", "H_I [m]", "vs target", "K_R",
+                  "wall [s]", "status"], tab) + "\n")
+    A(f"Target H = {WAVE_H} m; the goal is within 10 %.\n")
+    if wv:
+        fig, axs = plt.subplots(len(wv), 1, figsize=(10, 2.3 * len(wv)), sharex=False)
+        axs = np.atleast_1d(axs)
+        for ax, (key, T, a) in zip(axs, wv):
+            for j in GAUGE_PAIR:
+                ax.plot(a["t"], a["eta"][j], lw=0.7, label=f"x={GAUGES[j]:g}")
+            ax.axvspan(a["t0"], a["t1"], color="0.9")
+            ax.axhline(WAVE_H / 2, color="k", lw=0.5, ls="--")
+            ax.axhline(-WAVE_H / 2, color="k", lw=0.5, ls="--")
+            ax.set_ylabel("η [m]")
+            ax.set_title(f"{key}: H_I = {a['HI']:.4f} m, K_R = {a['KR']:.3f}", fontsize=9)
+            ax.legend(fontsize=7, loc="upper left")
+        axs[-1].set_xlabel("t [s]")
+        fig.tight_layout()
+        fig.savefig(img("waves"), dpi=110)
+        plt.close(fig)
+        A("![waves](img/bodies_waves.png)\n")
+
+    # (d)
+    naito_section(args, runs, res, A)
+
+    A("## Runs\n")
+    tab = []
+    for key, scene, out, opts in runs:
+        s = res.get(key)
+        if s:
+            tab.append([key, f"`{scene}`", s["particles"], s["steps"], f"{s['sim_time']:g}", s["ranks"],
+                        f"{s['wall_time_s']:.0f}", f"{s['us_per_particle_step']:.1f}", s["status"],
+                        s.get("git_revision", "?")])
+        else:
+            tab.append([key, f"`{scene}`", "—", "—", "—", "—", "—", "—", "not run / failed", "—"])
+    A(M.md_table(["run", "scene", "particles", "steps", "t_end [s]", "ranks", "wall [s]", "µs/particle-step",
+                  "status", "revision"], tab) + "\n")
+    A("Command lines: `command.txt` in each run directory under `" + os.path.relpath(args.workdir, M.ROOT) +
+      "/` (the options are those in the plan of `scripts/validate_bodies.py`).\n")
+    path = os.path.join(M.ROOT, "docs", "bodies.md")
+    extra = os.path.join(M.ROOT, "docs", "bodies_notes.md")
+    with open(path, "w") as f:
+        f.write("\n".join(L))
+        if os.path.exists(extra):
+            with open(extra) as g:
+                f.write("\n" + g.read())
+    M.log(f"wrote {path}")
+
+
+def naito_section(args, runs, res, A):
+    A("## (d) Naito & Sueyoshi (2002), Cases A–E (reconstruction)\n")
+    A("Scenes `input/naito2002_caseA.yaml` … `caseE.yaml`; what the paper gives and what was chosen is in "
+      "[naito2002_reconstruction.md](naito2002_reconstruction.md). The scenes are written for l0 = 2.5 mm "
+      "(the paper's resolution); the runs here used the spacing and end time in the table (the time budget of "
+      "this machine did not allow l0 = 2.5 mm: about 30k particles for 10 s is hours on 2 cores).\n")
+    tab, cs, fine = [], [], []
+    for key, scene, out, opts in runs:
+        if key.startswith("naito_") and res.get(key):
+            s = res[key]
+            ser = M.read_series(out)
+            t, th = ser["t"], ser["hull_roll"]
+            case = key.split("_")[1]
+            if key == f"naito_{case}":          # the Fig. 3 set: all cases at the same spacing
+                cs.append((case, t, th, out, opts))
+            else:
+                fine.append((case, t, th, out, opts))
+            late = t > 0.5 * t[-1]
+            tab.append([case, f"{float(opts['spacing']):g}", opts.get("bodies_0_shell", 4), s["particles"],
+                        f"{t[-1]:g}", f"{np.max(np.abs(th)):.1f}", f"{np.mean(th[late]):+.1f}",
+                        f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}", f"{s['wall_time_s']:.0f}", s["status"]])
+    A(M.md_table(["case", "l0 [m]", "shell layers", "particles", "t_end [s]", "max |roll| [deg]",
+                  "mean roll, 2nd half [deg]", "half range, 2nd half [deg]", "wall [s]", "status"], tab) + "\n")
+    if cs:
+        fig, axs = plt.subplots(len(cs), 1, figsize=(8, 1.7 * len(cs)), sharex=True)
+        axs = np.atleast_1d(axs)
+        for ax, (c, t, th, out, opts) in zip(axs, cs):
+            ax.plot(t, th, "k", lw=0.9)
+            ax.axhline(0, color="0.6", lw=0.5)
+            ax.set_ylabel(f"Case {c}\nroll [deg]")
+        axs[-1].set_xlabel("t [s]")
+        fig.suptitle("Roll of the hull in regular waves (cf. Naito & Sueyoshi Fig. 3)", fontsize=10)
+        fig.tight_layout()
+        fig.savefig(img("naito_fig3"), dpi=110)
+        plt.close(fig)
+        A("![Fig. 3](img/bodies_naito_fig3.png)\n")
+    b = [x for x in fine if x[0] == "B"] + [x for x in cs if x[0] == "B"]   # the finest Case B run
+    if b:
+        c, t, th, out, opts = b[0]
+        snaps = M.snapshots(out)
+        times = np.arange(0.0, t[-1] + 1e-9, 1.0)
+        pick = []
+        for tt in times:
+            best = None
+            for p in snaps:
+                d = M.read_snapshot(p, ("position", "pressure", "kind"))
+                if abs(d["time"] - tt) < 1e-6:
+                    best = d
+                    break
+            if best is not None:
+                pick.append(best)
+        if pick:
+            n = len(pick)
+            cols = 2
+            rows_ = (n + cols - 1) // cols
+            fig, axs = plt.subplots(rows_, cols, figsize=(11, 1.9 * rows_ + 0.6), squeeze=False)
+            pmax = max(float(np.percentile(d["pressure"][d["kind"] == 0], 99.5)) for d in pick)
+            for i, d in enumerate(pick):
+                ax = axs[i // cols][i % cols]
+                x = d["position"]
+                sp = float(opts["spacing"])
+                sz = (sp / 0.005) ** 2 * 1.2
+                fl = d["kind"] == 0
+                sc = ax.scatter(x[fl, 0], x[fl, 1], c=d["pressure"][fl], s=sz, cmap="jet", vmin=0, vmax=pmax,
+                                linewidths=0)
+                ax.scatter(x[~fl, 0], x[~fl, 1], c="0.35", s=sz, linewidths=0)
+                ax.set_aspect("equal")
+                ax.set_xlim(-0.04, 1.1)
+                ax.set_ylim(-0.04, 0.36)
+                ax.set_title(f"t = {d['time']:.1f} s", fontsize=8)
+                ax.tick_params(labelsize=6)
+            for j in range(n, rows_ * cols):
+                axs[j // cols][j % cols].axis("off")
+            fig.colorbar(sc, ax=axs.ravel().tolist(), shrink=0.6, label="pressure [Pa]")
+            fig.suptitle("Case B (damaged hull), every 1.0 s, fluid coloured by pressure (cf. Fig. 4)", fontsize=10)
+            fig.savefig(img("naito_fig4"), dpi=110)
+            plt.close(fig)
+            A(f"![Fig. 4](img/bodies_naito_fig4.png)\n\nFig. 4-like snapshots from the Case B run at l0 = "
+              f"{float(opts['spacing']):g} m.\n")
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--workdir", default=os.path.join(M.ROOT, "out", "validate_bodies"))
+    ap.add_argument("--ranks", type=int, default=1, help="MPI ranks per run (default 1)")
+    ap.add_argument("--jobs", type=int, default=2, help="runs at a time (default 2)")
+    ap.add_argument("--quick", action="store_true", help="tiny runs to test the script (not a validation)")
+    ap.add_argument("--only", default="", help="comma list of run-name prefixes to run (held,free,roll,wave,naito)")
+    ap.add_argument("--report-only", action="store_true", help="only analyse the runs already in the work directory")
+    ap.add_argument("--naito-spacing", type=float, default=0.01)
+    ap.add_argument("--naito-end", type=float, default=8.0)
+    ap.add_argument("--fine", action="store_true", help="also Case B at l0 = 0.005, the free box at 0.0025 and the roll decay at 0.005")
+    args = ap.parse_args()
+    if args.quick and args.workdir == os.path.join(M.ROOT, "out", "validate_bodies"):
+        args.workdir += "_quick"
+    os.makedirs(os.path.join(M.ROOT, "docs", "img"), exist_ok=True)
+    runs = plan(args)
+    if args.only:
+        pre = tuple(args.only.split(","))
+        todo = [r for r in runs if r[0].startswith(pre)]
+    else:
+        todo = runs
+    res = {}
+    if not args.report_only:
+        res.update(execute(args, todo))
+    for key, scene, out, opts in runs:   # every finished run in the work directory goes into the report
+        if key not in res and os.path.exists(os.path.join(out, "summary.json")):
+            stamp = os.path.join(out, "command.txt")
+            if os.path.exists(stamp) and open(stamp).read().strip() == command_text(args, scene, out, opts):
+                res[key] = M.read_summary(out)
+    report(args, runs, res)
+
+
+if __name__ == "__main__":
+    main()
