@@ -17,7 +17,9 @@ typedef struct {
 
 /* Checks that DIR can be written and holds no earlier run (unless
  * overwrite), creates it, records the options. Collective. */
-PetscErrorCode MpsOutputCreate(MPI_Comm, const char dir[], PetscBool overwrite, MpsOutput *);
+PetscErrorCode MpsOutputCreate(MPI_Comm, const char dir[], PetscBool overwrite, PetscBool resume, MpsOutput *);
+/* Restart: keeps the rows of series.csv up to time t, then appends. */
+PetscErrorCode MpsOutputSeriesResume(MpsOutput *, PetscReal t);
 PetscErrorCode MpsOutputSeriesHeader(MpsOutput *, const MpsScene *);
 PetscErrorCode MpsOutputSeriesRow(MpsOutput *, PetscReal t, PetscReal dt, PetscInt its, PetscReal rnorm, PetscInt64 np, PetscInt nvalue, const PetscReal value[]);
 PetscErrorCode MpsOutputSnapshot(MpsOutput *, const MpsScene *, const MpsParticles *, PetscReal t);

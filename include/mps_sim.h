@@ -25,7 +25,11 @@ typedef struct {
   PetscInt            *count;   /* neighbour counts of owned particles */
   PetscReal           *scratch; /* 3 per owned particle */
   PetscInt             scratch_cap;
-  PetscReal            t, dt;
+  PetscReal            t, dt, t_out, t_ckpt; /* next output and checkpoint times */
+  PetscReal            ckpt_every;
+  PetscInt             ckpt_keep, nckpt;
+  char                 ckpt_path[8][PETSC_MAX_PATH_LEN + 64];
+  PetscBool            restarted, same_partition;
   PetscInt             step, nrebalance;
   PetscInt64           nglobal0, pstep, total_its;
   double               setup_time, rss0;
@@ -34,6 +38,9 @@ typedef struct {
   char                 command[4096]; /* the command line, for the run log */
 } MpsSim;
 
-PetscErrorCode MpsSimCreate(MPI_Comm, const char scene_file[], const char outdir[], PetscBool overwrite, MpsSim *);
+/* restart: a checkpoint file to continue from, or NULL. */
+PetscErrorCode MpsSimCreate(MPI_Comm, const char scene_file[], const char outdir[], PetscBool overwrite, const char restart[], MpsSim *);
+/* SIGTERM/SIGINT: finish the step, checkpoint, stop; a second signal exits at once. */
+PetscErrorCode MpsSimInstallSignals(void);
 PetscErrorCode MpsSimRun(MpsSim *);
 PetscErrorCode MpsSimDestroy(MpsSim *);

@@ -5,8 +5,8 @@
 
 static PetscErrorCode Run(int argc, char **argv, int *status)
 {
-  char      scene[PETSC_MAX_PATH_LEN] = "", outdir[PETSC_MAX_PATH_LEN] = "";
-  PetscBool set, help, overwrite;
+  char      scene[PETSC_MAX_PATH_LEN] = "", outdir[PETSC_MAX_PATH_LEN] = "", restart[PETSC_MAX_PATH_LEN] = "";
+  PetscBool set, help, overwrite, has_restart;
   MpsSim    sim;
   double    t0 = MPI_Wtime();
   struct rusage u;
@@ -23,8 +23,10 @@ static PetscErrorCode Run(int argc, char **argv, int *status)
   PetscCall(PetscOptionsGetString(NULL, NULL, "-output_dir", outdir, sizeof(outdir), &set));
   PetscCheck(set && outdir[0], PETSC_COMM_SELF, PETSC_ERR_USER, "missing option -output_dir DIR (see -help)");
   PetscCall(PetscOptionsHasName(NULL, NULL, "-overwrite", &overwrite));
+  PetscCall(PetscOptionsGetString(NULL, NULL, "-restart", restart, sizeof(restart), &has_restart));
+  PetscCall(MpsSimInstallSignals());
   PetscCall(MpsLogRegister());
-  PetscCall(MpsSimCreate(PETSC_COMM_WORLD, scene, outdir, overwrite, &sim));
+  PetscCall(MpsSimCreate(PETSC_COMM_WORLD, scene, outdir, overwrite, has_restart ? restart : NULL, &sim));
   sim.setup_time = MPI_Wtime() - t0;
   for (int i = 0; i < argc; i++) { /* JSON-safe: quotes and backslashes dropped */
     size_t n = strlen(sim.command);
@@ -35,7 +37,7 @@ static PetscErrorCode Run(int argc, char **argv, int *status)
   }
   sim.rss0       = 1024.0 * (double)u.ru_maxrss;
   PetscCall(MpsSimRun(&sim));
-  *status = strcmp(sim.status, "ok") ? 2 : 0;
+  *status = !strcmp(sim.status, "ok") ? 0 : !strcmp(sim.status, "interrupted") ? 3 : 2;
   PetscCall(MpsSimDestroy(&sim));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

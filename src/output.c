@@ -1,15 +1,9 @@
 #include <errno.h>
 #include <sys/stat.h>
 #include <unistd.h>
-#include <hdf5.h>
+#include "mps_h5.h"
 #include <petscviewer.h>
 #include "mps_output.h"
-
-/* HDF5 calls return a negative value on failure. */
-#define MpsH5Call(call) \
-  do { \
-    if ((call) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call failed: %s", #call); \
-  } while (0)
 
 static const char *earlier[] = {"summary.json", "series.csv", "particles.xmf", "options.txt"};
 
@@ -30,10 +24,15 @@ static int MkdirP(const char *dir)
 }
 
 /* Rank 0 prepares the directory; every rank learns the verdict. */
-static void Prepare(const char *dir, PetscBool overwrite, char *msg, size_t len)
+static void Prepare(const char *dir, PetscBool overwrite, PetscBool resume, char *msg, size_t len)
 {
   char path[PETSC_MAX_PATH_LEN + 64];
   msg[0] = 0;
+  if (resume) { /* a restart continues the run that is there */
+    snprintf(path, sizeof(path), "%s/series.csv", dir);
+    if (access(path, W_OK)) snprintf(msg, len, "cannot restart into '%s': no writable series.csv of the earlier run there", dir);
+    return;
+  }
   for (size_t i = 0; i < sizeof(earlier) / sizeof(earlier[0]); i++) {
     snprintf(path, sizeof(path), "%s/%s", dir, earlier[i]);
     if (access(path, F_OK) == 0 && !overwrite) {
@@ -66,7 +65,7 @@ static void Prepare(const char *dir, PetscBool overwrite, char *msg, size_t len)
   }
 }
 
-PetscErrorCode MpsOutputCreate(MPI_Comm comm, const char dir[], PetscBool overwrite, MpsOutput *o)
+PetscErrorCode MpsOutputCreate(MPI_Comm comm, const char dir[], PetscBool overwrite, PetscBool resume, MpsOutput *o)
 {
   PetscMPIInt rank;
   char        msg[PETSC_MAX_PATH_LEN + 256], path[PETSC_MAX_PATH_LEN + 32];
@@ -77,10 +76,10 @@ PetscErrorCode MpsOutputCreate(MPI_Comm comm, const char dir[], PetscBool overwr
   o->comm = comm;
   PetscCall(PetscStrncpy(o->dir, dir, sizeof(o->dir)));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  if (rank == 0) Prepare(dir, overwrite, msg, sizeof(msg));
+  if (rank == 0) Prepare(dir, overwrite, resume, msg, sizeof(msg));
   PetscCallMPI(MPI_Bcast(msg, sizeof(msg), MPI_CHAR, 0, comm));
   PetscCheck(!msg[0], PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "%s", msg);
-  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/options.txt", dir));
+  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/%s", dir, resume ? "options_restart.txt" : "options.txt"));
   PetscCall(PetscViewerASCIIOpen(comm, path, &v));
   PetscCall(PetscOptionsView(NULL, v));
   PetscCall(PetscViewerDestroy(&v));
@@ -111,6 +110,33 @@ PetscErrorCode MpsOutputSeriesHeader(MpsOutput *o, const MpsScene *sc)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+PetscErrorCode MpsOutputSeriesResume(MpsOutput *o, PetscReal t)
+{
+  PetscMPIInt rank;
+  char        path[PETSC_MAX_PATH_LEN + 32], tmp[PETSC_MAX_PATH_LEN + 40], *line = NULL;
+  size_t      cap = 0;
+  FILE       *in, *out;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_rank(o->comm, &rank));
+  if (rank) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/series.csv", o->dir));
+  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
+  in = fopen(path, "r");
+  PetscCheck(in, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot read '%s': %s", path, strerror(errno));
+  out = fopen(tmp, "w");
+  PetscCheck(out, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write '%s': %s", tmp, strerror(errno));
+  for (int first = 1; getline(&line, &cap, in) > 0; first = 0) /* rows written after the checkpoint go */
+    if (first || strtod(line, NULL) <= t * (1 + 1e-12)) fputs(line, out);
+  free(line);
+  fclose(in);
+  fclose(out);
+  PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename '%s': %s", tmp, strerror(errno));
+  o->series = fopen(path, "a");
+  PetscCheck(o->series, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot append to '%s': %s", path, strerror(errno));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode MpsOutputSeriesRow(MpsOutput *o, PetscReal t, PetscReal dt, PetscInt its, PetscReal rnorm, PetscInt64 np, PetscInt nv, const PetscReal v[])
 {
   PetscFunctionBegin;
@@ -118,31 +144,6 @@ PetscErrorCode MpsOutputSeriesRow(MpsOutput *o, PetscReal t, PetscReal dt, Petsc
   fprintf(o->series, "%.10g,%.6g,%" PetscInt_FMT ",%.6g,%" PetscInt64_FMT, (double)t, (double)dt, its, (double)rnorm, np);
   for (PetscInt q = 0; q < nv; q++) fprintf(o->series, ",%.8g", (double)v[q]);
   fprintf(o->series, "\n");
-  PetscFunctionReturn(PETSC_SUCCESS);
-}
-
-static PetscErrorCode WriteDataset(hid_t file, const char *name, hid_t type, hsize_t nglob, hsize_t off, hsize_t nloc, hsize_t ncomp, const void *data)
-{
-  hsize_t gdims[2] = {nglob, ncomp}, ldims[2] = {nloc, ncomp}, start[2] = {off, 0};
-  hid_t   fs, ms, ds, dx;
-
-  PetscFunctionBegin;
-  const int rank = ncomp > 1 ? 2 : 1;
-  MpsH5Call(fs = H5Screate_simple(rank, gdims, NULL));
-  MpsH5Call(ms = H5Screate_simple(rank, ldims, NULL));
-  MpsH5Call(ds = H5Dcreate2(file, name, type, fs, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
-  if (nloc) MpsH5Call(H5Sselect_hyperslab(fs, H5S_SELECT_SET, start, NULL, ldims, NULL));
-  else {
-    MpsH5Call(H5Sselect_none(fs));
-    MpsH5Call(H5Sselect_none(ms));
-  }
-  MpsH5Call(dx = H5Pcreate(H5P_DATASET_XFER));
-  MpsH5Call(H5Pset_dxpl_mpio(dx, H5FD_MPIO_COLLECTIVE));
-  MpsH5Call(H5Dwrite(ds, type, ms, fs, dx, data));
-  MpsH5Call(H5Pclose(dx));
-  MpsH5Call(H5Dclose(ds));
-  MpsH5Call(H5Sclose(ms));
-  MpsH5Call(H5Sclose(fs));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -181,7 +182,7 @@ PetscErrorCode MpsOutputSnapshot(MpsOutput *o, const MpsScene *sc, const MpsPart
   PetscMPIInt rank;
   PetscInt64  nloc = P->nown, off = 0, nglob = 0;
   char        path[PETSC_MAX_PATH_LEN + 32], tmp[PETSC_MAX_PATH_LEN + 40];
-  hid_t       fapl, file, as, at;
+  hid_t       file;
   int        *rk;
 
   PetscFunctionBegin;
@@ -192,28 +193,20 @@ PetscErrorCode MpsOutputSnapshot(MpsOutput *o, const MpsScene *sc, const MpsPart
   PetscCall(MPIU_Allreduce(&nloc, &nglob, 1, MPIU_INT64, MPI_SUM, o->comm));
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/snap_%05d.h5", o->dir, (int)o->nsnap));
   PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
-  MpsH5Call(fapl = H5Pcreate(H5P_FILE_ACCESS));
-  MpsH5Call(H5Pset_fapl_mpio(fapl, o->comm, MPI_INFO_NULL));
-  file = H5Fcreate(tmp, H5F_ACC_TRUNC, H5P_DEFAULT, fapl);
-  PetscCheck(file >= 0, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot create snapshot '%s'", tmp);
-  MpsH5Call(H5Pclose(fapl));
+  PetscCall(MpsH5Create(o->comm, tmp, &file));
   PetscCall(PetscMalloc1(nloc + 1, &rk));
   for (PetscInt64 i = 0; i < nloc; i++) rk[i] = rank;
-  PetscCall(WriteDataset(file, "position", H5T_NATIVE_DOUBLE, nglob, off, nloc, 3, P->x));
-  PetscCall(WriteDataset(file, "velocity", H5T_NATIVE_DOUBLE, nglob, off, nloc, 3, P->v));
-  PetscCall(WriteDataset(file, "pressure", H5T_NATIVE_DOUBLE, nglob, off, nloc, 1, P->p));
-  PetscCall(WriteDataset(file, "number_density", H5T_NATIVE_DOUBLE, nglob, off, nloc, 1, P->n));
-  PetscCall(WriteDataset(file, "kind", H5T_NATIVE_INT, nglob, off, nloc, 1, P->kind));
-  PetscCall(WriteDataset(file, "id", H5T_NATIVE_INT64, nglob, off, nloc, 1, P->id));
-  PetscCall(WriteDataset(file, "rank", H5T_NATIVE_INT, nglob, off, nloc, 1, rk));
+  PetscCall(MpsH5WriteSlice(file, "position", H5T_NATIVE_DOUBLE, nglob, off, nloc, 3, P->x));
+  PetscCall(MpsH5WriteSlice(file, "velocity", H5T_NATIVE_DOUBLE, nglob, off, nloc, 3, P->v));
+  PetscCall(MpsH5WriteSlice(file, "pressure", H5T_NATIVE_DOUBLE, nglob, off, nloc, 1, P->p));
+  PetscCall(MpsH5WriteSlice(file, "number_density", H5T_NATIVE_DOUBLE, nglob, off, nloc, 1, P->n));
+  PetscCall(MpsH5WriteSlice(file, "kind", H5T_NATIVE_INT, nglob, off, nloc, 1, P->kind));
+  PetscCall(MpsH5WriteSlice(file, "id", H5T_NATIVE_INT64, nglob, off, nloc, 1, P->id));
+  PetscCall(MpsH5WriteSlice(file, "rank", H5T_NATIVE_INT, nglob, off, nloc, 1, rk));
   PetscCall(PetscFree(rk));
   {
-    double tt = (double)t;
-    MpsH5Call(as = H5Screate(H5S_SCALAR));
-    MpsH5Call(at = H5Acreate2(file, "time", H5T_NATIVE_DOUBLE, as, H5P_DEFAULT, H5P_DEFAULT));
-    MpsH5Call(H5Awrite(at, H5T_NATIVE_DOUBLE, &tt));
-    MpsH5Call(H5Aclose(at));
-    MpsH5Call(H5Sclose(as));
+    const double tt = (double)t;
+    PetscCall(MpsH5WriteAttr(file, "time", H5T_NATIVE_DOUBLE, 1, &tt));
   }
   MpsH5Call(H5Fclose(file));
   PetscCallMPI(MPI_Barrier(o->comm));

@@ -7,10 +7,32 @@
 #include "mps_log.h"
 #include "mps_probes.h"
 #include "mps_rigid.h"
+#include "mps_checkpoint.h"
+#include <signal.h>
 
 #ifndef MPS_GIT_REV
   #define MPS_GIT_REV "unknown"
 #endif
+
+static volatile sig_atomic_t mps_signal = 0;
+
+static void OnSignal(int sig)
+{
+  if (mps_signal) _exit(128 + sig); /* the second one: at once */
+  mps_signal = sig;
+}
+
+PetscErrorCode MpsSimInstallSignals(void)
+{
+  struct sigaction sa;
+
+  PetscFunctionBegin;
+  memset(&sa, 0, sizeof(sa));
+  sa.sa_handler = OnSignal;
+  sigemptyset(&sa.sa_mask);
+  PetscCheck(!sigaction(SIGTERM, &sa, NULL) && !sigaction(SIGINT, &sa, NULL), PETSC_COMM_SELF, PETSC_ERR_SYS, "cannot install signal handlers");
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
 
 typedef struct {
   MpsSim   *sim;
@@ -26,7 +48,10 @@ static PetscErrorCode Visit(void *ctx, const PetscReal x[3], PetscInt kind, Pets
 
   PetscFunctionBegin;
   PetscCheck(cell >= 0, PETSC_COMM_SELF, PETSC_ERR_PLIB, "generated particle outside the grid");
-  if (!g->keep) s->cellw[cell] += MpsKindWeight(kind);
+  if (!g->keep) {
+    s->cellw[cell] += MpsKindWeight(kind);
+    s->nglobal0++;
+  }
   else if (s->owner[cell] == s->rank) {
     PetscCall(MpsParticlesAppend(&s->P, x, v, kind, id));
     if (s->P.rigid) MpsParticlesSetRigid(&s->P, s->P.nown - 1, group, r0, nrm);
@@ -134,11 +159,10 @@ static PetscErrorCode SetUpRigid(MpsSim *s)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[], PetscBool overwrite, MpsSim *s)
+PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[], PetscBool overwrite, const char restart[], MpsSim *s)
 {
   PetscReal lo[3], hi[3];
   GenCtx    gen = {s, PETSC_FALSE};
-  PetscInt64 n;
 
   PetscFunctionBegin;
   PetscCall(PetscMemzero(s, sizeof(*s)));
@@ -164,17 +188,34 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   PetscCall(PetscCalloc2(s->grid.ncell, &s->owner, s->grid.ncell, &s->cellw));
 
   if (!s->quiet) PetscCall(PetscPrintf(comm, "mpsfloat: scene '%s' (%s), %" PetscInt_FMT "D, l0 = %g m; generating particles and partitioning %" PetscInt_FMT " cells over %d ranks\n", file, sc->name, sc->dim, (double)sc->l0, s->grid.ncell, s->size));
-  PetscCall(MpsGeometryGenerate(sc, Visit, &gen)); /* validates the geometry too */
-  PetscCall(MpsDecompPartition(comm, &s->grid, s->cellw, s->owner));
-  PetscCall(MpsOutputCreate(comm, outdir, overwrite, &s->out));
-  gen.keep = PETSC_TRUE;
   PetscCall(MpsParticlesCreate(&s->P));
   PetscCall(SetUpRigid(s));
-  PetscCall(MpsGeometryGenerate(sc, Visit, &gen));
-  PetscCall(MpsRigidPlace(s->ngroup, s->rigid, &s->P)); /* initial velocities */
-  n = s->P.nown;
-  PetscCall(MPIU_Allreduce(&n, &s->nglobal0, 1, MPIU_INT64, MPI_SUM, comm));
+  PetscCall(MpsGeometryGenerate(sc, Visit, &gen)); /* validates the geometry too */
+  PetscCall(MpsDecompPartition(comm, &s->grid, s->cellw, s->owner));
+  PetscCall(PetscOptionsGetReal(NULL, NULL, "-checkpoint_every", &s->ckpt_every, NULL));
+  s->ckpt_keep = 2;
+  PetscCall(PetscOptionsGetInt(NULL, NULL, "-checkpoint_keep", &s->ckpt_keep, NULL));
+  PetscCheck(s->ckpt_keep >= 1 && s->ckpt_keep <= 8, PETSC_COMM_SELF, PETSC_ERR_USER, "option -checkpoint_keep must lie in [1, 8]");
+  s->t_out  = sc->output_interval;
+  s->t_ckpt = s->ckpt_every;
   PetscCall(MpsHaloCreate(comm, &s->halo));
+  if (restart) { /* everything is checked before the output directory is touched */
+    PetscCall(MpsCheckpointRead(s, restart));
+    if (!s->same_partition) PetscCall(Repartition(s)); /* another rank count */
+    const PetscInt   ns = s->out.nsnap, cap = s->out.snap_cap;
+    PetscReal *const st = s->out.snap_time;
+    PetscInt *const  sn = s->out.snap_count;
+    PetscCall(MpsOutputCreate(comm, outdir, PETSC_FALSE, PETSC_TRUE, &s->out));
+    s->out.nsnap      = ns;
+    s->out.snap_cap   = cap;
+    s->out.snap_time  = st;
+    s->out.snap_count = sn;
+  } else {
+    PetscCall(MpsOutputCreate(comm, outdir, overwrite, PETSC_FALSE, &s->out));
+    gen.keep = PETSC_TRUE;
+    PetscCall(MpsGeometryGenerate(sc, Visit, &gen));
+    PetscCall(MpsRigidPlace(s->ngroup, s->rigid, &s->P)); /* initial velocities */
+  }
   PetscCall(MpsPPECreate(comm, &s->ppe));
   PetscCall(Rebuild(s));
   PetscCall(MpsNumberDensity(&s->k, &s->nb, &s->P, s->count));
@@ -280,7 +321,7 @@ static PetscErrorCode Stop(MpsSim *s, const char *status, const char *msg)
 PetscErrorCode MpsSimRun(MpsSim *s)
 {
   const MpsScene *sc = &s->scene;
-  PetscReal      *val, t_out = sc->output_interval, umax = 0;
+  PetscReal      *val, umax = 0;
   double          t0 = MPI_Wtime(), last = 0;
   PetscInt64      ncur = s->nglobal0;
   char            msg[512];
@@ -289,17 +330,20 @@ PetscErrorCode MpsSimRun(MpsSim *s)
   PetscFunctionBegin;
   const PetscInt nval = sc->nprobe + 6 * sc->nbody;
   PetscCall(PetscCalloc1(nval + 1, &val));
-  PetscCall(MpsOutputSeriesHeader(&s->out, sc));
   PetscCall(MpsPhaseBegin(MPS_PH_OUTPUT));
-  PetscCall(MpsProbesEvaluate(s->comm, sc, &s->k, &s->P, val));
-  BodyValues(s, val + sc->nprobe);
-  PetscCall(MpsOutputSeriesRow(&s->out, s->t, 0, 0, 0, ncur, nval, val));
-  PetscCall(MpsOutputSnapshot(&s->out, sc, &s->P, s->t));
+  if (s->restarted) PetscCall(MpsOutputSeriesResume(&s->out, s->t));
+  else {
+    PetscCall(MpsOutputSeriesHeader(&s->out, sc));
+    PetscCall(MpsProbesEvaluate(s->comm, sc, &s->k, &s->P, val));
+    BodyValues(s, val + sc->nprobe);
+    PetscCall(MpsOutputSeriesRow(&s->out, s->t, 0, 0, 0, ncur, nval, val));
+    PetscCall(MpsOutputSnapshot(&s->out, sc, &s->P, s->t));
+  }
   PetscCall(MpsPhaseEnd(MPS_PH_OUTPUT));
   MpsPhaseReset();
   t0 = MPI_Wtime();
   while (s->t < sc->end_time * (1 - 1e-12)) {
-    PetscCall(TimeStep(s, PetscMin(t_out, sc->end_time), &s->dt, &umax));
+    PetscCall(TimeStep(s, PetscMin(s->t_out, sc->end_time), &s->dt, &umax));
     if (!(umax <= sc->max_speed)) {
       PetscCall(PetscSNPrintf(msg, sizeof(msg), "step %" PetscInt_FMT ", t = %.6g s: maximum speed %g m/s exceeds max_speed = %g m/s (blow-up)", s->step, (double)s->t, (double)umax, (double)sc->max_speed));
       PetscCall(Stop(s, "blowup", msg));
@@ -372,9 +416,23 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     PetscCall(MpsProbesEvaluate(s->comm, sc, &s->k, &s->P, val));
     BodyValues(s, val + sc->nprobe);
     PetscCall(MpsOutputSeriesRow(&s->out, s->t, dt, s->ppe.its, s->ppe.rnorm, ncur, nval, val));
-    if (s->t >= t_out * (1 - 1e-9)) {
+    if (s->t >= s->t_out * (1 - 1e-9)) {
       PetscCall(MpsOutputSnapshot(&s->out, sc, &s->P, s->t));
-      t_out += sc->output_interval;
+      s->t_out += sc->output_interval;
+    }
+    {
+      int sig = (int)mps_signal, any;
+      PetscCall(MPIU_Allreduce(&sig, &any, 1, MPI_INT, MPI_MAX, s->comm));
+      if (s->ckpt_every > 0 && s->t >= s->t_ckpt * (1 - 1e-9)) {
+        s->t_ckpt += s->ckpt_every;
+        PetscCall(MpsCheckpointWrite(s));
+      } else if (any) PetscCall(MpsCheckpointWrite(s));
+      if (any) {
+        PetscCall(PetscSNPrintf(msg, sizeof(msg), "step %" PetscInt_FMT ", t = %.6g s: stopped by signal %d after writing a checkpoint", s->step, (double)s->t, any));
+        PetscCall(MpsPhaseEnd(MPS_PH_OUTPUT));
+        PetscCall(Stop(s, "interrupted", msg));
+        break;
+      }
     }
     PetscCall(MpsPhaseEnd(MPS_PH_OUTPUT));
     const double now = MPI_Wtime() - t0;
@@ -388,7 +446,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
   if (!s->quiet && s->rank == 0 && tty) fprintf(stderr, "\n");
   const double wall = MPI_Wtime() - t0;
   if (!strcmp(s->status, "running")) PetscCall(PetscStrncpy(s->status, "ok", sizeof(s->status)));
-  else PetscCall(MpsOutputSnapshot(&s->out, sc, &s->P, s->t)); /* last state for the diagnosis */
+  else if (strcmp(s->status, "interrupted")) PetscCall(MpsOutputSnapshot(&s->out, sc, &s->P, s->t)); /* last state for the diagnosis */
   PetscCall(WriteSummary(s, wall, s->setup_time, s->rss0));
   if (!s->quiet) PetscCall(PetscPrintf(s->comm, "mpsfloat: %s after %" PetscInt_FMT " steps, t = %.4g s, %.3g s wall, %.3g us per particle-step\n", s->status, s->step, (double)s->t, wall, s->pstep ? 1e6 * wall / (double)s->pstep : 0.0));
   PetscCall(PetscFree(val));

@@ -15,7 +15,7 @@ static void Check(const char *scene, PetscBool closed)
 
   T(PetscOptionsClear(NULL));
   T(PetscOptionsSetValue(NULL, "-quiet", NULL));
-  T(MpsSimCreate(PETSC_COMM_WORLD, scene, "test_ppe_out", PETSC_TRUE, &s));
+  T(MpsSimCreate(PETSC_COMM_WORLD, scene, "test_ppe_out", PETSC_TRUE, NULL, &s));
   T(MpsFreeSurface(&s.k, &s.P, s.count, s.scene.surface_beta, s.scene.surface_count_ratio));
   T(MpsHaloRefreshInt(&s.halo, s.P.flag));
   T(MpsPPEAssemble(&s.ppe, &s.scene, &s.k, &s.nb, &s.P, &s.halo, 1e-3));

@@ -1,0 +1,199 @@
+#include <errno.h>
+#include "mps_checkpoint.h"
+#include "mps_h5.h"
+
+enum { NSTATE = 11, NRIGID = 12 };
+
+static PetscErrorCode StringType(hid_t *t, size_t n)
+{
+  PetscFunctionBegin;
+  MpsH5Call(*t = H5Tcopy(H5T_C_S1));
+  MpsH5Call(H5Tset_size(*t, n));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static void PackState(const MpsSim *s, double *st)
+{
+  const double v[NSTATE] = {(double)s->t, (double)s->dt, (double)s->t_out, (double)s->t_ckpt, (double)s->pstep, (double)s->total_its, (double)s->step, (double)s->out.nsnap, (double)s->nrebalance, (double)s->halo.lost, (double)s->nglobal0};
+  for (int i = 0; i < NSTATE; i++) st[i] = v[i];
+}
+
+PetscErrorCode MpsCheckpointWrite(MpsSim *s)
+{
+  char        path[PETSC_MAX_PATH_LEN + 64], tmp[PETSC_MAX_PATH_LEN + 72], name[128] = {0}, *opts;
+  hid_t       file, st128, stopt;
+  double      state[NSTATE], *rig;
+  PetscInt64  nloc = s->P.nown, off = 0, nglob = 0;
+  const int   dim = (int)s->scene.dim, size = s->size, ncell = (int)s->grid.ncell, ng = (int)s->ngroup;
+  const double l0 = s->scene.l0;
+  const hsize_t root = s->rank == 0;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Exscan(&nloc, &off, 1, MPIU_INT64, MPI_SUM, s->comm));
+  if (s->rank == 0) off = 0;
+  PetscCall(MPIU_Allreduce(&nloc, &nglob, 1, MPIU_INT64, MPI_SUM, s->comm));
+  PetscCall(PetscSNPrintf(path, sizeof(path), "%s/checkpoint_%06d.h5", s->out.dir, (int)s->step));
+  PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
+  PetscCall(MpsH5Create(s->comm, tmp, &file));
+  PackState(s, state);
+  {
+    const int marker = 1;
+    PetscCall(MpsH5WriteAttr(file, "mpsfloat_checkpoint", H5T_NATIVE_INT, 1, &marker));
+  }
+  PetscCall(MpsH5WriteAttr(file, "state", H5T_NATIVE_DOUBLE, NSTATE, state));
+  PetscCall(MpsH5WriteAttr(file, "dimension", H5T_NATIVE_INT, 1, &dim));
+  PetscCall(MpsH5WriteAttr(file, "spacing", H5T_NATIVE_DOUBLE, 1, &l0));
+  PetscCall(MpsH5WriteAttr(file, "ranks", H5T_NATIVE_INT, 1, &size));
+  PetscCall(MpsH5WriteAttr(file, "ncell", H5T_NATIVE_INT, 1, &ncell));
+  PetscCall(MpsH5WriteAttr(file, "ngroup", H5T_NATIVE_INT, 1, &ng));
+  PetscCall(PetscStrncpy(name, s->scene.name, sizeof(name)));
+  PetscCall(StringType(&st128, sizeof(name)));
+  PetscCall(MpsH5WriteAttr(file, "scene", st128, 1, name));
+  MpsH5Call(H5Tclose(st128));
+  PetscCall(PetscOptionsGetAll(NULL, &opts));
+  PetscCall(StringType(&stopt, strlen(opts) + 1));
+  PetscCall(MpsH5WriteAttr(file, "options", stopt, 1, opts));
+  MpsH5Call(H5Tclose(stopt));
+  PetscCall(PetscFree(opts));
+  PetscCall(MpsH5WriteSlice(file, "position", H5T_NATIVE_DOUBLE, nglob, off, nloc, 3, s->P.x));
+  PetscCall(MpsH5WriteSlice(file, "velocity", H5T_NATIVE_DOUBLE, nglob, off, nloc, 3, s->P.v));
+  PetscCall(MpsH5WriteSlice(file, "pressure", H5T_NATIVE_DOUBLE, nglob, off, nloc, 1, s->P.p));
+  PetscCall(MpsH5WriteSlice(file, "kind", H5T_NATIVE_INT, nglob, off, nloc, 1, s->P.kind));
+  PetscCall(MpsH5WriteSlice(file, "id", H5T_NATIVE_INT64, nglob, off, nloc, 1, s->P.id));
+  if (s->P.rigid) {
+    PetscCall(MpsH5WriteSlice(file, "group", H5T_NATIVE_INT, nglob, off, nloc, 1, s->P.group));
+    PetscCall(MpsH5WriteSlice(file, "offset", H5T_NATIVE_DOUBLE, nglob, off, nloc, 3, s->P.r0));
+    PetscCall(MpsH5WriteSlice(file, "normal", H5T_NATIVE_DOUBLE, nglob, off, nloc, 3, s->P.nrm));
+  }
+  PetscCall(MpsH5WriteSlice(file, "owner", H5T_NATIVE_INT, (hsize_t)ncell, 0, root ? (hsize_t)ncell : 0, 1, s->owner));
+  PetscCall(PetscMalloc1(NRIGID * ng + 1, &rig));
+  for (int g = 0; g < ng; g++) {
+    const MpsRigid *r = &s->rigid[g];
+    const double    v[NRIGID] = {r->G[0], r->G[1], r->G[2], r->V[0], r->V[1], r->V[2], r->theta, r->omega, r->F[0], r->F[1], r->F[2], r->M};
+    for (int k = 0; k < NRIGID; k++) rig[NRIGID * g + k] = v[k];
+  }
+  PetscCall(MpsH5WriteSlice(file, "rigid", H5T_NATIVE_DOUBLE, (hsize_t)ng, 0, root ? (hsize_t)ng : 0, NRIGID, rig));
+  PetscCall(PetscFree(rig));
+  const hsize_t ns = (hsize_t)s->out.nsnap;
+  PetscCall(MpsH5WriteSlice(file, "snapshot_time", H5T_NATIVE_DOUBLE, ns, 0, root ? ns : 0, 1, s->out.snap_time));
+  PetscCall(MpsH5WriteSlice(file, "snapshot_count", H5T_NATIVE_INT, ns, 0, root ? ns : 0, 1, s->out.snap_count));
+  MpsH5Call(H5Fflush(file, H5F_SCOPE_GLOBAL));
+  MpsH5Call(H5Fclose(file));
+  PetscCallMPI(MPI_Barrier(s->comm));
+  if (s->rank == 0) {
+    PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename '%s': %s", tmp, strerror(errno));
+    /* keep the last K */
+    if (s->nckpt == s->ckpt_keep) {
+      remove(s->ckpt_path[0]);
+      for (PetscInt k = 1; k < s->nckpt; k++) PetscCall(PetscStrncpy(s->ckpt_path[k - 1], s->ckpt_path[k], sizeof(s->ckpt_path[k])));
+      s->nckpt--;
+    }
+    PetscCall(PetscStrncpy(s->ckpt_path[s->nckpt++], path, sizeof(s->ckpt_path[0])));
+  }
+  PetscCall(PetscInfo(NULL, "checkpoint %s\n", path));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* An attribute of the checkpoint that must match the scene in use. */
+static PetscErrorCode Match(const char *path, const char *what, double inckpt, double now)
+{
+  PetscFunctionBegin;
+  PetscCheck(inckpt == now, PETSC_COMM_SELF, PETSC_ERR_USER, "checkpoint '%s' does not match the scene: %s is %g in the checkpoint and %g now", path, what, inckpt, now);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsCheckpointRead(MpsSim *s, const char path[])
+{
+  hid_t      file, st128, ds, sp;
+  int        marker, dim, ranks, ncell, ng;
+  double     l0, state[NSTATE], *rig;
+  char       name[128] = {0};
+  hsize_t    dims[2];
+  PetscErrorCode ierr;
+
+  PetscFunctionBegin;
+  PetscCall(MpsH5Open(s->comm, path, &file));
+  PetscCheck(file >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "cannot read checkpoint '%s': missing, not HDF5, truncated or damaged", path);
+  H5E_BEGIN_TRY { ierr = MpsH5ReadAttr(file, path, "mpsfloat_checkpoint", H5T_NATIVE_INT, 1, &marker); }
+  H5E_END_TRY;
+  PetscCheck(!ierr, PETSC_COMM_SELF, PETSC_ERR_USER, "'%s' is not an mpsfloat checkpoint", path);
+  PetscCall(MpsH5ReadAttr(file, path, "state", H5T_NATIVE_DOUBLE, NSTATE, state));
+  PetscCall(MpsH5ReadAttr(file, path, "dimension", H5T_NATIVE_INT, 1, &dim));
+  PetscCall(MpsH5ReadAttr(file, path, "spacing", H5T_NATIVE_DOUBLE, 1, &l0));
+  PetscCall(MpsH5ReadAttr(file, path, "ranks", H5T_NATIVE_INT, 1, &ranks));
+  PetscCall(MpsH5ReadAttr(file, path, "ncell", H5T_NATIVE_INT, 1, &ncell));
+  PetscCall(MpsH5ReadAttr(file, path, "ngroup", H5T_NATIVE_INT, 1, &ng));
+  PetscCall(StringType(&st128, sizeof(name)));
+  PetscCall(MpsH5ReadAttr(file, path, "scene", st128, 1, name));
+  MpsH5Call(H5Tclose(st128));
+  PetscCheck(!strcmp(name, s->scene.name), PETSC_COMM_SELF, PETSC_ERR_USER, "checkpoint '%s' was written for scene '%s', not '%s'", path, name, s->scene.name);
+  PetscCall(Match(path, "key 'dimension'", dim, (double)s->scene.dim));
+  PetscCall(Match(path, "key 'spacing'", l0, (double)s->scene.l0));
+  PetscCall(Match(path, "the number of cells", ncell, (double)s->grid.ncell));
+  PetscCall(Match(path, "the number of bodies and moving walls", ng, (double)s->ngroup));
+  PetscCall(Match(path, "the particle count", state[10], (double)s->nglobal0));
+
+  H5E_BEGIN_TRY { ds = H5Dopen2(file, "position", H5P_DEFAULT); }
+  H5E_END_TRY;
+  PetscCheck(ds >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "checkpoint '%s': dataset 'position' missing (damaged)", path);
+  MpsH5Call(sp = H5Dget_space(ds));
+  MpsH5Call(H5Sget_simple_extent_dims(sp, dims, NULL));
+  MpsH5Call(H5Sclose(sp));
+  MpsH5Call(H5Dclose(ds));
+  const hsize_t n = dims[0], off = n * (hsize_t)s->rank / (hsize_t)s->size, nloc = n * (hsize_t)(s->rank + 1) / (hsize_t)s->size - off;
+  MpsParticles *P = &s->P;
+  P->nown = P->nghost = 0;
+  PetscCall(MpsParticlesReserve(P, (PetscInt)nloc + 1));
+  PetscCall(MpsH5ReadSlice(file, path, "position", H5T_NATIVE_DOUBLE, n, off, nloc, 3, P->x));
+  PetscCall(MpsH5ReadSlice(file, path, "velocity", H5T_NATIVE_DOUBLE, n, off, nloc, 3, P->v));
+  PetscCall(MpsH5ReadSlice(file, path, "pressure", H5T_NATIVE_DOUBLE, n, off, nloc, 1, P->p));
+  PetscCall(MpsH5ReadSlice(file, path, "kind", H5T_NATIVE_INT, n, off, nloc, 1, P->kind));
+  PetscCall(MpsH5ReadSlice(file, path, "id", H5T_NATIVE_INT64, n, off, nloc, 1, P->id));
+  if (P->rigid) {
+    PetscCall(MpsH5ReadSlice(file, path, "group", H5T_NATIVE_INT, n, off, nloc, 1, P->group));
+    PetscCall(MpsH5ReadSlice(file, path, "offset", H5T_NATIVE_DOUBLE, n, off, nloc, 3, P->r0));
+    PetscCall(MpsH5ReadSlice(file, path, "normal", H5T_NATIVE_DOUBLE, n, off, nloc, 3, P->nrm));
+  }
+  P->nown = (PetscInt)nloc;
+  for (PetscInt i = 0; i < P->nown; i++) {
+    P->n[i]    = 0;
+    P->flag[i] = MPS_INNER;
+    P->gidx[i] = -1;
+  }
+  /* the same rank count continues on the same partition: identical results */
+  s->same_partition = (PetscBool)(ranks == s->size);
+  if (s->same_partition) PetscCall(MpsH5ReadSlice(file, path, "owner", H5T_NATIVE_INT, (hsize_t)ncell, 0, (hsize_t)ncell, 1, s->owner));
+  PetscCall(PetscMalloc1(NRIGID * ng + 1, &rig));
+  PetscCall(MpsH5ReadSlice(file, path, "rigid", H5T_NATIVE_DOUBLE, (hsize_t)ng, 0, (hsize_t)ng, NRIGID, rig));
+  for (int g = 0; g < ng; g++) {
+    MpsRigid     *r = &s->rigid[g];
+    const double *v = &rig[NRIGID * g];
+    for (int d = 0; d < 3; d++) {
+      r->G[d] = v[d];
+      r->V[d] = v[3 + d];
+      r->F[d] = v[8 + d];
+    }
+    r->theta = v[6];
+    r->omega = v[7];
+    r->M     = v[11];
+  }
+  PetscCall(PetscFree(rig));
+  s->out.nsnap    = (PetscInt)state[7];
+  s->out.snap_cap = s->out.nsnap + 16;
+  PetscCall(PetscRealloc(sizeof(PetscReal) * s->out.snap_cap, &s->out.snap_time));
+  PetscCall(PetscRealloc(sizeof(PetscInt) * s->out.snap_cap, &s->out.snap_count));
+  PetscCall(MpsH5ReadSlice(file, path, "snapshot_time", H5T_NATIVE_DOUBLE, (hsize_t)s->out.nsnap, 0, (hsize_t)s->out.nsnap, 1, s->out.snap_time));
+  PetscCall(MpsH5ReadSlice(file, path, "snapshot_count", H5T_NATIVE_INT, (hsize_t)s->out.nsnap, 0, (hsize_t)s->out.nsnap, 1, s->out.snap_count));
+  MpsH5Call(H5Fclose(file));
+  s->t          = state[0];
+  s->dt         = state[1];
+  s->t_out      = state[2];
+  s->t_ckpt     = state[3];
+  s->pstep      = (PetscInt64)state[4];
+  s->total_its  = (PetscInt64)state[5];
+  s->step       = (PetscInt)state[6];
+  s->nrebalance = (PetscInt)state[8];
+  s->halo.lost  = (PetscInt)state[9];
+  s->restarted  = PETSC_TRUE;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
