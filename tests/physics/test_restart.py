@@ -1,0 +1,83 @@
+"""Checkpoint and restart. N steps straight equal N/2 + restart + N/2: every
+column of series.csv to the last printed digit at 1 and at 2 ranks; a
+restart at another rank count agrees within solver tolerance; SIGTERM
+finishes the step, writes a checkpoint and stops (exit 3), and the run
+continues from it; damaged, truncated, foreign or mismatched checkpoints are
+refused with a clear message and leave the output untouched."""
+import glob, os, shutil, signal, subprocess, sys, time
+import numpy as np
+from mpsrun import EXE, MPIEXEC, ROOT, series, check
+
+SCENE = os.path.join(ROOT, "input/dam_break_2d.yaml")
+BASE = ["-scene", SCENE, "-spacing", "0.008", "-quiet"]
+
+
+def mps(n, *opts, expect=0):
+    cmd = [MPIEXEC, "-n", str(n), EXE] + BASE + [str(o) for o in opts]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != expect:
+        print(" ".join(cmd), "\n", r.stdout[-1500:], r.stderr[-1500:])
+    return r
+
+
+def fresh(d):
+    shutil.rmtree(d, ignore_errors=True)
+    return os.path.abspath(d)
+
+
+ok = True
+for n in (1, 2):
+    a, b = fresh(f"rs_straight_np{n}"), fresh(f"rs_split_np{n}")
+    ok &= check(mps(n, "-output_dir", a, "-end_time", 0.2).returncode == 0, f"np{n}: straight run")
+    ok &= check(mps(n, "-output_dir", b, "-end_time", 0.1, "-checkpoint_every", 0.05).returncode == 0, f"np{n}: first half")
+    ck = sorted(glob.glob(os.path.join(b, "checkpoint_*.h5")))
+    ok &= check(len(ck) == 2, f"np{n}: two checkpoints kept ({[os.path.basename(c) for c in ck]})")
+    ok &= check(mps(n, "-output_dir", b, "-end_time", 0.2, "-restart", ck[-1]).returncode == 0, f"np{n}: restart")
+    same = open(os.path.join(a, "series.csv")).read() == open(os.path.join(b, "series.csv")).read()
+    ok &= check(same, f"np{n}: series.csv identical to the last digit")
+
+# another rank count: the 1-rank checkpoint continued on 2 ranks
+c = fresh("rs_other")
+shutil.copytree(os.path.abspath("rs_split_np1"), c)
+ck = sorted(glob.glob(os.path.join(c, "checkpoint_*.h5")))[-1]
+ok &= check(mps(2, "-output_dir", c, "-end_time", 0.2, "-restart", ck).returncode == 0, "1-rank checkpoint continued on 2 ranks")
+sa, sc = series(os.path.abspath("rs_straight_np1")), series(c)
+diff = np.abs(np.interp(sa["t"], sc["t"], sc["front_x"]) - sa["front_x"]).max()
+ok &= check(len(sa) == len(sc) and diff < 0.01 * 0.146, f"front within 1% of L ({diff:.2e} m)")
+
+# bad checkpoints: refused, output untouched
+d = os.path.abspath("rs_split_np1")
+before = open(os.path.join(d, "series.csv")).read()
+good = sorted(glob.glob(os.path.join(d, "checkpoint_*.h5")))[-1]
+trunc = os.path.abspath("rs_truncated.h5")
+with open(good, "rb") as f, open(trunc, "wb") as g:
+    g.write(f.read()[: os.path.getsize(good) // 2])
+cases = [("missing", os.path.abspath("no_such_checkpoint.h5"), [], "cannot read checkpoint"),
+         ("truncated", trunc, [], "checkpoint"),
+         ("not a checkpoint", os.path.join(d, "snap_00001.h5"), [], "is not an mpsfloat checkpoint"),
+         ("another spacing", good, ["-spacing", "0.004"], "does not match the scene: key 'spacing'"),
+         ("another dimension", good, ["-scene", os.path.join(ROOT, "input/dam_break_3d.yaml")], "was written for scene")]
+for what, path, extra, expect in cases:
+    r = mps(1, "-output_dir", d, "-end_time", 0.2, "-restart", path, *extra, expect=1)
+    msg = next((l for l in r.stderr.splitlines() if "mpsfloat: error" in l), "")
+    print(f"{what}: exit {r.returncode}: {msg}")
+    ok &= check(r.returncode == 1 and expect in msg and path in msg, f"{what}: refused, naming the file")
+ok &= check(open(os.path.join(d, "series.csv")).read() == before, "the output was left untouched")
+
+# SIGTERM: checkpoint and stop, then continue
+s = fresh("rs_signal")
+p = subprocess.Popen([EXE] + BASE + ["-output_dir", s, "-end_time", "0.6"], stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+t0 = time.time()
+while time.time() - t0 < 60 and not (os.path.exists(os.path.join(s, "series.csv")) and os.path.getsize(os.path.join(s, "series.csv")) > 3000):
+    time.sleep(0.2)
+p.send_signal(signal.SIGTERM)
+rc = p.wait(60)
+import json
+summ = json.load(open(os.path.join(s, "summary.json")))
+ck = sorted(glob.glob(os.path.join(s, "checkpoint_*.h5")))
+print(f"SIGTERM: exit {rc}, {summ['message']}")
+ok &= check(rc == 3 and summ["status"] == "interrupted" and len(ck) == 1, "SIGTERM: exit 3, status interrupted, a checkpoint")
+ok &= check(mps(1, "-output_dir", s, "-end_time", 0.6, "-restart", ck[0]).returncode == 0, "the interrupted run continues")
+ser = series(s)
+ok &= check(abs(ser["t"][-1] - 0.6) < 1e-9 and np.all(np.diff(ser["t"]) > 0), "series.csv complete, no duplicate or gap")
+sys.exit(0 if ok else 1)
