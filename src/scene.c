@@ -231,12 +231,13 @@ static PetscErrorCode SetLeaf(const char *file, size_t line, const char *key, co
 }
 
 /* Appends the scalars of a (possibly nested) sequence as a comma list. */
-static PetscErrorCode JoinScalars(const char *file, const char *key, yaml_document_t *doc, yaml_node_t *seq, char *buf, size_t len)
+static PetscErrorCode JoinScalars(const char *file, const char *key, yaml_document_t *doc, yaml_node_t *seq, char *buf, size_t len, int depth)
 {
   PetscFunctionBegin;
+  PetscCheck(depth < 16, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' nests lists too deeply", file, (size_t)seq->start_mark.line + 1, key);
   for (yaml_node_item_t *it = seq->data.sequence.items.start; it < seq->data.sequence.items.top; it++) {
     yaml_node_t *n = yaml_document_get_node(doc, *it);
-    if (n->type == YAML_SEQUENCE_NODE) PetscCall(JoinScalars(file, key, doc, n, buf, len));
+    if (n->type == YAML_SEQUENCE_NODE) PetscCall(JoinScalars(file, key, doc, n, buf, len, depth + 1));
     else {
       PetscCheck(n->type == YAML_SCALAR_NODE, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' mixes maps into a list of values", file, (size_t)n->start_mark.line + 1, key);
       size_t l = strlen(buf);
@@ -249,10 +250,12 @@ static PetscErrorCode JoinScalars(const char *file, const char *key, yaml_docume
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode Flatten(const char *file, yaml_document_t *doc, yaml_node_t *node, const char *prefix, PetscBool passthrough)
+static PetscErrorCode Flatten(const char *file, yaml_document_t *doc, yaml_node_t *node, const char *prefix, PetscBool passthrough, int depth)
 {
   PetscFunctionBegin;
   size_t line = (size_t)node->start_mark.line + 1;
+  PetscCheck(depth < 16, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: maps nested too deeply", file, line);
+  PetscCheck(strlen(prefix) < 160, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%.40s...' is too long", file, line, prefix);
   if (node->type == YAML_SCALAR_NODE) {
     PetscCall(SetLeaf(file, line, prefix, (const char *)node->data.scalar.value, passthrough));
   } else if (node->type == YAML_SEQUENCE_NODE) {
@@ -265,12 +268,12 @@ static PetscErrorCode Flatten(const char *file, yaml_document_t *doc, yaml_node_
         char         key[256];
         PetscCheck(n->type == YAML_MAPPING_NODE, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: every entry of '%s' must be a map", file, (size_t)n->start_mark.line + 1, prefix);
         PetscCall(PetscSNPrintf(key, sizeof(key), "%s_%d", prefix, idx));
-        PetscCall(Flatten(file, doc, n, key, passthrough));
+        PetscCall(Flatten(file, doc, n, key, passthrough, depth + 1));
       }
     } else {
       char *buf;
       PetscCall(PetscCalloc1(65536, &buf));
-      PetscCall(JoinScalars(file, prefix, doc, node, buf, 65536));
+      PetscCall(JoinScalars(file, prefix, doc, node, buf, 65536, 0));
       PetscCall(SetLeaf(file, line, prefix, buf, passthrough));
       PetscCall(PetscFree(buf));
     }
@@ -286,11 +289,11 @@ static PetscErrorCode Flatten(const char *file, yaml_document_t *doc, yaml_node_
       }
       if (!prefix[0] && !strcmp(ks, "petsc")) { /* PETSc options pass through unchecked */
         PetscCheck(v->type == YAML_MAPPING_NODE, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: 'petsc' must be a map of PETSc options", file, line);
-        PetscCall(Flatten(file, doc, v, "", PETSC_TRUE));
+        PetscCall(Flatten(file, doc, v, "", PETSC_TRUE, depth + 1));
         continue;
       }
       PetscCall(PetscSNPrintf(key, sizeof(key), "%s%s%s", prefix, prefix[0] ? "_" : "", ks));
-      PetscCall(Flatten(file, doc, v, key, passthrough));
+      PetscCall(Flatten(file, doc, v, key, passthrough, depth + 1));
     }
   }
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -322,7 +325,7 @@ PetscErrorCode MpsSceneLoad(const char file[])
     fclose(fp);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': not a YAML map of scene keys", file);
   }
-  ierr = Flatten(file, &doc, root, "", PETSC_FALSE);
+  ierr = Flatten(file, &doc, root, "", PETSC_FALSE, 0);
   yaml_document_delete(&doc);
   yaml_parser_delete(&parser);
   fclose(fp);
@@ -422,6 +425,14 @@ static PetscErrorCode CheckPositive(const char *file, const char *key, PetscReal
   PetscFunctionBegin;
   PetscCheck(v > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' must be positive, got %g", file, key, (double)v);
   PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Twice the signed area of a polygon (x0,y0,x1,y1,...). */
+static PetscReal PolygonArea2(const PetscReal *v, PetscInt n)
+{
+  PetscReal a = 0;
+  for (PetscInt i = 0, j = n - 1; i < n; j = i++) a += v[2 * j] * v[2 * i + 1] - v[2 * i] * v[2 * j + 1];
+  return a;
 }
 
 static PetscErrorCode CountEntries(const char *list, const char *field, PetscInt *n)
@@ -538,6 +549,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
       PetscCall(GetReals(file, key, -1, v, 4096, &n));
       PetscCheck(n >= 6 && n % 2 == 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' needs at least 3 vertices [x, y]", file, key);
       w->nvert = n / 2;
+      PetscCheck(PetscAbsReal(PolygonArea2(v, w->nvert)) > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': the polygon has no area", file, key);
       PetscCall(PetscMalloc1(n, &w->vert));
       PetscCall(PetscArraycpy(w->vert, v, n));
       PetscCall(PetscFree(v));
@@ -607,6 +619,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
       PetscCall(GetReals(file, key, -1, v, 4096, &n));
       PetscCheck(n >= 6 && n % 2 == 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' needs at least 3 vertices [x, y]", file, key);
       b->nvert = n / 2;
+      PetscCheck(PetscAbsReal(PolygonArea2(v, b->nvert)) > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': the polygon has no area", file, key);
       PetscCall(PetscMalloc1(n, &b->vert));
       PetscCall(PetscArraycpy(b->vert, v, n));
       PetscCall(PetscFree(v));

@@ -45,3 +45,9 @@ foreach(c ${MPS_BAD_CASES})
   add_test(NAME bad_input_${n} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/run_case.sh ${c})
   set_tests_properties(bad_input_${n} PROPERTIES ENVIRONMENT "${MPS_ENV}" LABELS "input")
 endforeach()
+
+# The fuzz corpus (tests/fuzz/: odd and malformed scenes found or written by
+# hand) under an AddressSanitizer + UBSan build of its own: no input may crash
+# or hang the program. scripts/fuzz SECONDS fuzzes further.
+add_test(NAME fuzz_corpus_asan COMMAND bash ${CMAKE_SOURCE_DIR}/scripts/fuzz --corpus-only)
+set_tests_properties(fuzz_corpus_asan PROPERTIES ENVIRONMENT "${MPS_MPI_ENV};MPS_NO_SETUP=1" LABELS "input" TIMEOUT 900)
