@@ -111,11 +111,13 @@ def plan(args):
             o["bodies_0_shell"] = max(2, int(round(0.01 / sp)))  # keep the 1 cm shell where the lattice allows
         return (f"naito_{c}" + ("" if sp == args.naito_spacing else f"_{sp:g}"), NAITO.format(c), o)
 
+    # the Cases A-E as written (l0 = 2.5 mm): one step, for the initial particle counts
+    counts = [(f"count_{c}", NAITO.format(c), {"end_time": 0.001, "output_interval": 0.001}) for c in CASES]
     if q:
-        runs = [held(0.02), free(0.02), roll(0.02, 0.3), wave(1.0, "damping"), wave(1.0, "beach"),
+        runs = counts[:2] + [held(0.02), free(0.02), roll(0.02, 0.3), wave(1.0, "damping"), wave(1.0, "beach"),
                 naito("A", 0.01), naito("B", 0.01)]
     else:   # priority order: what is needed first runs first
-        runs = [held(0.01), free(0.01), roll(0.01, 4.0), roll(0.02, 4.0), held(0.005), free(0.005),
+        runs = counts + [held(0.01), free(0.01), roll(0.01, 4.0), roll(0.02, 4.0), held(0.005), free(0.005),
                 wave(1.0, "damping"), wave(1.0, "beach")]
         runs += [naito(c, args.naito_spacing) for c in CASES]
         runs += [wave(1.6, "damping"), held(0.0025), wave(1.6, "beach")]
@@ -241,6 +243,9 @@ def zero_crossings(t, y):
     return np.array([t[i] - y[i] * (t[i + 1] - t[i]) / (y[i + 1] - y[i]) for i in idx])
 
 
+NHALF = 4   # half-periods (and decrements) used: the first two cycles
+
+
 def roll_analysis(out):
     ser = M.read_series(out)
     t, th = ser["t"], ser["box_roll"]
@@ -248,10 +253,11 @@ def roll_analysis(out):
     res = {"t": t, "th": th, "zc": zc}
     if zc.size >= 3:
         halves = np.diff(zc)
-        res["T"] = float(2 * np.mean(halves))
+        res["T"] = float(2 * np.mean(halves[:NHALF]))   # the first two cycles (the later ones are noisy)
+        res["T_all"] = float(2 * np.mean(halves))
         res["T_first"] = float(2 * halves[0]) if halves.size else float("nan")
     else:
-        res["T"] = float("nan")
+        res["T"] = res["T_all"] = float("nan")
     # extremes: the initial heel, then the largest |theta| between successive crossings
     amps, tp = [abs(th[0])], [t[0]]
     for a, b in zip(zc[:-1], zc[1:]):
@@ -266,7 +272,7 @@ def roll_analysis(out):
         dh = np.log(amps[:-1] / amps[1:])          # half-cycle decrements
         dh = dh[np.isfinite(dh)]
         res["delta_half"] = dh
-        d = float(np.mean(dh[:4])) if dh.size else float("nan")   # first two cycles
+        d = float(np.mean(dh[:NHALF])) if dh.size else float("nan")   # first two cycles
         res["zeta"] = d / math.sqrt(math.pi ** 2 + d * d)
         res["delta_full"] = 2 * d
     else:
@@ -352,6 +358,14 @@ def report(args, runs, res):
                     "yes" if abs(r["err"]) <= 0.01 else "no", f"{r['wall']:.0f}", r["status"]])
     A(M.md_table(["case", "l0 [m]", "particles", "t_end [s]", "mean over [s]", "measured", "reference",
                   "error", "≤ 1 %", "wall [s]", "status"], tab) + "\n")
+    for kind, what in (("held", "vertical force of the held box"), ("free", "mean draft of the free box")):
+        rr = sorted([r for r in rows if r["kind"] == kind], key=lambda r: -r["sp"])
+        if not rr:
+            continue
+        ok = [r for r in rr if abs(r["err"]) <= 0.01]
+        errs = ", ".join(f"{100 * r['err']:+.2f} % at l0 = {r['sp']:g} m" for r in rr)
+        A(f"*{what.capitalize()}*: {errs}. " + ("The 1 % target is met at l0 = " + ", ".join(f"{r['sp']:g}" for r in ok) + " m." if ok else "The 1 % target is **not met** at any spacing run.")
+          + "\n")
     A("Measured: N/m (held, time-mean `box_fz`) or m (free, mean draft). The force on a held box is noisy from "
       "step to step (the pressure of the surface particles); only its time mean is meaningful.\n")
     if rows:
@@ -390,7 +404,7 @@ def report(args, runs, res):
       f"breadth B rotating on a half-space, π ρ (B/2)⁴/16 = {c['A44']:.4f} kg m²/m, gives "
       f"{c['T_est']:.3f} s (a rough estimate: the box's draft and the free surface change the added inertia; "
       "a flat plate is the textbook deep-water limit). Period: twice the mean spacing of the zero crossings of "
-      "`box_roll`; damping ratio ζ = δ/√(π² + δ²) from the mean half-cycle decrement δ = ln(|θ_n|/|θ_n+1|) of "
+      "`box_roll` over the first two cycles (all crossings: column 'T, all'); damping ratio ζ = δ/√(π² + δ²) from the mean half-cycle decrement δ = ln(|θ_n|/|θ_n+1|) of "
       "the first four successive extremes.\n")
     tab, rr = [], []
     for key, scene, out, opts in runs:
@@ -399,11 +413,11 @@ def report(args, runs, res):
             rr.append((key, opts, a))
             s = res[key]
             tab.append([f"{float(opts['spacing']):g}", s["particles"], f"{a['t'][-1]:g}", len(a["zc"]),
-                        M.fmt(a["T"], ".3f"), f"{100 * (a['T'] / c['T_est'] - 1):+.1f} %",
+                        M.fmt(a["T"], ".3f"), M.fmt(a["T_all"], ".3f"), f"{100 * (a['T'] / c['T_est'] - 1):+.1f} %",
                         f"{100 * (a['T'] / c['T_dry'] - 1):+.1f} %",
-                        " ".join(f"{x:.2f}" for x in a["amps"][:6]), M.fmt(a["zeta"], ".3f"),
+                        " ".join(f"{x:.1f}" for x in a["amps"][:8]), M.fmt(a["zeta"], ".3f"),
                         f"{s['wall_time_s']:.0f}", s["status"]])
-    A(M.md_table(["l0 [m]", "particles", "t_end [s]", "zero crossings", "T [s]", "vs estimate",
+    A(M.md_table(["l0 [m]", "particles", "t_end [s]", "zero crossings", "T [s]", "T, all [s]", "vs estimate",
                   "vs dry", "|extremes| [deg]", "ζ", "wall [s]", "status"], tab) + "\n")
     if rr:
         fig, ax = plt.subplots(figsize=(8, 3.5))
@@ -451,7 +465,10 @@ def report(args, runs, res):
     A(M.md_table(["absorber", "T [s]", "kh", "k [1/m]", "gauge spacing [m]", "kΔx", "l0 [m]", "particles",
                   "window [s]", "H_I [m]", "vs target", "K_R",
                   "wall [s]", "status"], tab) + "\n")
-    A(f"Target H = {WAVE_H} m; the goal is within 10 %.\n")
+    A(f"Target H = {WAVE_H} m; the goal is within 10 %. "
+      + " ".join(f"{key}: H_I {100 * (a['HI'] / WAVE_H - 1):+.1f} % "
+                 f"({'within' if abs(a['HI'] / WAVE_H - 1) <= 0.1 else '**outside**'} 10 %), K_R = {a['KR']:.2f}."
+                 for key, T, a in wv) + "\n")
     if wv:
         fig, axs = plt.subplots(len(wv), 1, figsize=(10, 2.3 * len(wv)), sharex=False)
         axs = np.atleast_1d(axs)
@@ -488,12 +505,8 @@ def report(args, runs, res):
     A("Command lines: `command.txt` in each run directory under `" + os.path.relpath(args.workdir, M.ROOT) +
       "/` (the options are those in the plan of `scripts/validate_bodies.py`).\n")
     path = os.path.join(M.ROOT, "docs", "bodies.md")
-    extra = os.path.join(M.ROOT, "docs", "bodies_notes.md")
     with open(path, "w") as f:
         f.write("\n".join(L))
-        if os.path.exists(extra):
-            with open(extra) as g:
-                f.write("\n" + g.read())
     M.log(f"wrote {path}")
 
 
@@ -503,6 +516,17 @@ def naito_section(args, runs, res, A):
       "[naito2002_reconstruction.md](naito2002_reconstruction.md). The scenes are written for l0 = 2.5 mm "
       "(the paper's resolution); the runs here used the spacing and end time in the table (the time budget of "
       "this machine did not allow l0 = 2.5 mm: about 30k particles for 10 s is hours on 2 cores).\n")
+    PAPER = {"A": 29655, "B": 29886, "C": 29655, "D": 29655, "E": 29886}
+    tab = []
+    for key, scene, out, opts in runs:
+        if key.startswith("count_") and res.get(key):
+            c = key[-1]
+            n = res[key]["particles"]
+            tab.append([c, "damaged" if c in "BE" else "intact", n, PAPER[c], f"{100 * (n / PAPER[c] - 1):+.2f} %"])
+    if tab:
+        A("Initial particle counts of the scenes as written (l0 = 2.5 mm, `summary.json` \"particles\" of a "
+          "one-step run) against the paper's:\n")
+        A(M.md_table(["case", "hull", "particles (this scene)", "paper", "difference"], tab) + "\n")
     tab, cs, fine = [], [], []
     for key, scene, out, opts in runs:
         if key.startswith("naito_") and res.get(key):
