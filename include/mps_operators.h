@@ -16,8 +16,9 @@ typedef struct {
 
 PetscErrorCode MpsOperatorConstantsSetUp(MpsOperatorConstants *, PetscInt dim, PetscReal l0, PetscReal re_n, PetscReal re_lap);
 
-/* n_i = sum_j w(r_ij) at re_n and the count of neighbours inside re_n. */
-PetscErrorCode MpsNumberDensity(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, PetscInt count[]);
+/* n_i = sum_j w(r_ij) at re_n and the count of neighbours inside re_n;
+ * rmin (optional): the smallest distance of a fluid particle to any other. */
+PetscErrorCode MpsNumberDensity(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, PetscInt count[], PetscReal *rmin);
 /* Gradient of a scalar at owned particle i (phi_hat = min over the
  * neighbourhood when use_min). Fluid and wall neighbours only. */
 void MpsGradient(const MpsOperatorConstants *, const MpsNeighbours *, const MpsParticles *, const PetscReal phi[], PetscBool use_min, PetscInt i, PetscReal g[3]);

@@ -70,7 +70,9 @@ typedef struct {
   PetscReal     relaxation, mixed_gamma;
   PetscReal     rebalance_threshold;
   PetscInt      rebalance_every;
-  PetscReal     max_speed; /* blow-up guard, m/s */
+  PetscReal     max_speed;         /* blow-up guards: m/s, */
+  PetscReal     min_distance;      /* l0, */
+  PetscReal     max_density_ratio; /* n / n0 */
   PetscInt      nfluid, nsolid, nprobe, nbody, ndamping;
   MpsBodySpec  *body;
   MpsDamping   *damping;

@@ -40,21 +40,25 @@ static inline PetscBool HasPressure(PetscInt kind)
   return (PetscBool)(kind == MPS_FLUID || kind == MPS_WALL);
 }
 
-PetscErrorCode MpsNumberDensity(const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, PetscInt count[])
+PetscErrorCode MpsNumberDensity(const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, PetscInt count[], PetscReal *rmin)
 {
+  PetscReal r2min = PETSC_MAX_REAL;
+
   PetscFunctionBegin;
   for (PetscInt i = 0; i < P->nown; i++) {
     PetscReal n = 0;
     PetscInt  c = 0;
     for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
-      const PetscReal r = PetscSqrtReal(MpsDist2(&P->x[3 * i], &P->x[3 * nb->idx[q]]));
-      const PetscReal w = MpsKernelW(r, k->re_n);
+      const PetscReal r2 = MpsDist2(&P->x[3 * i], &P->x[3 * nb->idx[q]]);
+      const PetscReal w  = MpsKernelW(PetscSqrtReal(r2), k->re_n);
+      if (P->kind[i] == MPS_FLUID && r2 < r2min) r2min = r2;
       n += w;
       c += w > 0;
     }
     P->n[i] = n;
     if (count) count[i] = c;
   }
+  if (rmin) *rmin = PetscSqrtReal(r2min);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

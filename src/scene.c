@@ -42,6 +42,8 @@ static const KeySpec schema[] = {
   {"rebalance_threshold", T_REAL, "1.2", NULL, "repartition with METIS when max/mean load exceeds this"},
   {"rebalance_every", T_INT, "20", NULL, "steps between load-imbalance checks"},
   {"max_speed", T_REAL, "100", NULL, "stop with a diagnosis when a particle is faster than this [m/s]"},
+  {"min_distance", T_REAL, "0.05", NULL, "stop with a diagnosis when two particles come closer than this [l0]"},
+  {"max_density_ratio", T_REAL, "3", NULL, "stop with a diagnosis when a number density exceeds this times n0"},
   {"fluid_#_min", T_REALS, NULL, NULL, "fluid block: lower corner [m]"},
   {"fluid_#_max", T_REALS, NULL, NULL, "fluid block: upper corner [m]"},
   {"walls_#_type", T_CHOICE, NULL, "tank|box|polygon", "wall kind: tank (container around min..max), box (solid block), polygon (2D solid)"},
@@ -517,6 +519,10 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
   PetscCheck(s->rebalance_every > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'rebalance_every' must be positive", file);
   PetscCall(GetReal(file, "max_speed", &s->max_speed));
   PetscCall(CheckPositive(file, "max_speed", s->max_speed));
+  PetscCall(GetReal(file, "min_distance", &s->min_distance));
+  PetscCall(CheckPositive(file, "min_distance", s->min_distance));
+  PetscCall(GetReal(file, "max_density_ratio", &s->max_density_ratio));
+  PetscCheck(s->max_density_ratio > 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'max_density_ratio' must exceed 1", file);
 
   PetscCall(CountEntries("fluid", "min", &s->nfluid));
   {

@@ -230,7 +230,7 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   }
   PetscCall(MpsPPECreate(comm, &s->ppe));
   PetscCall(Rebuild(s));
-  PetscCall(MpsNumberDensity(&s->k, &s->nb, &s->P, s->count));
+  PetscCall(MpsNumberDensity(&s->k, &s->nb, &s->P, s->count, NULL));
   if (!s->quiet) PetscCall(PetscPrintf(comm, "mpsfloat: %" PetscInt64_FMT " particles; n0 = %.4f, lambda0/l0^2 = %.4f; output in %s\n", s->nglobal0, (double)s->k.n0, (double)(s->k.lambda0 / (sc->l0 * sc->l0)), outdir));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -320,6 +320,32 @@ static void FormatEta(double s, char *buf, size_t n)
   else snprintf(buf, n, "%dh%02dm", (int)(s / 3600), ((int)s % 3600) / 60);
 }
 
+/* Blow-up guards after the number density: particles lost from the domain,
+ * NaN or Inf, particles collapsing onto each other, density spikes. One
+ * reduction; msg is empty when all is well. */
+static PetscErrorCode Health(MpsSim *s, PetscReal rmin, char *msg, size_t len)
+{
+  const MpsScene *sc = &s->scene;
+  PetscReal       loc[3] = {0, -rmin, 0}, all[3];
+
+  PetscFunctionBegin;
+  msg[0] = 0;
+  for (PetscInt i = 0; i < s->P.nown; i++) {
+    for (int d = 0; d < 3; d++)
+      if (PetscIsInfOrNanReal(s->P.x[3 * i + d])) loc[0] = 1;
+    if (s->P.kind[i] == MPS_FLUID) loc[2] = PetscMax(loc[2], s->P.n[i] / s->k.n0);
+  }
+  PetscCall(MPIU_Allreduce(loc, all, 3, MPIU_REAL, MPI_MAX, s->comm));
+  if (s->halo.lost > 0)
+    PetscCall(PetscSNPrintf(msg, len, "step %" PetscInt_FMT ", t = %.6g s: %" PetscInt_FMT " particles left the domain (enlarge the tank or its headroom)", s->step, (double)s->t, s->halo.lost));
+  else if (all[0] > 0) PetscCall(PetscSNPrintf(msg, len, "step %" PetscInt_FMT ", t = %.6g s: NaN or Inf in the particle positions", s->step, (double)s->t));
+  else if (-all[1] < sc->min_distance * sc->l0)
+    PetscCall(PetscSNPrintf(msg, len, "step %" PetscInt_FMT ", t = %.6g s: two particles %.3g l0 apart, closer than min_distance = %g l0 (particles collapsing)", s->step, (double)s->t, (double)(-all[1] / sc->l0), (double)sc->min_distance));
+  else if (all[2] > sc->max_density_ratio)
+    PetscCall(PetscSNPrintf(msg, len, "step %" PetscInt_FMT ", t = %.6g s: number density %.3g n0 exceeds max_density_ratio = %g (particles clustering)", s->step, (double)s->t, (double)all[2], (double)sc->max_density_ratio));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* Stops the run: records why, keeps the last state on disk. */
 static PetscErrorCode Stop(MpsSim *s, const char *status, const char *msg)
 {
@@ -378,9 +404,15 @@ PetscErrorCode MpsSimRun(MpsSim *s)
       PetscCall(MpsPhaseEnd(MPS_PH_HALO));
     }
     PetscCall(MpsPhaseBegin(MPS_PH_DENSITY));
-    PetscCall(MpsNumberDensity(&s->k, &s->nb, &s->P, s->count));
+    PetscReal rmin;
+    PetscCall(MpsNumberDensity(&s->k, &s->nb, &s->P, s->count, &rmin));
     PetscCall(MpsFreeSurface(&s->k, &s->P, s->count, sc->surface_beta, sc->surface_count_ratio));
     PetscCall(MpsPhaseEnd(MPS_PH_DENSITY));
+    PetscCall(Health(s, rmin, msg, sizeof(msg)));
+    if (msg[0]) {
+      PetscCall(Stop(s, "blowup", msg));
+      break;
+    }
     PetscCall(MpsPhaseBegin(MPS_PH_ASSEMBLY));
     PetscCall(MpsHaloRefreshInt(&s->halo, s->P.flag));
     PetscCall(MpsPPEAssemble(&s->ppe, sc, &s->k, &s->nb, &s->P, &s->halo, dt));

@@ -61,7 +61,9 @@ static void CheckOperators(PetscInt dim)
   T(MpsOperatorConstantsSetUp(&k, dim, l0, 2.1 * l0, 3.1 * l0));
   T(MpsNeighboursBuild(&nb, dim, &P, 3.1 * l0));
   T(PetscMalloc3(P.nown, &phi, 3 * P.nown, &f, P.nown, &count));
-  T(MpsNumberDensity(&k, &nb, &P, count));
+  PetscReal rmin;
+  T(MpsNumberDensity(&k, &nb, &P, count, &rmin));
+  assert_float_equal(rmin, l0, 1e-12);
   assert_float_equal(P.n[c], k.n0, 1e-12 * k.n0);
   assert_int_equal(count[c], k.count0);
   /* gradient: constant -> 0, linear -> exact */
