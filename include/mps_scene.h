@@ -72,6 +72,7 @@ typedef struct {
   PetscInt      rebalance_every;
   PetscReal     max_speed;         /* blow-up guards: m/s, */
   PetscReal     min_distance;      /* l0, */
+  PetscReal     headroom;          /* above the scene, in scene heights */
   PetscReal     max_density_ratio; /* n / n0 */
   PetscInt      nfluid, nsolid, nprobe, nbody, ndamping;
   MpsBodySpec  *body;

@@ -42,6 +42,7 @@ static const KeySpec schema[] = {
   {"rebalance_threshold", T_REAL, "1.2", NULL, "repartition with METIS when max/mean load exceeds this"},
   {"rebalance_every", T_INT, "20", NULL, "steps between load-imbalance checks"},
   {"max_speed", T_REAL, "100", NULL, "stop with a diagnosis when a particle is faster than this [m/s]"},
+  {"headroom", T_REAL, "1.5", NULL, "room above the scene for splashes, in heights of the scene; a particle beyond it stops the run"},
   {"min_distance", T_REAL, "0.05", NULL, "stop with a diagnosis when two particles come closer than this [l0]"},
   {"max_density_ratio", T_REAL, "3", NULL, "stop with a diagnosis when a number density exceeds this times n0"},
   {"fluid_#_min", T_REALS, NULL, NULL, "fluid block: lower corner [m]"},
@@ -519,6 +520,8 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
   PetscCheck(s->rebalance_every > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'rebalance_every' must be positive", file);
   PetscCall(GetReal(file, "max_speed", &s->max_speed));
   PetscCall(CheckPositive(file, "max_speed", s->max_speed));
+  PetscCall(GetReal(file, "headroom", &s->headroom));
+  PetscCheck(s->headroom >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'headroom' must not be negative", file);
   PetscCall(GetReal(file, "min_distance", &s->min_distance));
   PetscCall(CheckPositive(file, "min_distance", s->min_distance));
   PetscCall(GetReal(file, "max_density_ratio", &s->max_density_ratio));

@@ -182,7 +182,7 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   const PetscReal h = PetscMax(s->k.re_n, s->k.re_lap);
   for (PetscInt d = 0; d < sc->dim; d++) {
     lo[d] -= 2 * h;
-    hi[d] += 2 * h + (d == sc->dim - 1 ? 0.5 * (hi[d] - lo[d]) : 0);
+    hi[d] += 2 * h + (d == sc->dim - 1 ? sc->headroom * (hi[d] - lo[d]) : 0);
   }
   {
     PetscReal lattice = 1, maxp = 2e8;

@@ -80,4 +80,21 @@ ok &= check(rc == 3 and summ["status"] == "interrupted" and len(ck) == 1, "SIGTE
 ok &= check(mps(1, "-output_dir", s, "-end_time", 0.6, "-restart", ck[0]).returncode == 0, "the interrupted run continues")
 ser = series(s)
 ok &= check(abs(ser["t"][-1] - 0.6) < 1e-9 and np.all(np.diff(ser["t"]) > 0), "series.csv complete, no duplicate or gap")
+
+# killed at any moment (SIGKILL, no chance to clean up): every snapshot the
+# XDMF index names is complete and readable
+import h5py, re
+k = fresh("rs_killed")
+p = subprocess.Popen([EXE] + BASE + ["-output_dir", k, "-end_time", "5", "-output_interval", "0.002"],
+                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+time.sleep(4)
+p.kill()
+p.wait()
+xmf = open(os.path.join(k, "particles.xmf")).read()
+named = sorted(set(re.findall(r"(snap_\d+\.h5):/position", xmf)))
+readable = 0
+for f in named:
+    with h5py.File(os.path.join(k, f), "r") as h:
+        readable += int(len(h["id"]) == len(h["position"]) > 0)
+ok &= check(len(named) > 3 and readable == len(named), f"killed run: the {len(named)} snapshots the XDMF names are all readable")
 sys.exit(0 if ok else 1)
