@@ -4,7 +4,7 @@
 # stair-like beach + two blocks (plain walls) at the LEFT as the absorber, no damping zone.
 # Hull: box shell B = 0.15 m (60 l0), D = 0.1 m, 4 layers (1 cm), mass 7.50 kg/m (draft 0.05 m),
 # intact;
-# KG = 0.05 m (cog z = 0.200), I_G = m (0.35 B)^2 = 0.02067 kg m^2/m;
+# KG = 0.05 m (cog z = 0.200, the centroid: cog auto), I_G = m (0.35 B)^2 = 0.02067 kg m^2/m;
 # GM = d/2 + B^2/(12 d) - KG = 0.0125 m; with the added inertia pi rho (B/2)^4/16 = 0.00621
 # the linear roll period (intact) is 1.074 s.
 name: naito2002_caseA
@@ -44,7 +44,6 @@ bodies:
     max: [0.8100, 0.2500]
     shell: 4
     mass: 7.5000
-    cog: [0.7350, 0.2000]
     inertia: 0.020672
 probes:
   - {name: up, type: gauge, at: [0.8950]}     # between hull and wave maker

@@ -44,7 +44,7 @@ bodies:
     max: [0.8100, 0.2500]
     shell: 4
     mass: 7.5000
-    cog: [0.7350, 0.1800]
+    cog: [0.7350, 0.1800]   # below the centroid (an explicit cog needs the scene.c fix, see the doc)
     inertia: 0.020672
     opening_side: right
     opening_bottom: 0.05

@@ -44,7 +44,7 @@ bodies:
     max: [0.8100, 0.2500]
     shell: 4
     mass: 7.5000
-    cog: [0.7350, 0.1800]
+    cog: [0.7350, 0.1800]   # below the centroid (an explicit cog needs the scene.c fix, see the doc)
     inertia: 0.020672
 probes:
   - {name: up, type: gauge, at: [0.8950]}     # between hull and wave maker

@@ -120,21 +120,24 @@ def plan(args):
         runs = counts + [held(0.01), free(0.01), roll(0.01, 4.0), roll(0.02, 4.0), held(0.005), free(0.005),
                 wave(1.0, "damping"), wave(1.0, "beach")]
         runs += [naito(c, args.naito_spacing) for c in CASES]
-        runs += [wave(1.6, "damping"), held(0.0025), wave(1.6, "beach")]
+        runs += [wave(1.6, "damping"), wave(1.6, "beach"), held(0.0025)]
         if args.fine:
             runs += [naito("B", 0.005), free(0.0025), roll(0.005, 3.0)]
     return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
 
 
+WAVE_RAMP = {1.0: 2.0, 1.6: 1.6}   # ramp-up [s]: two periods at T = 1.0 s (the default), one at 1.6 s (time budget)
+
+
 def wave_end(T):
     """Simulated time: incident and absorber-reflected waves steady at the far gauge of the pair
     (reflection taken at the absorber's front, x = 1.41 m), then three more periods."""
-    return round(wave_window(T)[0] + 3 * T + 0.05, 2)
+    return round(wave_window(T)[0] + (3 if T < 1.2 else 2) * T + 0.05, 2)
 
 
 def wave_window(T):
     cg = group_velocity(T, WAVE_DEPTH)
-    ramp = 2 * T
+    ramp = WAVE_RAMP.get(T, 2 * T)
     xg = min(GAUGES[i] for i in GAUGE_PAIR)
     # the reflected wave's steady part reaches the gauge after paddle -> absorber front -> gauge
     t0 = ramp + ((X_PADDLE - ABSORBER_LEN) + (xg - ABSORBER_LEN)) / cg + 0.5 * T
@@ -150,6 +153,8 @@ def wave_opts(sp, T, absorber, quick):
          "walls_0_max": f"{X_PADDLE + 0.2:g},0.5", "walls_1_min": f"{X_PADDLE:g},0",
          "walls_1_max": f"{X_PADDLE + 0.04:g},0.5", "walls_1_period": T,
          "fluid_0_max": f"{X_PADDLE:g},{WAVE_DEPTH:g}", "damping_0_from": ABSORBER_LEN}
+    if WAVE_RAMP.get(T, 2 * T) != 2 * T:
+        o["walls_1_ramp"] = WAVE_RAMP[T]
     for i, x in enumerate(GAUGES):
         o[f"probes_{i}_at"] = x
     if absorber == "beach":
@@ -168,12 +173,21 @@ def wave_opts(sp, T, absorber, quick):
     return o
 
 
-def command_text(args, scene, out, opts):
+COG_FIX = ("naito_B", "naito_D")   # scenes with an explicit bodies_0_cog (see --cog-fix-build)
+
+
+def binary_for(args, key):
+    if args.cog_fix_build and key.startswith(COG_FIX):
+        return os.path.join(args.cog_fix_build, "mpsfloat")
+    return M.MPSFLOAT
+
+
+def command_text(args, key, scene, out, opts):
     """The command line M.run_mps writes to command.txt for this run."""
     a = []
     for k, v in opts.items():
         a += [f"-{k}"] + ([] if v is None else [str(v)])
-    return shlex.join(M.mpiexec(args.ranks) + [M.MPSFLOAT, "-scene", scene, "-output_dir", out, "-overwrite",
+    return shlex.join(M.mpiexec(args.ranks) + [binary_for(args, key), "-scene", scene, "-output_dir", out, "-overwrite",
                                                "-quiet"] + a)
 
 
@@ -209,6 +223,15 @@ def time_mean(t, y, t0):
     return float(np.trapz(yy, tt) / (tt[-1] - tt[0]))
 
 
+def block_se(t, y, t0, nb=5):
+    """Standard error of the time mean over t >= t0 from nb consecutive blocks (the noise is correlated)."""
+    sel = t >= t0
+    tt, yy = t[sel], y[sel]
+    edges = np.linspace(tt[0], tt[-1], nb + 1)
+    m = [time_mean(tt[(tt >= a) & (tt <= b)], yy[(tt >= a) & (tt <= b)], a) for a, b in zip(edges[:-1], edges[1:])]
+    return float(np.std(m, ddof=1) / math.sqrt(nb))
+
+
 def archimedes(args, runs, res):
     c = box_consts()
     W = c["m"] * G
@@ -223,14 +246,16 @@ def archimedes(args, runs, res):
         t0 = 0.5 * tend   # settled window: the second half of the run
         if key.startswith("held_"):
             fz = time_mean(t, ser["box_fz"], t0)
+            se = block_se(t, ser["box_fz"], t0) / W
             val, ref = fz, W
             err = (fz - W) / W
         else:
             z = time_mean(t, ser["box_z"], t0)
+            se = block_se(t, ser["box_z"], t0) / c["d"]
             val = c["d"] - (z - 0.2)
             ref = c["d"]
             err = (val - ref) / ref
-        rows.append(dict(key=key, kind=key.split("_")[0], sp=float(opts["spacing"]), val=val, ref=ref, err=err,
+        rows.append(dict(key=key, kind=key.split("_")[0], sp=float(opts["spacing"]), val=val, ref=ref, err=err, se=se,
                          t0=t0, tend=tend, wall=s["wall_time_s"], n=s["particles"], steps=s["steps"],
                          status=s["status"], s=s, t=t,
                          y=ser["box_fz"] if key.startswith("held_") else c["d"] - (ser["box_z"] - 0.2)))
@@ -354,10 +379,10 @@ def report(args, runs, res):
     tab = []
     for r in rows:
         tab.append([r["kind"], f"{r['sp']:g}", r["n"], f"{r['tend']:g}", f"[{r['t0']:.2f}, {r['tend']:.2f}]",
-                    f"{r['val']:.4f}", f"{r['ref']:.4f}", f"{100 * r['err']:+.2f} %",
+                    f"{r['val']:.4f}", f"{r['ref']:.4f}", f"{100 * r['err']:+.2f} %", f"± {100 * r['se']:.2f} %",
                     "yes" if abs(r["err"]) <= 0.01 else "no", f"{r['wall']:.0f}", r["status"]])
     A(M.md_table(["case", "l0 [m]", "particles", "t_end [s]", "mean over [s]", "measured", "reference",
-                  "error", "≤ 1 %", "wall [s]", "status"], tab) + "\n")
+                  "error", "± block SE", "≤ 1 %", "wall [s]", "status"], tab) + "\n")
     for kind, what in (("held", "vertical force of the held box"), ("free", "mean draft of the free box")):
         rr = sorted([r for r in rows if r["kind"] == kind], key=lambda r: -r["sp"])
         if not rr:
@@ -366,6 +391,20 @@ def report(args, runs, res):
         errs = ", ".join(f"{100 * r['err']:+.2f} % at l0 = {r['sp']:g} m" for r in rr)
         A(f"*{what.capitalize()}*: {errs}. " + ("The 1 % target is met at l0 = " + ", ".join(f"{r['sp']:g}" for r in ok) + " m." if ok else "The 1 % target is **not met** at any spacing run.")
           + "\n")
+    noise = []
+    for r in rows:
+        if r["kind"] == "held":
+            sel = r["t"] >= r["t0"]
+            y = r["y"][sel] / (c["m"] * G)
+            noise.append(f"l0 = {r['sp']:g} m: step-to-step standard deviation {np.std(y):.2f} m g, 5–95 % range "
+                         f"{np.percentile(y, 5):.2f}–{np.percentile(y, 95):.2f} m g, {100 * np.mean(y == 0):.1f} % of "
+                         "the steps with zero force")
+    if noise:
+        A("Noise of the held box's force over the averaging window (a property of the solver's pressure field "
+          "with the standard number-density source): " + "; ".join(noise) + ".\n")
+    A("± block SE: the standard error of the time mean estimated from five consecutive blocks of the window "
+      "(the step-to-step noise is correlated, so this is the honest uncertainty of the mean; where it is "
+      "larger than 1 % the window is too short to decide the 1 % target either way).\n")
     A("Measured: N/m (held, time-mean `box_fz`) or m (free, mean draft). The force on a held box is noisy from "
       "step to step (the pressure of the surface particles); only its time mean is meaningful.\n")
     if rows:
@@ -415,10 +454,12 @@ def report(args, runs, res):
             tab.append([f"{float(opts['spacing']):g}", s["particles"], f"{a['t'][-1]:g}", len(a["zc"]),
                         M.fmt(a["T"], ".3f"), M.fmt(a["T_all"], ".3f"), f"{100 * (a['T'] / c['T_est'] - 1):+.1f} %",
                         f"{100 * (a['T'] / c['T_dry'] - 1):+.1f} %",
-                        " ".join(f"{x:.1f}" for x in a["amps"][:8]), M.fmt(a["zeta"], ".3f"),
+                        " ".join(f"{x:.1f}" for x in a["amps"][:8]),
+                        "yes" if a["amps"].size >= 5 and np.all(np.diff(a["amps"][:5]) < 0) else "**no**",
+                        M.fmt(a["zeta"], ".3f"),
                         f"{s['wall_time_s']:.0f}", s["status"]])
     A(M.md_table(["l0 [m]", "particles", "t_end [s]", "zero crossings", "T [s]", "T, all [s]", "vs estimate",
-                  "vs dry", "|extremes| [deg]", "ζ", "wall [s]", "status"], tab) + "\n")
+                  "vs dry", "|extremes| [deg]", "monotonic decay (first 5)", "ζ", "wall [s]", "status"], tab) + "\n")
     if rr:
         fig, ax = plt.subplots(figsize=(8, 3.5))
         for key, opts, a in rr:
@@ -438,8 +479,8 @@ def report(args, runs, res):
     A("## (c) Wave maker and absorbers\n")
     i1, i2 = GAUGE_PAIR
     A(f"`{WAVE}` with overrides: the tank shortened to 3.2 m (paddle face at x = {X_PADDLE} m, fluid 0–{X_PADDLE} m, "
-      f"depth h = {WAVE_DEPTH} m), piston driven for H = {WAVE_H} m through Biesel's transfer function (ramp two "
-      f"periods), gauges at x = {', '.join(f'{x:g}' for x in GAUGES)} m. Absorber over 0–{ABSORBER_LEN} m: either "
+      f"depth h = {WAVE_DEPTH} m), piston driven for H = {WAVE_H} m through Biesel's transfer function (ramp: "
+      + ", ".join(f"{r:g} s at T = {T:g} s" for T, r in WAVE_RAMP.items()) + "), gauges at x = {', '.join(f'{x:g}' for x in GAUGES)} m. Absorber over 0–{ABSORBER_LEN} m: either "
       "the scene's damping zone (rate 10 1/s) or, with the damping rate set to 1e-9 1/s, a stair-like beach "
       f"of plain geometry (a polygon wall, five steps of {STAIR_X[0] - STAIR_X[1]:.3f} m rising "
       f"{', '.join(f'{z:g}' for z in STAIR_Z)} m, the last above the water). "
@@ -611,7 +652,11 @@ def main():
     ap.add_argument("--only", default="", help="comma list of run-name prefixes to run (held,free,roll,wave,naito)")
     ap.add_argument("--report-only", action="store_true", help="only analyse the runs already in the work directory")
     ap.add_argument("--naito-spacing", type=float, default=0.01)
-    ap.add_argument("--naito-end", type=float, default=8.0)
+    ap.add_argument("--naito-end", type=float, default=6.0)
+    ap.add_argument("--cog-fix-build", default="",
+                    help="build directory of an mpsfloat with the 2D bodies_#_cog fix, used for the runs of Cases B "
+                         "and D (explicit centre of gravity); in the solver of this revision an explicit cog in 2D "
+                         "leaves the third coordinate at PETSC_MAX_REAL and the body feels no fluid force")
     ap.add_argument("--fine", action="store_true", help="also Case B at l0 = 0.005, the free box at 0.0025 and the roll decay at 0.005")
     args = ap.parse_args()
     if args.quick and args.workdir == os.path.join(M.ROOT, "out", "validate_bodies"):
@@ -629,7 +674,7 @@ def main():
     for key, scene, out, opts in runs:   # every finished run in the work directory goes into the report
         if key not in res and os.path.exists(os.path.join(out, "summary.json")):
             stamp = os.path.join(out, "command.txt")
-            if os.path.exists(stamp) and open(stamp).read().strip() == command_text(args, scene, out, opts):
+            if os.path.exists(stamp) and open(stamp).read().strip() == command_text(args, key, scene, out, opts):
                 res[key] = M.read_summary(out)
     report(args, runs, res)
 
