@@ -22,6 +22,12 @@ REFERENCE = os.environ.get("MPS_REFERENCE") or os.path.join(os.path.dirname(ROOT
 if not os.path.isdir(REFERENCE):
     REFERENCE = "/work/shared/reference"
 
+# As scripts/env.sh (for direct `python3 scripts/X.py` use): Open MPI as root, 2 ranks on fewer cores.
+if hasattr(os, "geteuid") and os.geteuid() == 0:
+    os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+    os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT_CONFIRM", "1")
+os.environ.setdefault("OMPI_MCA_rmaps_base_oversubscribe", "1")
+
 
 def log(msg):
     print(f"[{time.strftime('%H:%M:%S')}] {msg}", flush=True)
@@ -29,6 +35,53 @@ def log(msg):
 
 def mpiexec(ranks):
     return ["mpiexec", "-n", str(ranks)]
+
+
+def _cpu_busy():
+    """Busy CPU seconds of the whole machine so far (/proc/stat), or None."""
+    try:
+        with open("/proc/stat") as f:
+            v = [int(x) for x in f.readline().split()[1:]]
+    except (OSError, ValueError):
+        return None
+    idle = v[3] + (v[4] if len(v) > 4 else 0)
+    return (sum(v[:8]) - idle) / os.sysconf("SC_CLK_TCK")
+
+
+def _children_cpu():
+    import resource
+    r = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return r.ru_utime + r.ru_stime
+
+
+class OtherLoad:
+    """CPU used by everything but our child processes over an interval, in cores."""
+
+    def __enter__(self):
+        self.b0, self.c0, self.t0 = _cpu_busy(), _children_cpu(), time.time()
+        return self
+
+    def __exit__(self, *exc):
+        b1, c1, t1 = _cpu_busy(), _children_cpu(), time.time()
+        self.children_cpu = c1 - self.c0
+        self.cores = np.nan if self.b0 is None or b1 is None or t1 <= self.t0 else \
+            max(0.0, ((b1 - self.b0) - (c1 - self.c0)) / (t1 - self.t0))
+        return False
+
+
+def wait_quiet(max_wait, threshold=0.3, sample=3.0):
+    """Waits (at most max_wait s) until other jobs use less than `threshold`
+    cores over a `sample`-second window; returns (cores seen last, seconds waited)."""
+    t0 = time.time()
+    while True:
+        with OtherLoad() as o:
+            time.sleep(sample)
+        waited = time.time() - t0
+        if not (o.cores >= threshold) or waited >= max_wait:
+            if waited > sample + 1:
+                log(f"  waited {waited:.0f} s for a quieter machine (other jobs now {o.cores:.2f} cores)")
+            return o.cores, waited
+        time.sleep(7)
 
 
 def run_mps(scene, outdir, ranks, opts, reuse=False, logfile=None):
@@ -50,12 +103,26 @@ def run_mps(scene, outdir, ranks, opts, reuse=False, logfile=None):
             old = f.read().strip()
         s = read_summary(outdir)
         if old == text and s.get("status") == "ok":
+            try:
+                with open(os.path.join(outdir, "other_load.json")) as f:
+                    ol = json.load(f)
+                s["_other_cores"], s["_cpu_s"] = ol["other_jobs_cores"], ol.get("cpu_s", float("nan"))
+            except (OSError, ValueError, KeyError):
+                s["_other_cores"] = s["_cpu_s"] = float("nan")
             log(f"reusing {outdir} ({s['particles']} particles, {s['steps']} steps, {s['wall_time_s']:.1f} s)")
             return s
     os.makedirs(os.path.dirname(os.path.abspath(outdir)), exist_ok=True)
     log(f"run: {text}")
     t0 = time.time()
-    p = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    for attempt in range(2):  # one retry when no summary came out at all (e.g. the binary was relinking)
+        if os.path.exists(summ):
+            os.remove(summ)
+        with OtherLoad() as load:
+            p = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+        if os.path.exists(summ):
+            break
+        sys.stderr.write(f"mpsfloat failed (exit {p.returncode}) without summary.json:\n{p.stdout[-3000:]}\n")
+        time.sleep(3)
     if logfile:
         with open(logfile, "w") as f:
             f.write(text + "\n" + p.stdout)
@@ -65,26 +132,38 @@ def run_mps(scene, outdir, ranks, opts, reuse=False, logfile=None):
     s = read_summary(outdir)
     with open(stamp, "w") as f:
         f.write(text + "\n")
+    with open(os.path.join(outdir, "other_load.json"), "w") as f:
+        json.dump({"other_jobs_cores": load.cores, "cpu_s": load.children_cpu}, f)
     log(f"  -> status {s['status']}, {s['particles']} particles, {s['steps']} steps, "
-        f"{s['wall_time_s']:.2f} s run wall ({time.time() - t0:.1f} s elapsed), exit {p.returncode}")
+        f"{s['wall_time_s']:.2f} s run wall ({time.time() - t0:.1f} s elapsed), exit {p.returncode}; "
+        f"other jobs used {load.cores:.2f} cores meanwhile")
     if s.get("status") != "ok":
         sys.stderr.write(f"warning: run ended with status {s['status']}: {s.get('message')}\n")
         sys.stderr.write(p.stdout[-2000:])
     s["_command"] = text
     s["_exit"] = p.returncode
+    s["_other_cores"] = load.cores
+    s["_cpu_s"] = load.children_cpu
     return s
 
 
 def run_floor(ranks, n, extra=(), repeat=5):
     cmd = mpiexec(ranks) + [PPE_FLOOR, "-n", str(n), "-repeat", str(repeat)] + list(extra)
     log(f"run: {shlex.join(cmd)}")
-    p = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-    line = [l for l in p.stdout.splitlines() if l.startswith("{")]
+    for attempt in range(2):  # one retry: the build directory is shared and may be relinking
+        with OtherLoad() as load:
+            p = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        line = [l for l in p.stdout.splitlines() if l.startswith("{")]
+        if line:
+            break
+        sys.stderr.write(f"mps_ppe_floor failed (exit {p.returncode}):\n{p.stdout[-2000:]}{p.stderr[-2000:]}\n")
+        time.sleep(3)
     if not line:
         sys.stderr.write(p.stdout + p.stderr)
         raise RuntimeError(f"mps_ppe_floor failed (exit {p.returncode}): {shlex.join(cmd)}")
     r = json.loads(line[-1])
     r["_command"] = shlex.join(cmd)
+    r["_other_cores"] = load.cores
     log(f"  -> {r['unknowns']} unknowns, {r['its']} its, {r['seconds']:.4f} s ({r['pc_type']}, {r['converged_reason']})")
     return r
 

@@ -1,0 +1,380 @@
+#!/usr/bin/env python3
+"""Benchmark of mpsfloat: the 2D dam break at about 5k, 20k and 80k
+particles on 1 and 2 ranks, against the cost floor of one CG+GAMG pressure
+solve on a perfect lattice with the same number of unknowns
+(build/mps_ppe_floor), plus GAMG against hypre (BoomerAMG) at 20k. Writes
+DOCS/benchmarks.md and DOCS/img/bench_*.png. Every number in the report comes
+from the runs made by this script."""
+import argparse
+import json
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mpslib as M  # noqa: E402
+
+import matplotlib  # noqa: E402
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+SCENE = "input/dam_break_2d.yaml"
+PHASES = ["neighbour_search", "halo_migration", "ppe_assembly", "ppe_solve", "output", "other"]
+KIB = 1024.0
+
+# Targets (reported against, not tuned to).
+T_FLOOR = 2.0    # whole step within 2x the floor solve at the mid case, one rank
+T_SCALE = 1.3    # us/particle-step of the large case within 1.3x the small case
+T_EFF = 0.80     # 2-rank parallel efficiency of the large case
+T_MEM = 1.0      # KiB per particle
+
+
+def fluid_wall_count(outdir):
+    """Fluid and wall particles at t = 0 (from snap_00000.h5)."""
+    d = M.read_snapshot(M.snapshots(outdir)[0], ("kind",))
+    k = d["kind"]
+    return int(np.sum(k == 0)), int(np.sum(k == 1))
+
+
+def run_case(args, label, spacing, ranks, pc=None):
+    tag = f"{label}_np{ranks}" + (f"_{pc}" if pc else "")
+    best = None
+    for rep in range(args.repeat):
+        out = os.path.join(args.workdir, tag + (f"_r{rep}" if args.repeat > 1 else ""))
+        opts = {"spacing": spacing, "end_time": args.end_time, "dt_max": args.dt_max,
+                "output_interval": 100.0}
+        if pc:
+            opts["ppe_pc_type"] = pc
+        if args.max_wait > 0 and not (args.reuse and os.path.exists(os.path.join(out, "summary.json"))):
+            M.wait_quiet(args.max_wait)
+        s = M.run_mps(SCENE, out, ranks, opts, reuse=args.reuse, logfile=out + ".log")
+        s["_dir"] = out
+        if s["status"] != "ok":
+            M.log(f"warning: {tag} ended with status {s['status']}: {s.get('message')}")
+        if best is None or s["wall_time_s"] < best["wall_time_s"]:
+            best = s
+    best["_fluid"], best["_wall"] = fluid_wall_count(best["_dir"])
+    best["_label"], best["_ranks"], best["_pc"], best["_spacing"] = label, ranks, pc or "gamg", spacing
+    return best
+
+
+def derive(s, floor):
+    """Per-case metrics; floor: mps_ppe_floor result at the same rank count."""
+    w, n, st = s["wall_time_s"], s["particles"], max(1, s["steps"])
+    ph = s["phases_s"]
+    d = {
+        "share": {k: ph.get(k, 0.0) / w if w > 0 else np.nan for k in PHASES},
+        "step_s": w / st,
+        "ppe_step_s": (ph["ppe_assembly"] + ph["ppe_solve"]) / st,
+        "solve_step_s": ph["ppe_solve"] / st,
+        "mem_b": (s["peak_rss_bytes"] - s["baseline_rss_bytes"]) / n,
+        "peak_b": s["peak_rss_bytes"] / n,
+        "floor_s": floor["seconds"] if floor else np.nan,
+        "floor_its": floor["its"] if floor else np.nan,
+    }
+    d["r_ppe"] = d["ppe_step_s"] / d["floor_s"]
+    d["r_step"] = d["step_s"] / d["floor_s"]
+    d["r_solve"] = d["solve_step_s"] / d["floor_s"]
+    s["_d"] = d
+    return d
+
+
+def plot(cases, hyp, floors, path):
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(13.5, 4.8))
+    for r, mk, col in ((1, "o", "C0"), (2, "s", "C1")):
+        cs = [c for c in cases if c["_ranks"] == r]
+        rr = f"{r} rank{'s' if r > 1 else ''}"
+        a1.loglog([c["particles"] for c in cs], [c["us_per_particle_step"] for c in cs], mk + "-", color=col,
+                  label=f"mpsfloat, GAMG, {rr}: whole step")
+        a1.loglog([c["particles"] for c in cs], [1e6 * c["_d"]["floor_s"] / c["particles"] for c in cs],
+                  mk + ":", color=col, mfc="none", label=f"floor solve / particles, {rr}")
+    for c in hyp:
+        a1.loglog([c["particles"]], [c["us_per_particle_step"]], "^" if c["_ranks"] == 1 else "v",
+                  color="C0" if c["_ranks"] == 1 else "C1", mec="k",
+                  label=f"mpsfloat, hypre, {c['_ranks']} rank{'s' if c['_ranks'] > 1 else ''}")
+    a1.set_xlabel("particles")
+    a1.set_ylabel("µs per particle-step (wall)")
+    a1.grid(alpha=0.3, which="both")
+    a1.legend(fontsize=7)
+    a1.set_title("cost per particle-step")
+    allc = cases + hyp
+    names = [f"{c['_label']}\n{c['_ranks']}r {c['_pc']}" for c in allc]
+    bottom = np.zeros(len(allc))
+    for k in PHASES:
+        v = np.array([100 * c["_d"]["share"][k] for c in allc])
+        a2.bar(names, v, bottom=bottom, label=k)
+        bottom += v
+    a2.plot(names, [100 * c["_d"]["floor_s"] / c["_d"]["step_s"] for c in allc], "k_", ms=22, mew=2,
+            label="floor solve / whole step")
+    a2.set_ylabel("% of wall time (phases: max over ranks)")
+    a2.tick_params(axis="x", labelsize=7)
+    a2.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    a2.set_title("phase shares")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
+def memory_fit(cases, ranks):
+    """Least-squares (peak - baseline) = a + b * particles over the GAMG sizes."""
+    cs = [c for c in cases if c["_ranks"] == ranks]
+    if len(cs) < 2:
+        return None
+    n = np.array([c["particles"] for c in cs], float)
+    m = np.array([c["peak_rss_bytes"] - c["baseline_rss_bytes"] for c in cs], float)
+    b, a = np.polyfit(n, m, 1)
+    return a, b
+
+
+def report(args, cases, hyp, floors, mach, path, img):
+    F = M.fmt
+    L = []
+    P = L.append
+    by = {(c["_label"], c["_ranks"]): c for c in cases}
+    labels = [l for l, _ in args.sizes]
+    small, mid, large = labels[0], labels[len(labels) // 2], labels[-1]
+    P("# Benchmarks\n")
+    P("Generated by `scripts/bench` (" + ("`--quick`, reduced cases" if args.quick else "full cases")
+      + "); every number below comes from the runs it made. Do not edit by hand: rerun the script.\n")
+    P(M.md_table(["machine", "value"], [
+        ["CPU (`lscpu`)", mach["cpu"]], ["cores (`nproc`)", mach["nproc"]], ["date", mach["date"]],
+        ["git revision", f"`{mach['git']}`"], ["MPI", mach["mpi"]],
+        ["PETSc", cases[0].get("petsc_version", "?").strip()],
+        ["solver revision in summary.json", f"`{cases[0].get('git_revision', '?')}`"]]))
+    P("\n" + M.revisions_note(cases + hyp))
+    P("\n**The machine has 2 cores and is shared**: other sessions ran their own solver jobs at the same time. "
+      "Before each run the script waits (up to " + f"{args.max_wait:g}" + " s) until other jobs use less than 0.3 "
+      "core, and it measures what they used during the run: *other jobs [cores]* = (busy CPU time of the whole "
+      "machine from /proc/stat − CPU time of our own run) / wall time, at most 2. A 2-rank run needs both "
+      "cores, so any other job slows it directly; values well above 0 mean the timing is pessimistic. "
+      "*CPU [s]* is the CPU time of the whole run (all ranks, set-up included; Open MPI polls while it waits, "
+      "so on 2 ranks it is close to 2 × the elapsed time whatever the work). "
+      "Timings are noisy: compare ratios within this one run rather than absolute numbers across runs.\n")
+    P("## Set-up\n")
+    P(f"* Case: `{SCENE}` (K&O 1996 dam break, inviscid, collision on) with `-spacing` "
+      + ", ".join(f"{s:g} ({l})" for l, s in args.sizes)
+      + f", `-end_time {args.end_time:g} -dt_max {args.dt_max:g}` (a cap on dt so that every size makes a similar number of "
+      "steps over the same early collapse), `-output_interval 100` (only the initial snapshot is written), `-quiet`. "
+      + (f"Each run was made {args.repeat} times and the fastest kept. " if args.repeat > 1 else "")
+      + "Time = `wall_time_s` (the time loop; set-up excluded).\n"
+      "* µs per particle-step = wall time / Σ_steps particles (`us_per_particle_step`).\n"
+      "* Phase shares = `phases_s` / wall time; each phase is the maximum over ranks, *other* = wall − the named "
+      "phases (explicit step, number density, surface detection, pressure gradient, rebalancing checks).\n"
+      "* Memory per particle = (`peak_rss_bytes` − `baseline_rss_bytes`) / particles: the growth of the peak "
+      "resident set (getrusage ru_maxrss), summed over ranks, from right after PetscInitialize to the end of "
+      "the run — i.e. what the particles, neighbour lists, matrix, preconditioner and MPI buffers add on top of "
+      "the libraries. The total peak RSS per particle (libraries included) is given too.\n"
+      "* Floor = `build/mps_ppe_floor -n N`: the MPS pressure matrix of a perfect square lattice (l0 = 1, "
+      "r_e = 3.1 l0, a_ij = r_e/r − 1, diagonal = sum over all lattice neighbours, outside ones Dirichlet), "
+      "rows in contiguous blocks over the ranks, and ONE solve as the solver makes it each step: a fresh KSP "
+      "(CG, GAMG, rtol 1e-8, unpreconditioned norm), set-up included, zero initial guess, right-hand side of "
+      "ones; minimum of 5 repetitions. **N = the number of fluid + wall particles at t = 0** (read from "
+      "snap_00000.h5), an upper bound of the solver's PPE unknowns (free-surface particles are Dirichlet and "
+      "not unknowns; dummy particles never are). The lattice is √N × √N.\n"
+      "* Floor ratios: PPE per step = (`ppe_assembly` + `ppe_solve`)/steps; whole step = wall/steps; each "
+      "divided by the floor solve time at the same rank count.\n")
+
+    P("## Results\n")
+    rows = []
+    for c in cases + hyp:
+        d = c["_d"]
+        rows.append([c["_label"], c["_ranks"], c["_pc"], f"{c['_spacing']:g}", c["particles"],
+                     f"{c['_fluid']}+{c['_wall']}", c["steps"], F(c["wall_time_s"]),
+                     F(c["us_per_particle_step"], ".2f"), F(c["mean_ksp_its"], ".1f"),
+                     F(d["mem_b"] / KIB, ".2f"), F(d["peak_b"] / KIB, ".2f"),
+                     F(c.get("_cpu_s", np.nan), ".3g"), F(c.get("_other_cores", np.nan), ".2f"), c["status"]])
+    P(M.md_table(["case", "ranks", "PC", "spacing [m]", "particles", "fluid+wall", "steps", "wall [s]",
+                  "µs/particle-step", "mean KSP its", "memory [KiB/particle]", "peak RSS total [KiB/particle]",
+                  "CPU [s]", "other jobs [cores]", "status"], rows))
+    P("\nPhase shares of the wall time (each phase is the maximum over ranks, so on 2 ranks the named phases "
+      "can add up to more than the wall time and *other*, the remainder, is then understated):\n")
+    rows = []
+    for c in cases + hyp:
+        sh = c["_d"]["share"]
+        rows.append([c["_label"], c["_ranks"], c["_pc"]] + [F(100 * sh[k], ".1f") + " %" for k in PHASES])
+    P(M.md_table(["case", "ranks", "PC"] + PHASES, rows))
+    P("\nAgainst the floor (one lattice solve with N = fluid+wall unknowns, same ranks and preconditioner):\n")
+    rows = []
+    for c in cases + hyp:
+        d = c["_d"]
+        fl = floors[(c["_label"], c["_ranks"], c["_pc"])]
+        rows.append([c["_label"], c["_ranks"], c["_pc"], fl["unknowns"], fl["its"], F(1e3 * fl["seconds"], ".2f"),
+                     F(1e3 * d["solve_step_s"], ".2f"), F(1e3 * d["ppe_step_s"], ".2f"), F(1e3 * d["step_s"], ".2f"),
+                     F(d["r_solve"], ".2f"), F(d["r_ppe"], ".2f"), F(d["r_step"], ".2f"),
+                     F(fl.get("_other_cores", np.nan), ".2f")])
+    P(M.md_table(["case", "ranks", "PC", "floor unknowns", "floor its", "floor solve [ms]", "solve/step [ms]",
+                  "PPE (assembly+solve)/step [ms]", "whole step [ms]", "solve / floor", "PPE / floor",
+                  "whole step / floor", "other jobs during floor [cores]"], rows))
+    P("\n2-rank parallel efficiency t1/(2 t2), with t the µs per particle-step:\n")
+    rows = []
+    for l in labels:
+        if (l, 1) in by and (l, 2) in by:
+            e = by[(l, 1)]["us_per_particle_step"] / (2 * by[(l, 2)]["us_per_particle_step"])
+            f1, f2 = floors[(l, 1, "gamg")]["seconds"], floors[(l, 2, "gamg")]["seconds"]
+            rows.append([l, by[(l, 1)]["particles"], F(100 * e, ".0f") + " %", F(100 * f1 / (2 * f2), ".0f") + " %"])
+    P(M.md_table(["case", "particles", "mpsfloat efficiency", "floor solve efficiency"], rows))
+
+    # GAMG vs hypre
+    if hyp:
+        P(f"\n### GAMG against hypre (BoomerAMG) at {mid}\n")
+        rows = []
+        for c in hyp:
+            g = by[(mid, c["_ranks"])]
+            for x in (g, c):
+                rows.append([x["_pc"], x["_ranks"], F(x["us_per_particle_step"], ".2f"), F(x["mean_ksp_its"], ".1f"),
+                             F(1e3 * x["_d"]["solve_step_s"], ".2f"), F(1e3 * x["_d"]["step_s"], ".2f"),
+                             F(1e3 * floors[(mid, x["_ranks"], x["_pc"])]["seconds"], ".2f")])
+        P(M.md_table(["PC", "ranks", "µs/particle-step", "mean KSP its", "solve/step [ms]", "whole step [ms]",
+                      "floor solve [ms]"], rows))
+        verdict = []
+        for c in hyp:
+            g = by[(mid, c["_ranks"])]
+            win = "hypre" if c["_d"]["solve_step_s"] < g["_d"]["solve_step_s"] else "GAMG"
+            ratio = max(c["_d"]["solve_step_s"], g["_d"]["solve_step_s"]) / min(c["_d"]["solve_step_s"], g["_d"]["solve_step_s"])
+            verdict.append(f"{c['_ranks']} rank{'s' if c['_ranks'] > 1 else ''}: **{win}** "
+                           f"(solve per step {ratio:.2f}× faster; whole step GAMG "
+                           f"{1e3 * g['_d']['step_s']:.2f} ms vs hypre {1e3 * c['_d']['step_s']:.2f} ms)")
+        P("\nFaster pressure solve: " + "; ".join(verdict) + ".\n")
+
+    # targets
+    P("## Targets\n")
+    rows = []
+    if (mid, 1) in by:
+        v = by[(mid, 1)]["_d"]["r_step"]
+        rows.append([f"whole step ≤ {T_FLOOR:g}× floor solve, {mid}, 1 rank", F(v, ".2f") + "×",
+                     "yes" if v <= T_FLOOR else "no"])
+    for r in (1, 2):
+        if (small, r) in by and (large, r) in by:
+            v = by[(large, r)]["us_per_particle_step"] / by[(small, r)]["us_per_particle_step"]
+            rows.append([f"µs/particle-step {large} ≤ {T_SCALE:g}× {small}, {r} rank{'s' if r > 1 else ''}",
+                         F(v, ".2f") + "×", "yes" if v <= T_SCALE else "no"])
+    if (large, 1) in by and (large, 2) in by:
+        v = by[(large, 1)]["us_per_particle_step"] / (2 * by[(large, 2)]["us_per_particle_step"])
+        rows.append([f"2-rank efficiency ≥ {100 * T_EFF:.0f} % at {large}", F(100 * v, ".0f") + " %",
+                     "yes" if v >= T_EFF else "no"])
+    for r in (1, 2):
+        if (large, r) in by:
+            v = by[(large, r)]["_d"]["mem_b"] / KIB
+            rows.append([f"memory ≤ {T_MEM:g} KiB/particle at {large}, {r} rank{'s' if r > 1 else ''}",
+                         F(v, ".2f") + " KiB", "yes" if v <= T_MEM else "no"])
+    P(M.md_table(["target", "measured", "met"], rows))
+    for r in (1, 2):
+        if (small, r) in by and (large, r) in by:
+            fs, fl = floors[(small, r, "gamg")], floors[(large, r, "gamg")]
+            q = (fl["seconds"] / fl["unknowns"]) / (fs["seconds"] / fs["unknowns"])
+            P(f"\nThe floor itself, per unknown, costs {q:.2f}× as much at {large} as at {small} on {r} "
+              f"rank{'s' if r > 1 else ''} ({1e6 * fs['seconds'] / fs['unknowns']:.2f} → "
+              f"{1e6 * fl['seconds'] / fl['unknowns']:.2f} µs per unknown; {fs['its']} → {fl['its']} iterations): "
+              "the scaling target compares against that, not against a constant.")
+    fits = [(r, memory_fit(cases, r)) for r in (1, 2)]
+    fits = [(r, f) for r, f in fits if f]
+    if fits:
+        P("\nMemory split into a fixed and a per-particle part, least-squares fit of (peak − baseline) = a + b × "
+          "particles over the GAMG sizes: " + "; ".join(
+              f"{r} rank{'s' if r > 1 else ''}: a = {f[0] / 2**20:.1f} MiB, b = {f[1] / KIB:.2f} KiB/particle"
+              for r, f in fits) + ". (ru_maxrss is a high-water mark, so transient peaks such as the "
+          "preconditioner set-up count in full.)\n")
+    P("\nWhat the numbers say about the limits (computed from the tables above):\n")
+    for l in labels:
+        for r in (1, 2):
+            if (l, r) not in by:
+                continue
+            c = by[(l, r)]
+            sh = c["_d"]["share"]
+            top = sorted(PHASES, key=lambda k: -sh[k])[:2]
+            P(f"* {l}, {r} rank{'s' if r > 1 else ''}: largest phases {top[0]} {100 * sh[top[0]]:.0f} % and "
+              f"{top[1]} {100 * sh[top[1]]:.0f} %; the solve takes {c['_d']['r_solve']:.2f}× the floor with "
+              f"{c['mean_ksp_its']:.1f} mean iterations (floor: {floors[(l, r, 'gamg')]['its']}); assembly is "
+              f"{100 * sh['ppe_assembly']:.0f} % of the step.")
+    P("")
+    P("For scale (from the brief, not measured here): an open MPS code (Eigen BiCGSTAB, diagonal "
+      "preconditioner) on this machine costs 11 µs/particle-step at 7k particles and 24 µs at 24k, "
+      "~3 KiB/particle.\n")
+    P(f"![cost per particle-step and per phase](img/{img})\n")
+    P("## Reproduce\n")
+    P("```\nscripts/bench            # full cases (about 10-20 minutes on 2 cores)\n"
+      "scripts/bench --quick    # small cases, report under out/bench_quick/docs\n```\n")
+    P("Runs made:\n")
+    P("```")
+    for c in cases + hyp:
+        P(c.get("_command") or open(os.path.join(c["_dir"], "command.txt")).read().strip())
+    for k in floors:
+        P(floors[k]["_command"])
+    P("```\n")
+    with open(path, "w") as f:
+        f.write("\n".join(L))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__)
+    ap.add_argument("--quick", action="store_true", help="small cases (a minute or two), report outside docs/")
+    ap.add_argument("--workdir", help="run directories (default out/bench[_quick])")
+    ap.add_argument("--docs", help="where benchmarks.md and img/ go (default docs/, or WORKDIR/docs with --quick)")
+    ap.add_argument("--repeat", type=int, help="runs per case, the fastest kept (default 2, 1 with --quick)")
+    ap.add_argument("--max-wait", type=float, help="seconds to wait for a quiet machine before each run "
+                    "(default 120, 0 with --quick)")
+    ap.add_argument("--no-hypre", action="store_true", help="skip the hypre comparison")
+    ap.add_argument("--reuse", action="store_true", help="reuse finished runs made with the same command")
+    args = ap.parse_args()
+    if args.quick:
+        args.sizes = [("1.4k", 0.008), ("2.6k", 0.0055), ("4k", 0.004)]
+        args.end_time, args.dt_max = 0.02, 4e-4
+    else:
+        args.sizes = [("5k", 0.0035), ("20k", 0.0016), ("80k", 0.00076)]
+        args.end_time, args.dt_max = 0.08, 4e-4
+    if args.max_wait is None:
+        args.max_wait = 0 if args.quick else 120
+    if args.repeat is None:
+        args.repeat = 1 if args.quick else 2
+    args.workdir = os.path.abspath(args.workdir or os.path.join(M.ROOT, "out", "bench_quick" if args.quick else "bench"))
+    docs = os.path.abspath(args.docs or (os.path.join(args.workdir, "docs") if args.quick else os.path.join(M.ROOT, "docs")))
+    os.makedirs(os.path.join(docs, "img"), exist_ok=True)
+    os.makedirs(args.workdir, exist_ok=True)
+    mach = M.machine()
+
+    cases, hyp, floors = [], [], {}
+    mid = args.sizes[len(args.sizes) // 2]
+    for label, sp in args.sizes:
+        for r in (1, 2):
+            cases.append(run_case(args, label, sp, r))
+    if not args.no_hypre:
+        for r in (1, 2):
+            hyp.append(run_case(args, mid[0], mid[1], r, pc="hypre"))
+    for c in cases + hyp:
+        key = (c["_label"], c["_ranks"], c["_pc"])
+        if key not in floors:
+            extra = ["-ppe_pc_type", "hypre"] if c["_pc"] == "hypre" else []
+            cache = os.path.join(args.workdir, f"floor_{c['_label']}_np{c['_ranks']}_{c['_pc']}.json")
+            n = c["_fluid"] + c["_wall"]
+            old = None
+            if args.reuse and os.path.exists(cache):
+                with open(cache) as f:
+                    old = json.load(f)
+                if old.get("_target") != n:
+                    old = None
+            if old:
+                M.log(f"reusing {cache}")
+                floors[key] = old
+            else:
+                if args.max_wait > 0:
+                    M.wait_quiet(args.max_wait)
+                floors[key] = M.run_floor(c["_ranks"], n, extra)
+                floors[key]["_target"] = n
+                with open(cache, "w") as f:
+                    json.dump(floors[key], f)
+        derive(c, floors[key])
+    img = "bench_cost.png"
+    plot(cases, hyp, floors, os.path.join(docs, "img", img))
+    report(args, cases, hyp, floors, mach, os.path.join(docs, "benchmarks.md"), img)
+    M.log(f"wrote {os.path.join(docs, 'benchmarks.md')} and {os.path.join(docs, 'img', img)}")
+    for c in cases + hyp:
+        d = c["_d"]
+        M.log(f"{c['_label']} np{c['_ranks']} {c['_pc']}: {c['particles']} particles, {c['steps']} steps, "
+              f"{c['us_per_particle_step']:.2f} us/pps, its {c['mean_ksp_its']:.1f}, {d['mem_b'] / KIB:.2f} KiB/p, "
+              f"step/floor {d['r_step']:.2f}, PPE/floor {d['r_ppe']:.2f}")
+    return 1 if any(c["status"] != "ok" for c in cases + hyp) else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
