@@ -33,7 +33,7 @@ static PetscErrorCode PartitionOnRoot(const MpsGrid *g, const PetscInt weight[],
         adj[nn++] = (idx_t)((q[2] * g->nc[1] + q[1]) * g->nc[0] + q[0]);
       }
     xadj[c + 1] = (idx_t)nn;
-    vw[c]       = (idx_t)(weight[c] + 1); /* empty cells still cost a little */
+    vw[c]       = (idx_t)(10 * weight[c] + 1); /* empty cells (headroom) cost little */
   }
   MpsMetisCall(METIS_SetDefaultOptions(options));
   options[METIS_OPTION_SEED]    = 42; /* deterministic partitions */

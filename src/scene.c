@@ -42,7 +42,7 @@ static const KeySpec schema[] = {
   {"rebalance_threshold", T_REAL, "1.2", NULL, "repartition with METIS when max/mean load exceeds this"},
   {"rebalance_every", T_INT, "20", NULL, "steps between load-imbalance checks"},
   {"max_speed", T_REAL, "100", NULL, "stop with a diagnosis when a particle is faster than this [m/s]"},
-  {"headroom", T_REAL, "1.5", NULL, "room above the scene for splashes, in heights of the scene; a particle beyond it stops the run"},
+  {"headroom", T_REAL, "3", NULL, "room above the scene for splashes, in heights of the scene; a particle beyond it stops the run"},
   {"min_distance", T_REAL, "0.05", NULL, "stop with a diagnosis when two particles come closer than this [l0]"},
   {"max_density_ratio", T_REAL, "3", NULL, "stop with a diagnosis when a number density exceeds this times n0"},
   {"fluid_#_min", T_REALS, NULL, NULL, "fluid block: lower corner [m]"},

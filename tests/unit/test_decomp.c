@@ -21,8 +21,8 @@ static void test_partition(void **state)
   T(MpsDecompPartition(PETSC_COMM_WORLD, &g, w, owner));
   for (PetscInt c = 0; c < g.ncell; c++) {
     assert_true(owner[c] >= 0 && owner[c] < size);
-    load[owner[c]] += w[c] + 1;
-    total += w[c] + 1;
+    load[owner[c]] += 10 * w[c] + 1;
+    total += 10 * w[c] + 1;
   }
   for (PetscMPIInt r = 0; r < size; r++) assert_true(load[r] <= 1.1 * total / size);
   T(PetscFree2(w, owner));
