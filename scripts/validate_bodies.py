@@ -339,11 +339,12 @@ def wave_analysis(out, T):
     Z2, _ = first_harmonic(t, e2, T, t0, t[-1])
     aI, aR = goda_suzuki(Z1, Z2, x1, x2, k)
     # incident-only window (before the first reflected front reaches the pair)
+    Hg = [2 * abs(first_harmonic(t, ser[nm] - WAVE_DEPTH, T, t0, t[-1])[0]) for nm in names]
     Zi1, ni = first_harmonic(t, e1, T, ti, tr)
     Zi2, _ = first_harmonic(t, e2, T, ti, tr)
     return dict(t=t, eta=[ser[nm] - WAVE_DEPTH for nm in names], k=k, kh=k * WAVE_DEPTH, dx=x2 - x1,
                 kdx=k * (x2 - x1), t0=t0, t1=t0 + n * T, n=n, HI=2 * aI, HR=2 * aR, KR=aR / aI if aI > 0 else np.nan,
-                H1=2 * abs(Z1), H2=2 * abs(Z2), ti=ti, tr=tr, ni=ni,
+                H1=2 * abs(Z1), H2=2 * abs(Z2), Hg=Hg, ti=ti, tr=tr, ni=ni,
                 Hi1=2 * abs(Zi1) if ni else np.nan, Hi2=2 * abs(Zi2) if ni else np.nan)
 
 
@@ -480,7 +481,7 @@ def report(args, runs, res):
     i1, i2 = GAUGE_PAIR
     A(f"`{WAVE}` with overrides: the tank shortened to 3.2 m (paddle face at x = {X_PADDLE} m, fluid 0–{X_PADDLE} m, "
       f"depth h = {WAVE_DEPTH} m), piston driven for H = {WAVE_H} m through Biesel's transfer function (ramp: "
-      + ", ".join(f"{r:g} s at T = {T:g} s" for T, r in WAVE_RAMP.items()) + "), gauges at x = {', '.join(f'{x:g}' for x in GAUGES)} m. Absorber over 0–{ABSORBER_LEN} m: either "
+      + ", ".join(f"{r:g} s at T = {T:g} s" for T, r in WAVE_RAMP.items()) + f"), gauges at x = {', '.join(f'{x:g}' for x in GAUGES)} m. Absorber over 0–{ABSORBER_LEN} m: either "
       "the scene's damping zone (rate 10 1/s) or, with the damping rate set to 1e-9 1/s, a stair-like beach "
       f"of plain geometry (a polygon wall, five steps of {STAIR_X[0] - STAIR_X[1]:.3f} m rising "
       f"{', '.join(f'{z:g}' for z in STAIR_Z)} m, the last above the water). "
@@ -502,10 +503,15 @@ def report(args, runs, res):
                         f"{a['kdx']:.2f}", f"{float(opts['spacing']):g}", s["particles"],
                         f"[{a['t0']:.2f}, {a['t1']:.2f}] ({a['n']} T)", f"{a['HI']:.4f}",
                         f"{100 * (a['HI'] / WAVE_H - 1):+.1f} %", f"{a['KR']:.3f}",
+                        " / ".join(f"{h:.4f}" for h in a["Hg"]),
                         f"{s['wall_time_s']:.0f}", s["status"]])
     A(M.md_table(["absorber", "T [s]", "kh", "k [1/m]", "gauge spacing [m]", "kΔx", "l0 [m]", "particles",
                   "window [s]", "H_I [m]", "vs target", "K_R",
+                  "first-harmonic H at each gauge, x = " + " / ".join(f"{x:g}" for x in GAUGES) + " m",
                   "wall [s]", "status"], tab) + "\n")
+    A("The gauge signals (the free-surface elevation the solver finds from the particles) are spiky at "
+      "l0 = 0.01 m (see the plot); the first-harmonic fit filters the spikes but not the loss of height along the "
+      "tank, visible in the per-gauge heights (they grow towards the paddle).\n")
     A(f"Target H = {WAVE_H} m; the goal is within 10 %. "
       + " ".join(f"{key}: H_I {100 * (a['HI'] / WAVE_H - 1):+.1f} % "
                  f"({'within' if abs(a['HI'] / WAVE_H - 1) <= 0.1 else '**outside**'} 10 %), K_R = {a['KR']:.2f}."
@@ -556,7 +562,14 @@ def naito_section(args, runs, res, A):
     A("Scenes `input/naito2002_caseA.yaml` … `caseE.yaml`; what the paper gives and what was chosen is in "
       "[naito2002_reconstruction.md](naito2002_reconstruction.md). The scenes are written for l0 = 2.5 mm "
       "(the paper's resolution); the runs here used the spacing and end time in the table (the time budget of "
-      "this machine did not allow l0 = 2.5 mm: about 30k particles for 10 s is hours on 2 cores).\n")
+      "this machine did not allow l0 = 2.5 mm: about 30k particles for 10 s is hours on 2 cores). At l0 = 0.01 m "
+      "the hull is 15 × 10 particles and its shell 2 layers (2 cm) thick; the waves (H = 0.02 m) are 2 l0 high, "
+      "so these runs show the set-up working, not converged motions.\n")
+    if args.cog_fix_build:
+        A("Cases B and D (explicit low centre of gravity) were run with a private build of the same sources "
+          "plus a one-line fix of `src/scene.c` (an explicit `bodies_#_cog` in 2D leaves the third coordinate "
+          "at PETSC_MAX_REAL, and the body then feels no fluid force: see naito2002_reconstruction.md); their "
+          "revision shows as `unknown` below.\n")
     PAPER = {"A": 29655, "B": 29886, "C": 29655, "D": 29655, "E": 29886}
     tab = []
     for key, scene, out, opts in runs:
@@ -586,6 +599,33 @@ def naito_section(args, runs, res, A):
     A(M.md_table(["case", "l0 [m]", "shell layers", "particles", "t_end [s]", "max |roll| [deg]",
                   "mean roll, 2nd half [deg]", "half range, 2nd half [deg]", "wall [s]", "status"], tab) + "\n")
     if cs:
+        st = {}
+        for c, t, th, out, opts in cs:
+            late = t > 0.5 * t[-1]
+            st[c] = dict(maxabs=float(np.max(np.abs(th))), mean=float(np.mean(th[late])),
+                         half=float(0.5 * (np.max(th[late]) - np.min(th[late]))), tend=float(t[-1]))
+        A("Against the behaviour the paper describes (computed from the runs above; 'second half' = the second "
+          "half of each run):\n")
+        if "C" in st:
+            others = [st[k]["half"] for k in "AD" if k in st]
+            A(f"- **Case C** (wave period at the estimated resonance; paper: roll over 30°): max |roll| "
+              f"{st['C']['maxabs']:.1f}°, half range in the second half {st['C']['half']:.1f}°"
+              + (f" against {', '.join(f'{x:.1f}°' for x in others)} for the intact off-resonance cases A/D" if others else "")
+              + (". Over 30°: **reproduced**." if st['C']['maxabs'] > 30 else ". **Not** over 30° in this run."))
+        if "E" in st:
+            A(f"- **Case E** (damaged, normal KG; paper: heels over as water floods in, settles at a new "
+              f"equilibrium soon): mean roll in the second half {st['E']['mean']:+.1f}°"
+              + (f" (Case A, intact, same KG and waves: {st['A']['mean']:+.1f}°)" if "A" in st else "")
+              + (". A heel to a new equilibrium: **seen**." if abs(st['E']['mean']) > 3 else
+                 ". No clear heel to a new equilibrium (|mean| ≤ 3°) in this run."))
+        if "B" in st:
+            A(f"- **Case B** (damaged, low KG; paper: the equilibrium hardly moves): mean roll in the second half "
+              f"{st['B']['mean']:+.1f}°"
+              + (f", against {st['E']['mean']:+.1f}° for Case E" if "E" in st else "")
+              + (". Little shift of the equilibrium: **consistent**." if abs(st['B']['mean']) <= 3 else
+                 ". The equilibrium moved by more than 3°: not what the paper describes."))
+        A("- The shift of Case E's resonance to a higher frequency after flooding cannot be judged from runs this "
+          "short (a few wave periods after the ramp).\n")
         fig, axs = plt.subplots(len(cs), 1, figsize=(8, 1.7 * len(cs)), sharex=True)
         axs = np.atleast_1d(axs)
         for ax, (c, t, th, out, opts) in zip(axs, cs):
