@@ -2,8 +2,8 @@
 # 2D tank, l0 = 2.5 mm, water depth h = 0.2 m; piston wave maker at the RIGHT wall
 # (Biesel stroke for H = 0.02 m, T = 0.8 s: kh = 1.415, wavelength 0.888 m);
 # stair-like beach + two blocks (plain walls) at the LEFT as the absorber, no damping zone.
-# Hull: box shell B = 0.15 m (60 l0), D = 0.1 m, 4 layers (1 cm), mass 7.50 kg/m (draft 0.05 m),
-# DAMAGED: opening in the right side from 0.05 to 0.08 m above the bottom (still waterline at 0.05);
+# Hull: B = 0.15 m (60 l0), D = 0.1 m, mass 7.50 kg/m (draft 0.05 m),
+# DAMAGED: polygon hull, solid (wall + 3 dummy layers) up to an inner deck 0.06 m above the keel, a compartment above it (0.06-0.09 m) with the damage opening in the right side 0.06-0.08 m above the keel (still waterline at 0.05);
 # KG = 0.03 m (cog z = 0.180), I_G = m (0.35 B)^2 = 0.02067 kg m^2/m;
 # GM = d/2 + B^2/(12 d) - KG = 0.0325 m; with the added inertia pi rho (B/2)^4/16 = 0.00621
 # the linear roll period (intact) is 0.666 s.
@@ -39,16 +39,11 @@ fluid:
   - {min: [0.50, 0], max: [0.9800, 0.2]}
 bodies:
   - name: hull
-    type: box
-    min: [0.6600, 0.1500]
-    max: [0.8100, 0.2500]
-    shell: 4
+    type: polygon              # damaged hull: solid below the inner deck, flooded compartment above, opening on the right
+    vertices: [[0.6600, 0.1500], [0.8100, 0.1500], [0.8100, 0.2100], [0.6700, 0.2100], [0.6700, 0.2400], [0.8000, 0.2400], [0.8000, 0.2300], [0.8100, 0.2300], [0.8100, 0.2500], [0.6600, 0.2500]]
     mass: 7.5000
-    cog: [0.7350, 0.1800]   # below the centroid (an explicit cog needs the scene.c fix, see the doc)
+    cog: [0.7350, 0.1800]   # explicit (needs the scene.c fix of 2D cog, see docs/naito2002_reconstruction.md)
     inertia: 0.020672
-    opening_side: right
-    opening_bottom: 0.05
-    opening_size: 0.03
 probes:
   - {name: up, type: gauge, at: [0.8950]}     # between hull and wave maker
   - {name: down, type: gauge, at: [0.5800]}   # between blocks and hull

@@ -2,7 +2,7 @@
 # 2D tank, l0 = 2.5 mm, water depth h = 0.2 m; piston wave maker at the RIGHT wall
 # (Biesel stroke for H = 0.02 m, T = 0.8 s: kh = 1.415, wavelength 0.888 m);
 # stair-like beach + two blocks (plain walls) at the LEFT as the absorber, no damping zone.
-# Hull: box shell B = 0.15 m (60 l0), D = 0.1 m, 4 layers (1 cm), mass 7.50 kg/m (draft 0.05 m),
+# Hull: B = 0.15 m (60 l0), D = 0.1 m, box shell of 4 layers (1 cm), mass 7.50 kg/m (draft 0.05 m),
 # intact;
 # KG = 0.03 m (cog z = 0.180), I_G = m (0.35 B)^2 = 0.02067 kg m^2/m;
 # GM = d/2 + B^2/(12 d) - KG = 0.0325 m; with the added inertia pi rho (B/2)^4/16 = 0.00621
@@ -44,7 +44,7 @@ bodies:
     max: [0.8100, 0.2500]
     shell: 4
     mass: 7.5000
-    cog: [0.7350, 0.1800]   # below the centroid (an explicit cog needs the scene.c fix, see the doc)
+    cog: [0.7350, 0.1800]   # explicit (needs the scene.c fix of 2D cog, see docs/naito2002_reconstruction.md)
     inertia: 0.020672
 probes:
   - {name: up, type: gauge, at: [0.8950]}     # between hull and wave maker

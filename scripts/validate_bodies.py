@@ -107,7 +107,7 @@ def plan(args):
 
     def naito(c, sp):
         o = {"spacing": sp, "end_time": 0.3 if q else args.naito_end, "output_interval": 0.1}
-        if sp > 0.0025:
+        if sp > 0.0025 and c not in "BE":   # B, E: solid polygon hulls (no shell)
             o["bodies_0_shell"] = max(2, int(round(0.01 / sp)))  # keep the 1 cm shell where the lattice allows
         return (f"naito_{c}" + ("" if sp == args.naito_spacing else f"_{sp:g}"), NAITO.format(c), o)
 
@@ -173,7 +173,7 @@ def wave_opts(sp, T, absorber, quick):
     return o
 
 
-COG_FIX = ("naito_B", "naito_D")   # scenes with an explicit bodies_0_cog (see --cog-fix-build)
+COG_FIX = ("naito_B", "naito_D", "naito_E", "count_B", "count_E")   # scenes with an explicit bodies_0_cog (see --cog-fix-build)
 
 
 def binary_for(args, key):
@@ -566,7 +566,7 @@ def naito_section(args, runs, res, A):
       "the hull is 15 × 10 particles and its shell 2 layers (2 cm) thick; the waves (H = 0.02 m) are 2 l0 high, "
       "so these runs show the set-up working, not converged motions.\n")
     if args.cog_fix_build:
-        A("Cases B and D (explicit low centre of gravity) were run with a private build of the same sources "
+        A("Cases B, D and E (explicit centre of gravity) were run with a private build of the same sources "
           "plus a one-line fix of `src/scene.c` (an explicit `bodies_#_cog` in 2D leaves the third coordinate "
           "at PETSC_MAX_REAL, and the body then feels no fluid force: see naito2002_reconstruction.md); their "
           "revision shows as `unknown` below.\n")
@@ -593,10 +593,11 @@ def naito_section(args, runs, res, A):
             else:
                 fine.append((case, t, th, out, opts))
             late = t > 0.5 * t[-1]
-            tab.append([case, f"{float(opts['spacing']):g}", opts.get("bodies_0_shell", 4), s["particles"],
+            tab.append([case, f"{float(opts['spacing']):g}",
+                        "solid polygon" if case in "BE" else opts.get("bodies_0_shell", 4), s["particles"],
                         f"{t[-1]:g}", f"{np.max(np.abs(th)):.1f}", f"{np.mean(th[late]):+.1f}",
                         f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}", f"{s['wall_time_s']:.0f}", s["status"]])
-    A(M.md_table(["case", "l0 [m]", "shell layers", "particles", "t_end [s]", "max |roll| [deg]",
+    A(M.md_table(["case", "l0 [m]", "hull (shell layers)", "particles", "t_end [s]", "max |roll| [deg]",
                   "mean roll, 2nd half [deg]", "half range, 2nd half [deg]", "wall [s]", "status"], tab) + "\n")
     if cs:
         st = {}
