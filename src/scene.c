@@ -663,7 +663,10 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_cog", i));
     PetscCall(GetString(file, key, buf, sizeof(buf)));
     b->cog[0] = b->cog[1] = b->cog[2] = PETSC_MAX_REAL; /* auto: the geometry fills it */
-    if (strcmp(buf, "auto")) PetscCall(GetReals(file, key, s->dim, b->cog, 3, NULL));
+    if (strcmp(buf, "auto")) {
+      PetscCall(GetReals(file, key, s->dim, b->cog, 3, NULL));
+      for (PetscInt d = s->dim; d < 3; d++) b->cog[d] = 0; /* unused components stay zero */
+    }
     PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_velocity", i));
     PetscCall(GetString(file, key, buf, sizeof(buf)));
     if (strcmp(buf, "auto")) PetscCall(GetReals(file, key, s->dim, b->velocity, 3, NULL));
