@@ -12,8 +12,8 @@ walls:
   - type: tank
     min: [0, 0, 0]
     max: [0.584, 0.1, 0.35]
-    wall_layers: 1
-    dummy_layers: 3
+    wall_layers: 2      # one layer let 2 particles through at the far-wall impact (t = 0.28 s)
+    dummy_layers: 2
 fluid:
   - min: [0, 0, 0]
     max: [0.146, 0.1, 0.292]
