@@ -322,7 +322,7 @@ def main():
         args.end_time, args.dt_max = 0.02, 4e-4
     else:
         args.sizes = [("5k", 0.0035), ("20k", 0.0016), ("80k", 0.00076)]
-        args.end_time, args.dt_max = 0.08, 4e-4
+        args.end_time, args.dt_max = 0.05, 4e-4
     if args.max_wait is None:
         args.max_wait = 0 if args.quick else 120
     if args.repeat is None:

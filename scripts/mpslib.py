@@ -18,7 +18,7 @@ ROOT = os.environ.get("MPS_ROOT") or os.path.dirname(os.path.dirname(os.path.abs
 BUILD = os.environ.get("MPS_BUILD") or os.path.join(ROOT, "build")
 MPSFLOAT = os.path.join(BUILD, "mpsfloat")
 PPE_FLOOR = os.path.join(BUILD, "mps_ppe_floor")
-REFERENCE = os.environ.get("MPS_REFERENCE") or os.path.join(os.path.dirname(ROOT), "shared", "reference")
+REFERENCE = os.environ.get("MPS_REFERENCE") or os.path.join(ROOT, "tests", "data", "reference")  # copied from ../shared/reference
 if not os.path.isdir(REFERENCE):
     REFERENCE = "/work/shared/reference"
 
