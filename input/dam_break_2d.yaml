@@ -8,7 +8,9 @@ spacing: 0.004          # l0 [m]
 density: 1000
 gravity: [0, -9.81]
 viscosity: 0            # inviscid, as in the source paper
-end_time: 1.0
+end_time: 0.7           # front hits the far wall at 0.26 s; the run-up overturns by 0.6 s.
+                        # Later, spray flies over the 0.4 m walls and leaves the domain,
+                        # which stops the run (raise walls_0_max to go on).
 output_interval: 0.02
 courant: 0.2
 dt_max: 1.0e-3
