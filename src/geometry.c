@@ -231,11 +231,15 @@ PetscErrorCode MpsGeometryBounds(const MpsScene *sc, PetscReal lo[3], PetscReal 
       hi[d] = PetscMax(hi[d], sc->fluid[i].max[d]);
     }
   for (PetscInt i = 0; i < sc->nsolid; i++) {
-    PetscReal a[3], b[3];
-    SolidBounds(&sc->solid[i], sc->dim, sc->l0, a, b);
+    const MpsSolid *w = &sc->solid[i];
+    PetscReal       a[3], b[3], pad = 0, diag = 0;
+    SolidBounds(w, sc->dim, sc->l0, a, b);
+    for (PetscInt d = 0; d < sc->dim; d++) diag += (b[d] - a[d]) * (b[d] - a[d]);
+    /* a moving wall sweeps its whole stroke: the grid must hold it */
+    if (w->motion >= 0) pad = w->motion == 2 ? PetscAbsReal(w->amplitude) * PetscSqrtReal(diag) : PetscAbsReal(w->amplitude);
     for (PetscInt d = 0; d < sc->dim; d++) {
-      lo[d] = PetscMin(lo[d], a[d]);
-      hi[d] = PetscMax(hi[d], b[d]);
+      lo[d] = PetscMin(lo[d], a[d] - pad);
+      hi[d] = PetscMax(hi[d], b[d] + pad);
     }
   }
   for (PetscInt d = sc->dim; d < 3; d++) lo[d] = hi[d] = 0;
