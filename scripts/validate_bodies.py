@@ -369,6 +369,8 @@ def report(args, runs, res):
       "one 2-rank run); the wall times are those of `summary.json` and include the slowdown of sharing the "
       "machine with the other run (and, for the first runs, with a benchmark another process was running).\n")
 
+    S = []                        # summary lines, filled by the sections, inserted here
+    at_summary = len(L)
     # (a)
     A("## (a) Archimedes: the floating box at its analytic draft\n")
     A(f"`{BOX}`: box B = {c['B']} m, D = {c['D']} m, density 500 kg/m³, m = {c['m']:g} kg/m, "
@@ -390,6 +392,8 @@ def report(args, runs, res):
             continue
         ok = [r for r in rr if abs(r["err"]) <= 0.01]
         errs = ", ".join(f"{100 * r['err']:+.2f} % at l0 = {r['sp']:g} m" for r in rr)
+        S.append(f"Archimedes, {what}: {errs} (target 1 %: " + ("met at l0 = " + ", ".join(f"{r['sp']:g}" for r in ok)
+                 + " m" if ok else "not met") + ").")
         A(f"*{what.capitalize()}*: {errs}. " + ("The 1 % target is met at l0 = " + ", ".join(f"{r['sp']:g}" for r in ok) + " m." if ok else "The 1 % target is **not met** at any spacing run.")
           + "\n")
     noise = []
@@ -459,6 +463,12 @@ def report(args, runs, res):
                         "yes" if a["amps"].size >= 5 and np.all(np.diff(a["amps"][:5]) < 0) else "**no**",
                         M.fmt(a["zeta"], ".3f"),
                         f"{s['wall_time_s']:.0f}", s["status"]])
+    for key, opts, a in rr:
+        S.append(f"Roll decay at l0 = {float(opts['spacing']):g} m: T = {M.fmt(a['T'], '.3f')} s over the first two "
+                 f"cycles (linear estimate with added inertia {c['T_est']:.3f} s, dry {c['T_dry']:.3f} s), "
+                 f"ζ = {M.fmt(a['zeta'], '.3f')}"
+                 + ("" if a["amps"].size >= 5 and np.all(np.diff(a["amps"][:5]) < 0) else
+                    " (the extremes do not decrease monotonically: the noisy pressure force drives the roll)") + ".")
     A(M.md_table(["l0 [m]", "particles", "t_end [s]", "zero crossings", "T [s]", "T, all [s]", "vs estimate",
                   "vs dry", "|extremes| [deg]", "monotonic decay (first 5)", "ζ", "wall [s]", "status"], tab) + "\n")
     if rr:
@@ -509,6 +519,10 @@ def report(args, runs, res):
                   "window [s]", "H_I [m]", "vs target", "K_R",
                   "first-harmonic H at each gauge, x = " + " / ".join(f"{x:g}" for x in GAUGES) + " m",
                   "wall [s]", "status"], tab) + "\n")
+    for key, T, a in wv:
+        S.append(f"Wave maker, {key.split('_')[2]} absorber, T = {T:g} s (kh = {a['kh']:.2f}): incident H = "
+                 f"{a['HI']:.4f} m ({100 * (a['HI'] / WAVE_H - 1):+.1f} % against {WAVE_H} m; goal 10 %), "
+                 f"K_R = {a['KR']:.2f}.")
     A("The gauge signals (the free-surface elevation the solver finds from the particles) are spiky at "
       "l0 = 0.01 m (see the plot); the first-harmonic fit filters the spikes but not the loss of height along the "
       "tank, visible in the per-gauge heights (they grow towards the paddle).\n")
@@ -535,8 +549,9 @@ def report(args, runs, res):
         A("![waves](img/bodies_waves.png)\n")
 
     # (d)
-    naito_section(args, runs, res, A)
+    naito_section(args, runs, res, A, S)
 
+    L[at_summary:at_summary] = ["## Summary\n", "\n".join(f"- {x}" for x in S) + "\n"]
     A("## Runs\n")
     tab = []
     for key, scene, out, opts in runs:
@@ -549,6 +564,10 @@ def report(args, runs, res):
             tab.append([key, f"`{scene}`", "—", "—", "—", "—", "—", "—", "not run / failed", "—"])
     A(M.md_table(["run", "scene", "particles", "steps", "t_end [s]", "ranks", "wall [s]", "µs/particle-step",
                   "status", "revision"], tab) + "\n")
+    missing = [key for key, scene, out, opts in runs if not res.get(key)]
+    if missing:
+        A("Planned in `scripts/validate_bodies.py` but not in this report (not run within this session's time "
+          "budget, or not finished): " + ", ".join(f"`{k}`" for k in missing) + ".\n")
     A("Command lines: `command.txt` in each run directory under `" + os.path.relpath(args.workdir, M.ROOT) +
       "/` (the options are those in the plan of `scripts/validate_bodies.py`).\n")
     path = os.path.join(M.ROOT, "docs", "bodies.md")
@@ -557,13 +576,14 @@ def report(args, runs, res):
     M.log(f"wrote {path}")
 
 
-def naito_section(args, runs, res, A):
+def naito_section(args, runs, res, A, S):
     A("## (d) Naito & Sueyoshi (2002), Cases A–E (reconstruction)\n")
     A("Scenes `input/naito2002_caseA.yaml` … `caseE.yaml`; what the paper gives and what was chosen is in "
       "[naito2002_reconstruction.md](naito2002_reconstruction.md). The scenes are written for l0 = 2.5 mm "
       "(the paper's resolution); the runs here used the spacing and end time in the table (the time budget of "
       "this machine did not allow l0 = 2.5 mm: about 30k particles for 10 s is hours on 2 cores). At l0 = 0.01 m "
-      "the hull is 15 × 10 particles and its shell 2 layers (2 cm) thick; the waves (H = 0.02 m) are 2 l0 high, "
+      "the hull is 15 × 10 particles (the intact box shell 2 layers, 2 cm, thick; the damaged hull's walls one "
+      "particle); the waves (H = 0.02 m) are 2 l0 high, "
       "so these runs show the set-up working, not converged motions.\n")
     if args.cog_fix_build:
         A("Cases B, D and E (explicit centre of gravity) were run with a private build of the same sources "
@@ -617,7 +637,9 @@ def naito_section(args, runs, res, A):
             A(f"- **Case E** (damaged, normal KG; paper: heels over as water floods in, settles at a new "
               f"equilibrium soon): mean roll in the second half {st['E']['mean']:+.1f}°"
               + (f" (Case A, intact, same KG and waves: {st['A']['mean']:+.1f}°)" if "A" in st else "")
-              + (". A heel to a new equilibrium: **seen**." if abs(st['E']['mean']) > 3 else
+              + (f". The hull **capsized** (max |roll| {st['E']['maxabs']:.0f}°, past 90°): more than the heel to "
+                 "a new equilibrium the paper describes." if st['E']['maxabs'] > 90 else
+                 ". A heel to a new equilibrium: **seen**." if abs(st['E']['mean']) > 3 else
                  ". No clear heel to a new equilibrium (|mean| ≤ 3°) in this run."))
         if "B" in st:
             A(f"- **Case B** (damaged, low KG; paper: the equilibrium hardly moves): mean roll in the second half "
@@ -625,6 +647,10 @@ def naito_section(args, runs, res, A):
               + (f", against {st['E']['mean']:+.1f}° for Case E" if "E" in st else "")
               + (". Little shift of the equilibrium: **consistent**." if abs(st['B']['mean']) <= 3 else
                  ". The equilibrium moved by more than 3°: not what the paper describes."))
+        for c in "ABCDE":
+            if c in st:
+                S.append(f"Naito Case {c} (l0 = 0.01 m, {st[c]['tend']:g} s): max |roll| {st[c]['maxabs']:.1f}°, "
+                         f"mean roll in the second half {st[c]['mean']:+.1f}°.")
         A("- The shift of Case E's resonance to a higher frequency after flooding cannot be judged from runs this "
           "short (a few wave periods after the ramp).\n")
         fig, axs = plt.subplots(len(cs), 1, figsize=(8, 1.7 * len(cs)), sharex=True)
