@@ -37,6 +37,7 @@ import mpslib as M  # noqa: E402
 import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+import matplotlib.ticker  # noqa: E402
 
 G = 9.81
 RHO = 1000.0
@@ -401,12 +402,17 @@ def report(args, runs, res):
         if r["kind"] == "held":
             sel = r["t"] >= r["t0"]
             y = r["y"][sel] / (c["m"] * G)
-            noise.append(f"l0 = {r['sp']:g} m: step-to-step standard deviation {np.std(y):.2f} m g, 5–95 % range "
+            early = (r["t"] >= 0.1) & (r["t"] <= 0.4)
+            ye = r["y"][early] / (c["m"] * G)
+            noise.append(f"l0 = {r['sp']:g} m: over 0.1–0.4 s mean {np.mean(ye):.2f} m g, standard deviation "
+                         f"{np.std(ye):.2f} m g; in the window: standard deviation {np.std(y):.2f} m g, 5–95 % range "
                          f"{np.percentile(y, 5):.2f}–{np.percentile(y, 95):.2f} m g, {100 * np.mean(y == 0):.1f} % of "
                          "the steps with zero force")
     if noise:
-        A("Noise of the held box's force over the averaging window (a property of the solver's pressure field "
-          "with the standard number-density source): " + "; ".join(noise) + ".\n")
+        A("Noise of the held box's force (a property of the solver's pressure field with the standard "
+          "number-density source): " + "; ".join(noise) + ". The force is smooth for the first few tenths of a "
+          "second and then becomes noisy step to step (right-hand plot); the noise does not shrink at the finer "
+          "spacing.\n")
     A("± block SE: the standard error of the time mean estimated from five consecutive blocks of the window "
       "(the step-to-step noise is correlated, so this is the honest uncertainty of the mean; where it is "
       "larger than 1 % the window is too short to decide the 1 % target either way).\n")
@@ -422,6 +428,7 @@ def report(args, runs, res):
                 for r in rr:
                     ax[0].annotate(f"l0={r['sp']:g}", (r["wall"], max(abs(r["err"]), 1e-5) * 100), fontsize=8)
         ax[0].axhline(1.0, color="k", ls="--", lw=0.8, label="target 1 %")
+        ax[0].xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax[0].set_xlabel("wall time [s]")
         ax[0].set_ylabel("|error| [%]")
         ax[0].legend()
@@ -524,8 +531,10 @@ def report(args, runs, res):
                  f"{a['HI']:.4f} m ({100 * (a['HI'] / WAVE_H - 1):+.1f} % against {WAVE_H} m; goal 10 %), "
                  f"K_R = {a['KR']:.2f}.")
     A("The gauge signals (the free-surface elevation the solver finds from the particles) are spiky at "
-      "l0 = 0.01 m (see the plot); the first-harmonic fit filters the spikes but not the loss of height along the "
-      "tank, visible in the per-gauge heights (they grow towards the paddle).\n")
+      "l0 = 0.01 m (see the plot); the first-harmonic fit filters the spikes. The per-gauge heights vary along the tank: "
+      "the partial standing wave of the reflection, and at T = 1 s a loss of height away from the paddle "
+      "(from 0.037 m at 0.5 m from the paddle to 0.026 m at 1.4 m with the damping zone; H/l0 = 4 at this "
+      "spacing).\n")
     A(f"Target H = {WAVE_H} m; the goal is within 10 %. "
       + " ".join(f"{key}: H_I {100 * (a['HI'] / WAVE_H - 1):+.1f} % "
                  f"({'within' if abs(a['HI'] / WAVE_H - 1) <= 0.1 else '**outside**'} 10 %), K_R = {a['KR']:.2f}."
