@@ -530,11 +530,15 @@ def report(args, runs, res):
         S.append(f"Wave maker, {key.split('_')[2]} absorber, T = {T:g} s (kh = {a['kh']:.2f}): incident H = "
                  f"{a['HI']:.4f} m ({100 * (a['HI'] / WAVE_H - 1):+.1f} % against {WAVE_H} m; goal 10 %), "
                  f"K_R = {a['KR']:.2f}.")
+    loss = ""
+    for key, T, a in wv:
+        if key == "wave_T1_damping":
+            loss = (f" (with the damping zone: {a['Hg'][-1]:.3f} m at {X_PADDLE - GAUGES[-1]:.1f} m from the paddle, "
+                    f"{a['Hg'][0]:.3f} m at {X_PADDLE - GAUGES[0]:.1f} m; H/l0 = {WAVE_H / 0.01:g} at this spacing)")
     A("The gauge signals (the free-surface elevation the solver finds from the particles) are spiky at "
-      "l0 = 0.01 m (see the plot); the first-harmonic fit filters the spikes. The per-gauge heights vary along the tank: "
-      "the partial standing wave of the reflection, and at T = 1 s a loss of height away from the paddle "
-      "(from 0.037 m at 0.5 m from the paddle to 0.026 m at 1.4 m with the damping zone; H/l0 = 4 at this "
-      "spacing).\n")
+      "l0 = 0.01 m (see the plot); the first-harmonic fit filters the spikes. The per-gauge heights vary along "
+      "the tank: the partial standing wave of the reflection, and at T = 1 s a loss of height away from the "
+      "paddle" + loss + ".\n")
     A(f"Target H = {WAVE_H} m; the goal is within 10 %. "
       + " ".join(f"{key}: H_I {100 * (a['HI'] / WAVE_H - 1):+.1f} % "
                  f"({'within' if abs(a['HI'] / WAVE_H - 1) <= 0.1 else '**outside**'} 10 %), K_R = {a['KR']:.2f}."
