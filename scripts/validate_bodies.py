@@ -368,7 +368,9 @@ def report(args, runs, res):
       f"repository revision `{mach['git']}`. {M.revisions_note(summaries)} "
       f"Runs: {args.jobs} at a time, {args.ranks} MPI rank(s) each (on 2 cores this gives more throughput than "
       "one 2-rank run); the wall times are those of `summary.json` and include the slowdown of sharing the "
-      "machine with the other run (and, for the first runs, with a benchmark another process was running).\n")
+      "machine with the other runs (in this session up to six single-rank runs shared the 2 cores at times, "
+      "and the first runs also shared them with a benchmark of another process), so they are upper bounds of "
+      "the cost, not benchmarks (µs/particle-step in the last table shows the spread).\n")
 
     S = []                        # summary lines, filled by the sections, inserted here
     at_summary = len(L)
