@@ -37,26 +37,64 @@ def fluid_wall_count(outdir):
     return int(np.sum(k == 0)), int(np.sum(k == 1))
 
 
-def run_case(args, label, spacing, ranks, pc=None):
+def floor_once(args, ranks, n, pc, rep):
+    """One floor measurement (10 solves, minimum), cached under WORKDIR for --reuse."""
+    extra = ["-ppe_pc_type", "hypre"] if pc == "hypre" else []
+    cache = os.path.join(args.workdir, f"floor_n{n}_np{ranks}_{pc}_r{rep}.json")
+    if args.reuse and os.path.exists(cache):
+        with open(cache) as f:
+            old = json.load(f)
+        if "peak_rss_growth_bytes" in old:
+            M.log(f"reusing {cache}")
+            return old
+    r = M.run_floor(ranks, n, extra, repeat=10)
+    with open(cache, "w") as f:
+        json.dump(r, f)
+    return r
+
+
+def run_once(args, label, spacing, ranks, pc, rep):
+    """One run of a case, then one floor measurement at the same rank count and preconditioner
+    (so that both see the same machine state)."""
     tag = f"{label}_np{ranks}" + (f"_{pc}" if pc else "")
-    best = None
-    for rep in range(args.repeat):
-        out = os.path.join(args.workdir, tag + (f"_r{rep}" if args.repeat > 1 else ""))
-        opts = {"spacing": spacing, "end_time": args.end_time, "dt_max": args.dt_max,
-                "output_interval": 100.0}
-        if pc:
-            opts["ppe_pc_type"] = pc
-        if args.max_wait > 0 and not (args.reuse and os.path.exists(os.path.join(out, "summary.json"))):
-            M.wait_quiet(args.max_wait)
-        s = M.run_mps(SCENE, out, ranks, opts, reuse=args.reuse, logfile=out + ".log")
-        s["_dir"] = out
-        if s["status"] != "ok":
-            M.log(f"warning: {tag} ended with status {s['status']}: {s.get('message')}")
-        if best is None or s["wall_time_s"] < best["wall_time_s"]:
-            best = s
-    best["_fluid"], best["_wall"] = fluid_wall_count(best["_dir"])
-    best["_label"], best["_ranks"], best["_pc"], best["_spacing"] = label, ranks, pc or "gamg", spacing
-    return best
+    out = os.path.join(args.workdir, f"{tag}_r{rep}")
+    opts = {"spacing": spacing, "end_time": args.end_time, "dt_max": args.dt_max, "output_interval": 100.0}
+    if pc:
+        opts["ppe_pc_type"] = pc
+    if args.max_wait > 0 and not (args.reuse and os.path.exists(os.path.join(out, "summary.json"))):
+        M.wait_quiet(args.max_wait)
+    s = M.run_mps(SCENE, out, ranks, opts, reuse=args.reuse, logfile=out + ".log")
+    s["_dir"] = out
+    if s["status"] != "ok":
+        M.log(f"warning: {tag} ended with status {s['status']}: {s.get('message')}")
+    s["_fluid"], s["_wall"] = fluid_wall_count(out)
+    s["_label"], s["_ranks"], s["_pc"], s["_spacing"] = label, ranks, pc or "gamg", spacing
+    return s, floor_once(args, ranks, s["_fluid"] + s["_wall"], pc or "gamg", rep)
+
+
+def best_of(runs):
+    """The fastest run and the fastest floor measurement, with every run's numbers kept."""
+    best = dict(min((r for r, _ in runs), key=lambda r: r["wall_time_s"]))
+    best["_all_walls"] = [r["wall_time_s"] for r, _ in runs]
+    best["_all_other"] = [r.get("_other_cores", np.nan) for r, _ in runs]
+    fl = dict(min((f for _, f in runs), key=lambda f: f["seconds"]))
+    fl["_all_seconds"] = [f["seconds"] for _, f in runs]
+    return best, fl
+
+
+def ppe_unknowns(args, label, spacing):
+    """PPE unknowns of the solver's first two steps (largest operator in -ppe_ksp_view)."""
+    import re
+    out = os.path.join(args.workdir, f"unknowns_{label}")
+    log = out + ".log"
+    M.run_mps(SCENE, out, 1, {"spacing": spacing, "end_time": 2 * args.dt_max, "dt_max": args.dt_max,
+                              "output_interval": 100.0, "ppe_ksp_view": None},
+              reuse=args.reuse and os.path.exists(log), logfile=log)
+    if not os.path.exists(log):
+        return None
+    with open(log) as f:
+        rows = [int(m) for m in re.findall(r"rows=(\d+)", f.read())]
+    return max(rows) if rows else None
 
 
 def derive(s, floor):
@@ -116,6 +154,32 @@ def plot(cases, hyp, floors, path):
     plt.close(fig)
 
 
+def _per_pps(c, k):
+    return 1e6 * c["phases_s"].get(k, 0.0) / (c["particles"] * max(1, c["steps"]))
+
+
+def growth_note(cs, cl, q):
+    """Which phases make the µs/particle-step grow from case cs to case cl."""
+    ratio = cl["us_per_particle_step"] / cs["us_per_particle_step"]
+    d = {k: _per_pps(cl, k) - _per_pps(cs, k) for k in PHASES}
+    top = max(d, key=d.get)
+    tot = cl["us_per_particle_step"] - cs["us_per_particle_step"]
+    if tot <= 0:
+        return "No growth."
+    return (f"Of the +{tot:.2f} µs, {top} contributes {d[top]:+.2f} µs"
+            + (f" (the floor itself grows {q:.2f}×, so most of the growth is the solver's GAMG cost per unknown)."
+               if ratio <= 1.1 * q else f"; the whole step grows more than the floor solve ({q:.2f}×)."))
+
+
+def phase_eff(c1, c2):
+    out = []
+    for k in ("ppe_solve", "ppe_assembly", "neighbour_search", "halo_migration"):
+        a, b = _per_pps(c1, k), _per_pps(c2, k)
+        if b > 0:
+            out.append(f"{k} {100 * a / (2 * b):.0f} %")
+    return ", ".join(out)
+
+
 def memory_fit(cases, ranks):
     """Least-squares (peak - baseline) = a + b * particles over the GAMG sizes."""
     cs = [c for c in cases if c["_ranks"] == ranks]
@@ -156,7 +220,10 @@ def report(args, cases, hyp, floors, mach, path, img):
       + ", ".join(f"{s:g} ({l})" for l, s in args.sizes)
       + f", `-end_time {args.end_time:g} -dt_max {args.dt_max:g}` (a cap on dt so that every size makes a similar number of "
       "steps over the same early collapse), `-output_interval 100` (only the initial snapshot is written), `-quiet`. "
-      + (f"Each run was made {args.repeat} times and the fastest kept. " if args.repeat > 1 else "")
+      + (f"Each case was run {args.repeat} times ({args.sizes[0][0]}: {args.repeat + 2}, {args.sizes[1][0]}: "
+         f"{args.repeat + 1}, being cheap and the noisiest), alternating 1 and 2 ranks so that a drift of the "
+         "machine hits both alike; the fastest run is kept and every run's wall time is listed. "
+         if args.repeat > 1 else "")
       + "Time = `wall_time_s` (the time loop; set-up excluded).\n"
       "* µs per particle-step = wall time / Σ_steps particles (`us_per_particle_step`).\n"
       "* Phase shares = `phases_s` / wall time; each phase is the maximum over ranks, *other* = wall − the named "
@@ -169,7 +236,7 @@ def report(args, cases, hyp, floors, mach, path, img):
       "r_e = 3.1 l0, a_ij = r_e/r − 1, diagonal = sum over all lattice neighbours, outside ones Dirichlet), "
       "rows in contiguous blocks over the ranks, and ONE solve as the solver makes it each step: a fresh KSP "
       "(CG, GAMG, rtol 1e-8, unpreconditioned norm), set-up included, zero initial guess, right-hand side of "
-      "ones; minimum of 5 repetitions. **N = the number of fluid + wall particles at t = 0** (read from "
+      "ones; minimum of 10 repetitions, measured right after each run of the case (so under the same machine state) and the smallest of those kept. **N = the number of fluid + wall particles at t = 0** (read from "
       "snap_00000.h5), an upper bound of the solver's PPE unknowns (free-surface particles are Dirichlet and "
       "not unknowns; dummy particles never are). The lattice is √N × √N.\n"
       "* Floor ratios: PPE per step = (`ppe_assembly` + `ppe_solve`)/steps; whole step = wall/steps; each "
@@ -180,13 +247,16 @@ def report(args, cases, hyp, floors, mach, path, img):
     for c in cases + hyp:
         d = c["_d"]
         rows.append([c["_label"], c["_ranks"], c["_pc"], f"{c['_spacing']:g}", c["particles"],
-                     f"{c['_fluid']}+{c['_wall']}", c["steps"], F(c["wall_time_s"]),
+                     f"{c['_fluid']}+{c['_wall']}", c["steps"],
+                     F(c["wall_time_s"]) + (" (" + ", ".join(F(x) for x in c["_all_walls"]) + ")"
+                                            if len(c.get("_all_walls", [])) > 1 else ""),
                      F(c["us_per_particle_step"], ".2f"), F(c["mean_ksp_its"], ".1f"),
                      F(d["mem_b"] / KIB, ".2f"), F(d["peak_b"] / KIB, ".2f"),
-                     F(c.get("_cpu_s", np.nan), ".3g"), F(c.get("_other_cores", np.nan), ".2f"), c["status"]])
-    P(M.md_table(["case", "ranks", "PC", "spacing [m]", "particles", "fluid+wall", "steps", "wall [s]",
+                     F(c.get("_cpu_s", np.nan), ".3g"),
+                     ", ".join(F(x, ".2f") for x in c.get("_all_other", [c.get("_other_cores", np.nan)])), c["status"]])
+    P(M.md_table(["case", "ranks", "PC", "spacing [m]", "particles", "fluid+wall", "steps", "wall [s] (each run)",
                   "µs/particle-step", "mean KSP its", "memory [KiB/particle]", "peak RSS total [KiB/particle]",
-                  "CPU [s]", "other jobs [cores]", "status"], rows))
+                  "CPU [s]", "other jobs [cores] (each run)", "status"], rows))
     P("\nPhase shares of the wall time (each phase is the maximum over ranks, so on 2 ranks the named phases "
       "can add up to more than the wall time and *other*, the remainder, is then understated):\n")
     rows = []
@@ -199,13 +269,23 @@ def report(args, cases, hyp, floors, mach, path, img):
     for c in cases + hyp:
         d = c["_d"]
         fl = floors[(c["_label"], c["_ranks"], c["_pc"])]
-        rows.append([c["_label"], c["_ranks"], c["_pc"], fl["unknowns"], fl["its"], F(1e3 * fl["seconds"], ".2f"),
+        rows.append([c["_label"], c["_ranks"], c["_pc"], fl["unknowns"], c.get("_unknowns") or "n/a", fl["its"],
+                     F(1e3 * fl["seconds"], ".2f") + (" (" + ", ".join(f"{1e3 * x:.1f}" for x in fl["_all_seconds"]) + ")"
+                                                      if len(fl.get("_all_seconds", [])) > 1 else ""),
                      F(1e3 * d["solve_step_s"], ".2f"), F(1e3 * d["ppe_step_s"], ".2f"), F(1e3 * d["step_s"], ".2f"),
                      F(d["r_solve"], ".2f"), F(d["r_ppe"], ".2f"), F(d["r_step"], ".2f"),
+                     F(fl.get("peak_rss_growth_bytes", np.nan) / fl["unknowns"] / KIB, ".2f"),
                      F(fl.get("_other_cores", np.nan), ".2f")])
-    P(M.md_table(["case", "ranks", "PC", "floor unknowns", "floor its", "floor solve [ms]", "solve/step [ms]",
+    P(M.md_table(["case", "ranks", "PC", "floor unknowns", "solver PPE unknowns (steps 1-2)", "floor its",
+                  "floor solve [ms] (each measurement)", "solve/step [ms]",
                   "PPE (assembly+solve)/step [ms]", "whole step [ms]", "solve / floor", "PPE / floor",
-                  "whole step / floor", "other jobs during floor [cores]"], rows))
+                  "whole step / floor", "floor memory [KiB/unknown]", "other jobs during floor [cores]"], rows))
+    P("\n*solver PPE unknowns* is the size of the solver's own pressure matrix in its first two steps (from "
+      "`-ppe_ksp_view` in a separate 2-step run on 1 rank): fluid and wall particles off the free surface. "
+      "The floor, at fluid + wall, is therefore somewhat larger than the solver's system, and it starts "
+      "from a zero guess where the solver starts from the previous pressure: both make the floor a "
+      "generous bound, so ratios below 1 are possible. *floor memory* is the floor program's peak RSS growth "
+      "(matrix, vectors, KSP, GAMG hierarchy; summed over ranks) per unknown.\n")
     P("\n2-rank parallel efficiency t1/(2 t2), with t the µs per particle-step:\n")
     rows = []
     for l in labels:
@@ -259,14 +339,6 @@ def report(args, cases, hyp, floors, mach, path, img):
             rows.append([f"memory ≤ {T_MEM:g} KiB/particle at {large}, {r} rank{'s' if r > 1 else ''}",
                          F(v, ".2f") + " KiB", "yes" if v <= T_MEM else "no"])
     P(M.md_table(["target", "measured", "met"], rows))
-    for r in (1, 2):
-        if (small, r) in by and (large, r) in by:
-            fs, fl = floors[(small, r, "gamg")], floors[(large, r, "gamg")]
-            q = (fl["seconds"] / fl["unknowns"]) / (fs["seconds"] / fs["unknowns"])
-            P(f"\nThe floor itself, per unknown, costs {q:.2f}× as much at {large} as at {small} on {r} "
-              f"rank{'s' if r > 1 else ''} ({1e6 * fs['seconds'] / fs['unknowns']:.2f} → "
-              f"{1e6 * fl['seconds'] / fl['unknowns']:.2f} µs per unknown; {fs['its']} → {fl['its']} iterations): "
-              "the scaling target compares against that, not against a constant.")
     fits = [(r, memory_fit(cases, r)) for r in (1, 2)]
     fits = [(r, f) for r, f in fits if f]
     if fits:
@@ -275,7 +347,41 @@ def report(args, cases, hyp, floors, mach, path, img):
               f"{r} rank{'s' if r > 1 else ''}: a = {f[0] / 2**20:.1f} MiB, b = {f[1] / KIB:.2f} KiB/particle"
               for r, f in fits) + ". (ru_maxrss is a high-water mark, so transient peaks such as the "
           "preconditioner set-up count in full.)\n")
-    P("\nWhat the numbers say about the limits (computed from the tables above):\n")
+    P("\nWhat limits each target (sentences computed from the tables above):\n")
+    if (mid, 1) in by:
+        d = by[(mid, 1)]["_d"]
+        P(f"* Floor, {mid}, 1 rank: the solve is {d['r_solve']:.2f}× the floor solve, assembly brings the PPE to "
+          f"{d['r_ppe']:.2f}×, and everything outside the PPE (neighbour search, halo, explicit step, density, "
+          f"gradient) takes the step to {d['r_step']:.2f}×; the PPE is "
+          f"{100 * (d['share']['ppe_assembly'] + d['share']['ppe_solve']):.0f} % of the step.")
+    for r in (1, 2):
+        if (small, r) in by and (large, r) in by:
+            cs, cl = by[(small, r)], by[(large, r)]
+            fs, fl = floors[(small, r, "gamg")], floors[(large, r, "gamg")]
+            q = (fl["seconds"] / fl["unknowns"]) / (fs["seconds"] / fs["unknowns"])
+            P(f"* Scaling, {r} rank{'s' if r > 1 else ''}: µs/particle-step {cs['us_per_particle_step']:.2f} → "
+              f"{cl['us_per_particle_step']:.2f} ({cl['us_per_particle_step'] / cs['us_per_particle_step']:.2f}×); "
+              f"mean KSP iterations {cs['mean_ksp_its']:.1f} → {cl['mean_ksp_its']:.1f}; the floor solve per unknown "
+              f"{1e6 * fs['seconds'] / fs['unknowns']:.2f} → {1e6 * fl['seconds'] / fl['unknowns']:.2f} µs "
+              f"({q:.2f}×, {fs['its']} → {fl['its']} iterations). " + growth_note(cs, cl, q))
+    if (large, 1) in by and (large, 2) in by:
+        e = by[(large, 1)]["us_per_particle_step"] / (2 * by[(large, 2)]["us_per_particle_step"])
+        fe = floors[(large, 1, "gamg")]["seconds"] / (2 * floors[(large, 2, "gamg")]["seconds"])
+        P(f"* 2-rank efficiency at {large}: {100 * e:.0f} % for the solver and {100 * fe:.0f} % for the floor solve "
+          f"alone (same lattice, GAMG, rows split in two blocks). Per phase (t1/(2 t2) of each phase's time per "
+          "particle-step; phases are maxima over ranks): " + phase_eff(by[(large, 1)], by[(large, 2)]) + ". "
+          f"The pressure solve is {100 * by[(large, 2)]['_d']['share']['ppe_solve']:.0f} % of the 2-rank step"
+          + (", and the lattice solve alone does not reach the target either, so the GAMG solve on 2 ranks of "
+             "this machine is the limit." if fe < T_EFF else "."))
+    if (large, 1) in by:
+        fl = floors[(large, 1, "gamg")]
+        if "peak_rss_growth_bytes" in fl:
+            P(f"* Memory at {large}: {by[(large, 1)]['_d']['mem_b'] / KIB:.2f} KiB/particle on 1 rank, of which the "
+              f"pressure system alone (floor program: matrix, vectors, KSP, GAMG) accounts for about "
+              f"{fl['peak_rss_growth_bytes'] / fl['unknowns'] / KIB * (by[(large, 1)]['_fluid'] + by[(large, 1)]['_wall']) / by[(large, 1)]['particles']:.2f} "
+              f"KiB/particle ({fl['peak_rss_growth_bytes'] / fl['unknowns'] / KIB:.2f} KiB per unknown × fluid+wall / "
+              "particles); the 2-rank figure sums two processes and also holds ghosts and halo buffers.")
+    P("\nPer case:\n")
     for l in labels:
         for r in (1, 2):
             if (l, r) not in by:
@@ -335,35 +441,25 @@ def main():
 
     cases, hyp, floors = [], [], {}
     mid = args.sizes[len(args.sizes) // 2]
-    for label, sp in args.sizes:
-        for r in (1, 2):
-            cases.append(run_case(args, label, sp, r))
+    todo = [(label, sp, None) for label, sp in args.sizes]
     if not args.no_hypre:
+        todo.append((mid[0], mid[1], "hypre"))
+    for k, (label, sp, pc) in enumerate(todo):
+        # small cases are cheap: repeat them more, since their timings are the noisiest
+        nrep = args.repeat + (2 if k == 0 and pc is None and args.repeat > 1 else 0) \
+            + (1 if k == 1 and pc is None and args.repeat > 1 else 0)
+        runs = {1: [], 2: []}
+        for rep in range(nrep):
+            for r in (1, 2):  # alternate, so that a drift of the machine hits both rank counts alike
+                runs[r].append(run_once(args, label, sp, r, pc, rep))
         for r in (1, 2):
-            hyp.append(run_case(args, mid[0], mid[1], r, pc="hypre"))
+            c, fl = best_of(runs[r])
+            floors[(label, r, pc or "gamg")] = fl
+            (hyp if pc else cases).append(c)
+    unknowns = {label: ppe_unknowns(args, label, sp) for label, sp in args.sizes}
     for c in cases + hyp:
-        key = (c["_label"], c["_ranks"], c["_pc"])
-        if key not in floors:
-            extra = ["-ppe_pc_type", "hypre"] if c["_pc"] == "hypre" else []
-            cache = os.path.join(args.workdir, f"floor_{c['_label']}_np{c['_ranks']}_{c['_pc']}.json")
-            n = c["_fluid"] + c["_wall"]
-            old = None
-            if args.reuse and os.path.exists(cache):
-                with open(cache) as f:
-                    old = json.load(f)
-                if old.get("_target") != n:
-                    old = None
-            if old:
-                M.log(f"reusing {cache}")
-                floors[key] = old
-            else:
-                if args.max_wait > 0:
-                    M.wait_quiet(args.max_wait)
-                floors[key] = M.run_floor(c["_ranks"], n, extra)
-                floors[key]["_target"] = n
-                with open(cache, "w") as f:
-                    json.dump(floors[key], f)
-        derive(c, floors[key])
+        c["_unknowns"] = unknowns.get(c["_label"])
+        derive(c, floors[(c["_label"], c["_ranks"], c["_pc"])])
     img = "bench_cost.png"
     plot(cases, hyp, floors, os.path.join(docs, "img", img))
     report(args, cases, hyp, floors, mach, os.path.join(docs, "benchmarks.md"), img)

@@ -13,10 +13,20 @@
  *
  *   mpiexec -n 2 mps_ppe_floor -n 20000 [-nx NX -ny NY] [-repeat 5] [-rhs ones|random]
  *
- * Prints one line of JSON on rank 0.
+ * Prints one line of JSON on rank 0; peak_rss_growth_bytes is the growth of the
+ * peak resident set (ru_maxrss) from after PetscInitialize to the end, summed
+ * over ranks: matrix, vectors, KSP and preconditioner.
  */
+#include <sys/resource.h>
 #include <petscksp.h>
 #include "mps_compat.h"
+
+static double MaxRssBytes(void)
+{
+  struct rusage u;
+  getrusage(RUSAGE_SELF, &u);
+  return 1024.0 * (double)u.ru_maxrss;
+}
 
 static PetscReal W(PetscReal r, PetscReal re)
 {
@@ -133,6 +143,7 @@ int main(int argc, char **argv)
   KSPConvergedReason reason = KSP_CONVERGED_ITERATING;
 
   PetscCall(PetscInitialize(&argc, &argv, NULL, "mps_ppe_floor: time one CG+GAMG MPS pressure solve on a perfect lattice"));
+  double rss0 = MaxRssBytes(), rss1;
   PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "PPE floor options", NULL);
   PetscCall(PetscOptionsInt("-n", "target number of unknowns (square lattice)", NULL, n, &n, NULL));
@@ -183,7 +194,10 @@ int main(int argc, char **argv)
       its_min = its;
     }
   }
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "{\"unknowns\": %" PetscInt_FMT ", \"nx\": %" PetscInt_FMT ", \"ny\": %" PetscInt_FMT ", \"ranks\": %d, \"re\": %g, \"pc_type\": \"%s\", \"rhs\": \"%s\", \"its\": %" PetscInt_FMT ", \"converged_reason\": \"%s\", \"rel_residual\": %.3e, \"seconds\": %.6g, \"assembly_seconds\": %.6g, \"seconds_all\": [",
+  rss1 = MaxRssBytes() - rss0;
+  PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &rss1, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "{\"peak_rss_growth_bytes\": %.0f, ", rss1));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "\"unknowns\": %" PetscInt_FMT ", \"nx\": %" PetscInt_FMT ", \"ny\": %" PetscInt_FMT ", \"ranks\": %d, \"re\": %g, \"pc_type\": \"%s\", \"rhs\": \"%s\", \"its\": %" PetscInt_FMT ", \"converged_reason\": \"%s\", \"rel_residual\": %.3e, \"seconds\": %.6g, \"assembly_seconds\": %.6g, \"seconds_all\": [",
                         nx * ny, nx, ny, (int)size, (double)re, pctype, rhs, its_min, KSPConvergedReasons[reason], (double)(bnorm > 0 ? rnorm / bnorm : rnorm), tmin, tasm));
   for (PetscInt k = 0; k < repeat; k++) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s%.6g", k ? ", " : "", all[k]));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "]}\n"));
