@@ -163,6 +163,10 @@ def hydro_case(args, spacing):
     pb_mean = float(np.sum(pb[w] * dt[w]) / np.sum(dt[w]))
     pb_std = float(np.sqrt(np.sum((pb[w] - pb_mean) ** 2 * dt[w]) / np.sum(dt[w])))
     pb_ref = rho * g * (y_bed + H - y_probe)
+    # the same spread early on, before the noise grows (see the plot)
+    we = (t > 0.1 + tol) & (t <= 0.3 + tol)
+    pb_std_early = float(np.sqrt(np.sum((pb[we] - np.sum(pb[we] * dt[we]) / np.sum(dt[we])) ** 2 * dt[we])
+                                 / np.sum(dt[we]))) if we.any() else np.nan
     level = ser.get("level_eta")
     level_mean = float(np.sum(level[w] * dt[w]) / np.sum(dt[w])) if level is not None else np.nan
     return {"spacing": spacing, "summary": s, "H": H, "pH": pH, "rho": rho, "g": g,
@@ -170,7 +174,7 @@ def hydro_case(args, spacing):
             "nshort": int(short.sum()), "short_dt": snap_dt[short].tolist(), "e_avg_full": e_avg_full,
             "short_t": st[snap_row[short]].tolist(), "pb_short": ser["bottom_p"][snap_row[short]].tolist(),
             "e_inst_last": inst[-1], "e_inst_mean": float(np.mean(inst)), "t_last": snaps[-1]["time"],
-            "pb_mean": pb_mean, "pb_std": pb_std, "pb_ref": pb_ref, "y_probe": y_probe,
+            "pb_mean": pb_mean, "pb_std": pb_std, "pb_std_early": pb_std_early, "pb_ref": pb_ref, "y_probe": y_probe,
             "e_probe": (pb_mean - pb_ref) / pb_ref, "level_mean": level_mean, "vmax": vmax, "vrms": float(np.sqrt(np.mean(v2))),
             "profile": (ym[interior], pm[interior]), "series": (t, pb), "y_bed": y_bed}
 
@@ -286,7 +290,10 @@ def report(args, dam, hyd, mach, path, imgrel):
         ["PETSc", dam[0]["summary"].get("petsc_version", "?").strip()],
         ["solver revision in summary.json", f"`{dam[0]['summary'].get('git_revision', '?')}`"]]))
     P("\n" + M.revisions_note([c["summary"] for c in dam + hyd]))
-    P("\nThe machine is shared (2 cores, other jobs run at the same time), so wall times are indicative.\n")
+    oc = [c["summary"].get("_other_cores", np.nan) for c in dam + hyd]
+    P("\nThe machine is shared (2 cores, other jobs run at the same time), so wall times are indicative. "
+      "CPU used by other jobs during each run (busy CPU of the machine minus our run's, per second of wall "
+      "time), in the order of the tables: " + ", ".join(F(x, ".2f") for x in oc) + " cores.\n")
 
     # dam break
     _, mm = M.read_reference(REF_MM)
@@ -296,7 +303,8 @@ def report(args, dam, hyd, mach, path, imgrel):
       f"`-spacing` {spacings(dam)} on {args.ranks} ranks. "
       "The probe `front_x` is the leading edge of the connected fluid (particles with n ≥ 0.5 n0, plus l0/2). "
       "Normalisation as in both references: T = t √(2g/L), Z = x/L with L the column width.\n")
-    P("References (`/work/shared/reference/`), their own header lines quoted:\n")
+    P(f"References (`{os.path.relpath(M.REFERENCE, M.ROOT)}/`, copies of the project's shared reference data), "
+      "their own header lines quoted:\n")
     for name in (REF_MM, REF_KO, REF_KO_MPS):
         com, _ = M.read_reference(name)
         P(f"* `{name}`:")
@@ -381,12 +389,17 @@ def report(args, dam, hyd, mach, path, imgrel):
     for c in hyd:
         rows.append([f"{c['spacing']:g}", F(c["pb_mean"], ".1f"), F(c["pb_ref"], ".1f"),
                      F(100 * c["e_probe"], "+.2f") + " %", F(100 * c["pb_std"] / c["pb_ref"], ".1f") + " %",
-                     F(c["level_mean"], ".4f"), F(c["vrms"], ".3f"), F(c["vmax"], ".3f")])
+                     F(100 * c["pb_std_early"] / c["pb_ref"], ".1f") + " %", F(c["level_mean"], ".4f"), F(c["vrms"], ".3f"), F(c["vmax"], ".3f")])
     P(M.md_table(["spacing [m]", "(b) bottom_p time mean [Pa]", "ρg(H−y_probe) [Pa]", "(b) error",
-                  "(b) std/ref", "level_eta mean [m]", "RMS fluid speed [m/s]", "max fluid speed [m/s]"], rows))
+                  "(b) std/ref", "std/ref for t ∈ [0.1, 0.3] s", "level_eta mean [m]", "RMS fluid speed [m/s]", "max fluid speed [m/s]"], rows))
     P(f"\n*level_eta* is the free-surface gauge at x = 0.155 m (initial surface H = {h0['H']:g} m); the RMS and "
       "largest fluid speed over the snapshots of the window show how settled the tank is (at rest both are 0; "
       "for scale, √(g l0) is 0.22–0.44 m/s at these spacings).\n")
+    P("The spread of `bottom_p` grows from " + ", ".join(
+        f"{100 * c['pb_std_early'] / c['pb_ref']:.1f} %" for c in hyd) + " of the reference in t ∈ [0.1, 0.3] s to "
+      + ", ".join(f"{100 * c['pb_std'] / c['pb_ref']:.1f} %" for c in hyd)
+      + f" in the averaging window (l0 = {spacings(hyd)} m): the tank does not stay quiet; the right panel of the "
+      "figure shows when the noise sets in.\n")
     P("*Short steps.* The solver shortens the step that lands on an output time, and a step is also shortened "
       "by the Courant limit when a particle moves fast. The standard MPS source, ρ/dt² (n* − n0)/n0, makes the "
       "pressure of a step scale like 1/dt² for a given density error, so a snapshot written at a step much "
@@ -412,7 +425,7 @@ def report(args, dam, hyd, mach, path, imgrel):
     P("Wall time is `wall_time_s` of summary.json (time loop only, set-up excluded), on "
       f"{args.ranks} ranks of the machine above.\n")
     P("## Reproduce\n")
-    P("```\nscripts/validate            # full cases (the finest dam break takes 10+ minutes)\n"
+    P("```\nscripts/validate            # full cases (a few minutes on a quiet machine; the 2 mm dam break is the longest)\n"
       "scripts/validate --quick    # small cases, report under out/validate_quick/docs\n"
       "scripts/validate --reuse    # rebuild the report from finished runs in out/validate\n```\n")
     P("Runs made:\n")
