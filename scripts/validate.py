@@ -447,7 +447,7 @@ def main():
     ap.add_argument("--reuse", action="store_true", help="reuse finished runs made with the same command")
     args = ap.parse_args()
     if args.quick:
-        dam_sp, hyd_sp = [0.016, 0.008], [0.04, 0.02]
+        dam_sp, hyd_sp = [0.016, 0.008], [0.03, 0.02]
         args.dam_end, args.hyd_end, args.hyd_interval, args.window = 0.3, 1.0, 0.02, (0.5, 1.0)
     else:
         dam_sp, hyd_sp = [0.008, 0.004, 0.002], [0.02, 0.01, 0.005]
