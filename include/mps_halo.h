@@ -11,7 +11,6 @@ typedef struct {
   PetscSF      sf;
   MPI_Datatype vec3;
   PetscInt     lost;     /* particles that left the domain, all ranks */
-  PetscInt64   nsent;    /* ghost copies sent by this rank in the last build */
 } MpsHalo;
 
 PetscErrorCode MpsHaloCreate(MPI_Comm, MpsHalo *);

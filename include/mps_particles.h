@@ -29,5 +29,3 @@ PetscErrorCode MpsParticlesAppend(MpsParticles *, const PetscReal x[3], const Pe
 PetscErrorCode MpsParticlesDestroy(MpsParticles *);
 /* Sets group, offset and normal of the last appended particle. */
 void MpsParticlesSetRigid(MpsParticles *, PetscInt i, PetscInt group, const PetscReal r0[3], const PetscReal nrm[3]);
-/* Bytes held per particle slot (for the memory report). */
-size_t MpsParticlesBytes(const MpsParticles *);

@@ -142,11 +142,10 @@ static void Rotate(PetscReal th, const PetscReal *a, PetscReal *b)
 }
 
 /* Is x (world) within half a spacing of body b or inside it? Such fluid is displaced. */
-static PetscBool InBody(const MpsBodySpec *b, PetscReal l0, const PetscReal x[3])
+static PetscBool InBody(const MpsBodySpec *b, const PetscReal cog[3], PetscReal l0, const PetscReal x[3])
 {
-  PetscReal m, inert, cog[3], d[3], u[3];
+  PetscReal d[3], u[3];
   MpsSolid  s = BodyShape(b);
-  MpsBodyProperties(b, &m, &inert, cog);
   for (int k = 0; k < 3; k++) d[k] = x[k] - cog[k];
   Rotate(-b->heel, d, u);
   for (int k = 0; k < 3; k++) u[k] += cog[k];
@@ -287,6 +286,9 @@ PetscErrorCode MpsGeometryGenerate(const MpsScene *sc, MpsLatticeVisitor visit, 
   PetscInt64      id    = 0;
   const PetscReal l0 = sc->l0, eps = 1e-9 * sc->l0;
   PetscInt        wgroup[64];
+  PetscReal       cog[64][3], mass, inert;
+
+  for (PetscInt b = 0; b < sc->nbody; b++) MpsBodyProperties(&sc->body[b], &mass, &inert, cog[b]);
 
   for (PetscInt s = 0, g = sc->nbody; s < sc->nsolid && s < 64; s++) wgroup[s] = sc->solid[s].motion >= 0 ? g++ : -1;
 
@@ -324,7 +326,7 @@ PetscErrorCode MpsGeometryGenerate(const MpsScene *sc, MpsLatticeVisitor visit, 
         }
         if (fluid) {
           for (PetscInt b = 0; b < sc->nbody; b++)
-            if (InBody(&sc->body[b], l0, x)) fluid = PETSC_FALSE; /* displaced by a body */
+            if (InBody(&sc->body[b], cog[b], l0, x)) fluid = PETSC_FALSE; /* displaced by a body */
           if (!fluid) continue;
           kind = MPS_FLUID;
         }

@@ -252,7 +252,6 @@ PetscErrorCode MpsHaloBuildGhosts(MpsHalo *h, MpsParticles *P, const MpsGrid *g,
     }
   }
   PetscCall(Exchange(h->comm, w, count, sbuf, &nrecv, &rbuf, &rcount));
-  h->nsent = nsend;
   PetscCall(MpsParticlesReserve(P, P->nown + nrecv));
   PetscCall(PetscMalloc1(nrecv, &ilocal));
   PetscCall(PetscMalloc1(nrecv, &iremote));

@@ -80,7 +80,3 @@ PetscErrorCode MpsParticlesDestroy(MpsParticles *P)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-size_t MpsParticlesBytes(const MpsParticles *P)
-{
-  return (size_t)P->cap * ((8 + (P->rigid ? 6 : 0)) * sizeof(PetscReal) + (3 + (P->rigid ? 1 : 0)) * sizeof(PetscInt) + sizeof(PetscInt64));
-}

@@ -542,6 +542,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
 
   PetscCall(CountEntries("walls", "type", &s->nsolid));
   PetscCheck(s->nsolid > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': missing required key 'walls' (a list with at least a tank)", file);
+  PetscCheck(s->nsolid <= 64, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'walls' has %" PetscInt_FMT " entries, at most 64 are supported", file, s->nsolid);
   PetscCall(PetscCalloc1(s->nsolid, &s->solid));
   for (PetscInt i = 0; i < s->nsolid; i++) {
     MpsSolid *w = &s->solid[i];
@@ -608,6 +609,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
   }
 
   PetscCall(CountEntries("bodies", "name", &s->nbody));
+  PetscCheck(s->nbody <= 64, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'bodies' has %" PetscInt_FMT " entries, at most 64 are supported", file, s->nbody);
   PetscCall(PetscCalloc1(s->nbody + 1, &s->body));
   for (PetscInt i = 0; i < s->nbody; i++) {
     MpsBodySpec *b = &s->body[i];

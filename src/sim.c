@@ -184,9 +184,10 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
     lo[d] -= 2 * h;
     hi[d] += 2 * h + (d == sc->dim - 1 ? sc->headroom * (hi[d] - lo[d]) : 0);
   }
+  PetscReal maxp = 2e8; /* guard against a spacing typo that would fill memory */
+  PetscCall(PetscOptionsGetReal(NULL, NULL, "-max_particles", &maxp, NULL));
   {
-    PetscReal lattice = 1, maxp = 2e8;
-    PetscCall(PetscOptionsGetReal(NULL, NULL, "-max_particles", &maxp, NULL));
+    PetscReal lattice = 1;
     for (PetscInt d = 0; d < sc->dim; d++) lattice *= (hi[d] - lo[d]) / sc->l0;
     PetscCheck(lattice < 50 * maxp, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'spacing' = %g makes a lattice of %.3g points over the domain, far more than -max_particles %g", file, (double)sc->l0, (double)lattice, (double)maxp);
   }
@@ -198,8 +199,6 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   PetscCall(SetUpRigid(s));
   PetscCall(MpsGeometryGenerate(sc, Visit, &gen)); /* validates the geometry too */
   {
-    PetscReal maxp = 2e8;
-    PetscCall(PetscOptionsGetReal(NULL, NULL, "-max_particles", &maxp, NULL));
     PetscCheck(s->nglobal0 <= maxp, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s' makes %lld particles, more than -max_particles %g", file, (long long)s->nglobal0, (double)maxp);
     PetscCheck(s->nglobal0 > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s' makes no particle", file);
   }
