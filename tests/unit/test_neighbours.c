@@ -87,6 +87,7 @@ static void TinyScene(MpsScene *s, MpsSolid *w, MpsBlock *f)
   w->wall_layers  = 1;
   w->dummy_layers = 3;
   w->open_top     = PETSC_TRUE;
+  w->motion       = -1;
   f->min[0] = f->min[1] = 0;
   f->max[0] = 0.1;
   f->max[1] = 0.1;
@@ -140,10 +141,35 @@ static void test_overlap_is_an_error(void **state)
   T(PetscPopErrorHandler());
 }
 
+/* A moving wall's whole stroke lies inside the bounds (and so the grid). */
+static void test_bounds_hold_stroke(void **state)
+{
+  MpsScene  s;
+  MpsSolid  w[2];
+  MpsBlock  f;
+  PetscReal lo[3], hi[3];
+  (void)state;
+  TinyScene(&s, &w[0], &f);
+  w[0].motion = -1;
+  PetscMemzero(&w[1], sizeof(w[1]));
+  w[1].type      = MPS_SOLID_BOX; /* a paddle at the right end, swaying 5 cm */
+  w[1].min[0]    = 0.1;
+  w[1].max[0]    = 0.12;
+  w[1].max[1]    = 0.2;
+  w[1].motion    = 0;
+  w[1].amplitude = 0.05;
+  s.nsolid       = 2;
+  T(MpsGeometryBounds(&s, lo, hi));
+  assert_float_equal(hi[0], 0.17, 1e-12);
+  w[1].motion = -1;
+  T(MpsGeometryBounds(&s, lo, hi));
+  assert_float_equal(hi[0], 0.14, 1e-12); /* the tank's right wall, 4 layers of 0.01 */
+}
+
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
-    cmocka_unit_test(test_neighbours_2d), cmocka_unit_test(test_neighbours_3d), cmocka_unit_test(test_generation), cmocka_unit_test(test_overlap_is_an_error),
+    cmocka_unit_test(test_neighbours_2d), cmocka_unit_test(test_neighbours_3d), cmocka_unit_test(test_generation), cmocka_unit_test(test_overlap_is_an_error), cmocka_unit_test(test_bounds_hold_stroke),
   };
   int failed;
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
