@@ -283,7 +283,7 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write '%s'", tmp);
   for (int p = MPS_PH_NEIGHBOUR; p <= MPS_PH_OUTPUT; p++) named += ph[p];
   fprintf(fp, "{\n  \"status\": \"%s\",\n  \"message\": \"%s\",\n  \"command\": \"%s\",\n  \"scene\": \"%s\",\n  \"dimension\": %d,\n  \"ranks\": %d,\n", s->status, s->message, s->command, s->scene.file, (int)s->scene.dim, s->size);
-  fprintf(fp, "  \"particles\": %lld,\n  \"particles_final\": %lld,\n  \"particles_lost\": %d,\n  \"steps\": %d,\n  \"sim_time\": %.9g,\n", (long long)s->nglobal0, (long long)nfinal, (int)s->halo.lost, (int)s->step, (double)s->t);
+  fprintf(fp, "  \"particles\": %lld,\n  \"particles_final\": %lld,\n  \"particles_lost\": %d,\n  \"steps\": %d,\n  \"sim_time\": %.17g,\n", (long long)s->nglobal0, (long long)nfinal, (int)s->halo.lost, (int)s->step, (double)s->t);
   fprintf(fp, "  \"wall_time_s\": %.6g,\n  \"setup_time_s\": %.6g,\n  \"particle_steps_per_s\": %.6g,\n", wall, setup, wall > 0 ? (double)s->pstep / wall : 0.0);
   fprintf(fp, "  \"us_per_particle_step\": %.6g,\n  \"mean_ksp_its\": %.4g,\n  \"rebalances\": %d,\n", s->pstep ? 1e6 * wall / (double)s->pstep : 0.0, s->step ? (double)s->total_its / s->step : 0.0, (int)s->nrebalance);
   fprintf(fp, "  \"peak_rss_bytes\": %.0f,\n  \"baseline_rss_bytes\": %.0f,\n", rss_sum, rss0_sum);
