@@ -12,9 +12,21 @@ typedef struct {
   PetscReal n0, lambda0;      /* n0 at re_n; lambda0 at re_lap */
   PetscReal n0_lap;           /* n0 at re_lap (Laplacian normalisation) */
   PetscInt  count0;           /* neighbours of a full particle inside re_n */
+  PetscBool hl;               /* higher-order Laplacian in the PPE */
+  PetscReal c_lap;            /* PPE Laplacian: a_ij = c_lap w(r) (standard) or c_lap re/r^3 (hl) */
 } MpsOperatorConstants;
 
-PetscErrorCode MpsOperatorConstantsSetUp(MpsOperatorConstants *, PetscInt dim, PetscReal l0, PetscReal re_n, PetscReal re_lap);
+PetscErrorCode MpsOperatorConstantsSetUp(MpsOperatorConstants *, PetscInt dim, PetscReal l0, PetscReal re_n, PetscReal re_lap, PetscBool hl);
+
+/* Coefficient a_ij >= 0 of the PPE Laplacian for a pair at distance r:
+ * -lap P_i = sum_j a_ij (P_i - P_j). Standard: 2d w(r)/(lambda0 n0). hl:
+ * the kernel re/r^3 of Khayyer & Gotoh (2010), normalised so that, like
+ * the standard one, it is exact for quadratic fields on the initial lattice. */
+static inline PetscReal MpsLaplacianCoefficient(const MpsOperatorConstants *k, PetscReal r)
+{
+  if (!(r > 0 && r < k->re_lap)) return 0;
+  return k->hl ? k->c_lap * k->re_lap / (r * r * r) : k->c_lap * (k->re_lap / r - 1.0);
+}
 
 /* n_i = sum_j w(r_ij) at re_n and the count of neighbours inside re_n;
  * rmin (optional): the smallest distance of a fluid particle to any other. */
@@ -26,6 +38,10 @@ void MpsGradient(const MpsOperatorConstants *, const MpsNeighbours *, const MpsP
 void MpsLaplacianVec(const MpsOperatorConstants *, const MpsNeighbours *, const MpsParticles *, const PetscReal f[], PetscInt i, PetscReal lap[3]);
 /* Velocity divergence at owned particle i (MPS divergence model). */
 PetscReal MpsDivergence(const MpsOperatorConstants *, const MpsNeighbours *, const MpsParticles *, PetscInt i);
+/* Rate of change of the number density at owned particle i from the
+ * relative velocities, Dn/Dt = -sum_j re (x_ij . u_ij) / r^3 over every
+ * neighbour inside re_n (Khayyer & Gotoh 2009). */
+PetscReal MpsNumberDensityRate(const MpsOperatorConstants *, const MpsNeighbours *, const MpsParticles *, PetscInt i);
 
 /* Explicit step of owned fluid: u* = u + dt (nu lap u + g); x* = x + dt u*. */
 PetscErrorCode MpsExplicitStep(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, PetscReal nu, const PetscReal g[3], PetscReal dt);
@@ -33,5 +49,16 @@ PetscErrorCode MpsExplicitStep(const MpsOperatorConstants *, const MpsNeighbours
 PetscErrorCode MpsDampingApply(MpsParticles *, PetscInt n, const MpsDamping *, PetscReal dt);
 /* Collision model on owned fluid (K&O 1996): pairs closer than dist approach. */
 PetscErrorCode MpsCollision(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, PetscReal dist, PetscReal e, PetscReal dt, PetscReal *scratch);
-/* u = u* - dt/rho grad P; x += dt (u - u*), owned fluid. */
-PetscErrorCode MpsPressureCorrection(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, PetscReal rho, PetscReal dt, PetscReal *scratch);
+/* u = u* - dt/rho grad P; x += dt (u - u*), owned fluid. The gradient is
+ * the standard one (phat_i the neighbourhood minimum) or, with symmetric,
+ * (d/n0) sum_j (P_i + P_j) x_ij w / r^2: pair forces equal and opposite
+ * (momentum conserved), exact for linear P on a full stencil, and always
+ * repulsive since P >= 0. (The corrected gradient of Khayyer & Gotoh 2008,
+ * (P_i + P_j) - (phat_i + phat_j), cancels for a linear P: the minima
+ * follow the field.) */
+PetscErrorCode MpsPressureCorrection(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, PetscBool symmetric, PetscReal rho, PetscReal dt, PetscReal *scratch);
+/* Particle shifting of owned inner fluid with no surface neighbour (Xu et
+ * al. 2009): dr_i = C alpha sum_j (rbar_i / r_ij)^2 (x_i - x_j) / r_ij,
+ * alpha = umax dt, rbar_i the mean neighbour distance; a shift is capped at
+ * 0.2 l0. Moves positions only. */
+PetscErrorCode MpsShift(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, PetscReal C, PetscReal alpha, PetscReal *scratch);

@@ -1,7 +1,8 @@
 #pragma once
 #include "mps_compat.h"
 /* Probes evaluated on owned particles and reduced over ranks: pressure at a
- * point (kernel average), free-surface elevation at a station, surge front. */
+ * point (kernel average), free-surface elevation at a station, surge front,
+ * mechanical and kinetic energy of the fluid. */
 #include "mps_scene.h"
 #include "mps_particles.h"
 #include "mps_operators.h"

@@ -44,7 +44,7 @@ typedef struct {
   PetscReal min[3], max[3];
 } MpsBlock;
 
-typedef enum { MPS_PROBE_PRESSURE, MPS_PROBE_GAUGE, MPS_PROBE_FRONT } MpsProbeType;
+typedef enum { MPS_PROBE_PRESSURE, MPS_PROBE_GAUGE, MPS_PROBE_FRONT, MPS_PROBE_ENERGY, MPS_PROBE_KINETIC } MpsProbeType;
 
 typedef struct {
   char         name[64];
@@ -53,7 +53,7 @@ typedef struct {
   PetscInt     axis; /* front: axis along which the front advances */
 } MpsProbe;
 
-typedef enum { MPS_SOURCE_STANDARD, MPS_SOURCE_MIXED } MpsSourceType;
+typedef enum { MPS_SOURCE_STANDARD, MPS_SOURCE_MIXED, MPS_SOURCE_HS, MPS_SOURCE_ECS } MpsSourceType;
 
 typedef struct {
   char          file[PETSC_MAX_PATH_LEN];
@@ -68,6 +68,8 @@ typedef struct {
   PetscBool     clamp_negative;
   MpsSourceType source;
   PetscReal     relaxation, mixed_gamma;
+  PetscBool     symmetric_gradient, hl; /* momentum-conserving gradient, higher-order Laplacian */
+  PetscReal     shifting;  /* particle shifting coefficient, 0 = off */
   PetscReal     rebalance_threshold;
   PetscInt      rebalance_every;
   PetscReal     max_speed;         /* blow-up guards: m/s, */
@@ -87,5 +89,11 @@ PetscErrorCode MpsSceneLoad(const char file[]);
 /* Resolves and validates the options into a scene. */
 PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *);
 PetscErrorCode MpsSceneDestroy(MpsScene *);
+static inline const char *MpsSourceName(MpsSourceType t)
+{
+  static const char *names[] = {"standard", "mixed", "hs", "ecs"};
+  return names[t];
+}
+
 /* Prints every scene key with its meaning and default. */
 PetscErrorCode MpsSceneHelp(MPI_Comm);

@@ -29,3 +29,4 @@ probes:
   - {name: front, type: front, axis: 0}
   - {name: wall, type: pressure, at: [0.584, 0.016]}   # far wall, near the bed
   - {name: column, type: gauge, at: [0.006]}             # residual column at the back wall
+  - {name: fluid, type: energy}                          # kinetic + potential [J/m]

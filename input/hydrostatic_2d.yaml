@@ -20,3 +20,4 @@ probes:
   - {name: bottom, type: pressure, at: [0.15, 0.005]}
   - {name: mid, type: pressure, at: [0.15, 0.15]}
   - {name: level, type: gauge, at: [0.155]}
+  - {name: fluid, type: kinetic}                # how far from rest [J/m]

@@ -23,15 +23,32 @@ PetscErrorCode MpsLatticeConstants(PetscInt dim, PetscReal l0, PetscReal re, Pet
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode MpsOperatorConstantsSetUp(MpsOperatorConstants *k, PetscInt dim, PetscReal l0, PetscReal re_n, PetscReal re_lap)
+/* sum over the lattice inside re of r^2 re/r^3 = re/r (the hl normalisation) */
+static PetscReal LatticeSumHL(PetscInt dim, PetscReal l0, PetscReal re)
+{
+  const PetscInt m = (PetscInt)PetscCeilReal(re / l0) + 1, mz = dim > 2 ? m : 0;
+  PetscReal      s = 0;
+  for (PetscInt k = -mz; k <= mz; k++)
+    for (PetscInt j = -m; j <= m; j++)
+      for (PetscInt i = -m; i <= m; i++) {
+        const PetscReal r = l0 * PetscSqrtReal((PetscReal)(i * i + j * j + k * k));
+        if (r > 0 && r < re) s += re / r;
+      }
+  return s;
+}
+
+PetscErrorCode MpsOperatorConstantsSetUp(MpsOperatorConstants *k, PetscInt dim, PetscReal l0, PetscReal re_n, PetscReal re_lap, PetscBool hl)
 {
   PetscFunctionBegin;
   k->dim    = dim;
   k->l0     = l0;
   k->re_n   = re_n;
   k->re_lap = re_lap;
+  k->hl     = hl;
   PetscCall(MpsLatticeConstants(dim, l0, re_n, &k->n0, NULL, &k->count0));
   PetscCall(MpsLatticeConstants(dim, l0, re_lap, &k->n0_lap, &k->lambda0, NULL));
+  /* both exact for phi = x^2 on the lattice: sum_j a_ij r_x^2 = 2 */
+  k->c_lap = hl ? 2.0 * dim / LatticeSumHL(dim, l0, re_lap) : 2.0 * dim / (k->lambda0 * k->n0_lap);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -62,16 +79,21 @@ PetscErrorCode MpsNumberDensity(const MpsOperatorConstants *k, const MpsNeighbou
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+static PetscReal NeighbourhoodMin(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, const PetscReal phi[], PetscInt i)
+{
+  PetscReal ref = phi[i];
+  for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
+    const PetscInt j = nb->idx[q];
+    if (HasPressure(P->kind[j]) && phi[j] < ref && MpsDist2(&P->x[3 * i], &P->x[3 * j]) < k->re_n * k->re_n) ref = phi[j];
+  }
+  return ref;
+}
+
 void MpsGradient(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, const PetscReal phi[], PetscBool use_min, PetscInt i, PetscReal g[3])
 {
   const PetscReal *xi  = &P->x[3 * i];
-  PetscReal        ref = phi[i];
+  const PetscReal  ref = use_min ? NeighbourhoodMin(k, nb, P, phi, i) : phi[i];
   g[0] = g[1] = g[2] = 0;
-  if (use_min)
-    for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
-      const PetscInt j = nb->idx[q];
-      if (HasPressure(P->kind[j]) && phi[j] < ref && MpsDist2(xi, &P->x[3 * j]) < k->re_n * k->re_n) ref = phi[j];
-    }
   for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
     const PetscInt  j  = nb->idx[q];
     const PetscReal r2 = MpsDist2(xi, &P->x[3 * j]);
@@ -108,6 +130,20 @@ PetscReal MpsDivergence(const MpsOperatorConstants *k, const MpsNeighbours *nb, 
     div += w / r2 * ((uj[0] - ui[0]) * (xj[0] - xi[0]) + (uj[1] - ui[1]) * (xj[1] - xi[1]) + (uj[2] - ui[2]) * (xj[2] - xi[2]));
   }
   return div * k->dim / k->n0;
+}
+
+PetscReal MpsNumberDensityRate(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, PetscInt i)
+{
+  const PetscReal *xi = &P->x[3 * i], *ui = &P->v[3 * i];
+  PetscReal        rate = 0;
+  for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
+    const PetscInt   j  = nb->idx[q];
+    const PetscReal *xj = &P->x[3 * j], *uj = &P->v[3 * j];
+    const PetscReal  r2 = MpsDist2(xi, xj);
+    if (!(r2 > 0 && r2 < k->re_n * k->re_n)) continue;
+    rate -= k->re_n / (r2 * PetscSqrtReal(r2)) * ((uj[0] - ui[0]) * (xj[0] - xi[0]) + (uj[1] - ui[1]) * (xj[1] - xi[1]) + (uj[2] - ui[2]) * (xj[2] - xi[2]));
+  }
+  return rate;
 }
 
 PetscErrorCode MpsExplicitStep(const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, PetscReal nu, const PetscReal g[3], PetscReal dt)
@@ -170,12 +206,29 @@ PetscErrorCode MpsCollision(const MpsOperatorConstants *k, const MpsNeighbours *
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode MpsPressureCorrection(const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, PetscReal rho, PetscReal dt, PetscReal *du)
+/* Symmetric gradient at owned i: pair forces equal and opposite. */
+static void GradientSymmetric(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, PetscInt i, PetscReal g[3])
+{
+  const PetscReal *xi = &P->x[3 * i];
+  g[0] = g[1] = g[2] = 0;
+  for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
+    const PetscInt j = nb->idx[q];
+    if (!HasPressure(P->kind[j])) continue;
+    const PetscReal r2 = MpsDist2(xi, &P->x[3 * j]), w = MpsKernelW(PetscSqrtReal(r2), k->re_n);
+    if (w > 0) MpsGradientPair(xi, &P->x[3 * j], P->p[i] + P->p[j], w, r2, g);
+  }
+  for (int d = 0; d < 3; d++) g[d] *= k->dim / k->n0;
+}
+
+PetscErrorCode MpsPressureCorrection(const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, PetscBool symmetric, PetscReal rho, PetscReal dt, PetscReal *du)
 {
   PetscFunctionBegin;
   for (PetscInt i = 0; i < P->nown; i++) {
     PetscReal g[3] = {0, 0, 0};
-    if (P->kind[i] == MPS_FLUID) MpsGradient(k, nb, P, P->p, PETSC_TRUE, i, g);
+    if (P->kind[i] == MPS_FLUID) {
+      if (symmetric) GradientSymmetric(k, nb, P, i, g);
+      else MpsGradient(k, nb, P, P->p, PETSC_TRUE, i, g);
+    }
     for (int d = 0; d < 3; d++) du[3 * i + d] = -dt / rho * g[d];
   }
   for (PetscInt i = 0; i < P->nown; i++)
@@ -183,5 +236,41 @@ PetscErrorCode MpsPressureCorrection(const MpsOperatorConstants *k, const MpsNei
       P->v[3 * i + d] += du[3 * i + d];
       P->x[3 * i + d] += dt * du[3 * i + d];
     }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsShift(const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, PetscReal C, PetscReal alpha, PetscReal *dr)
+{
+  const PetscReal re2 = k->re_n * k->re_n, cap = 0.2 * k->l0;
+
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < P->nown; i++) {
+    PetscReal *d = &dr[3 * i], rsum = 0, s[3] = {0, 0, 0};
+    PetscInt   m = 0;
+    PetscBool  inner = (PetscBool)(P->kind[i] == MPS_FLUID && P->flag[i] == MPS_INNER);
+    d[0] = d[1] = d[2] = 0;
+    for (PetscInt q = nb->off[i]; q < nb->off[i + 1] && inner; q++) {
+      const PetscInt   j  = nb->idx[q];
+      const PetscReal *xi = &P->x[3 * i], *xj = &P->x[3 * j], r2 = MpsDist2(xi, xj);
+      if (!(r2 > 0 && r2 < re2)) continue;
+      if (P->flag[j] == MPS_SURFACE) inner = PETSC_FALSE; /* near the surface shifting would push particles out */
+      const PetscReal r = PetscSqrtReal(r2);
+      rsum += r;
+      m++;
+      for (int c = 0; c < 3; c++) s[c] += (xi[c] - xj[c]) / (r2 * r);
+    }
+    if (!inner || !m) continue;
+    const PetscReal rbar = rsum / m;
+    PetscReal       len  = 0;
+    for (int c = 0; c < 3; c++) {
+      d[c] = C * alpha * rbar * rbar * s[c];
+      len += d[c] * d[c];
+    }
+    len = PetscSqrtReal(len);
+    if (len > cap)
+      for (int c = 0; c < 3; c++) d[c] *= cap / len;
+  }
+  for (PetscInt i = 0; i < P->nown; i++)
+    for (int c = 0; c < 3; c++) P->x[3 * i + c] += dr[3 * i + c];
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -99,7 +99,7 @@ PetscErrorCode MpsOutputSeriesHeader(MpsOutput *o, const MpsScene *sc)
   PetscCheck(o->series, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write '%s': %s", path, strerror(errno));
   fprintf(o->series, "t,dt,ksp_its,ksp_rnorm,n_particles");
   for (PetscInt q = 0; q < sc->nprobe; q++) {
-    const char *suffix[] = {"_p", "_eta", "_x"};
+    const char *suffix[] = {"_p", "_eta", "_x", "_energy", "_kinetic"};
     fprintf(o->series, ",%s%s", sc->probe[q].name, suffix[sc->probe[q].type]);
   }
   for (PetscInt b = 0; b < sc->nbody; b++) {

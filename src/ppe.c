@@ -44,11 +44,28 @@ static inline PetscBool Unknown(const MpsParticles *P, PetscInt i)
   return (PetscBool)((P->kind[i] == MPS_FLUID || P->kind[i] == MPS_WALL) && P->flag[i] == MPS_INNER);
 }
 
+/* Right-hand side of -lap P = b at unknown i (the sign flipped, so that the
+ * matrix is positive definite). */
+static PetscReal Source(const MpsScene *sc, const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, PetscInt i, PetscReal dt)
+{
+  const PetscReal rdt2 = sc->rho / (dt * dt), dn = (P->n[i] - k->n0) / k->n0;
+  switch (sc->source) {
+  case MPS_SOURCE_STANDARD: return sc->relaxation * rdt2 * dn;
+  case MPS_SOURCE_MIXED: return sc->mixed_gamma * rdt2 * dn - (1 - sc->mixed_gamma) * sc->rho / dt * MpsDivergence(k, nb, P, i);
+  case MPS_SOURCE_HS: return sc->rho / (k->n0 * dt) * MpsNumberDensityRate(k, nb, P, i);
+  case MPS_SOURCE_ECS: { /* error compensation with dynamic coefficients, at the predicted state */
+    const PetscReal rate = MpsNumberDensityRate(k, nb, P, i), beta = PetscAbsReal(dt * rate / k->n0);
+    return (1 + PetscAbsReal(dn)) * sc->rho / (k->n0 * dt) * rate + beta * rdt2 * dn;
+  }
+  }
+  return 0;
+}
+
 PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, MpsHalo *halo, PetscReal dt)
 {
   PetscInt    start = 0, *dnz, *onz, *cols, maxrow = 1;
   PetscReal  *vals, *bb, *pp;
-  const PetscReal c = 2.0 * k->dim / (k->lambda0 * k->n0_lap), rdt2 = sc->rho / (dt * dt);
+  const PetscReal rdt2 = sc->rho / (dt * dt);
 
   PetscFunctionBegin;
   e->nlocal = 0;
@@ -98,7 +115,7 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
       const PetscInt j = nb->idx[q];
       if (P->kind[j] != MPS_FLUID && P->kind[j] != MPS_WALL) continue;
-      const PetscReal a = c * MpsKernelW(PetscSqrtReal(MpsDist2(&P->x[3 * i], &P->x[3 * j])), k->re_lap);
+      const PetscReal a = MpsLaplacianCoefficient(k, PetscSqrtReal(MpsDist2(&P->x[3 * i], &P->x[3 * j])));
       if (a <= 0) continue;
       diag += a;
       if (P->gidx[j] >= 0) {
@@ -109,8 +126,7 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     cols[0] = P->gidx[i];
     vals[0] = diag;
     PetscCall(MatSetValues(e->A, 1, &P->gidx[i], nc, cols, vals, INSERT_VALUES));
-    bb[r] = sc->relaxation * rdt2 * (P->n[i] - k->n0) / k->n0;
-    if (sc->source == MPS_SOURCE_MIXED) bb[r] = sc->mixed_gamma / sc->relaxation * bb[r] - (1 - sc->mixed_gamma) * sc->rho / dt * MpsDivergence(k, nb, P, i);
+    bb[r] = Source(sc, k, nb, P, i, dt);
     pp[r] = P->p[i];
     r++;
   }

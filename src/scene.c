@@ -36,9 +36,12 @@ static const KeySpec schema[] = {
   {"collision_restitution", T_REAL, "0.2", NULL, "coefficient of restitution of the collision model"},
   {"compressibility", T_REAL, "4.5e-10", NULL, "artificial compressibility of the PPE [1/Pa] (Ikeda et al. 2001); keeps a closed tank solvable"},
   {"clamp_negative_pressure", T_BOOL, "true", NULL, "set negative pressures to zero after the solve"},
-  {"source", T_CHOICE, "standard", "standard|mixed", "PPE source: number density (standard) or mixed with velocity divergence (Tanaka & Masunaga 2010)"},
+  {"source", T_CHOICE, "standard", "standard|mixed|hs|ecs", "PPE source: number density (standard), mixed with velocity divergence (Tanaka & Masunaga 2010), higher-order Dn/Dt (hs, Khayyer & Gotoh 2009) or hs with error compensation (ecs, Khayyer & Gotoh 2011)"},
   {"source_relaxation", T_REAL, "0.2", NULL, "relaxation factor of the number-density source (0.2 as in Koshizuka's MPS codes)"},
   {"mixed_gamma", T_REAL, "0.01", NULL, "weight of the number-density term in the mixed source"},
+  {"gradient", T_CHOICE, "standard", "standard|symmetric", "pressure gradient: standard (K&O 1996, P_j - min P) or symmetric (P_i + P_j: momentum-conserving, in the spirit of Khayyer & Gotoh's CMPS 2008)"},
+  {"laplacian", T_CHOICE, "standard", "standard|hl", "PPE Laplacian: standard (K&O 1996) or higher-order (hl, Khayyer & Gotoh 2010)"},
+  {"shifting", T_REAL, "0", NULL, "particle shifting coefficient C of inner fluid (Xu et al. 2009; 0 = off)"},
   {"rebalance_threshold", T_REAL, "1.2", NULL, "repartition with METIS when max/mean load exceeds this"},
   {"rebalance_every", T_INT, "20", NULL, "steps between load-imbalance checks"},
   {"max_speed", T_REAL, "100", NULL, "stop with a diagnosis when a particle is faster than this [m/s]"},
@@ -83,7 +86,7 @@ static const KeySpec schema[] = {
   {"damping_#_to", T_REAL, NULL, NULL, "damping zone: x where it reaches full strength [m]"},
   {"damping_#_rate", T_REAL, "20", NULL, "damping zone: full relaxation rate [1/s]"},
   {"probes_#_name", T_STRING, NULL, NULL, "probe name (column prefix in series.csv)"},
-  {"probes_#_type", T_CHOICE, NULL, "pressure|gauge|front", "pressure at a point, free-surface elevation at a station, surge front"},
+  {"probes_#_type", T_CHOICE, NULL, "pressure|gauge|front|energy|kinetic", "pressure at a point, free-surface elevation at a station, surge front, mechanical energy of the fluid (kinetic + potential above z = 0, per metre of span in 2D), its kinetic part"},
   {"probes_#_at", T_REALS, NULL, NULL, "pressure: point; gauge: horizontal position(s) [m]"},
   {"probes_#_axis", T_INT, "0", NULL, "front: axis along which the front advances"},
 };
@@ -509,11 +512,21 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
   PetscCall(GetString(file, "source", buf, sizeof(buf)));
   if (!strcmp(buf, "standard")) s->source = MPS_SOURCE_STANDARD;
   else if (!strcmp(buf, "mixed")) s->source = MPS_SOURCE_MIXED;
-  else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'source' must be standard or mixed, got '%s'", file, buf);
+  else if (!strcmp(buf, "hs")) s->source = MPS_SOURCE_HS;
+  else if (!strcmp(buf, "ecs")) s->source = MPS_SOURCE_ECS;
+  else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'source' must be one of standard|mixed|hs|ecs, got '%s'", file, buf);
   PetscCall(GetReal(file, "source_relaxation", &s->relaxation));
   PetscCheck(s->relaxation > 0 && s->relaxation <= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'source_relaxation' must lie in (0, 1]", file);
   PetscCall(GetReal(file, "mixed_gamma", &s->mixed_gamma));
   PetscCheck(s->mixed_gamma > 0 && s->mixed_gamma <= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'mixed_gamma' must lie in (0, 1]", file);
+  PetscCall(GetString(file, "gradient", buf, sizeof(buf)));
+  s->symmetric_gradient = (PetscBool)!strcmp(buf, "symmetric");
+  PetscCheck(s->symmetric_gradient || !strcmp(buf, "standard"), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'gradient' must be standard or symmetric, got '%s'", file, buf);
+  PetscCall(GetString(file, "laplacian", buf, sizeof(buf)));
+  s->hl = (PetscBool)!strcmp(buf, "hl");
+  PetscCheck(s->hl || !strcmp(buf, "standard"), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'laplacian' must be standard or hl, got '%s'", file, buf);
+  PetscCall(GetReal(file, "shifting", &s->shifting));
+  PetscCheck(s->shifting >= 0 && s->shifting <= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'shifting' must lie in [0, 1], got %g", file, (double)s->shifting);
   PetscCall(GetReal(file, "rebalance_threshold", &s->rebalance_threshold));
   PetscCheck(s->rebalance_threshold >= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'rebalance_threshold' must be at least 1", file);
   PetscCall(GetInt(file, "rebalance_every", &s->rebalance_every));
@@ -712,8 +725,8 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     for (PetscInt j = 0; j < i; j++) PetscCheck(strcmp(p->name, s->probe[j].name), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': probe name '%s' used twice", file, key, p->name);
     PetscCall(PetscSNPrintf(key, sizeof(key), "probes_%" PetscInt_FMT "_type", i));
     PetscCall(GetString(file, key, buf, sizeof(buf)));
-    p->type = !strcmp(buf, "pressure") ? MPS_PROBE_PRESSURE : !strcmp(buf, "gauge") ? MPS_PROBE_GAUGE : MPS_PROBE_FRONT;
-    if (p->type != MPS_PROBE_FRONT) {
+    p->type = !strcmp(buf, "pressure") ? MPS_PROBE_PRESSURE : !strcmp(buf, "gauge") ? MPS_PROBE_GAUGE : !strcmp(buf, "front") ? MPS_PROBE_FRONT : !strcmp(buf, "energy") ? MPS_PROBE_ENERGY : MPS_PROBE_KINETIC;
+    if (p->type == MPS_PROBE_PRESSURE || p->type == MPS_PROBE_GAUGE) {
       want = p->type == MPS_PROBE_PRESSURE ? s->dim : s->dim - 1;
       PetscCall(PetscSNPrintf(key, sizeof(key), "probes_%" PetscInt_FMT "_at", i));
       PetscCall(GetReals(file, key, -1, p->at, 3, &n));

@@ -175,7 +175,7 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   PetscCall(MpsSceneLoad(file));
   PetscCall(MpsSceneFromOptions(file, &s->scene));
   const MpsScene *sc = &s->scene;
-  PetscCall(MpsOperatorConstantsSetUp(&s->k, sc->dim, sc->l0, sc->re_n * sc->l0, sc->re_lap * sc->l0));
+  PetscCall(MpsOperatorConstantsSetUp(&s->k, sc->dim, sc->l0, sc->re_n * sc->l0, sc->re_lap * sc->l0, sc->hl));
 
   /* grid over the particles with room above the fluid for splashes */
   PetscCall(MpsGeometryBounds(sc, lo, hi));
@@ -290,7 +290,7 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   fprintf(fp, "  \"phases_s\": {\"neighbour_search\": %.6g, \"halo_migration\": %.6g, \"ppe_assembly\": %.6g, \"ppe_solve\": %.6g, \"output\": %.6g, \"other\": %.6g},\n", ph[MPS_PH_NEIGHBOUR], ph[MPS_PH_HALO], ph[MPS_PH_ASSEMBLY], ph[MPS_PH_SOLVE], ph[MPS_PH_OUTPUT], PetscMax(0.0, wall - named));
   fprintf(fp, "  \"phases_detail_s\": {");
   for (int p = 0; p < MPS_PH_COUNT; p++) fprintf(fp, "%s\"%s\": %.6g", p ? ", " : "", MpsPhaseName((MpsPhase)p), ph[p]);
-  fprintf(fp, "},\n  \"modules\": {\"viscosity\": %s, \"collision\": %s, \"mixed_source\": %s, \"bodies\": %d, \"moving_walls\": %d, \"damping_zones\": %d, \"probes\": %d},\n", s->scene.nu > 0 ? "true" : "false", s->scene.collision_distance > 0 ? "true" : "false", s->scene.source == MPS_SOURCE_MIXED ? "true" : "false", (int)s->scene.nbody, (int)(s->ngroup - s->scene.nbody), (int)s->scene.ndamping, (int)s->scene.nprobe);
+  fprintf(fp, "},\n  \"modules\": {\"viscosity\": %s, \"collision\": %s, \"source\": \"%s\", \"gradient\": \"%s\", \"laplacian\": \"%s\", \"shifting\": %g, \"bodies\": %d, \"moving_walls\": %d, \"damping_zones\": %d, \"probes\": %d},\n", s->scene.nu > 0 ? "true" : "false", s->scene.collision_distance > 0 ? "true" : "false", MpsSourceName(s->scene.source), s->scene.symmetric_gradient ? "symmetric" : "standard", s->scene.hl ? "hl" : "standard", (double)s->scene.shifting, (int)s->scene.nbody, (int)(s->ngroup - s->scene.nbody), (int)s->scene.ndamping, (int)s->scene.nprobe);
   fprintf(fp, "  \"snapshots\": %d,\n  \"git_revision\": \"%s\",\n  \"petsc_version\": \"%s\",\n  \"mpi_version\": \"%s\"\n}\n", (int)s->out.nsnap, MPS_GIT_REV, petscver, mpiver);
   fclose(fp);
   PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename '%s'", tmp);
@@ -426,8 +426,16 @@ PetscErrorCode MpsSimRun(MpsSim *s)
       break;
     }
     PetscCall(MpsPhaseBegin(MPS_PH_GRADIENT));
-    PetscCall(MpsPressureCorrection(&s->k, &s->nb, &s->P, sc->rho, dt, s->scratch));
+    PetscCall(MpsPressureCorrection(&s->k, &s->nb, &s->P, sc->symmetric_gradient, sc->rho, dt, s->scratch));
     PetscCall(MpsPhaseEnd(MPS_PH_GRADIENT));
+    if (sc->shifting > 0) {
+      PetscCall(MpsPhaseBegin(MPS_PH_HALO));
+      PetscCall(MpsHaloRefreshVec(&s->halo, s->P.x));
+      PetscCall(MpsPhaseEnd(MPS_PH_HALO));
+      PetscCall(MpsPhaseBegin(MPS_PH_GRADIENT));
+      PetscCall(MpsShift(&s->k, &s->nb, &s->P, sc->shifting, umax * dt, s->scratch));
+      PetscCall(MpsPhaseEnd(MPS_PH_GRADIENT));
+    }
     if (s->ngroup) { /* forces at this step's pressure; rank 0 integrates; all place */
       PetscCall(MpsPhaseBegin(MPS_PH_RIGID));
       PetscCall(MpsRigidForces(s->comm, s->ngroup, s->rigid, &s->P, sc->dim, sc->l0));

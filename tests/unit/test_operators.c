@@ -58,7 +58,7 @@ static void CheckOperators(PetscInt dim)
   PetscReal           *phi, *f, g[3], lap[3];
 
   Lattice(dim, dim == 2 ? 13 : 9, l0, &P, &c);
-  T(MpsOperatorConstantsSetUp(&k, dim, l0, 2.1 * l0, 3.1 * l0));
+  T(MpsOperatorConstantsSetUp(&k, dim, l0, 2.1 * l0, 3.1 * l0, PETSC_FALSE));
   T(MpsNeighboursBuild(&nb, dim, &P, 3.1 * l0));
   T(PetscMalloc3(P.nown, &phi, 3 * P.nown, &f, P.nown, &count));
   PetscReal rmin;
@@ -141,10 +141,116 @@ static void test_damping_zone(void **state)
   T(MpsParticlesDestroy(&P));
 }
 
+/* The improved-MPS operators of issue 4 on the same lattices. */
+static void CheckImproved(PetscInt dim)
+{
+  const PetscReal      l0 = 0.01;
+  MpsParticles         P;
+  MpsNeighbours        nb = {0};
+  MpsOperatorConstants k, khl;
+  PetscInt             c = -1, *count;
+  PetscReal           *du;
+
+  Lattice(dim, dim == 2 ? 13 : 9, l0, &P, &c);
+  T(MpsOperatorConstantsSetUp(&k, dim, l0, 2.1 * l0, 3.1 * l0, PETSC_FALSE));
+  T(MpsOperatorConstantsSetUp(&khl, dim, l0, 2.1 * l0, 3.1 * l0, PETSC_TRUE));
+  T(MpsNeighboursBuild(&nb, dim, &P, 3.1 * l0));
+  T(PetscMalloc2(3 * P.nown, &du, P.nown, &count));
+  T(MpsNumberDensity(&k, &nb, &P, count, NULL));
+  /* PPE Laplacian coefficients, standard and hl: -sum_j a_ij (f_j - f_i) of x^2 is -2, of x is 0 */
+  for (int hl = 0; hl < 2; hl++) {
+    const MpsOperatorConstants *kk = hl ? &khl : &k;
+    PetscReal                   sq = 0, lin = 0;
+    for (PetscInt q = nb.off[c]; q < nb.off[c + 1]; q++) {
+      const PetscInt  j = nb.idx[q];
+      const PetscReal a = MpsLaplacianCoefficient(kk, PetscSqrtReal(MpsDist2(&P.x[3 * c], &P.x[3 * j])));
+      assert_true(a >= 0);
+      sq += a * (P.x[3 * j] * P.x[3 * j] - P.x[3 * c] * P.x[3 * c]);
+      lin += a * (P.x[3 * j + 1] - P.x[3 * c + 1]);
+    }
+    assert_float_equal(sq, 2.0, 1e-9);
+    assert_float_equal(lin, 0.0, 1e-6);
+  }
+  /* the hl kernel is re/r^3 */
+  assert_float_equal(MpsLaplacianCoefficient(&khl, l0) / MpsLaplacianCoefficient(&khl, 2 * l0), 8.0, 1e-12);
+  assert_float_equal(MpsLaplacianCoefficient(&khl, 3.2 * l0), 0.0, 0);
+  /* symmetric gradient: exact for linear P on a full stencil */
+  const PetscReal a[3] = {2.0, -3.0, dim > 2 ? 0.5 : 0}, rho = 1000, dt = 1e-3;
+  for (PetscInt i = 0; i < P.nown; i++) P.p[i] = 100.0 + a[0] * P.x[3 * i] + a[1] * P.x[3 * i + 1] + a[2] * P.x[3 * i + 2];
+  PetscReal *x0;
+  T(PetscMalloc1(3 * P.nown, &x0));
+  T(PetscArraycpy(x0, P.x, 3 * P.nown));
+  T(MpsPressureCorrection(&k, &nb, &P, PETSC_TRUE, rho, dt, du));
+  for (int d = 0; d < 3; d++) assert_float_equal(du[3 * c + d], -dt / rho * a[d], 1e-12);
+  /* ... and its pair forces cancel: the total momentum change of the cluster is zero, for any P */
+  T(PetscArraycpy(P.x, x0, 3 * P.nown));
+  for (PetscInt i = 0; i < P.nown; i++) P.p[i] = 50.0 + 30.0 * PetscSinReal(7.0 * i);
+  T(MpsPressureCorrection(&k, &nb, &P, PETSC_TRUE, rho, dt, du));
+  for (int d = 0; d < 3; d++) {
+    PetscReal sum = 0, mag = 0;
+    for (PetscInt i = 0; i < P.nown; i++) {
+      sum += du[3 * i + d];
+      mag += PetscAbsReal(du[3 * i + d]);
+    }
+    assert_true(PetscAbsReal(sum) <= 1e-12 * mag);
+  }
+  /* the standard one does not conserve momentum at the cluster's edges */
+  T(PetscArraycpy(P.x, x0, 3 * P.nown));
+  T(MpsPressureCorrection(&k, &nb, &P, PETSC_FALSE, rho, dt, du));
+  {
+    PetscReal sum = 0, mag = 0;
+    for (PetscInt i = 0; i < P.nown; i++) {
+      sum += du[3 * i];
+      mag += PetscAbsReal(du[3 * i]);
+    }
+    assert_true(PetscAbsReal(sum) > 1e-6 * mag);
+  }
+  T(PetscArraycpy(P.x, x0, 3 * P.nown));
+  /* Dn/Dt against the change of n under a small uniform compression u = -e x */
+  const PetscReal e = 0.7, h = 1e-7;
+  for (PetscInt i = 0; i < P.nown; i++)
+    for (int d = 0; d < 3; d++) P.v[3 * i + d] = -e * (P.x[3 * i + d] - P.x[3 * c + d]);
+  const PetscReal rate = MpsNumberDensityRate(&k, &nb, &P, c), n_before = P.n[c];
+  for (PetscInt i = 0; i < P.nown; i++)
+    for (int d = 0; d < 3; d++) P.x[3 * i + d] += h * P.v[3 * i + d];
+  T(MpsNumberDensity(&k, &nb, &P, count, NULL));
+  assert_true(rate > 0); /* compression raises n */
+  assert_float_equal(rate, (P.n[c] - n_before) / h, 1e-5 * rate);
+  T(PetscArraycpy(P.x, x0, 3 * P.nown));
+  /* shifting: nothing on the perfect lattice; a displaced particle goes back towards its site */
+  for (PetscInt i = 0; i < P.nown; i++) P.flag[i] = MPS_INNER;
+  T(MpsShift(&k, &nb, &P, 0.05, 0.1 * l0, du));
+  for (int d = 0; d < 3; d++) assert_float_equal(P.x[3 * c + d], x0[3 * c + d], 1e-15);
+  P.x[3 * c] += 0.2 * l0;
+  T(MpsShift(&k, &nb, &P, 0.05, 0.1 * l0, du));
+  assert_true(du[3 * c] < 0 && du[3 * c] > -0.2 * l0);
+  /* ... but not next to the free surface */
+  P.x[3 * c] = x0[3 * c] + 0.2 * l0;
+  P.flag[c + 1] = MPS_SURFACE;
+  T(MpsShift(&k, &nb, &P, 0.05, 0.1 * l0, du));
+  assert_float_equal(du[3 * c], 0.0, 0);
+  T(PetscFree(x0));
+  T(PetscFree2(du, count));
+  T(MpsNeighboursDestroy(&nb));
+  T(MpsParticlesDestroy(&P));
+}
+
+static void test_improved_2d(void **state)
+{
+  (void)state;
+  CheckImproved(2);
+}
+
+static void test_improved_3d(void **state)
+{
+  (void)state;
+  CheckImproved(3);
+}
+
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
-    cmocka_unit_test(test_kernel), cmocka_unit_test(test_lattice_constants), cmocka_unit_test(test_operators_2d), cmocka_unit_test(test_operators_3d), cmocka_unit_test(test_collision_pair), cmocka_unit_test(test_damping_zone),
+    cmocka_unit_test(test_kernel), cmocka_unit_test(test_lattice_constants), cmocka_unit_test(test_operators_2d), cmocka_unit_test(test_operators_3d), cmocka_unit_test(test_collision_pair), cmocka_unit_test(test_damping_zone), cmocka_unit_test(test_improved_2d), cmocka_unit_test(test_improved_3d),
   };
   int failed;
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
