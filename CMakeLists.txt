@@ -34,7 +34,7 @@ endif()
 add_library(mpscore STATIC
   src/log.c src/scene.c src/geometry.c src/particles.c src/grid.c
   src/decomp.c src/halo.c src/operators.c src/boundary.c src/ppe.c
-  src/probes.c src/h5io.c src/output.c src/checkpoint.c src/rigid.c src/sim.c)
+  src/probes.c src/h5io.c src/output.c src/checkpoint.c src/rigid.c src/contact.c src/sim.c)
 target_include_directories(mpscore PUBLIC include ${METIS_INCLUDE_DIR})
 target_compile_definitions(mpscore PRIVATE MPS_GIT_REV="${MPS_GIT_REV}")
 target_link_libraries(mpscore PUBLIC PkgConfig::PETSC PkgConfig::HDF5 PkgConfig::YAML

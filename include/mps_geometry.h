@@ -21,5 +21,14 @@ PetscErrorCode MpsGeometryGenerate(const MpsScene *, MpsLatticeVisitor visit, vo
 void MpsBodyProperties(const MpsBodySpec *, PetscReal *mass, PetscReal *inertia, PetscReal cog[3]);
 /* Number of rigid groups: bodies, then walls with prescribed motion. */
 PetscInt MpsRigidGroupCount(const MpsScene *);
+/* Rigid group of wall w, or -1 for a fixed wall. */
+PetscInt MpsWallGroup(const MpsScene *, PetscInt w);
 /* Depth of x inside solid s (> 0 inside, <= 0 outside). */
 PetscReal MpsSolidDepth(const MpsSolid *, PetscInt dim, const PetscReal x[3]);
+/* The same, signed: minus the distance to the solid outside it (a tank's
+ * interior is outside; an open tank has no lid, and the tops of its walls
+ * are surfaces). */
+PetscReal MpsSolidSignedDepth(const MpsSolid *, PetscInt dim, const PetscReal x[3]);
+/* Unit normal out of the solid at x (central differences of width h);
+ * false where it is undefined. */
+PetscBool MpsSolidOutwardNormal(const MpsSolid *, PetscInt dim, const PetscReal x[3], PetscReal h, PetscReal n[3]);

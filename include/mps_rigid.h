@@ -21,22 +21,46 @@ typedef struct {
   PetscReal    G0[3], theta0;  /* initial */
   PetscBool    fix[3];         /* x, vertical, roll held */
   PetscReal    F[3], M;        /* last fluid force and moment about G */
+  PetscReal    Fc[3], Mc;      /* last contact force and moment about G */
+  PetscReal    A[3];           /* last acceleration: x, vertical, roll */
+  PetscReal    added_mass;     /* artificial added mass of the stabilised coupling [kg] */
+  PetscInt     nsurf;          /* surface particles (contact stiffness per particle) */
   /* prescribed motion: q(t) = amp sin(2 pi t / period) times a ramp over ramp_time */
   MpsMotionMode mode;
   PetscReal    amp, period, ramp_time;
+  const PetscReal *series_t, *series_q; /* or a time series, linear between rows, held outside them */
+  PetscInt     nseries;
 } MpsRigid;
 
-/* Prescribed displacement (or angle) and its rate at time t. */
+/* series.csv columns per body: x, z, roll, fluid fx, fz, m, contact fx, fz, m */
+enum { MPS_BODY_COLUMNS = 9 };
+
+/* The state that changes with time, packed for broadcasts and checkpoints. */
+enum { MPS_RIGID_NSTATE = 19 };
+void MpsRigidPack(const MpsRigid *, double v[MPS_RIGID_NSTATE]);
+void MpsRigidUnpack(const double v[MPS_RIGID_NSTATE], MpsRigid *);
+
+/* x in the frame where group r had its initial pose; a direction of that
+ * frame back in the world; the velocity of the group's point at x. */
+void MpsRigidToInitialFrame(const MpsRigid *, const PetscReal x[3], PetscReal xl[3]);
+void MpsRigidDirectionToWorld(const MpsRigid *, const PetscReal nl[3], PetscReal n[3]);
+void MpsRigidPointVelocity(const MpsRigid *, const PetscReal x[3], PetscReal v[3]);
+
+/* Prescribed displacement (or angle) and its rate at time t: a ramped sine
+ * or a time series. */
 void MpsRigidPrescribed(const MpsRigid *, PetscReal t, PetscReal *q, PetscReal *qdot);
 /* Piston stroke S for a wave of height H, period T in depth h (Biesel 1951):
  * H/S = 2 (cosh 2kh - 1)/(sinh 2kh + 2kh), omega^2 = g k tanh kh. */
 PetscReal MpsPistonStroke(PetscReal H, PetscReal T, PetscReal h, PetscReal g, PetscReal *kh);
 
 /* Fluid force and moment on every group from its owned surface particles,
- * summed to rank 0. dS = l0^(d-1). */
-PetscErrorCode MpsRigidForces(MPI_Comm, PetscInt ngroup, MpsRigid *, const MpsParticles *, PetscInt dim, PetscReal l0);
+ * dS = l0^(d-1), and the contact forces of this rank (contact: 4 per group,
+ * or NULL), summed to rank 0. */
+PetscErrorCode MpsRigidForces(MPI_Comm, PetscInt ngroup, MpsRigid *, const MpsParticles *, PetscInt dim, PetscReal l0, const PetscReal *contact);
 /* Advances every group to time t + dt on rank 0 (free: symplectic Euler
- * under fluid force and gravity; prescribed: analytic) and broadcasts. */
+ * under fluid and contact forces and gravity; with an added mass m_a the
+ * stabilised form (m + m_a) a = F + m g + m_a a_previous; prescribed:
+ * analytic) and broadcasts. */
 PetscErrorCode MpsRigidAdvance(MPI_Comm, PetscInt ngroup, MpsRigid *, const PetscReal g[3], PetscReal t, PetscReal dt);
 /* Places the particles of every group from the group states. */
 PetscErrorCode MpsRigidPlace(PetscInt ngroup, const MpsRigid *, MpsParticles *);

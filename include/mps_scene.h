@@ -17,6 +17,8 @@ typedef struct {
   /* prescribed motion (none when motion < 0) */
   PetscInt     motion; /* MpsMotionMode, or -1 */
   PetscReal    amplitude, period, ramp, hinge[3];
+  PetscReal   *series_t, *series_q; /* motion from a time series (nseries > 0) */
+  PetscInt     nseries;
 } MpsSolid;
 
 /* A rigid body: box or polygon (2D), solid or a hollow shell with an opening. */
@@ -29,6 +31,7 @@ typedef struct {
   PetscInt     shell; /* 0: solid; else shell thickness in layers */
   PetscInt     wall_layers, dummy_layers;
   PetscReal    mass, inertia, cog[3], heel, velocity[3];
+  PetscReal    added_mass; /* stabilised coupling, 0 = off */
   PetscBool    fix[3];
   PetscInt     opening_side; /* 0 none, -1 left, +1 right */
   PetscReal    opening_bottom, opening_size;
@@ -76,6 +79,9 @@ typedef struct {
   PetscReal     min_distance;      /* l0, */
   PetscReal     headroom;          /* above the scene, in scene heights */
   PetscReal     max_density_ratio; /* n / n0 */
+  PetscBool     leak_check;        /* stop when fluid has gone through a wall */
+  PetscBool     contact;           /* body contact on */
+  PetscReal     contact_stiffness, contact_damping, contact_friction, contact_gap;
   PetscInt      nfluid, nsolid, nprobe, nbody, ndamping;
   MpsBodySpec  *body;
   MpsDamping   *damping;

@@ -2,7 +2,7 @@
 #include "mps_checkpoint.h"
 #include "mps_h5.h"
 
-enum { NSTATE = 11, NRIGID = 12 };
+enum { NSTATE = 11, NRIGID = MPS_RIGID_NSTATE };
 
 static PetscErrorCode StringType(hid_t *t, size_t n)
 {
@@ -68,9 +68,7 @@ PetscErrorCode MpsCheckpointWrite(MpsSim *s)
   PetscCall(MpsH5WriteSlice(file, "owner", H5T_NATIVE_INT, (hsize_t)ncell, 0, root ? (hsize_t)ncell : 0, 1, s->owner));
   PetscCall(PetscMalloc1(NRIGID * ng + 1, &rig));
   for (int g = 0; g < ng; g++) {
-    const MpsRigid *r = &s->rigid[g];
-    const double    v[NRIGID] = {r->G[0], r->G[1], r->G[2], r->V[0], r->V[1], r->V[2], r->theta, r->omega, r->F[0], r->F[1], r->F[2], r->M};
-    for (int k = 0; k < NRIGID; k++) rig[NRIGID * g + k] = v[k];
+    MpsRigidPack(&s->rigid[g], &rig[NRIGID * g]);
   }
   PetscCall(MpsH5WriteSlice(file, "rigid", H5T_NATIVE_DOUBLE, (hsize_t)ng, 0, root ? (hsize_t)ng : 0, NRIGID, rig));
   PetscCall(PetscFree(rig));
@@ -166,16 +164,7 @@ PetscErrorCode MpsCheckpointRead(MpsSim *s, const char path[])
   PetscCall(PetscMalloc1(NRIGID * ng + 1, &rig));
   PetscCall(MpsH5ReadSlice(file, path, "rigid", H5T_NATIVE_DOUBLE, (hsize_t)ng, 0, (hsize_t)ng, NRIGID, rig));
   for (int g = 0; g < ng; g++) {
-    MpsRigid     *r = &s->rigid[g];
-    const double *v = &rig[NRIGID * g];
-    for (int d = 0; d < 3; d++) {
-      r->G[d] = v[d];
-      r->V[d] = v[3 + d];
-      r->F[d] = v[8 + d];
-    }
-    r->theta = v[6];
-    r->omega = v[7];
-    r->M     = v[11];
+    MpsRigidUnpack(&rig[NRIGID * g], &s->rigid[g]);
   }
   PetscCall(PetscFree(rig));
   s->out.nsnap    = (PetscInt)state[7];

@@ -41,6 +41,32 @@ PetscReal MpsSolidDepth(const MpsSolid *s, PetscInt dim, const PetscReal x[3])
   return 0;
 }
 
+PetscReal MpsSolidSignedDepth(const MpsSolid *w, PetscInt dim, const PetscReal x[3])
+{
+  if (w->type != MPS_SOLID_TANK) return MpsSolidDepth(w, dim, x);
+  if (w->open_top && x[dim - 1] > w->max[dim - 1]) return w->max[dim - 1] - x[dim - 1]; /* above the walls: outside */
+  PetscReal depth = PETSC_MIN_REAL;
+  for (PetscInt d = 0; d < dim; d++) depth = PetscMax(depth, PetscMax(w->min[d] - x[d], x[d] - w->max[d]));
+  if (w->open_top && depth > 0) depth = PetscMin(depth, w->max[dim - 1] - x[dim - 1]); /* the walls' tops are surfaces too */
+  return depth;
+}
+
+PetscBool MpsSolidOutwardNormal(const MpsSolid *w, PetscInt dim, const PetscReal x[3], PetscReal h, PetscReal n[3])
+{
+  PetscReal len = 0;
+  n[0] = n[1] = n[2] = 0;
+  for (PetscInt d = 0; d < dim; d++) { /* down the depth */
+    PetscReal a[3] = {x[0], x[1], x[2]}, c[3] = {x[0], x[1], x[2]};
+    a[d] += h;
+    c[d] -= h;
+    n[d] = -(MpsSolidSignedDepth(w, dim, a) - MpsSolidSignedDepth(w, dim, c)) / (2 * h);
+    len += n[d] * n[d];
+  }
+  if (!(len > 0)) return PETSC_FALSE;
+  for (int d = 0; d < 3; d++) n[d] /= PetscSqrtReal(len);
+  return PETSC_TRUE;
+}
+
 static MpsSolid BodyShape(const MpsBodySpec *b)
 {
   MpsSolid s;
@@ -93,6 +119,14 @@ void MpsBodyProperties(const MpsBodySpec *b, PetscReal *mass, PetscReal *inertia
   for (int d = 0; d < 3; d++) cog[d] = b->cog[0] == PETSC_MAX_REAL ? c[d] : b->cog[d];
   const PetscReal dx = c[0] - cog[0], dy = c[1] - cog[1];
   *inertia = b->inertia > 0 ? b->inertia : *mass * (J / area + dx * dx + dy * dy);
+}
+
+PetscInt MpsWallGroup(const MpsScene *sc, PetscInt w)
+{
+  PetscInt g = sc->nbody;
+  if (sc->solid[w].motion < 0) return -1;
+  for (PetscInt i = 0; i < w; i++) g += sc->solid[i].motion >= 0;
+  return g;
 }
 
 PetscInt MpsRigidGroupCount(const MpsScene *sc)

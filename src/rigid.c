@@ -8,6 +8,24 @@ static PetscReal Ramp(PetscReal t, PetscReal tr)
 
 void MpsRigidPrescribed(const MpsRigid *b, PetscReal t, PetscReal *q, PetscReal *qdot)
 {
+  if (b->nseries) {
+    const PetscReal *T = b->series_t, *Q = b->series_q;
+    const PetscInt   n = b->nseries;
+    PetscInt         lo = 0, hi = n - 1;
+    if (t <= T[0] || t >= T[n - 1]) {
+      *q    = t <= T[0] ? Q[0] : Q[n - 1];
+      *qdot = 0;
+      return;
+    }
+    while (hi - lo > 1) { /* bisection: T[lo] <= t < T[hi] */
+      const PetscInt mid = (lo + hi) / 2;
+      if (T[mid] <= t) lo = mid;
+      else hi = mid;
+    }
+    *qdot = (Q[hi] - Q[lo]) / (T[hi] - T[lo]);
+    *q    = Q[lo] + *qdot * (t - T[lo]);
+    return;
+  }
   const PetscReal w = 2 * PETSC_PI / b->period, r = Ramp(t, b->ramp_time);
   const PetscReal dr = (b->ramp_time > 0 && t > 0 && t < b->ramp_time) ? 0.5 * PETSC_PI / b->ramp_time * PetscSinReal(PETSC_PI * t / b->ramp_time) : 0;
   *q    = b->amp * r * PetscSinReal(w * t);
@@ -28,14 +46,69 @@ PetscReal MpsPistonStroke(PetscReal H, PetscReal T, PetscReal h, PetscReal g, Pe
   return H * (PetscSinhReal(2 * kh) + 2 * kh) / (2 * (PetscCoshReal(2 * kh) - 1));
 }
 
-PetscErrorCode MpsRigidForces(MPI_Comm comm, PetscInt ng, MpsRigid *b, const MpsParticles *P, PetscInt dim, PetscReal l0)
+void MpsRigidToInitialFrame(const MpsRigid *r, const PetscReal x[3], PetscReal xl[3])
+{
+  const PetscReal th = -(r->theta - r->theta0), c = PetscCosReal(th), s = PetscSinReal(th);
+  const PetscReal d[2] = {x[0] - r->G[0], x[1] - r->G[1]};
+  xl[0] = r->G0[0] + c * d[0] - s * d[1];
+  xl[1] = r->G0[1] + s * d[0] + c * d[1];
+  xl[2] = x[2] - r->G[2] + r->G0[2];
+}
+
+void MpsRigidDirectionToWorld(const MpsRigid *r, const PetscReal nl[3], PetscReal n[3])
+{
+  const PetscReal th = r->theta - r->theta0, c = PetscCosReal(th), s = PetscSinReal(th);
+  n[0] = c * nl[0] - s * nl[1];
+  n[1] = s * nl[0] + c * nl[1];
+  n[2] = nl[2];
+}
+
+void MpsRigidPointVelocity(const MpsRigid *r, const PetscReal x[3], PetscReal v[3])
+{
+  v[0] = r->V[0] - r->omega * (x[1] - r->G[1]);
+  v[1] = r->V[1] + r->omega * (x[0] - r->G[0]);
+  v[2] = r->V[2];
+}
+
+void MpsRigidPack(const MpsRigid *r, double v[MPS_RIGID_NSTATE])
+{
+  for (int d = 0; d < 3; d++) {
+    v[d]      = r->G[d];
+    v[3 + d]  = r->V[d];
+    v[8 + d]  = r->F[d];
+    v[12 + d] = r->Fc[d];
+    v[16 + d] = r->A[d];
+  }
+  v[6]  = r->theta;
+  v[7]  = r->omega;
+  v[11] = r->M;
+  v[15] = r->Mc;
+}
+
+void MpsRigidUnpack(const double v[MPS_RIGID_NSTATE], MpsRigid *r)
+{
+  for (int d = 0; d < 3; d++) {
+    r->G[d]  = v[d];
+    r->V[d]  = v[3 + d];
+    r->F[d]  = v[8 + d];
+    r->Fc[d] = v[12 + d];
+    r->A[d]  = v[16 + d];
+  }
+  r->theta = v[6];
+  r->omega = v[7];
+  r->M     = v[11];
+  r->Mc    = v[15];
+}
+
+PetscErrorCode MpsRigidForces(MPI_Comm comm, PetscInt ng, MpsRigid *b, const MpsParticles *P, PetscInt dim, PetscReal l0, const PetscReal *contact)
 {
   const PetscReal dS = dim == 2 ? l0 : l0 * l0;
   PetscReal      *loc, *sum;
 
   PetscFunctionBegin;
   if (!ng) PetscFunctionReturn(PETSC_SUCCESS);
-  PetscCall(PetscCalloc2(4 * ng, &loc, 4 * ng, &sum));
+  PetscCall(PetscCalloc2(8 * ng, &loc, 8 * ng, &sum));
+  if (contact) PetscCall(PetscArraycpy(&loc[4 * ng], contact, 4 * ng));
   for (PetscInt i = 0; i < P->nown; i++) {
     const PetscInt g = P->group[i];
     if (g < 0 || P->kind[i] != MPS_WALL || P->p[i] == 0) continue;
@@ -46,12 +119,15 @@ PetscErrorCode MpsRigidForces(MPI_Comm comm, PetscInt ng, MpsRigid *b, const Mps
     loc[4 * g + 1] += f[1];
     loc[4 * g + 3] += rx * f[1] - ry * f[0];
   }
-  PetscCallMPI(MPI_Reduce(loc, sum, 4 * ng, MPIU_REAL, MPI_SUM, 0, comm));
+  PetscCallMPI(MPI_Reduce(loc, sum, 8 * ng, MPIU_REAL, MPI_SUM, 0, comm));
   for (PetscInt g = 0; g < ng; g++) {
-    b[g].F[0] = sum[4 * g];
-    b[g].F[1] = sum[4 * g + 1];
-    b[g].F[2] = sum[4 * g + 2];
-    b[g].M    = sum[4 * g + 3];
+    const PetscReal *c = &sum[4 * (ng + g)];
+    for (int d = 0; d < 3; d++) {
+      b[g].F[d]  = sum[4 * g + d];
+      b[g].Fc[d] = c[d];
+    }
+    b[g].M  = sum[4 * g + 3];
+    b[g].Mc = c[3];
   }
   PetscCall(PetscFree2(loc, sum));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -60,22 +136,25 @@ PetscErrorCode MpsRigidForces(MPI_Comm comm, PetscInt ng, MpsRigid *b, const Mps
 PetscErrorCode MpsRigidAdvance(MPI_Comm comm, PetscInt ng, MpsRigid *b, const PetscReal g[3], PetscReal t, PetscReal dt)
 {
   PetscMPIInt rank;
-  PetscReal  *st;
+  double     *st;
 
   PetscFunctionBegin;
   if (!ng) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  PetscCall(PetscMalloc1(12 * ng, &st));
+  PetscCall(PetscMalloc1(MPS_RIGID_NSTATE * ng, &st));
   if (rank == 0)
     for (PetscInt k = 0; k < ng; k++) {
       MpsRigid *r = &b[k];
       if (r->type == MPS_RIGID_FREE) {
+        const PetscReal ma = r->added_mass, Ia = r->inertia * ma / r->mass;
         for (int d = 0; d < 2; d++) {
-          const PetscReal a = r->fix[d] ? 0 : r->F[d] / r->mass + g[d];
+          const PetscReal a = r->fix[d] ? 0 : (r->F[d] + r->Fc[d] + r->mass * g[d] + ma * r->A[d]) / (r->mass + ma);
+          r->A[d] = a;
           r->V[d] += dt * a;
           r->G[d] += dt * r->V[d];
         }
-        r->omega += r->fix[2] ? 0 : dt * r->M / r->inertia;
+        r->A[2] = r->fix[2] ? 0 : (r->M + r->Mc + Ia * r->A[2]) / (r->inertia + Ia);
+        r->omega += dt * r->A[2];
         r->theta += dt * r->omega;
       } else {
         PetscReal q, qd;
@@ -95,23 +174,10 @@ PetscErrorCode MpsRigidAdvance(MPI_Comm comm, PetscInt ng, MpsRigid *b, const Pe
           r->V[d] = qd;
         }
       }
-      PetscCall(PetscArraycpy(&st[12 * k], r->G, 3));
-      PetscCall(PetscArraycpy(&st[12 * k + 3], r->V, 3));
-      st[12 * k + 6] = r->theta;
-      st[12 * k + 7] = r->omega;
-      PetscCall(PetscArraycpy(&st[12 * k + 8], r->F, 3));
-      st[12 * k + 11] = r->M;
+      MpsRigidPack(r, &st[MPS_RIGID_NSTATE * k]);
     }
-  PetscCallMPI(MPI_Bcast(st, 12 * ng, MPIU_REAL, 0, comm));
-  for (PetscInt k = 0; k < ng; k++) {
-    MpsRigid *r = &b[k];
-    PetscCall(PetscArraycpy(r->G, &st[12 * k], 3));
-    PetscCall(PetscArraycpy(r->V, &st[12 * k + 3], 3));
-    r->theta = st[12 * k + 6];
-    r->omega = st[12 * k + 7];
-    PetscCall(PetscArraycpy(r->F, &st[12 * k + 8], 3));
-    r->M = st[12 * k + 11];
-  }
+  PetscCallMPI(MPI_Bcast(st, MPS_RIGID_NSTATE * ng, MPI_DOUBLE, 0, comm));
+  for (PetscInt k = 0; k < ng; k++) MpsRigidUnpack(&st[MPS_RIGID_NSTATE * k], &b[k]);
   PetscCall(PetscFree(st));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

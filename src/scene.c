@@ -48,6 +48,12 @@ static const KeySpec schema[] = {
   {"headroom", T_REAL, "3", NULL, "room above the scene for splashes, in heights of the scene; a particle beyond it stops the run"},
   {"min_distance", T_REAL, "0.05", NULL, "stop with a diagnosis when two particles come closer than this [l0]"},
   {"max_density_ratio", T_REAL, "3", NULL, "stop with a diagnosis when a number density exceeds this times n0"},
+  {"leak_check", T_BOOL, "true", NULL, "stop with a diagnosis when fluid has gone through a wall"},
+  {"contact", T_BOOL, "true", NULL, "contact of bodies with walls and each other (only scenes with bodies pay for it)"},
+  {"contact_stiffness", T_REAL, "1", NULL, "contact stiffness as a multiple of m_p (0.5/dt_max)^2, m_p the body's mass per surface particle"},
+  {"contact_damping", T_REAL, "0.5", NULL, "damping ratio of the contact dashpot"},
+  {"contact_gap", T_REAL, "0.1", NULL, "contact begins at this gap between the surfaces [l0]"},
+  {"contact_friction", T_REAL, "0.3", NULL, "Coulomb friction coefficient of contacts"},
   {"fluid_#_min", T_REALS, NULL, NULL, "fluid block: lower corner [m]"},
   {"fluid_#_max", T_REALS, NULL, NULL, "fluid block: upper corner [m]"},
   {"walls_#_type", T_CHOICE, NULL, "tank|box|polygon", "wall kind: tank (container around min..max), box (solid block), polygon (2D solid)"},
@@ -57,7 +63,9 @@ static const KeySpec schema[] = {
   {"walls_#_wall_layers", T_INT, "1", NULL, "layers of wall particles (in the PPE)"},
   {"walls_#_dummy_layers", T_INT, "3", NULL, "layers of dummy particles (number density only)"},
   {"walls_#_open_top", T_BOOL, "true", NULL, "tank without a lid"},
-  {"walls_#_motion", T_CHOICE, "none", "none|sway|heave|roll|piston", "prescribed motion of this wall; piston: a wave maker driven for a target wave height"},
+  {"walls_#_motion", T_CHOICE, "none", "none|sway|heave|roll|piston|series", "prescribed motion of this wall; piston: a wave maker driven for a target wave height; series: a time series from a CSV file"},
+  {"walls_#_series_file", T_STRING, "", NULL, "series: CSV file of rows t, q (q: displacement [m], roll: angle [deg]); relative to the scene file"},
+  {"walls_#_series_dof", T_CHOICE, "sway", "sway|heave|roll", "series: the degree of freedom the series drives"},
   {"walls_#_amplitude", T_REAL, "0", NULL, "motion amplitude [m] (roll: [deg]); half the stroke"},
   {"walls_#_period", T_REAL, "1", NULL, "motion period [s]"},
   {"walls_#_ramp", T_REAL, "-1", NULL, "ramp-up time of the motion [s] (negative: two periods)"},
@@ -79,6 +87,7 @@ static const KeySpec schema[] = {
   {"bodies_#_heel", T_REAL, "0", NULL, "initial heel (roll) [deg], about the centre of gravity"},
   {"bodies_#_velocity", T_REALS, "auto", NULL, "initial velocity [m/s] (auto: at rest)"},
   {"bodies_#_fix", T_STRING, "", NULL, "degrees of freedom held fixed: a comma list of x, z, roll"},
+  {"bodies_#_added_mass", T_REAL, "0", NULL, "artificial added mass of the stabilised coupling [kg] (per metre of span in 2D): (m + m_a) a = F + m g + m_a a_previous; for light bodies; 0 = plain explicit coupling"},
   {"bodies_#_opening_side", T_CHOICE, "none", "none|left|right", "damage opening: a gap in the shell on this side"},
   {"bodies_#_opening_bottom", T_REAL, "0", NULL, "height of the opening's lower edge above the body's bottom [m]"},
   {"bodies_#_opening_size", T_REAL, "0", NULL, "height of the opening [m]"},
@@ -467,6 +476,71 @@ static PetscErrorCode GetBox(const char *file, const char *prefix, PetscInt dim,
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* A motion time series: rows "t, q" (a header line and # comments are
+ * skipped), t strictly increasing; q scaled by unit. The path is relative to
+ * the scene file's folder unless absolute. */
+static PetscErrorCode ReadSeries(const char *file, const char *key, PetscReal unit, MpsSolid *w)
+{
+  char        name[PETSC_MAX_PATH_LEN], path[2 * PETSC_MAX_PATH_LEN], line[512];
+  FILE       *fp;
+  size_t      lineno = 0;
+  PetscInt    cap = 64, n = 0;
+  PetscReal  *t, *q;
+  const char *slash = strrchr(file, '/');
+
+  PetscFunctionBegin;
+  PetscCall(GetString(file, key, name, sizeof(name)));
+  PetscCheck(name[0], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': motion 'series' needs key '%s' (a CSV file of t, q)", file, key);
+  if (name[0] == '/' || !slash) PetscCall(PetscStrncpy(path, name, sizeof(path)));
+  else PetscCall(PetscSNPrintf(path, sizeof(path), "%.*s/%s", (int)(slash - file), file, name));
+  fp = fopen(path, "r");
+  PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': cannot read '%s': %s", file, key, path, strerror(errno));
+  PetscCall(PetscMalloc2(cap, &t, cap, &q));
+  while (fgets(line, sizeof(line), fp)) {
+    double a, b;
+    char   extra;
+    lineno++;
+    if (line[strspn(line, " \t\r\n")] == 0 || line[strspn(line, " \t")] == '#') continue;
+    if (sscanf(line, " %lf , %lf %c", &a, &b, &extra) != 2) {
+      if (n == 0 && !strpbrk(line, "0123456789")) continue; /* a header */
+      fclose(fp);
+      PetscCall(PetscFree2(t, q));
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': '%s', line %zu: expected two numbers 't, q'", file, key, path, lineno);
+    }
+    if (n && !(a > t[n - 1])) {
+      const double prev = (double)t[n - 1];
+      fclose(fp);
+      PetscCall(PetscFree2(t, q));
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': '%s', line %zu: times must increase (%g after %g)", file, key, path, lineno, a, prev);
+    }
+    if (n == cap) {
+      PetscReal *t2, *q2;
+      PetscCall(PetscMalloc2(2 * cap, &t2, 2 * cap, &q2));
+      PetscCall(PetscArraycpy(t2, t, n));
+      PetscCall(PetscArraycpy(q2, q, n));
+      PetscCall(PetscFree2(t, q));
+      t = t2, q = q2, cap *= 2;
+    }
+    t[n]   = a;
+    q[n++] = b * unit;
+  }
+  fclose(fp);
+  if (n < 2) PetscCall(PetscFree2(t, q));
+  PetscCheck(n >= 2, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': '%s' has %" PetscInt_FMT " rows, at least 2 are needed", file, key, path, n);
+  {
+    MpsRigid r = {0};
+    PetscReal q0, qd;
+    r.series_t = t, r.series_q = q, r.nseries = n;
+    MpsRigidPrescribed(&r, 0, &q0, &qd);
+    if (PetscAbsReal(q0) > 1e-9) PetscCall(PetscFree2(t, q));
+    PetscCheck(PetscAbsReal(q0) <= 1e-9, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': '%s' gives %g at t = 0; the series is the displacement from the scene's position and must start from 0", file, key, path, (double)(q0 / unit));
+  }
+  w->series_t = t;
+  w->series_q = q;
+  w->nseries  = n;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
 {
   char key[128], buf[256];
@@ -538,6 +612,16 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
   PetscCall(GetReal(file, "min_distance", &s->min_distance));
   PetscCall(CheckPositive(file, "min_distance", s->min_distance));
   PetscCall(GetReal(file, "max_density_ratio", &s->max_density_ratio));
+  PetscCall(GetBool(file, "leak_check", &s->leak_check));
+  PetscCall(GetBool(file, "contact", &s->contact));
+  PetscCall(GetReal(file, "contact_stiffness", &s->contact_stiffness));
+  PetscCall(CheckPositive(file, "contact_stiffness", s->contact_stiffness));
+  PetscCall(GetReal(file, "contact_damping", &s->contact_damping));
+  PetscCheck(s->contact_damping >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'contact_damping' must not be negative", file);
+  PetscCall(GetReal(file, "contact_gap", &s->contact_gap));
+  PetscCheck(s->contact_gap >= 0 && s->contact_gap < 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'contact_gap' must lie in [0, 1) (units of l0)", file);
+  PetscCall(GetReal(file, "contact_friction", &s->contact_friction));
+  PetscCheck(s->contact_friction >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'contact_friction' must not be negative", file);
   PetscCheck(s->max_density_ratio > 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'max_density_ratio' must exceed 1", file);
 
   PetscCall(CountEntries("fluid", "min", &s->nfluid));
@@ -594,8 +678,16 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscCall(GetString(file, key, buf, sizeof(buf)));
     w->motion = !strcmp(buf, "none") ? -1 : !strcmp(buf, "heave") ? 1 : !strcmp(buf, "roll") ? 2 : 0;
     if (w->motion < 0) continue;
+    if (!strcmp(buf, "series")) {
+      PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_series_dof", i));
+      PetscCall(GetString(file, key, buf, sizeof(buf)));
+      w->motion = !strcmp(buf, "heave") ? 1 : !strcmp(buf, "roll") ? 2 : 0;
+      PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_series_file", i));
+      PetscCall(ReadSeries(file, key, w->motion == 2 ? PETSC_PI / 180 : 1, w));
+    }
     PetscCheck(w->type != MPS_SOLID_POLYGON || w->motion != 2, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': polygon walls cannot roll", file, key);
     PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_period", i));
+    if (w->nseries) goto hinge; /* the series is the whole motion */
     PetscCall(GetReal(file, key, &w->period));
     PetscCall(CheckPositive(file, key, w->period));
     PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_ramp", i));
@@ -613,6 +705,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
       PetscCall(CheckPositive(file, key, h));
       w->amplitude = 0.5 * MpsPistonStroke(H, w->period, h, PetscAbsReal(s->g[s->dim - 1]), NULL);
     }
+  hinge:
     PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_hinge", i));
     PetscCall(GetString(file, key, buf, sizeof(buf)));
     if (!strcmp(buf, "auto")) {
@@ -696,6 +789,9 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
         else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': unknown degree of freedom '%s' (x, z, roll)", file, key, tok);
       }
     }
+    PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_added_mass", i));
+    PetscCall(GetReal(file, key, &b->added_mass));
+    PetscCheck(b->added_mass >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' must not be negative", file, key);
     PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_opening_side", i));
     PetscCall(GetString(file, key, buf, sizeof(buf)));
     b->opening_side = !strcmp(buf, "left") ? -1 : !strcmp(buf, "right") ? 1 : 0;
@@ -742,7 +838,10 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
 PetscErrorCode MpsSceneDestroy(MpsScene *s)
 {
   PetscFunctionBegin;
-  for (PetscInt i = 0; i < s->nsolid; i++) PetscCall(PetscFree(s->solid[i].vert));
+  for (PetscInt i = 0; i < s->nsolid; i++) {
+    PetscCall(PetscFree(s->solid[i].vert));
+    PetscCall(PetscFree2(s->solid[i].series_t, s->solid[i].series_q));
+  }
   for (PetscInt i = 0; i < s->nbody; i++) PetscCall(PetscFree(s->body[i].vert));
   PetscCall(PetscFree(s->body));
   PetscCall(PetscFree(s->damping));

@@ -8,6 +8,7 @@
 #include "mps_probes.h"
 #include "mps_rigid.h"
 #include "mps_checkpoint.h"
+#include "mps_contact.h"
 #include <signal.h>
 
 #ifndef MPS_GIT_REV
@@ -142,6 +143,7 @@ static PetscErrorCode SetUpRigid(MpsSim *s)
       r->fix[d] = bs->fix[d];
     }
     r->theta = r->theta0 = bs->heel;
+    r->added_mass         = bs->added_mass;
   }
   for (PetscInt w = 0, g = sc->nbody; w < sc->nsolid; w++) {
     const MpsSolid *ws = &sc->solid[w];
@@ -154,8 +156,27 @@ static PetscErrorCode SetUpRigid(MpsSim *s)
     r->amp       = ws->amplitude;
     r->period    = ws->period;
     r->ramp_time = ws->ramp;
+    r->series_t  = ws->series_t;
+    r->series_q  = ws->series_q;
+    r->nseries   = ws->nseries;
     for (int d = 0; d < 3; d++) r->G[d] = r->G0[d] = ws->hinge[d];
   }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Surface particles per group, for the contact stiffness. */
+static PetscErrorCode CountSurface(MpsSim *s)
+{
+  PetscInt *n;
+
+  PetscFunctionBegin;
+  if (!s->ngroup) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscCalloc1(s->ngroup, &n));
+  for (PetscInt i = 0; i < s->P.nown; i++)
+    if (s->P.group[i] >= 0 && s->P.kind[i] == MPS_WALL) n[s->P.group[i]]++;
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, n, s->ngroup, MPIU_INT, MPI_SUM, s->comm));
+  for (PetscInt g = 0; g < s->ngroup; g++) s->rigid[g].nsurf = n[g];
+  PetscCall(PetscFree(n));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -227,6 +248,7 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
     PetscCall(MpsGeometryGenerate(sc, Visit, &gen));
     PetscCall(MpsRigidPlace(s->ngroup, s->rigid, &s->P)); /* initial velocities */
   }
+  PetscCall(CountSurface(s));
   PetscCall(MpsPPECreate(comm, &s->ppe));
   PetscCall(Rebuild(s));
   PetscCall(MpsNumberDensity(&s->k, &s->nb, &s->P, s->count, NULL));
@@ -297,17 +319,14 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Series columns of the bodies: x, z, roll [deg], fluid force x, z, moment. */
+/* Series columns of the bodies: x, z, roll [deg], fluid force x, z, moment,
+ * contact force x, z, moment. */
 static void BodyValues(const MpsSim *s, PetscReal *v)
 {
   for (PetscInt b = 0; b < s->scene.nbody; b++) {
     const MpsRigid *r = &s->rigid[b];
-    v[6 * b]     = r->G[0];
-    v[6 * b + 1] = r->G[1];
-    v[6 * b + 2] = r->theta * 180 / PETSC_PI;
-    v[6 * b + 3] = r->F[0];
-    v[6 * b + 4] = r->F[1];
-    v[6 * b + 5] = r->M;
+    const PetscReal row[MPS_BODY_COLUMNS] = {r->G[0], r->G[1], r->theta * 180 / PETSC_PI, r->F[0], r->F[1], r->M, r->Fc[0], r->Fc[1], r->Mc};
+    for (int c = 0; c < MPS_BODY_COLUMNS; c++) v[MPS_BODY_COLUMNS * b + c] = row[c];
   }
 }
 
@@ -335,6 +354,20 @@ static PetscErrorCode Health(MpsSim *s, PetscReal rmin, char *msg, size_t len)
     if (s->P.kind[i] == MPS_FLUID) loc[2] = PetscMax(loc[2], s->P.n[i] / s->k.n0);
   }
   PetscCall(MPIU_Allreduce(loc, all, 3, MPIU_REAL, MPI_MAX, s->comm));
+  if (sc->leak_check) { /* fluid gone through a wall: name the first, lowest id */
+    PetscInt   nleak, wall, tot;
+    PetscInt64 id, idmin;
+    PetscCall(MpsWallLeaks(sc, s->rigid, &s->P, &nleak, &id, &wall));
+    PetscCall(MPIU_Allreduce(&nleak, &tot, 1, MPIU_INT, MPI_SUM, s->comm));
+    if (tot) {
+      PetscInt64 key = nleak ? id : (PetscInt64)INT64_MAX;
+      PetscCall(MPIU_Allreduce(&key, &idmin, 1, MPIU_INT64, MPI_MIN, s->comm));
+      PetscInt w = (nleak && id == idmin) ? wall : -1, wmax;
+      PetscCall(MPIU_Allreduce(&w, &wmax, 1, MPIU_INT, MPI_MAX, s->comm));
+      PetscCall(PetscSNPrintf(msg, len, "step %" PetscInt_FMT ", t = %.6g s: %" PetscInt_FMT " fluid particles went through wall 'walls_%" PetscInt_FMT "' (first: id %" PetscInt64_FMT "); give the wall more wall_layers or refine the spacing", s->step, (double)s->t, tot, wmax, idmin));
+      PetscFunctionReturn(PETSC_SUCCESS);
+    }
+  }
   if (s->halo.lost > 0)
     PetscCall(PetscSNPrintf(msg, len, "step %" PetscInt_FMT ", t = %.6g s: %" PetscInt_FMT " particles left the domain (enlarge the tank or its headroom)", s->step, (double)s->t, s->halo.lost));
   else if (all[0] > 0) PetscCall(PetscSNPrintf(msg, len, "step %" PetscInt_FMT ", t = %.6g s: NaN or Inf in the particle positions", s->step, (double)s->t));
@@ -365,7 +398,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
   const PetscBool tty = (PetscBool)isatty(2);
 
   PetscFunctionBegin;
-  const PetscInt nval = sc->nprobe + 6 * sc->nbody;
+  const PetscInt nval = sc->nprobe + MPS_BODY_COLUMNS * sc->nbody;
   PetscCall(PetscCalloc1(nval + 1, &val));
   PetscCall(MpsPhaseBegin(MPS_PH_OUTPUT));
   if (s->restarted) PetscCall(MpsOutputSeriesResume(&s->out, s->t));
@@ -438,7 +471,13 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     }
     if (s->ngroup) { /* forces at this step's pressure; rank 0 integrates; all place */
       PetscCall(MpsPhaseBegin(MPS_PH_RIGID));
-      PetscCall(MpsRigidForces(s->comm, s->ngroup, s->rigid, &s->P, sc->dim, sc->l0));
+      PetscReal *contact = NULL;
+      if (sc->contact && sc->nbody) {
+        PetscCall(PetscCalloc1(4 * s->ngroup, &contact));
+        PetscCall(MpsContactForces(sc, &s->nb, &s->P, s->rigid, contact, &s->ncontact));
+      }
+      PetscCall(MpsRigidForces(s->comm, s->ngroup, s->rigid, &s->P, sc->dim, sc->l0, contact));
+      PetscCall(PetscFree(contact));
       PetscCall(MpsRigidAdvance(s->comm, s->ngroup, s->rigid, sc->g, s->t, dt));
       PetscCall(MpsRigidPlace(s->ngroup, s->rigid, &s->P));
       PetscCall(MpsPhaseEnd(MPS_PH_RIGID));

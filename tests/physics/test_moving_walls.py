@@ -1,6 +1,7 @@
 """Prescribed wall motion at 2 ranks: every particle of a swaying tank is
 displaced by X(t) = A ramp(t) sin(2 pi t / T), every particle of a flap is
-rotated by theta(t) about its hinge, at every snapshot; the fluid stays in."""
+rotated by theta(t) about its hinge, at every snapshot; the fluid stays in.
+A piston driven by a CSV time series follows it exactly (linear between rows)."""
 import os, sys
 import numpy as np
 from mpsrun import run, snapshots, check
@@ -35,4 +36,21 @@ for t, d in snaps[1:]:
 print(f"{tank.sum()} tank and {flap.sum()} flap particles; max position error {err_tank:.2e} m (tank), {err_flap:.2e} m (flap)")
 ok &= check(tank.sum() > 100 and flap.sum() > 10, "both groups found")
 ok &= check(err_tank < 1e-9 and err_flap < 1e-9, "walls follow the prescribed motion exactly")
+
+# a piston driven by a time series (tests/data/series_wall.csv), linear between rows
+out = os.path.abspath("phys_series_wall")
+s = run("tests/data/series_wall.yaml", out, 2)
+T, Q = np.loadtxt(os.path.join(os.path.dirname(__file__), "..", "data", "series_wall.csv"), delimiter=",", skiprows=2, unpack=True)
+snaps = list(snapshots(out))
+t0, d0 = snaps[0]
+order0 = np.argsort(d0["id"])
+x0, k0 = d0["position"][order0], d0["kind"][order0]
+piston = (k0 != 0) & (x0[:, 0] > 0.02) & (x0[:, 0] < 0.04) & (x0[:, 1] > 0)  # not the tank floor below
+err = 0.0
+for t, d in snaps[1:]:
+    x = d["position"][np.argsort(d["id"])]
+    err = max(err, np.abs(x[piston, 0] - x0[piston, 0] - np.interp(t, T, Q)).max(), np.abs(x[piston, 1] - x0[piston, 1]).max())
+print(f"{piston.sum()} piston particles; max position error against the series {err:.2e} m")
+ok &= check(s["status"] == "ok" and piston.sum() > 20, "series: run finished, piston found")
+ok &= check(err < 1e-9, "series: the piston follows the time series exactly")
 sys.exit(0 if ok else 1)
