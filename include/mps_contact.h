@@ -17,6 +17,7 @@
 #include "mps_rigid.h"
 
 /* Adds the contact forces on every free body from its owned surface
- * particles to loc (4 per rigid group: x, vertical, unused, moment about G);
- * ncontact: owned particles in contact. */
+ * particles to loc (6 per rigid group: force, then moment about G; in 2D
+ * x, vertical and the out-of-plane moment); ncontact: owned particles in
+ * contact. 2D bodies only in this version. */
 PetscErrorCode MpsContactForces(const MpsScene *, const MpsNeighbours *, const MpsParticles *, const MpsRigid *, PetscReal *loc, PetscInt *ncontact);

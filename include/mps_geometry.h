@@ -19,6 +19,10 @@ PetscErrorCode MpsGeometryGenerate(const MpsScene *, MpsLatticeVisitor visit, vo
 /* Mass, moment of inertia about the centre of gravity and the centre of
  * gravity of body b (defaults resolved: density times area, uniform solid). */
 void MpsBodyProperties(const MpsBodySpec *, PetscReal *mass, PetscReal *inertia, PetscReal cog[3]);
+/* 3D box body: principal moments of inertia about the centre of gravity
+ * along the body axes, and the largest product of inertia the offset of
+ * the centre of gravity adds (the integrator needs it zero). */
+void MpsBodyInertia3(const MpsBodySpec *, PetscReal mass, const PetscReal cog[3], PetscReal Ip[3], PetscReal *offdiag);
 /* Number of rigid groups: bodies, then walls with prescribed motion. */
 PetscInt MpsRigidGroupCount(const MpsScene *);
 /* Rigid group of wall w, or -1 for a fixed wall. */

@@ -25,6 +25,12 @@ typedef struct {
   PetscReal    A[3];           /* last acceleration: x, vertical, roll */
   PetscReal    added_mass;     /* artificial added mass of the stabilised coupling [kg] */
   PetscInt     nsurf;          /* surface particles (contact stiffness per particle) */
+  /* 3D (dim 3): orientation q (body to world, unit quaternion w, x, y, z),
+   * angular momentum L in body axes, principal moments I3 along them,
+   * moments as vectors, roll/pitch/yaw kept continuous */
+  PetscInt     dim;
+  PetscReal    q[4], L[3], I3[3], Mv[3], Mcv[3], euler[3];
+  PetscBool    fix_rotation;
   /* prescribed motion: q(t) = amp sin(2 pi t / period) times a ramp over ramp_time */
   MpsMotionMode mode;
   PetscReal    amp, period, ramp_time;
@@ -33,10 +39,10 @@ typedef struct {
 } MpsRigid;
 
 /* series.csv columns per body: x, z, roll, fluid fx, fz, m, contact fx, fz, m */
-enum { MPS_BODY_COLUMNS = 9 };
+enum { MPS_BODY_COLUMNS = 9, MPS_BODY_COLUMNS_3D = 12 }; /* 3D: x, y, z, roll, pitch, yaw, fx, fy, fz, mx, my, mz */
 
 /* The state that changes with time, packed for broadcasts and checkpoints. */
-enum { MPS_RIGID_NSTATE = 19 };
+enum { MPS_RIGID_NSTATE = 35 };
 void MpsRigidPack(const MpsRigid *, double v[MPS_RIGID_NSTATE]);
 void MpsRigidUnpack(const double v[MPS_RIGID_NSTATE], MpsRigid *);
 
@@ -54,13 +60,18 @@ void MpsRigidPrescribed(const MpsRigid *, PetscReal t, PetscReal *q, PetscReal *
 PetscReal MpsPistonStroke(PetscReal H, PetscReal T, PetscReal h, PetscReal g, PetscReal *kh);
 
 /* Fluid force and moment on every group from its owned surface particles,
- * dS = l0^(d-1), and the contact forces of this rank (contact: 4 per group,
- * or NULL), summed to rank 0. */
+ * dS = l0^(d-1), and the contact forces of this rank (contact: 6 per group,
+ * force then moment about G, or NULL), summed to rank 0. */
 PetscErrorCode MpsRigidForces(MPI_Comm, PetscInt ngroup, MpsRigid *, const MpsParticles *, PetscInt dim, PetscReal l0, const PetscReal *contact);
 /* Advances every group to time t + dt on rank 0 (free: symplectic Euler
  * under fluid and contact forces and gravity; with an added mass m_a the
  * stabilised form (m + m_a) a = F + m g + m_a a_previous; prescribed:
  * analytic) and broadcasts. */
 PetscErrorCode MpsRigidAdvance(MPI_Comm, PetscInt ngroup, MpsRigid *, const PetscReal g[3], PetscReal t, PetscReal dt);
+/* A 3D free group at rest, heeled (rolled about x) by heel. */
+void MpsRigidInit3(MpsRigid *, PetscReal heel);
+/* Rotation matrix of a unit quaternion (w, x, y, z), row-major. */
+void MpsQuaternionMatrix(const PetscReal q[4], PetscReal R[9]);
+
 /* Places the particles of every group from the group states. */
 PetscErrorCode MpsRigidPlace(PetscInt ngroup, const MpsRigid *, MpsParticles *);

@@ -24,6 +24,7 @@ typedef struct {
 /* A rigid body: box or polygon (2D), solid or a hollow shell with an opening. */
 typedef struct {
   char         name[64];
+  PetscInt     dim;  /* of the scene */
   MpsSolidType type; /* MPS_SOLID_BOX or MPS_SOLID_POLYGON, in the upright position */
   PetscReal    min[3], max[3];
   PetscReal   *vert;
@@ -32,7 +33,8 @@ typedef struct {
   PetscInt     wall_layers, dummy_layers;
   PetscReal    mass, inertia, cog[3], heel, velocity[3];
   PetscReal    added_mass; /* stabilised coupling, 0 = off */
-  PetscBool    fix[3];
+  PetscBool    fix[3]; /* 2D: x, z, roll; 3D: x, y, z */
+  PetscBool    fix_rotation; /* 3D: all rotation held */
   PetscInt     opening_side; /* 0 none, -1 left, +1 right */
   PetscReal    opening_bottom, opening_size;
 } MpsBodySpec;

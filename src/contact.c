@@ -31,7 +31,7 @@ PetscErrorCode MpsContactForces(const MpsScene *sc, const MpsNeighbours *nb, con
 
   PetscFunctionBegin;
   *ncontact = 0;
-  if (!sc->nbody || !sc->contact) PetscFunctionReturn(PETSC_SUCCESS);
+  if (!sc->nbody || !sc->contact || dim != 2) PetscFunctionReturn(PETSC_SUCCESS); /* 2D bodies only in this version */
   for (PetscInt i = 0; i < P->nown; i++) {
     const PetscInt g = P->group[i];
     if (g < 0 || g >= sc->nbody || P->kind[i] != MPS_WALL) continue;
@@ -75,9 +75,9 @@ PetscErrorCode MpsContactForces(const MpsScene *sc, const MpsNeighbours *nb, con
     }
     if (!touch) continue;
     (*ncontact)++;
-    loc[4 * g] += f[0];
-    loc[4 * g + 1] += f[1];
-    loc[4 * g + 3] += (xi[0] - r->G[0]) * f[1] - (xi[1] - r->G[1]) * f[0];
+    loc[6 * g] += f[0];
+    loc[6 * g + 1] += f[1];
+    loc[6 * g + 5] += (xi[0] - r->G[0]) * f[1] - (xi[1] - r->G[1]) * f[0];
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }

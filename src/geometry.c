@@ -85,6 +85,15 @@ static MpsSolid BodyShape(const MpsBodySpec *b)
 static void ShapeMoments(const MpsBodySpec *b, PetscReal *area, PetscReal c[3], PetscReal *J)
 {
   c[2] = 0;
+  if (b->type == MPS_SOLID_BOX && b->dim == 3) { /* volume, centroid; J unused */
+    *area = 1;
+    for (int d = 0; d < 3; d++) {
+      *area *= b->max[d] - b->min[d];
+      c[d] = 0.5 * (b->min[d] + b->max[d]);
+    }
+    *J = 0;
+    return;
+  }
   if (b->type == MPS_SOLID_BOX) {
     const PetscReal B = b->max[0] - b->min[0], D = b->max[1] - b->min[1];
     *area = B * D;
@@ -121,6 +130,21 @@ void MpsBodyProperties(const MpsBodySpec *b, PetscReal *mass, PetscReal *inertia
   *inertia = b->inertia > 0 ? b->inertia : *mass * (J / area + dx * dx + dy * dy);
 }
 
+void MpsBodyInertia3(const MpsBodySpec *b, PetscReal mass, const PetscReal cog[3], PetscReal Ip[3], PetscReal *offdiag)
+{
+  PetscReal e[3], d[3];
+  for (int k = 0; k < 3; k++) {
+    e[k] = b->max[k] - b->min[k];
+    d[k] = cog[k] - 0.5 * (b->min[k] + b->max[k]);
+  }
+  /* uniform box about its centre, then moved to the centre of gravity */
+  for (int k = 0; k < 3; k++) {
+    const int a = (k + 1) % 3, c = (k + 2) % 3;
+    Ip[k] = mass * (e[a] * e[a] + e[c] * e[c]) / 12 + mass * (d[a] * d[a] + d[c] * d[c]);
+  }
+  *offdiag = mass * PetscMax(PetscAbsReal(d[0] * d[1]), PetscMax(PetscAbsReal(d[1] * d[2]), PetscAbsReal(d[0] * d[2])));
+}
+
 PetscInt MpsWallGroup(const MpsScene *sc, PetscInt w)
 {
   PetscInt g = sc->nbody;
@@ -139,17 +163,17 @@ PetscInt MpsRigidGroupCount(const MpsScene *sc)
 /* Body-frame normal into the solid at x (upright frame); inner: a surface
  * facing the inside of a shell. Box corners go to the horizontal faces, so
  * a box's bottom row carries the whole bottom area. */
-static void BodyNormal(const MpsSolid *s, const PetscReal *x, PetscBool inner, PetscReal n[3])
+static void BodyNormal(const MpsSolid *s, PetscInt dim, const PetscReal *x, PetscBool inner, PetscReal n[3])
 {
   n[0] = n[1] = n[2] = 0;
   if (s->type == MPS_SOLID_BOX) {
     PetscReal best = PETSC_MAX_REAL;
-    for (int d = 1; d >= 0; d--)
+    for (int d = (int)dim - 1; d >= 0; d--)
       for (int side = 0; side < 2; side++) {
         const PetscReal dist = side ? s->max[d] - x[d] : x[d] - s->min[d];
         if (dist < best - 1e-12) {
           best = dist;
-          n[0] = n[1] = 0;
+          n[0] = n[1] = n[2] = 0;
           n[d] = side ? -1 : 1; /* into the solid from the face */
         }
       }
@@ -167,12 +191,14 @@ static void BodyNormal(const MpsSolid *s, const PetscReal *x, PetscBool inner, P
   if (inner) n[0] = -n[0], n[1] = -n[1];
 }
 
-static void Rotate(PetscReal th, const PetscReal *a, PetscReal *b)
+/* The heel: about the out-of-plane axis in 2D, about x (roll) in 3D. */
+static void Rotate(PetscInt dim, PetscReal th, const PetscReal *a, PetscReal *b)
 {
   const PetscReal c = PetscCosReal(th), s = PetscSinReal(th);
-  b[0] = c * a[0] - s * a[1];
-  b[1] = s * a[0] + c * a[1];
-  b[2] = a[2];
+  const int       i = dim == 3 ? 1 : 0, j = i + 1, k = dim == 3 ? 0 : 2;
+  b[i] = c * a[i] - s * a[j];
+  b[j] = s * a[i] + c * a[j];
+  b[k] = a[k];
 }
 
 /* Is x (world) within half a spacing of body b or inside it? Such fluid is displaced. */
@@ -181,9 +207,9 @@ static PetscBool InBody(const MpsBodySpec *b, const PetscReal cog[3], PetscReal 
   PetscReal d[3], u[3];
   MpsSolid  s = BodyShape(b);
   for (int k = 0; k < 3; k++) d[k] = x[k] - cog[k];
-  Rotate(-b->heel, d, u);
+  Rotate(b->dim, -b->heel, d, u);
   for (int k = 0; k < 3; k++) u[k] += cog[k];
-  return (PetscBool)(MpsSolidDepth(&s, 2, u) > -0.5 * l0 * (1 - 1e-6));
+  return (PetscBool)(MpsSolidDepth(&s, b->dim, u) > -0.5 * l0 * (1 - 1e-6));
 }
 
 static PetscErrorCode GenerateBody(const MpsScene *sc, PetscInt ib, MpsLatticeVisitor visit, void *ctx, PetscInt64 *id)
@@ -191,12 +217,12 @@ static PetscErrorCode GenerateBody(const MpsScene *sc, PetscInt ib, MpsLatticeVi
   const MpsBodySpec *b  = &sc->body[ib];
   const MpsSolid     s  = BodyShape(b);
   const PetscReal    l0 = sc->l0, T = b->shell * l0, wl = b->wall_layers * l0;
-  PetscReal          lo[3], hi[3], m, inert, cog[3];
+  PetscReal          lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0}, m, inert, cog[3];
 
   PetscFunctionBegin;
   MpsBodyProperties(b, &m, &inert, cog);
   if (s.type == MPS_SOLID_BOX)
-    for (int d = 0; d < 2; d++) lo[d] = b->min[d], hi[d] = b->max[d];
+    for (int d = 0; d < b->dim; d++) lo[d] = b->min[d], hi[d] = b->max[d];
   else {
     lo[0] = hi[0] = b->vert[0];
     lo[1] = hi[1] = b->vert[1];
@@ -204,30 +230,33 @@ static PetscErrorCode GenerateBody(const MpsScene *sc, PetscInt ib, MpsLatticeVi
       for (int d = 0; d < 2; d++) lo[d] = PetscMin(lo[d], b->vert[2 * i + d]), hi[d] = PetscMax(hi[d], b->vert[2 * i + d]);
   }
   const PetscInt ni = (PetscInt)PetscCeilReal((hi[0] - lo[0]) / l0), nj = (PetscInt)PetscCeilReal((hi[1] - lo[1]) / l0);
-  for (PetscInt j = 0; j < nj; j++)
-    for (PetscInt i = 0; i < ni; i++) {
-      const PetscReal p[3] = {lo[0] + (i + 0.5) * l0, lo[1] + (j + 0.5) * l0, 0};
-      const PetscReal depth = MpsSolidDepth(&s, 2, p);
-      PetscInt        kind  = -1;
-      PetscBool       inner = PETSC_FALSE;
-      if (depth <= 0) continue;
-      if (!b->shell) kind = depth < wl ? MPS_WALL : depth < wl + b->dummy_layers * l0 ? MPS_DUMMY : -1;
-      else if (depth < T) {
-        inner = (PetscBool)(depth > T - wl);
-        kind  = (depth < wl || inner) ? MPS_WALL : MPS_DUMMY;
+  const PetscInt nk = b->dim == 3 ? (PetscInt)PetscCeilReal((hi[2] - lo[2]) / l0) : 1;
+  const int      up = (int)b->dim - 1;
+  for (PetscInt k = 0; k < nk; k++)
+    for (PetscInt j = 0; j < nj; j++)
+      for (PetscInt i = 0; i < ni; i++) {
+        const PetscReal p[3]  = {lo[0] + (i + 0.5) * l0, lo[1] + (j + 0.5) * l0, b->dim == 3 ? lo[2] + (k + 0.5) * l0 : 0};
+        const PetscReal depth = MpsSolidDepth(&s, b->dim, p);
+        PetscInt        kind  = -1;
+        PetscBool       inner = PETSC_FALSE;
+        if (depth <= 0) continue;
+        if (!b->shell) kind = depth < wl ? MPS_WALL : depth < wl + b->dummy_layers * l0 ? MPS_DUMMY : -1;
+        else if (depth < T) {
+          inner = (PetscBool)(depth > T - wl);
+          kind  = (depth < wl || inner) ? MPS_WALL : MPS_DUMMY;
+        }
+        if (kind < 0) continue;
+        if (b->opening_side) { /* the damage opening: a gap through the side of the shell */
+          const PetscBool side = b->opening_side > 0 ? (PetscBool)(p[0] > b->max[0] - T) : (PetscBool)(p[0] < b->min[0] + T);
+          const PetscReal z    = p[up] - b->min[up];
+          if (side && z > b->opening_bottom && z < b->opening_bottom + b->opening_size) continue;
+        }
+        PetscReal r0[3] = {p[0] - cog[0], p[1] - cog[1], p[2] - cog[2]}, n[3] = {0, 0, 0}, x[3];
+        if (kind == MPS_WALL) BodyNormal(&s, b->dim, p, inner, n);
+        Rotate(b->dim, b->heel, r0, x);
+        for (int d = 0; d < 3; d++) x[d] += cog[d];
+        PetscCall(visit(ctx, x, kind, (*id)++, ib, r0, n));
       }
-      if (kind < 0) continue;
-      if (b->opening_side) { /* the damage opening: a gap through the side of the shell */
-        const PetscBool side = b->opening_side > 0 ? (PetscBool)(p[0] > b->max[0] - T) : (PetscBool)(p[0] < b->min[0] + T);
-        const PetscReal z    = p[1] - b->min[1];
-        if (side && z > b->opening_bottom && z < b->opening_bottom + b->opening_size) continue;
-      }
-      PetscReal r0[3] = {p[0] - cog[0], p[1] - cog[1], 0}, n[3] = {0, 0, 0}, x[3];
-      if (kind == MPS_WALL) BodyNormal(&s, p, inner, n);
-      Rotate(b->heel, r0, x);
-      for (int d = 0; d < 3; d++) x[d] += cog[d];
-      PetscCall(visit(ctx, x, kind, (*id)++, ib, r0, n));
-    }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -104,7 +104,8 @@ PetscErrorCode MpsOutputSeriesHeader(MpsOutput *o, const MpsScene *sc)
   }
   for (PetscInt b = 0; b < sc->nbody; b++) {
     const char *n = sc->body[b].name;
-    fprintf(o->series, ",%s_x,%s_z,%s_roll,%s_fx,%s_fz,%s_m,%s_contact_fx,%s_contact_fz,%s_contact_m", n, n, n, n, n, n, n, n, n);
+    if (sc->dim == 3) fprintf(o->series, ",%s_x,%s_y,%s_z,%s_roll,%s_pitch,%s_yaw,%s_fx,%s_fy,%s_fz,%s_mx,%s_my,%s_mz", n, n, n, n, n, n, n, n, n, n, n, n);
+    else fprintf(o->series, ",%s_x,%s_z,%s_roll,%s_fx,%s_fz,%s_m,%s_contact_fx,%s_contact_fz,%s_contact_m", n, n, n, n, n, n, n, n, n);
   }
   fprintf(o->series, "\n");
   PetscFunctionReturn(PETSC_SUCCESS);

@@ -83,6 +83,13 @@ void MpsRigidPack(const MpsRigid *r, double v[MPS_RIGID_NSTATE])
   v[7]  = r->omega;
   v[11] = r->M;
   v[15] = r->Mc;
+  for (int d = 0; d < 4; d++) v[19 + d] = r->q[d];
+  for (int d = 0; d < 3; d++) {
+    v[23 + d] = r->L[d];
+    v[26 + d] = r->Mv[d];
+    v[29 + d] = r->Mcv[d];
+    v[32 + d] = r->euler[d];
+  }
 }
 
 void MpsRigidUnpack(const double v[MPS_RIGID_NSTATE], MpsRigid *r)
@@ -98,38 +105,146 @@ void MpsRigidUnpack(const double v[MPS_RIGID_NSTATE], MpsRigid *r)
   r->omega = v[7];
   r->M     = v[11];
   r->Mc    = v[15];
+  for (int d = 0; d < 4; d++) r->q[d] = v[19 + d];
+  for (int d = 0; d < 3; d++) {
+    r->L[d]     = v[23 + d];
+    r->Mv[d]    = v[26 + d];
+    r->Mcv[d]   = v[29 + d];
+    r->euler[d] = v[32 + d];
+  }
+}
+
+void MpsQuaternionMatrix(const PetscReal q[4], PetscReal R[9])
+{
+  const PetscReal w = q[0], x = q[1], y = q[2], z = q[3];
+  R[0] = 1 - 2 * (y * y + z * z), R[1] = 2 * (x * y - w * z), R[2] = 2 * (x * z + w * y);
+  R[3] = 2 * (x * y + w * z), R[4] = 1 - 2 * (x * x + z * z), R[5] = 2 * (y * z - w * x);
+  R[6] = 2 * (x * z - w * y), R[7] = 2 * (y * z + w * x), R[8] = 1 - 2 * (x * x + y * y);
+}
+
+static void MatVec(const PetscReal R[9], const PetscReal a[3], PetscReal b[3])
+{
+  for (int i = 0; i < 3; i++) b[i] = R[3 * i] * a[0] + R[3 * i + 1] * a[1] + R[3 * i + 2] * a[2];
+}
+
+static void MatTVec(const PetscReal R[9], const PetscReal a[3], PetscReal b[3])
+{
+  for (int i = 0; i < 3; i++) b[i] = R[i] * a[0] + R[3 + i] * a[1] + R[6 + i] * a[2];
+}
+
+/* World angular velocity of a 3D group. */
+static void Omega3(const MpsRigid *r, const PetscReal R[9], PetscReal w[3])
+{
+  const PetscReal wb[3] = {r->L[0] / r->I3[0], r->L[1] / r->I3[1], r->L[2] / r->I3[2]};
+  MatVec(R, wb, w);
+}
+
+/* Free rotation about body axis k for time h: L turns by -phi about e_k, q by +phi. */
+static void RotateAbout(MpsRigid *r, int k, PetscReal h)
+{
+  const PetscReal phi = r->L[k] / r->I3[k] * h, c = PetscCosReal(phi), s = PetscSinReal(phi);
+  const int       a = (k + 1) % 3, b = (k + 2) % 3;
+  const PetscReal La = r->L[a], Lb = r->L[b];
+  r->L[a] = c * La + s * Lb;
+  r->L[b] = -s * La + c * Lb;
+  const PetscReal ch = PetscCosReal(0.5 * phi), sh = PetscSinReal(0.5 * phi), e[3] = {k == 0, k == 1, k == 2};
+  const PetscReal w = r->q[0], v[3] = {r->q[1], r->q[2], r->q[3]};
+  /* q <- q (ch, sh e) */
+  r->q[0] = w * ch - sh * (v[0] * e[0] + v[1] * e[1] + v[2] * e[2]);
+  r->q[1] = w * sh * e[0] + ch * v[0] + sh * (v[1] * e[2] - v[2] * e[1]);
+  r->q[2] = w * sh * e[1] + ch * v[1] + sh * (v[2] * e[0] - v[0] * e[2]);
+  r->q[3] = w * sh * e[2] + ch * v[2] + sh * (v[0] * e[1] - v[1] * e[0]);
+}
+
+/* Roll (x), pitch (y), yaw (z) of q (z-y-x Tait-Bryan), each kept within pi of its last value. */
+static void EulerContinuous(MpsRigid *r)
+{
+  const PetscReal w = r->q[0], x = r->q[1], y = r->q[2], z = r->q[3];
+  const PetscReal sp = PetscMax(-1, PetscMin(1, 2 * (w * y - z * x)));
+  PetscReal       e[3] = {PetscAtan2Real(2 * (w * x + y * z), 1 - 2 * (x * x + y * y)), PetscAsinReal(sp), PetscAtan2Real(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))};
+  for (int d = 0; d < 3; d++) {
+    e[d] += 2 * PETSC_PI * PetscFloorReal((r->euler[d] - e[d]) / (2 * PETSC_PI) + 0.5);
+    r->euler[d] = e[d];
+  }
+}
+
+void MpsRigidInit3(MpsRigid *r, PetscReal heel)
+{
+  r->dim  = 3;
+  r->q[0] = PetscCosReal(0.5 * heel);
+  r->q[1] = PetscSinReal(0.5 * heel);
+  r->q[2] = r->q[3] = 0;
+  r->L[0] = r->L[1] = r->L[2] = 0;
+  r->euler[0] = heel;
+  r->euler[1] = r->euler[2] = 0;
+}
+
+static void Advance3(MpsRigid *r, const PetscReal g[3], PetscReal dt)
+{
+  PetscReal R[9], Mb[3];
+  const PetscReal ma = r->added_mass;
+  for (int d = 0; d < 3; d++) {
+    const PetscReal a = r->fix[d] ? 0 : (r->F[d] + r->Fc[d] + r->mass * g[d] + ma * r->A[d]) / (r->mass + ma);
+    r->A[d] = a;
+    r->V[d] += dt * a;
+    r->G[d] += dt * r->V[d];
+  }
+  if (r->fix_rotation) return;
+  const PetscReal M[3] = {r->Mv[0] + r->Mcv[0], r->Mv[1] + r->Mcv[1], r->Mv[2] + r->Mcv[2]};
+  MpsQuaternionMatrix(r->q, R);
+  MatTVec(R, M, Mb);
+  for (int d = 0; d < 3; d++) r->L[d] += dt * Mb[d]; /* kick, then the free rotation */
+  RotateAbout(r, 0, 0.5 * dt);
+  RotateAbout(r, 1, 0.5 * dt);
+  RotateAbout(r, 2, dt);
+  RotateAbout(r, 1, 0.5 * dt);
+  RotateAbout(r, 0, 0.5 * dt);
+  const PetscReal n = PetscSqrtReal(r->q[0] * r->q[0] + r->q[1] * r->q[1] + r->q[2] * r->q[2] + r->q[3] * r->q[3]);
+  for (int d = 0; d < 4; d++) r->q[d] /= n;
+  EulerContinuous(r);
 }
 
 PetscErrorCode MpsRigidForces(MPI_Comm comm, PetscInt ng, MpsRigid *b, const MpsParticles *P, PetscInt dim, PetscReal l0, const PetscReal *contact)
 {
   const PetscReal dS = dim == 2 ? l0 : l0 * l0;
-  PetscReal      *loc, *sum;
+  PetscReal      *loc, *sum, *R;
 
   PetscFunctionBegin;
   if (!ng) PetscFunctionReturn(PETSC_SUCCESS);
-  PetscCall(PetscCalloc2(8 * ng, &loc, 8 * ng, &sum));
-  if (contact) PetscCall(PetscArraycpy(&loc[4 * ng], contact, 4 * ng));
+  PetscCall(PetscCalloc3(12 * ng, &loc, 12 * ng, &sum, 9 * ng, &R));
+  if (contact) PetscCall(PetscArraycpy(&loc[6 * ng], contact, 6 * ng));
+  for (PetscInt g = 0; g < ng; g++) {
+    if (dim == 3) MpsQuaternionMatrix(b[g].q, &R[9 * g]);
+    else {
+      const PetscReal c = PetscCosReal(b[g].theta), s = PetscSinReal(b[g].theta), M2[9] = {c, -s, 0, s, c, 0, 0, 0, 1};
+      PetscCall(PetscArraycpy(&R[9 * g], M2, 9));
+    }
+  }
   for (PetscInt i = 0; i < P->nown; i++) {
     const PetscInt g = P->group[i];
     if (g < 0 || P->kind[i] != MPS_WALL || P->p[i] == 0) continue;
-    const PetscReal *n = &P->nrm[3 * i], c = PetscCosReal(b[g].theta), s = PetscSinReal(b[g].theta);
-    const PetscReal  f[2] = {P->p[i] * dS * (c * n[0] - s * n[1]), P->p[i] * dS * (s * n[0] + c * n[1])};
-    const PetscReal  rx = P->x[3 * i] - b[g].G[0], ry = P->x[3 * i + 1] - b[g].G[1];
-    loc[4 * g] += f[0];
-    loc[4 * g + 1] += f[1];
-    loc[4 * g + 3] += rx * f[1] - ry * f[0];
+    PetscReal       n[3], f[3], *l = &loc[6 * g];
+    const PetscReal r[3] = {P->x[3 * i] - b[g].G[0], P->x[3 * i + 1] - b[g].G[1], P->x[3 * i + 2] - b[g].G[2]};
+    MatVec(&R[9 * g], &P->nrm[3 * i], n);
+    for (int d = 0; d < 3; d++) f[d] = P->p[i] * dS * n[d];
+    for (int d = 0; d < 3; d++) l[d] += f[d];
+    l[3] += r[1] * f[2] - r[2] * f[1];
+    l[4] += r[2] * f[0] - r[0] * f[2];
+    l[5] += r[0] * f[1] - r[1] * f[0];
   }
-  PetscCallMPI(MPI_Reduce(loc, sum, 8 * ng, MPIU_REAL, MPI_SUM, 0, comm));
+  PetscCallMPI(MPI_Reduce(loc, sum, 12 * ng, MPIU_REAL, MPI_SUM, 0, comm));
   for (PetscInt g = 0; g < ng; g++) {
-    const PetscReal *c = &sum[4 * (ng + g)];
+    const PetscReal *f = &sum[6 * g], *c = &sum[6 * (ng + g)];
     for (int d = 0; d < 3; d++) {
-      b[g].F[d]  = sum[4 * g + d];
-      b[g].Fc[d] = c[d];
+      b[g].F[d]   = f[d];
+      b[g].Fc[d]  = c[d];
+      b[g].Mv[d]  = f[3 + d];
+      b[g].Mcv[d] = c[3 + d];
     }
-    b[g].M  = sum[4 * g + 3];
-    b[g].Mc = c[3];
+    b[g].M  = f[5]; /* 2D: about the out-of-plane axis */
+    b[g].Mc = c[5];
   }
-  PetscCall(PetscFree2(loc, sum));
+  PetscCall(PetscFree3(loc, sum, R));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -145,7 +260,8 @@ PetscErrorCode MpsRigidAdvance(MPI_Comm comm, PetscInt ng, MpsRigid *b, const Pe
   if (rank == 0)
     for (PetscInt k = 0; k < ng; k++) {
       MpsRigid *r = &b[k];
-      if (r->type == MPS_RIGID_FREE) {
+      if (r->type == MPS_RIGID_FREE && r->dim == 3) Advance3(r, g, dt);
+      else if (r->type == MPS_RIGID_FREE) {
         const PetscReal ma = r->added_mass, Ia = r->inertia * ma / r->mass;
         for (int d = 0; d < 2; d++) {
           const PetscReal a = r->fix[d] ? 0 : (r->F[d] + r->Fc[d] + r->mass * g[d] + ma * r->A[d]) / (r->mass + ma);
@@ -184,14 +300,33 @@ PetscErrorCode MpsRigidAdvance(MPI_Comm comm, PetscInt ng, MpsRigid *b, const Pe
 
 PetscErrorCode MpsRigidPlace(PetscInt ng, const MpsRigid *b, MpsParticles *P)
 {
+  PetscReal *R, *W;
+
   PetscFunctionBegin;
   if (!ng) PetscFunctionReturn(PETSC_SUCCESS);
+  PetscCall(PetscCalloc2(9 * ng, &R, 3 * ng, &W));
+  for (PetscInt g = 0; g < ng; g++)
+    if (b[g].dim == 3) {
+      MpsQuaternionMatrix(b[g].q, &R[9 * g]);
+      Omega3(&b[g], &R[9 * g], &W[3 * g]);
+    }
   for (PetscInt i = 0; i < P->nown; i++) {
     const PetscInt g = P->group[i];
     if (g < 0) continue;
     const MpsRigid  *r = &b[g];
-    const PetscReal  c = PetscCosReal(r->theta), s = PetscSinReal(r->theta), *o = &P->r0[3 * i];
-    const PetscReal  dx = c * o[0] - s * o[1], dy = s * o[0] + c * o[1];
+    const PetscReal *o = &P->r0[3 * i];
+    if (r->dim == 3) {
+      PetscReal d[3];
+      const PetscReal *w = &W[3 * g];
+      MatVec(&R[9 * g], o, d);
+      for (int k = 0; k < 3; k++) P->x[3 * i + k] = r->G[k] + d[k];
+      P->v[3 * i]     = r->V[0] + w[1] * d[2] - w[2] * d[1];
+      P->v[3 * i + 1] = r->V[1] + w[2] * d[0] - w[0] * d[2];
+      P->v[3 * i + 2] = r->V[2] + w[0] * d[1] - w[1] * d[0];
+      continue;
+    }
+    const PetscReal c = PetscCosReal(r->theta), s = PetscSinReal(r->theta);
+    const PetscReal dx = c * o[0] - s * o[1], dy = s * o[0] + c * o[1];
     P->x[3 * i]     = r->G[0] + dx;
     P->x[3 * i + 1] = r->G[1] + dy;
     P->x[3 * i + 2] = r->G[2] + o[2];
@@ -199,5 +334,6 @@ PetscErrorCode MpsRigidPlace(PetscInt ng, const MpsRigid *b, MpsParticles *P)
     P->v[3 * i + 1] = r->V[1] + r->omega * dx;
     P->v[3 * i + 2] = r->V[2];
   }
+  PetscCall(PetscFree2(R, W));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

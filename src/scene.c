@@ -84,9 +84,9 @@ static const KeySpec schema[] = {
   {"bodies_#_density", T_REAL, "0", NULL, "mass / enclosed volume (area in 2D) [kg/m^3]"},
   {"bodies_#_cog", T_REALS, "auto", NULL, "centre of gravity [m] (auto: centroid of the shape)"},
   {"bodies_#_inertia", T_REAL, "0", NULL, "moment of inertia about the centre of gravity [kg m^2] (0: uniform solid shape)"},
-  {"bodies_#_heel", T_REAL, "0", NULL, "initial heel (roll) [deg], about the centre of gravity"},
+  {"bodies_#_heel", T_REAL, "0", NULL, "initial heel (roll; about x in 3D) [deg], about the centre of gravity"},
   {"bodies_#_velocity", T_REALS, "auto", NULL, "initial velocity [m/s] (auto: at rest)"},
-  {"bodies_#_fix", T_STRING, "", NULL, "degrees of freedom held fixed: a comma list of x, z, roll"},
+  {"bodies_#_fix", T_STRING, "", NULL, "degrees of freedom held fixed: a comma list of x, z, roll (2D) or x, y, z, rotation (3D)"},
   {"bodies_#_added_mass", T_REAL, "0", NULL, "artificial added mass of the stabilised coupling [kg] (per metre of span in 2D): (m + m_a) a = F + m g + m_a a_previous; for light bodies; 0 = plain explicit coupling"},
   {"bodies_#_opening_side", T_CHOICE, "none", "none|left|right", "damage opening: a gap in the shell on this side"},
   {"bodies_#_opening_bottom", T_REAL, "0", NULL, "height of the opening's lower edge above the body's bottom [m]"},
@@ -725,7 +725,8 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_type", i));
     PetscCall(GetString(file, key, buf, sizeof(buf)));
     b->type = !strcmp(buf, "box") ? MPS_SOLID_BOX : MPS_SOLID_POLYGON;
-    PetscCheck(s->dim == 2, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'bodies_%" PetscInt_FMT "': floating bodies need dimension 2 in this version", file, i);
+    b->dim  = s->dim;
+    PetscCheck(s->dim == 2 || b->type == MPS_SOLID_BOX, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'bodies_%" PetscInt_FMT "_type': 3D bodies are boxes in this version", file, i);
     PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT, i));
     if (b->type == MPS_SOLID_BOX) PetscCall(GetBox(file, key, s->dim, b->min, b->max));
     else {
@@ -761,6 +762,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscCheck((b->mass > 0) != (dens > 0), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': body 'bodies_%" PetscInt_FMT "' needs exactly one positive value of 'mass' or 'density'", file, i);
     if (dens > 0) b->mass = -dens; /* resolved from the shape's area in the geometry */
     BODY_REAL(b->inertia, "inertia");
+    PetscCheck(s->dim == 2 || b->inertia == 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'bodies_%" PetscInt_FMT "_inertia': in 3D the inertia tensor follows from the box and its centre of gravity", file, i);
     PetscCheck(b->inertia >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'bodies_%" PetscInt_FMT "_inertia' must not be negative", file, i);
     BODY_REAL(b->heel, "heel");
     b->heel *= PETSC_PI / 180;
@@ -780,7 +782,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     if (strcmp(buf, "auto")) PetscCall(GetReals(file, key, s->dim, b->velocity, 3, NULL));
     PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_fix", i));
     PetscCall(GetString(file, key, buf, sizeof(buf)));
-    {
+    if (s->dim == 2) {
       char *save, *tok;
       for (tok = strtok_r(buf, ", ", &save); tok; tok = strtok_r(NULL, ", ", &save)) {
         if (!strcmp(tok, "x")) b->fix[0] = PETSC_TRUE;
@@ -788,6 +790,17 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
         else if (!strcmp(tok, "roll")) b->fix[2] = PETSC_TRUE;
         else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': unknown degree of freedom '%s' (x, z, roll)", file, key, tok);
       }
+    } else {
+      char     *save, *tok;
+      PetscInt  nrot = 0;
+      for (tok = strtok_r(buf, ", ", &save); tok; tok = strtok_r(NULL, ", ", &save)) {
+        if (!strcmp(tok, "x") || !strcmp(tok, "y") || !strcmp(tok, "z")) b->fix[tok[0] - 'x'] = PETSC_TRUE;
+        else if (!strcmp(tok, "roll") || !strcmp(tok, "pitch") || !strcmp(tok, "yaw")) nrot++;
+        else if (!strcmp(tok, "rotation")) nrot = 3;
+        else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': unknown degree of freedom '%s' (x, y, z, rotation)", file, key, tok);
+      }
+      PetscCheck(nrot == 0 || nrot == 3, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': in 3D the rotation is held as a whole (roll, pitch, yaw together, or 'rotation')", file, key);
+      b->fix_rotation = (PetscBool)(nrot == 3);
     }
     PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_added_mass", i));
     PetscCall(GetReal(file, key, &b->added_mass));

@@ -144,6 +144,14 @@ static PetscErrorCode SetUpRigid(MpsSim *s)
     }
     r->theta = r->theta0 = bs->heel;
     r->added_mass         = bs->added_mass;
+    if (sc->dim == 3) {
+      PetscReal off;
+      r->theta = r->theta0 = 0;
+      MpsBodyInertia3(bs, r->mass, r->G, r->I3, &off);
+      PetscCheck(off <= 1e-9 * r->mass * (r->I3[0] + r->I3[1] + r->I3[2]) / r->mass, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': body '%s': in 3D the centre of gravity must lie on a line through the box centre along a box axis (the integrator uses principal axes)", sc->file, bs->name);
+      MpsRigidInit3(r, bs->heel);
+      r->fix_rotation = bs->fix_rotation;
+    }
   }
   for (PetscInt w = 0, g = sc->nbody; w < sc->nsolid; w++) {
     const MpsSolid *ws = &sc->solid[w];
@@ -319,14 +327,21 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Series columns of the bodies: x, z, roll [deg], fluid force x, z, moment,
- * contact force x, z, moment. */
+/* Series columns of the bodies: 2D: x, z, roll [deg], fluid force x, z,
+ * moment, contact force x, z, moment; 3D: x, y, z, roll, pitch, yaw [deg],
+ * fluid force and moment vectors. */
 static void BodyValues(const MpsSim *s, PetscReal *v)
 {
+  const PetscReal deg = 180 / PETSC_PI;
   for (PetscInt b = 0; b < s->scene.nbody; b++) {
     const MpsRigid *r = &s->rigid[b];
-    const PetscReal row[MPS_BODY_COLUMNS] = {r->G[0], r->G[1], r->theta * 180 / PETSC_PI, r->F[0], r->F[1], r->M, r->Fc[0], r->Fc[1], r->Mc};
-    for (int c = 0; c < MPS_BODY_COLUMNS; c++) v[MPS_BODY_COLUMNS * b + c] = row[c];
+    if (s->scene.dim == 3) {
+      const PetscReal row[MPS_BODY_COLUMNS_3D] = {r->G[0], r->G[1], r->G[2], r->euler[0] * deg, r->euler[1] * deg, r->euler[2] * deg, r->F[0], r->F[1], r->F[2], r->Mv[0], r->Mv[1], r->Mv[2]};
+      for (int c = 0; c < MPS_BODY_COLUMNS_3D; c++) v[MPS_BODY_COLUMNS_3D * b + c] = row[c];
+    } else {
+      const PetscReal row[MPS_BODY_COLUMNS] = {r->G[0], r->G[1], r->theta * deg, r->F[0], r->F[1], r->M, r->Fc[0], r->Fc[1], r->Mc};
+      for (int c = 0; c < MPS_BODY_COLUMNS; c++) v[MPS_BODY_COLUMNS * b + c] = row[c];
+    }
   }
 }
 
@@ -398,7 +413,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
   const PetscBool tty = (PetscBool)isatty(2);
 
   PetscFunctionBegin;
-  const PetscInt nval = sc->nprobe + MPS_BODY_COLUMNS * sc->nbody;
+  const PetscInt nval = sc->nprobe + (sc->dim == 3 ? MPS_BODY_COLUMNS_3D : MPS_BODY_COLUMNS) * sc->nbody;
   PetscCall(PetscCalloc1(nval + 1, &val));
   PetscCall(MpsPhaseBegin(MPS_PH_OUTPUT));
   if (s->restarted) PetscCall(MpsOutputSeriesResume(&s->out, s->t));
@@ -472,8 +487,8 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     if (s->ngroup) { /* forces at this step's pressure; rank 0 integrates; all place */
       PetscCall(MpsPhaseBegin(MPS_PH_RIGID));
       PetscReal *contact = NULL;
-      if (sc->contact && sc->nbody) {
-        PetscCall(PetscCalloc1(4 * s->ngroup, &contact));
+      if (sc->contact && sc->nbody && sc->dim == 2) {
+        PetscCall(PetscCalloc1(6 * s->ngroup, &contact));
         PetscCall(MpsContactForces(sc, &s->nb, &s->P, s->rigid, contact, &s->ncontact));
       }
       PetscCall(MpsRigidForces(s->comm, s->ngroup, s->rigid, &s->P, sc->dim, sc->l0, contact));

@@ -93,5 +93,85 @@ static void test_biesel(void **state)
   assert_float_equal(0.02 / S, 0.98179, 1e-5);
 }
 
-static const struct CMUnitTest tests[] = {cmocka_unit_test(test_free_fall), cmocka_unit_test(test_restoring_moment), cmocka_unit_test(test_prescribed), cmocka_unit_test(test_biesel)};
+/* 3D: free rigid body, no force, no torque. */
+static MpsRigid Top(PetscReal I1, PetscReal I2, PetscReal I3, const PetscReal L[3])
+{
+  MpsRigid b;
+  PetscMemzero(&b, sizeof(b));
+  b.type = MPS_RIGID_FREE;
+  b.mass = 1.0;
+  MpsRigidInit3(&b, 0);
+  b.I3[0] = I1, b.I3[1] = I2, b.I3[2] = I3;
+  for (int d = 0; d < 3; d++) b.L[d] = L[d];
+  return b;
+}
+
+static void WorldL(const MpsRigid *b, PetscReal Lw[3])
+{
+  PetscReal R[9];
+  MpsQuaternionMatrix(b->q, R);
+  for (int i = 0; i < 3; i++) Lw[i] = R[3 * i] * b->L[0] + R[3 * i + 1] * b->L[1] + R[3 * i + 2] * b->L[2];
+}
+
+static PetscReal Energy(const MpsRigid *b)
+{
+  return 0.5 * (b->L[0] * b->L[0] / b->I3[0] + b->L[1] * b->L[1] / b->I3[1] + b->L[2] * b->L[2] / b->I3[2]);
+}
+
+/* Torque-free precession of an asymmetric body (I = 1, 2, 3): the angular
+ * momentum in the world is conserved to rounding, the energy to O(dt^2)
+ * without drift; a symmetric top's body-frame L turns at the analytic rate
+ * (I3 - I1)/(I1 I3) L3, with second-order error. */
+static void test_torque_free(void **state)
+{
+  const PetscReal g[3] = {0, 0, 0}, L0[3] = {1.0, 0.5, 2.0}, dt = 1e-3;
+  PetscReal       Lw0[3], Lw[3], E0, emax1 = 0, emax2 = 0, lerr = 0;
+  MpsRigid        b = Top(1, 2, 3, L0);
+  (void)state;
+  WorldL(&b, Lw0);
+  E0 = Energy(&b);
+  for (PetscInt k = 0; k < 20000; k++) { /* 20 s, many tumbling periods */
+    T(MpsRigidAdvance(PETSC_COMM_WORLD, 1, &b, g, k * dt, dt));
+    const PetscReal e = PetscAbsReal(Energy(&b) / E0 - 1);
+    if (k < 10000) emax1 = PetscMax(emax1, e);
+    else emax2 = PetscMax(emax2, e);
+    WorldL(&b, Lw);
+    for (int d = 0; d < 3; d++) lerr = PetscMax(lerr, PetscAbsReal(Lw[d] - Lw0[d]));
+  }
+  printf("torque-free: |L| error %.2e, energy error %.2e / %.2e (first / second 10 s)\n", (double)lerr, (double)emax1, (double)emax2);
+  assert_true(lerr < 1e-11);
+  assert_true(emax1 < 1e-5 && emax2 < 1e-5);
+  assert_true(emax2 < 2 * emax1); /* bounded: no drift */
+  assert_float_equal(b.q[0] * b.q[0] + b.q[1] * b.q[1] + b.q[2] * b.q[2] + b.q[3] * b.q[3], 1.0, 1e-12);
+
+  /* symmetric top I = (1, 1, 2), L = (1, 0, 1): (L1, L2) turns at 0.5 rad/s */
+  PetscReal err[2];
+  for (int r = 0; r < 2; r++) {
+    const PetscReal h = r ? 5e-3 : 1e-2, Ls[3] = {1, 0, 1};
+    MpsRigid        t = Top(1, 1, 2, Ls);
+    const PetscInt  n = (PetscInt)(10.0 / h + 0.5);
+    for (PetscInt k = 0; k < n; k++) T(MpsRigidAdvance(PETSC_COMM_WORLD, 1, &t, g, k * h, h));
+    err[r] = PetscSqrtReal(PetscSqr(t.L[0] - PetscCosReal(5.0)) + PetscSqr(t.L[1] - PetscSinReal(5.0)));
+  }
+  printf("symmetric top: error %.2e at dt 1e-2, %.2e at 5e-3\n", (double)err[0], (double)err[1]);
+  assert_true(err[0] < 1e-3);
+  assert_float_equal(err[0] / err[1], 4.0, 0.2); /* second order */
+}
+
+/* Roll past 180 degrees stays continuous in 3D too. */
+static void test_roll_continuous_3d(void **state)
+{
+  const PetscReal g[3] = {0, 0, 0}, L[3] = {2 * PETSC_PI, 0, 0}, dt = 1e-3; /* one turn per second about x */
+  MpsRigid        b = Top(1, 1, 1, L);
+  PetscReal       last = 0;
+  (void)state;
+  for (PetscInt k = 0; k < 1500; k++) {
+    T(MpsRigidAdvance(PETSC_COMM_WORLD, 1, &b, g, k * dt, dt));
+    assert_true(PetscAbsReal(b.euler[0] - last) < 0.01);
+    last = b.euler[0];
+  }
+  assert_float_equal(b.euler[0], 1.5 * 2 * PETSC_PI, 1e-6);
+}
+
+static const struct CMUnitTest tests[] = {cmocka_unit_test(test_free_fall), cmocka_unit_test(test_torque_free), cmocka_unit_test(test_roll_continuous_3d), cmocka_unit_test(test_restoring_moment), cmocka_unit_test(test_prescribed), cmocka_unit_test(test_biesel)};
 MPS_TEST_MAIN(tests)
