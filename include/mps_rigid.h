@@ -65,7 +65,9 @@ PetscReal MpsPistonStroke(PetscReal H, PetscReal T, PetscReal h, PetscReal g, Pe
 PetscErrorCode MpsRigidForces(MPI_Comm, PetscInt ngroup, MpsRigid *, const MpsParticles *, PetscInt dim, PetscReal l0, const PetscReal *contact);
 /* Advances every group to time t + dt on rank 0 (free: symplectic Euler
  * under fluid and contact forces and gravity; with an added mass m_a the
- * stabilised form (m + m_a) a = F + m g + m_a a_previous; prescribed:
+ * stabilised form (m + m_a) a = F + m g + m_a a_previous for translation
+ * (a large artificial inertia in roll lags the response and makes it
+ * worse: measured in docs/stress.md); prescribed:
  * analytic) and broadcasts. */
 PetscErrorCode MpsRigidAdvance(MPI_Comm, PetscInt ngroup, MpsRigid *, const PetscReal g[3], PetscReal t, PetscReal dt);
 /* A 3D free group at rest, heeled (rolled about x) by heel. */

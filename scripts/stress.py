@@ -258,13 +258,14 @@ def report(args, cases, cmap, lmap):
     lines = ["# Stress suite and stability map", "",
              "Written by `scripts/stress` from the runs it made; do not edit by hand.",
              f"Machine: {mach['cpu']}, {mach['nproc']} cores; {args.ranks} ranks (fragmentation: 4, oversubscribed);"
-             f" {mach['date']}; solver `{mach['git']}`. " + M.revisions_note([c.s for c in cases]), "",
+             f" {mach['date']}; solver `{mach['git']}`. " + M.revisions_note([c.s for c, _ in cases]), "",
              "Every case also checks: no NaN or Inf in the last snapshot, the global particle count unchanged,"
              " the ids of the last snapshot exactly 0..N-1 (nothing lost or duplicated). Pass criteria are at the"
              " top of each scene file in `input/stress/`.", "",
              M.md_table(["run", "case", "status", "verdict", "measured", "wall s"], [row(c, w) for c, w in cases]), "",
              "## Stability map", "",
-             "Dam break (`courant_dam_break_2d`, dt from the Courant number alone): pass (P) or fail (F, with why)"
+             "Dam break (`courant_dam_break_2d`, dt_max large: dt from the Courant number, u_max dt <= C l0 and"
+             " dt <= C sqrt(l0/g)): pass (P) or fail (F, with why)"
              " by Courant number and resolution.", ""]
     heads = ["l0 [mm]"] + [f"C = {C:g}" for C in args.courants]
     rows = []
@@ -278,7 +279,7 @@ def report(args, cases, cmap, lmap):
               "Light and heavy boxes (`light_body_2d` with bodies_0_density changed; 0.1 x 0.05 m released 2 cm"
               " below the floating position at l0 = 10 mm): plain explicit coupling (added mass 0) against the"
               " stabilised coupling with an artificial added mass of 4 kg/m (about the heave added mass).", ""]
-    heads = ["density [kg/m^3]", "mass / added mass", "plain", "stabilised"]
+    heads = ["density [kg/m^3]", "mass / artificial added mass", "plain", "stabilised"]
     rows = []
     for dens in args.densities:
         r = [f"{dens:g}", f"{dens * 0.005 / 4.0:.2f}"]

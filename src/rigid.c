@@ -262,14 +262,14 @@ PetscErrorCode MpsRigidAdvance(MPI_Comm comm, PetscInt ng, MpsRigid *b, const Pe
       MpsRigid *r = &b[k];
       if (r->type == MPS_RIGID_FREE && r->dim == 3) Advance3(r, g, dt);
       else if (r->type == MPS_RIGID_FREE) {
-        const PetscReal ma = r->added_mass, Ia = r->inertia * ma / r->mass;
+        const PetscReal ma = r->added_mass;
         for (int d = 0; d < 2; d++) {
           const PetscReal a = r->fix[d] ? 0 : (r->F[d] + r->Fc[d] + r->mass * g[d] + ma * r->A[d]) / (r->mass + ma);
           r->A[d] = a;
           r->V[d] += dt * a;
           r->G[d] += dt * r->V[d];
         }
-        r->A[2] = r->fix[2] ? 0 : (r->M + r->Mc + Ia * r->A[2]) / (r->inertia + Ia);
+        r->A[2] = r->fix[2] ? 0 : (r->M + r->Mc) / r->inertia; /* the added mass acts on translation only */
         r->omega += dt * r->A[2];
         r->theta += dt * r->omega;
       } else {

@@ -279,6 +279,10 @@ static PetscErrorCode TimeStep(MpsSim *s, PetscReal t_next, PetscReal *dt, Petsc
   *umax = PetscSqrtReal(u2);
   *dt   = sc->dt_max;
   if (*umax > 0) *dt = PetscMin(*dt, sc->courant * sc->l0 / *umax);
+  { /* from rest the speed bound says nothing: bound what gravity adds in one step */
+    const PetscReal g = PetscSqrtReal(sc->g[0] * sc->g[0] + sc->g[1] * sc->g[1] + sc->g[2] * sc->g[2]);
+    if (g > 0) *dt = PetscMin(*dt, sc->courant * PetscSqrtReal(sc->l0 / g));
+  }
   if (sc->nu > 0) *dt = PetscMin(*dt, 0.2 * sc->l0 * sc->l0 / sc->nu);
   { /* land on output times in equal steps: a sliver of a step would make a
      * pressure spike (the source scales like 1/dt^2) */
