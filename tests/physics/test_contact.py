@@ -4,7 +4,10 @@ stays within the contact range, the box stops (to the pressure noise: about
 0.13 mm of jitter and 4 mm/s RMS measured at l0 = 10 mm). (b) The launching scene's
 hull slides down the dry 1:3 slipway (friction 0.1) with the analytic
 acceleration g (sin a - mu cos a) along it (within 3%), the contact's
-normal force equal to m g cos a (within 3%), at 1 and 2 ranks alike."""
+normal force equal to m g cos a (within 3%), at 1 and 2 ranks alike.
+(c) Body on body: a box dropped onto another resting on the floor comes to
+rest on it, the net contact and fluid force on each balancing its weight
+(the base: the floor's push less the top box's) within 5%."""
 import os, sys
 import numpy as np
 from mpsrun import run, series, check
@@ -27,6 +30,21 @@ ok &= check(s["status"] == "ok" and s["particles_lost"] == 0, "dry drop: run fin
 ok &= check(abs(carried / W - 1) < 0.02, f"dry drop: the weight is carried ({100 * (carried / W - 1):+.2f}%)")
 ok &= check(-0.001 < gap < 0.001, f"dry drop: resting within the contact range ({1e3 * gap:+.3f} mm)")
 ok &= check(jitter < 0.0005 and w < 0.005 and abs(ser["box_roll"][-1]) < 0.5, "dry drop: at rest (jitter below 0.05 l0, RMS speed below 5 mm/s), upright")
+
+# body on body: the top box rests on the base, each contact carries what lies on it
+out = os.path.abspath("phys_contact_stack")
+s = run("tests/data/stack.yaml", out, 2)
+ser = series(out)
+sel = ser["t"] >= 0.6
+Wt, Wb = 500 * 0.1 * 0.05 * 9.81, 500 * 0.2 * 0.05 * 9.81
+top = (ser["top_contact_fz"][sel] + ser["top_fz"][sel]).mean()
+base = (ser["base_contact_fz"][sel] + ser["base_fz"][sel]).mean()
+sep = (ser["top_z"][sel] - ser["base_z"][sel]).mean() - 0.05
+print(f"stack: the top box carried {top:.2f} of {Wt:.2f} N/m; the base, pushed up by the floor and down by the top box, {base:.2f} of {Wb:.2f} N/m;"
+      f" gap between them {1e3 * sep:.3f} mm; top box x {ser['top_x'][-1]:.4f} m, roll {ser['top_roll'][-1]:.3f} deg")
+ok &= check(s["status"] == "ok" and s["particles_lost"] == 0, "stack: run finished")
+ok &= check(abs(top / Wt - 1) < 0.05 and abs(base / Wb - 1) < 0.05, "stack: both at rest, the forces on each balance its weight (5%)")
+ok &= check(-0.001 < sep < 0.002, f"stack: the top box rests on the base ({1e3 * sep:+.3f} mm)")
 
 alpha, mu = np.arctan(1 / 3), 0.1
 a_ref = 9.81 * (np.sin(alpha) - mu * np.cos(alpha))
