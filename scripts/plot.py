@@ -28,7 +28,11 @@ def plot_series(ser, out):
     cols = [c for c in ser.dtype.names if c not in ("t", "dt", "ksp_rnorm", "n_particles")]
     n = len(cols)
     fig, axs = plt.subplots(n, 1, figsize=(8, 1.9 * n), sharex=True, squeeze=False)
-    units = {"_p": "Pa", "_eta": "m", "_x": "m", "_z": "m", "_roll": "deg", "_fx": "N/m", "_fz": "N/m", "_m": "N m/m"}
+    units = {"_p": "Pa", "_eta": "m", "_x": "m", "_y": "m", "_z": "m", "_roll": "deg", "_pitch": "deg", "_yaw": "deg",
+             "_fx": "N/m", "_fy": "N", "_fz": "N/m", "_m": "N m/m", "_mx": "N m", "_my": "N m", "_mz": "N m",
+             "_energy": "J/m", "_kinetic": "J/m"}
+    if any(c.endswith("_pitch") for c in cols):  # 3D: totals, not per metre of span
+        units = {k: v.replace("/m", "") for k, v in units.items()}
     for ax, c in zip(axs[:, 0], cols):
         ax.plot(ser["t"], ser[c], lw=0.8)
         u = next((v for k, v in units.items() if c.endswith(k)), "")
