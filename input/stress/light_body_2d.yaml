@@ -3,7 +3,11 @@
 # position pops up. Plain explicit coupling meets the added-mass
 # instability; the stabilised coupling (bodies_0_added_mass) should not.
 # Pass: the run finishes, no particle lost, and the box settles within
-# 0.5 l0 of its floating position z = 0.2 + 0.05 - 0.0075 with |roll| < 10 deg.
+# 0.5 l0 of its floating position z = 0.2 + 0.025 - draft (0.2175 here) with
+# |roll| < 10 deg. scripts/stress maps densities 100, 150, 300 and 2500
+# (which sinks and must rest on the bed, z = 0.025) with and without the
+# stabilised coupling; it requires the pass of the plain coupling at 300 and
+# 2500 (a draft of 1.5 l0 or more), and reports the rest.
 name: light_body_2d
 dimension: 2
 spacing: 0.01

@@ -1,0 +1,20 @@
+"""Every shipped scene (input/*.yaml, input/stress/*.yaml) loads, generates
+its particles and takes its first steps on 2 ranks with status ok, nothing
+lost: no scene rots unnoticed. (Coarsened by 1.5 where the scene is large.)"""
+import glob, json, os, sys
+from mpsrun import ROOT, run, check
+
+ok = True
+scenes = sorted(glob.glob(os.path.join(ROOT, "input", "*.yaml")) + glob.glob(os.path.join(ROOT, "input", "stress", "*.yaml")))
+for path in scenes:
+    rel = os.path.relpath(path, ROOT)
+    name = rel.replace("/", "_")[:-5]
+    out = os.path.abspath(f"phys_scene_{name}")
+    opts = ["-end_time", 0.003, "-output_interval", 0.003]
+    if "3d" in name:  # the 3D scenes are sized for real runs
+        opts += ["-spacing", 0.04 if "obstacle" in name else 0.03]
+    s = run(rel, out, 2, *opts)
+    print(f"{rel}: {s['particles']} particles, {s['steps']} steps, status {s['status']}")
+    ok &= check(s["status"] == "ok" and s["particles_final"] == s["particles"] and s["steps"] >= 1, f"{rel}: first steps")
+ok &= check(len(scenes) >= 20, f"{len(scenes)} scenes found")
+sys.exit(0 if ok else 1)
