@@ -23,20 +23,19 @@ pkg_check_modules(CMOCKA REQUIRED IMPORTED_TARGET cmocka)
 find_path(METIS_INCLUDE_DIR metis.h REQUIRED)
 find_library(METIS_LIBRARY metis REQUIRED)
 
-# Git revision of the build, recorded in every run's summary for reproducibility.
-execute_process(COMMAND git describe --always --dirty --abbrev=12
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE MPS_GIT_REV
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT MPS_GIT_REV)
-  set(MPS_GIT_REV "unknown")
-endif()
+# Git revision of the build, recorded in every run's summary: regenerated at
+# every build (cmake/git_rev.cmake), so it never goes stale.
+add_custom_target(mps_git_rev
+  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_BINARY_DIR}/generated/mps_git_rev.h -P ${CMAKE_SOURCE_DIR}/cmake/git_rev.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/mps_git_rev.h)
 
 add_library(mpscore STATIC
   src/log.c src/scene.c src/geometry.c src/particles.c src/grid.c
   src/decomp.c src/halo.c src/operators.c src/boundary.c src/ppe.c
   src/probes.c src/h5io.c src/output.c src/checkpoint.c src/rigid.c src/contact.c src/sim.c)
 target_include_directories(mpscore PUBLIC include ${METIS_INCLUDE_DIR})
-target_compile_definitions(mpscore PRIVATE MPS_GIT_REV="${MPS_GIT_REV}")
+target_include_directories(mpscore PRIVATE ${CMAKE_BINARY_DIR}/generated)
+add_dependencies(mpscore mps_git_rev)
 target_link_libraries(mpscore PUBLIC PkgConfig::PETSC PkgConfig::HDF5 PkgConfig::YAML
   ${METIS_LIBRARY} MPI::MPI_C m)
 

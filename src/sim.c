@@ -11,9 +11,7 @@
 #include "mps_contact.h"
 #include <signal.h>
 
-#ifndef MPS_GIT_REV
-  #define MPS_GIT_REV "unknown"
-#endif
+#include "mps_git_rev.h" /* generated at every build */
 
 static volatile sig_atomic_t mps_signal = 0;
 
