@@ -13,6 +13,7 @@ typedef struct {
   PetscReal *snap_time;
   PetscInt  *snap_count;
   PetscInt  snap_cap;
+  double    snap_bytes, snap_seconds; /* snapshot data written and the time it took (this run) */
 } MpsOutput;
 
 /* Checks that DIR can be written and holds no earlier run (unless

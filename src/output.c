@@ -194,6 +194,7 @@ PetscErrorCode MpsOutputSnapshot(MpsOutput *o, const MpsScene *sc, const MpsPart
   PetscCall(MPIU_Allreduce(&nloc, &nglob, 1, MPIU_INT64, MPI_SUM, o->comm));
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/snap_%05d.h5", o->dir, (int)o->nsnap));
   PetscCall(PetscSNPrintf(tmp, sizeof(tmp), "%s.tmp", path));
+  const double t0 = MPI_Wtime();
   PetscCall(MpsH5Create(o->comm, tmp, &file));
   PetscCall(PetscMalloc1(nloc + 1, &rk));
   for (PetscInt64 i = 0; i < nloc; i++) rk[i] = rank;
@@ -211,6 +212,8 @@ PetscErrorCode MpsOutputSnapshot(MpsOutput *o, const MpsScene *sc, const MpsPart
   }
   MpsH5Call(H5Fclose(file));
   PetscCallMPI(MPI_Barrier(o->comm));
+  o->snap_seconds += MPI_Wtime() - t0;
+  o->snap_bytes += (double)nglob * (8 * 8 + 2 * 4 + 8); /* 8 doubles, 2 ints, an int64 per particle */
   if (o->nsnap == o->snap_cap) {
     o->snap_cap = 2 * o->snap_cap + 16;
     PetscCall(PetscRealloc(sizeof(PetscReal) * o->snap_cap, &o->snap_time));

@@ -323,6 +323,7 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   fprintf(fp, "  \"phases_detail_s\": {");
   for (int p = 0; p < MPS_PH_COUNT; p++) fprintf(fp, "%s\"%s\": %.6g", p ? ", " : "", MpsPhaseName((MpsPhase)p), ph[p]);
   fprintf(fp, "},\n  \"modules\": {\"viscosity\": %s, \"collision\": %s, \"source\": \"%s\", \"gradient\": \"%s\", \"laplacian\": \"%s\", \"shifting\": %g, \"bodies\": %d, \"moving_walls\": %d, \"damping_zones\": %d, \"probes\": %d},\n", s->scene.nu > 0 ? "true" : "false", s->scene.collision_distance > 0 ? "true" : "false", MpsSourceName(s->scene.source), s->scene.symmetric_gradient ? "symmetric" : "standard", s->scene.hl ? "hl" : "standard", (double)s->scene.shifting, (int)s->scene.nbody, (int)(s->ngroup - s->scene.nbody), (int)s->scene.ndamping, (int)s->scene.nprobe);
+  fprintf(fp, "  \"snapshot_bytes\": %.0f,\n  \"snapshot_write_s\": %.6g,\n  \"snapshot_MB_per_s\": %.6g,\n", s->out.snap_bytes, s->out.snap_seconds, s->out.snap_seconds > 0 ? 1e-6 * s->out.snap_bytes / s->out.snap_seconds : 0.0);
   fprintf(fp, "  \"snapshots\": %d,\n  \"git_revision\": \"%s\",\n  \"petsc_version\": \"%s\",\n  \"mpi_version\": \"%s\"\n}\n", (int)s->out.nsnap, MPS_GIT_REV, petscver, mpiver);
   fclose(fp);
   PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename '%s'", tmp);

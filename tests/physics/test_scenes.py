@@ -1,6 +1,7 @@
 """Every shipped scene (input/*.yaml, input/stress/*.yaml) loads, generates
 its particles and takes its first steps on 2 ranks with status ok, nothing
-lost: no scene rots unnoticed. (Coarsened by 1.5 where the scene is large.)"""
+lost: no scene rots unnoticed (the 3D ones coarsened), and summary.json
+records the snapshot bytes written and the time the writes took."""
 import glob, json, os, sys
 from mpsrun import ROOT, run, check
 
@@ -16,5 +17,7 @@ for path in scenes:
     s = run(rel, out, 2, *opts)
     print(f"{rel}: {s['particles']} particles, {s['steps']} steps, status {s['status']}")
     ok &= check(s["status"] == "ok" and s["particles_final"] == s["particles"] and s["steps"] >= 1, f"{rel}: first steps")
+    # two snapshots (t = 0 and the end) of 80 bytes per particle, with their write time
+    ok &= check(s["snapshot_bytes"] == 2 * 80 * s["particles"] and s["snapshot_write_s"] > 0, f"{rel}: snapshot bytes and time recorded")
 ok &= check(len(scenes) >= 20, f"{len(scenes)} scenes found")
 sys.exit(0 if ok else 1)
