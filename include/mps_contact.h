@@ -18,6 +18,5 @@
 
 /* Adds the contact forces on every free body from its owned surface
  * particles to loc (6 per rigid group: force, then moment about G; in 2D
- * x, vertical and the out-of-plane moment); ncontact: owned particles in
- * contact. 2D bodies only in this version. */
-PetscErrorCode MpsContactForces(const MpsScene *, const MpsNeighbours *, const MpsParticles *, const MpsRigid *, PetscReal *loc, PetscInt *ncontact);
+ * x, vertical and the out-of-plane moment). 2D bodies only in this version. */
+PetscErrorCode MpsContactForces(const MpsScene *, const MpsNeighbours *, const MpsParticles *, const MpsRigid *, PetscReal *loc);

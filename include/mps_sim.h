@@ -21,7 +21,6 @@ typedef struct {
   MpsPPE               ppe;
   MpsOutput            out;
   PetscInt             ngroup; /* rigid groups: bodies, then moving walls */
-  PetscInt             ncontact; /* owned body particles in contact at the last step */
   MpsRigid            *rigid;
   PetscInt            *count;   /* neighbour counts of owned particles */
   PetscReal           *scratch; /* 3 per owned particle */

@@ -61,16 +61,6 @@ def hydro(args, variant, spacing):
             "ke": float(ser["fluid_kinetic"][m].mean()), "t": t, "pb": ser["bottom_p"] / pH, "summary": s}
 
 
-def smooth(t, y, width):
-    """Moving average of y over a window of `width` seconds (uneven steps)."""
-    c = np.concatenate([[0], np.cumsum(y[1:] * np.diff(t))])
-    lo = np.interp(t - width / 2, t, c)
-    hi = np.interp(t + width / 2, t, c)
-    tl = np.clip(t - width / 2, t[0], t[-1])
-    th = np.clip(t + width / 2, t[0], t[-1])
-    return (hi - lo) / np.maximum(th - tl, 1e-12)
-
-
 def dam(args, variant, spacing):
     out, s = run(args, DAM_SCENE, f"dam_{spacing:g}", variant,
                  {"spacing": spacing, "end_time": args.dam_end, "output_interval": 0.05})
@@ -84,7 +74,7 @@ def dam(args, variant, spacing):
     _, ref = M.read_reference(V.REF_MM)
     fe = V.front_errors(T, Z, ref["T"], ref["Z"], T_cut)
     p = ser["wall_p"] / (1000 * g * H)
-    ps = smooth(t, ser["wall_p"], 0.005) / (1000 * g * H)
+    ps = M.moving_average(t, ser["wall_p"], 0.005) / (1000 * g * H)
     k = int(np.argmax(ps))
     w = (t > 0.3) & (t < min(0.6, t[-1]))
     noise = float(np.std((p - ps)[w])) if w.any() else np.nan
@@ -217,14 +207,13 @@ def main():
             dm[(n, sp)] = dam(args, n, sp)
         dm[n] = dm[(n, args.dam_spacing[-1])]
         box[n] = held_box(args, n, args.box_spacing)
-    dm = {k: v for k, v in dm.items()}
     args.conclusion = []
     concl = os.path.join(args.docs, "improved_mps_conclusion.md")
     if os.path.exists(concl):  # the reading of the numbers, kept by hand beside the generated table
         with open(concl) as f:
             args.conclusion = f.read().splitlines()
     os.makedirs(os.path.join(args.docs, "img"), exist_ok=True)
-    report(args, hyd, {k: v for k, v in dm.items()}, box, names)
+    report(args, hyd, dm, box, names)
 
 
 if __name__ == "__main__":

@@ -257,6 +257,15 @@ def machine():
     }
 
 
+def moving_average(t, y, width):
+    """Moving average of y over a window of `width` seconds (uneven steps; the
+    window is cut at the ends of the series)."""
+    c = np.concatenate([[0], np.cumsum(y[1:] * np.diff(t))])
+    lo = np.interp(t - width / 2, t, c)
+    hi = np.interp(t + width / 2, t, c)
+    return (hi - lo) / np.maximum(np.clip(t + width / 2, t[0], t[-1]) - np.clip(t - width / 2, t[0], t[-1]), 1e-12)
+
+
 def md_table(headers, rows):
     out = ["| " + " | ".join(headers) + " |", "|" + "|".join("---" for _ in headers) + "|"]
     for r in rows:

@@ -54,13 +54,11 @@ def energy_rise(out, ser):
     opts = M.read_options(out)
     lo, hi = M.option_vec(opts, "walls_0_min"), M.option_vec(opts, "walls_0_max")
     l0 = float(opts["spacing"])
-    s = M.read_summary(out)
     d = M.read_snapshot(M.snapshots(out)[0], ("kind",))
     area = float(np.sum(d["kind"] == 0)) * l0 * l0
     e_rest = RHO * G * area * area / (hi[0] - lo[0]) / 2
     E = ser["fluid_energy"]
     avail = E[0] - e_rest
-    del s
     return float(np.max(E - E[0]) / avail), float((E[0] - E[-1]) / avail)
 
 
@@ -130,8 +128,7 @@ def case_impact(args):
     c.energy()
     t = c.ser["t"]
     p = c.ser["wall_p"] / (RHO * G * 0.584)
-    c2 = np.concatenate([[0], np.cumsum(p[1:] * np.diff(t))])  # 2 ms moving average
-    ps = (np.interp(t + 0.001, t, c2) - np.interp(t - 0.001, t, c2)) / (np.clip(t + 0.001, t[0], t[-1]) - np.clip(t - 0.001, t[0], t[-1]))
+    ps = M.moving_average(t, p, 0.002)
     k = int(np.argmax(ps))
     c.notes.append(f"peak wall pressure (2 ms average) {ps[k]:.2f} rho g H at t = {t[k]:.3f} s; raw peak {p.max():.2f}")
     if not 0.5 <= ps[k] <= 20:

@@ -13,14 +13,17 @@ PetscErrorCode MpsFreeSurface(const MpsOperatorConstants *k, MpsParticles *P, co
 
 PetscErrorCode MpsWallLeaks(const MpsScene *sc, const MpsRigid *rigid, const MpsParticles *P, PetscInt *nleak, PetscInt64 *id, PetscInt *wall)
 {
+  PetscInt wgroup[64];
+
   PetscFunctionBegin;
+  for (PetscInt w = 0; w < sc->nsolid; w++) wgroup[w] = MpsWallGroup(sc, w);
   *nleak = 0;
   *id    = -1;
   *wall  = -1;
   for (PetscInt i = 0; i < P->nown; i++) {
     if (P->kind[i] != MPS_FLUID) continue;
     for (PetscInt w = 0; w < sc->nsolid; w++) {
-      const PetscInt g = MpsWallGroup(sc, w);
+      const PetscInt g = wgroup[w];
       PetscReal      xl[3];
       if (g >= 0) MpsRigidToInitialFrame(&rigid[g], &P->x[3 * i], xl);
       else PetscCall(PetscArraycpy(xl, &P->x[3 * i], 3));

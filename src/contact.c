@@ -24,14 +24,15 @@ static void ContactForce(const Law *law, PetscReal delta, const PetscReal n[3], 
   for (int d = 0; d < 3; d++) f[d] = fn * n[d] - ft * ut[d];
 }
 
-PetscErrorCode MpsContactForces(const MpsScene *sc, const MpsNeighbours *nb, const MpsParticles *P, const MpsRigid *b, PetscReal *loc, PetscInt *ncontact)
+PetscErrorCode MpsContactForces(const MpsScene *sc, const MpsNeighbours *nb, const MpsParticles *P, const MpsRigid *b, PetscReal *loc)
 {
   const PetscInt  dim = sc->dim;
   const PetscReal l0 = sc->l0, reach = (0.5 + sc->contact_gap) * l0, h = 1e-4 * l0, wc = 0.5 / sc->dt_max, dpair = (1 + sc->contact_gap) * l0;
+  PetscInt        wgroup[64];
 
   PetscFunctionBegin;
-  *ncontact = 0;
   if (!sc->nbody || !sc->contact || dim != 2) PetscFunctionReturn(PETSC_SUCCESS); /* 2D bodies only in this version */
+  for (PetscInt w = 0; w < sc->nsolid; w++) wgroup[w] = MpsWallGroup(sc, w);
   for (PetscInt i = 0; i < P->nown; i++) {
     const PetscInt g = P->group[i];
     if (g < 0 || g >= sc->nbody || P->kind[i] != MPS_WALL) continue;
@@ -43,8 +44,7 @@ PetscErrorCode MpsContactForces(const MpsScene *sc, const MpsNeighbours *nb, con
     PetscBool        touch = PETSC_FALSE;
     for (PetscInt w = 0; w < sc->nsolid; w++) {
       const MpsSolid *ws = &sc->solid[w];
-      const PetscInt  gw = MpsWallGroup(sc, w);
-      const MpsRigid *rw = gw >= 0 ? &b[gw] : NULL;
+      const MpsRigid *rw = wgroup[w] >= 0 ? &b[wgroup[w]] : NULL;
       PetscReal       xl[3], n[3], nl[3], u[3], fw[3];
       if (rw) MpsRigidToInitialFrame(rw, xi, xl);
       else PetscCall(PetscArraycpy(xl, xi, 3));
@@ -74,7 +74,6 @@ PetscErrorCode MpsContactForces(const MpsScene *sc, const MpsNeighbours *nb, con
       touch = PETSC_TRUE;
     }
     if (!touch) continue;
-    (*ncontact)++;
     loc[6 * g] += f[0];
     loc[6 * g + 1] += f[1];
     loc[6 * g + 5] += (xi[0] - r->G[0]) * f[1] - (xi[1] - r->G[1]) * f[0];

@@ -179,16 +179,23 @@ void MpsRigidInit3(MpsRigid *r, PetscReal heel)
   r->euler[1] = r->euler[2] = 0;
 }
 
-static void Advance3(MpsRigid *r, const PetscReal g[3], PetscReal dt)
+/* Symplectic Euler of the first n coordinates of the centre of gravity under
+ * fluid and contact force and gravity, with the artificial added mass. */
+static void Translate(MpsRigid *r, int n, const PetscReal g[3], PetscReal dt)
 {
-  PetscReal R[9], Mb[3];
   const PetscReal ma = r->added_mass;
-  for (int d = 0; d < 3; d++) {
+  for (int d = 0; d < n; d++) {
     const PetscReal a = r->fix[d] ? 0 : (r->F[d] + r->Fc[d] + r->mass * g[d] + ma * r->A[d]) / (r->mass + ma);
     r->A[d] = a;
     r->V[d] += dt * a;
     r->G[d] += dt * r->V[d];
   }
+}
+
+static void Advance3(MpsRigid *r, const PetscReal g[3], PetscReal dt)
+{
+  PetscReal R[9], Mb[3];
+  Translate(r, 3, g, dt);
   if (r->fix_rotation) return;
   const PetscReal M[3] = {r->Mv[0] + r->Mcv[0], r->Mv[1] + r->Mcv[1], r->Mv[2] + r->Mcv[2]};
   MpsQuaternionMatrix(r->q, R);
@@ -262,13 +269,7 @@ PetscErrorCode MpsRigidAdvance(MPI_Comm comm, PetscInt ng, MpsRigid *b, const Pe
       MpsRigid *r = &b[k];
       if (r->type == MPS_RIGID_FREE && r->dim == 3) Advance3(r, g, dt);
       else if (r->type == MPS_RIGID_FREE) {
-        const PetscReal ma = r->added_mass;
-        for (int d = 0; d < 2; d++) {
-          const PetscReal a = r->fix[d] ? 0 : (r->F[d] + r->Fc[d] + r->mass * g[d] + ma * r->A[d]) / (r->mass + ma);
-          r->A[d] = a;
-          r->V[d] += dt * a;
-          r->G[d] += dt * r->V[d];
-        }
+        Translate(r, 2, g, dt);
         r->A[2] = r->fix[2] ? 0 : (r->M + r->Mc) / r->inertia; /* the added mass acts on translation only */
         r->omega += dt * r->A[2];
         r->theta += dt * r->omega;

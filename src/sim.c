@@ -492,7 +492,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
       PetscReal *contact = NULL;
       if (sc->contact && sc->nbody && sc->dim == 2) {
         PetscCall(PetscCalloc1(6 * s->ngroup, &contact));
-        PetscCall(MpsContactForces(sc, &s->nb, &s->P, s->rigid, contact, &s->ncontact));
+        PetscCall(MpsContactForces(sc, &s->nb, &s->P, s->rigid, contact));
       }
       PetscCall(MpsRigidForces(s->comm, s->ngroup, s->rigid, &s->P, sc->dim, sc->l0, contact));
       PetscCall(PetscFree(contact));
