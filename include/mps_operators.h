@@ -57,6 +57,15 @@ PetscErrorCode MpsCollision(const MpsOperatorConstants *, const MpsNeighbours *,
  * (P_i + P_j) - (phat_i + phat_j), cancels for a linear P: the minima
  * follow the field.) */
 PetscErrorCode MpsPressureCorrection(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, PetscBool symmetric, PetscReal rho, PetscReal dt, PetscReal *scratch);
+/* Pressure at the face point xs of owned wall particle i (the solid's
+ * surface, l0/2 out of the particle along -n, n the world normal into the
+ * solid), taken from i's fluid neighbours inside re_n on the wet side, each
+ * moved hydrostatically: sum_f w (P_f - rho g.(x_f - xs)) / sum_f w, at
+ * least 0 (as Adami et al. 2012 give SPH walls their pressure); 0 without
+ * wet neighbours. The wall particle's own PPE pressure is lower than the
+ * fluid's: it lies l0/2 inside the solid, and its number density is below
+ * n0 where the fluid stands off (docs/bodies.md). */
+PetscReal MpsWallPressureFromFluid(const MpsOperatorConstants *, const MpsNeighbours *, const MpsParticles *, PetscReal rho, const PetscReal g[3], const PetscReal n[3], const PetscReal xs[3], PetscInt i);
 /* Particle shifting of owned inner fluid with no surface neighbour (Xu et
  * al. 2009): dr_i = C alpha sum_j (rbar_i / r_ij)^2 (x_i - x_j) / r_ij,
  * alpha = umax dt, rbar_i the mean neighbour distance; a shift is capped at

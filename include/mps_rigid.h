@@ -59,10 +59,10 @@ void MpsRigidPrescribed(const MpsRigid *, PetscReal t, PetscReal *q, PetscReal *
  * H/S = 2 (cosh 2kh - 1)/(sinh 2kh + 2kh), omega^2 = g k tanh kh. */
 PetscReal MpsPistonStroke(PetscReal H, PetscReal T, PetscReal h, PetscReal g, PetscReal *kh);
 
-/* Fluid force and moment on every group from its owned surface particles,
- * dS = l0^(d-1), and the contact forces of this rank (contact: 6 per group,
+/* Fluid force and moment on every group from its owned surface particles
+ * at pressure p (one per owned particle), dS = l0^(d-1), and the contact forces of this rank (contact: 6 per group,
  * force then moment about G, or NULL), summed to rank 0. */
-PetscErrorCode MpsRigidForces(MPI_Comm, PetscInt ngroup, MpsRigid *, const MpsParticles *, PetscInt dim, PetscReal l0, const PetscReal *contact);
+PetscErrorCode MpsRigidForces(MPI_Comm, PetscInt ngroup, MpsRigid *, const MpsParticles *, const PetscReal p[], PetscInt dim, PetscReal l0, const PetscReal *contact);
 /* Advances every group to time t + dt on rank 0 (free: symplectic Euler
  * under fluid and contact forces and gravity; with an added mass m_a the
  * stabilised form (m + m_a) a = F + m g + m_a a_previous for translation

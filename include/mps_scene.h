@@ -74,6 +74,7 @@ typedef struct {
   MpsSourceType source;
   PetscReal     relaxation, mixed_gamma;
   PetscBool     symmetric_gradient, hl; /* momentum-conserving gradient, higher-order Laplacian */
+  PetscBool     body_pressure_fluid;    /* rigid surfaces take their pressure from the fluid next to them */
   PetscReal     shifting;  /* particle shifting coefficient, 0 = off */
   PetscReal     rebalance_threshold;
   PetscInt      rebalance_every;

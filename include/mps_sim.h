@@ -24,6 +24,7 @@ typedef struct {
   MpsRigid            *rigid;
   PetscInt            *count;   /* neighbour counts of owned particles */
   PetscReal           *scratch; /* 3 per owned particle */
+  PetscReal           *pbody;   /* pressure of owned particles on the bodies (body_pressure: fluid) */
   PetscInt             scratch_cap;
   PetscReal            t, dt, t_out, t_ckpt; /* next output and checkpoint times */
   PetscReal            ckpt_every;

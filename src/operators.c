@@ -239,6 +239,21 @@ PetscErrorCode MpsPressureCorrection(const MpsOperatorConstants *k, const MpsNei
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+PetscReal MpsWallPressureFromFluid(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, PetscReal rho, const PetscReal g[3], const PetscReal n[3], const PetscReal xs[3], PetscInt i)
+{
+  PetscReal sw = 0, sp = 0;
+  for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
+    const PetscInt j = nb->idx[q];
+    if (P->kind[j] != MPS_FLUID) continue;
+    const PetscReal d[3] = {P->x[3 * j] - P->x[3 * i], P->x[3 * j + 1] - P->x[3 * i + 1], P->x[3 * j + 2] - P->x[3 * i + 2]};
+    if (d[0] * n[0] + d[1] * n[1] + d[2] * n[2] >= 0) continue; /* across the solid: another face's water */
+    const PetscReal w = MpsKernelW(PetscSqrtReal(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]), k->re_n);
+    sw += w;
+    sp += w * (P->p[j] - rho * (g[0] * (P->x[3 * j] - xs[0]) + g[1] * (P->x[3 * j + 1] - xs[1]) + g[2] * (P->x[3 * j + 2] - xs[2])));
+  }
+  return sw > 0 ? PetscMax(sp / sw, 0) : 0;
+}
+
 PetscErrorCode MpsShift(const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, PetscReal C, PetscReal alpha, PetscReal *dr)
 {
   const PetscReal re2 = k->re_n * k->re_n, cap = 0.2 * k->l0;

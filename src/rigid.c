@@ -211,7 +211,7 @@ static void Advance3(MpsRigid *r, const PetscReal g[3], PetscReal dt)
   EulerContinuous(r);
 }
 
-PetscErrorCode MpsRigidForces(MPI_Comm comm, PetscInt ng, MpsRigid *b, const MpsParticles *P, PetscInt dim, PetscReal l0, const PetscReal *contact)
+PetscErrorCode MpsRigidForces(MPI_Comm comm, PetscInt ng, MpsRigid *b, const MpsParticles *P, const PetscReal *p, PetscInt dim, PetscReal l0, const PetscReal *contact)
 {
   const PetscReal dS = dim == 2 ? l0 : l0 * l0;
   PetscReal      *loc, *sum, *R;
@@ -229,11 +229,11 @@ PetscErrorCode MpsRigidForces(MPI_Comm comm, PetscInt ng, MpsRigid *b, const Mps
   }
   for (PetscInt i = 0; i < P->nown; i++) {
     const PetscInt g = P->group[i];
-    if (g < 0 || P->kind[i] != MPS_WALL || P->p[i] == 0) continue;
+    if (g < 0 || P->kind[i] != MPS_WALL || p[i] == 0) continue;
     PetscReal       n[3], f[3], *l = &loc[6 * g];
     const PetscReal r[3] = {P->x[3 * i] - b[g].G[0], P->x[3 * i + 1] - b[g].G[1], P->x[3 * i + 2] - b[g].G[2]};
     MatVec(&R[9 * g], &P->nrm[3 * i], n);
-    for (int d = 0; d < 3; d++) f[d] = P->p[i] * dS * n[d];
+    for (int d = 0; d < 3; d++) f[d] = p[i] * dS * n[d];
     for (int d = 0; d < 3; d++) l[d] += f[d];
     l[3] += r[1] * f[2] - r[2] * f[1];
     l[4] += r[2] * f[0] - r[0] * f[2];

@@ -41,6 +41,7 @@ static const KeySpec schema[] = {
   {"mixed_gamma", T_REAL, "0.01", NULL, "weight of the number-density term in the mixed source"},
   {"gradient", T_CHOICE, "standard", "standard|symmetric", "pressure gradient: standard (K&O 1996, P_j - min P) or symmetric (P_i + P_j: momentum-conserving, in the spirit of Khayyer & Gotoh's CMPS 2008)"},
   {"laplacian", T_CHOICE, "standard", "standard|hl", "PPE Laplacian: standard (K&O 1996) or higher-order (hl, Khayyer & Gotoh 2010)"},
+  {"body_pressure", T_CHOICE, "fluid", "fluid|wall", "pressure on rigid surfaces for their force: taken from the fluid next to them and moved hydrostatically to the surface (fluid; docs/bodies.md), or the wall particles' own PPE pressure (wall, the paper's eq. 10 as printed)"},
   {"shifting", T_REAL, "0", NULL, "particle shifting coefficient C of inner fluid (Xu et al. 2009; 0 = off)"},
   {"rebalance_threshold", T_REAL, "1.2", NULL, "repartition with METIS when max/mean load exceeds this"},
   {"rebalance_every", T_INT, "20", NULL, "steps between load-imbalance checks"},
@@ -599,6 +600,9 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
   PetscCall(GetString(file, "laplacian", buf, sizeof(buf)));
   s->hl = (PetscBool)!strcmp(buf, "hl");
   PetscCheck(s->hl || !strcmp(buf, "standard"), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'laplacian' must be standard or hl, got '%s'", file, buf);
+  PetscCall(GetString(file, "body_pressure", buf, sizeof(buf)));
+  s->body_pressure_fluid = (PetscBool)!strcmp(buf, "fluid");
+  PetscCheck(s->body_pressure_fluid || !strcmp(buf, "wall"), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'body_pressure' must be wall or fluid, got '%s'", file, buf);
   PetscCall(GetReal(file, "shifting", &s->shifting));
   PetscCheck(s->shifting >= 0 && s->shifting <= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'shifting' must lie in [0, 1], got %g", file, (double)s->shifting);
   PetscCall(GetReal(file, "rebalance_threshold", &s->rebalance_threshold));

@@ -74,6 +74,10 @@ static PetscErrorCode EnsureScratch(MpsSim *s)
     PetscCall(PetscFree(s->count));
     PetscCall(PetscMalloc1(3 * s->scratch_cap, &s->scratch));
     PetscCall(PetscMalloc1(s->scratch_cap, &s->count));
+    if (s->scene.body_pressure_fluid && s->ngroup) {
+      PetscCall(PetscFree(s->pbody));
+      PetscCall(PetscMalloc1(s->scratch_cap, &s->pbody));
+    }
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -90,6 +94,26 @@ static PetscErrorCode Rebuild(MpsSim *s)
   PetscCall(MpsNeighboursBuild(&s->nb, s->scene.dim, &s->P, PetscMax(s->k.re_n, s->k.re_lap)));
   PetscCall(MpsPhaseEnd(MPS_PH_NEIGHBOUR));
   PetscCall(EnsureScratch(s));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* body_pressure: fluid -- the surface particles of rigid groups take their
+ * pressure from the wet fluid next to them; the others keep the PPE's. */
+static PetscErrorCode BodyPressureFromFluid(MpsSim *s)
+{
+  const MpsParticles *P = &s->P;
+
+  PetscFunctionBegin;
+  for (PetscInt i = 0; i < P->nown; i++) {
+    const PetscReal *nl = &P->nrm[3 * i];
+    const PetscInt   g  = P->group[i];
+    PetscReal        n[3], xs[3];
+    s->pbody[i] = P->p[i];
+    if (g < 0 || P->kind[i] != MPS_WALL || (nl[0] == 0 && nl[1] == 0 && nl[2] == 0)) continue;
+    MpsRigidDirectionToWorld(&s->rigid[g], nl, n);
+    for (int d = 0; d < 3; d++) xs[d] = P->x[3 * i + d] - 0.5 * s->scene.l0 * n[d];
+    s->pbody[i] = MpsWallPressureFromFluid(&s->k, &s->nb, P, s->scene.rho, s->scene.g, n, xs, i);
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -322,7 +346,7 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   fprintf(fp, "  \"phases_s\": {\"neighbour_search\": %.6g, \"halo_migration\": %.6g, \"ppe_assembly\": %.6g, \"ppe_solve\": %.6g, \"output\": %.6g, \"other\": %.6g},\n", ph[MPS_PH_NEIGHBOUR], ph[MPS_PH_HALO], ph[MPS_PH_ASSEMBLY], ph[MPS_PH_SOLVE], ph[MPS_PH_OUTPUT], PetscMax(0.0, wall - named));
   fprintf(fp, "  \"phases_detail_s\": {");
   for (int p = 0; p < MPS_PH_COUNT; p++) fprintf(fp, "%s\"%s\": %.6g", p ? ", " : "", MpsPhaseName((MpsPhase)p), ph[p]);
-  fprintf(fp, "},\n  \"modules\": {\"viscosity\": %s, \"collision\": %s, \"source\": \"%s\", \"gradient\": \"%s\", \"laplacian\": \"%s\", \"shifting\": %g, \"bodies\": %d, \"moving_walls\": %d, \"damping_zones\": %d, \"probes\": %d},\n", s->scene.nu > 0 ? "true" : "false", s->scene.collision_distance > 0 ? "true" : "false", MpsSourceName(s->scene.source), s->scene.symmetric_gradient ? "symmetric" : "standard", s->scene.hl ? "hl" : "standard", (double)s->scene.shifting, (int)s->scene.nbody, (int)(s->ngroup - s->scene.nbody), (int)s->scene.ndamping, (int)s->scene.nprobe);
+  fprintf(fp, "},\n  \"modules\": {\"viscosity\": %s, \"collision\": %s, \"source\": \"%s\", \"gradient\": \"%s\", \"laplacian\": \"%s\", \"shifting\": %g, \"body_pressure\": \"%s\", \"bodies\": %d, \"moving_walls\": %d, \"damping_zones\": %d, \"probes\": %d},\n", s->scene.nu > 0 ? "true" : "false", s->scene.collision_distance > 0 ? "true" : "false", MpsSourceName(s->scene.source), s->scene.symmetric_gradient ? "symmetric" : "standard", s->scene.hl ? "hl" : "standard", (double)s->scene.shifting, s->scene.body_pressure_fluid ? "fluid" : "wall", (int)s->scene.nbody, (int)(s->ngroup - s->scene.nbody), (int)s->scene.ndamping, (int)s->scene.nprobe);
   fprintf(fp, "  \"snapshot_bytes\": %.0f,\n  \"snapshot_write_s\": %.6g,\n  \"snapshot_MB_per_s\": %.6g,\n", s->out.snap_bytes, s->out.snap_seconds, s->out.snap_seconds > 0 ? 1e-6 * s->out.snap_bytes / s->out.snap_seconds : 0.0);
   fprintf(fp, "  \"snapshots\": %d,\n  \"git_revision\": \"%s\",\n  \"petsc_version\": \"%s\",\n  \"mpi_version\": \"%s\"\n}\n", (int)s->out.nsnap, MPS_GIT_REV, petscver, mpiver);
   fclose(fp);
@@ -471,6 +495,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     PetscCall(MpsPPESolve(&s->ppe, sc, &s->P, &s->halo));
     PetscCall(MpsPhaseEnd(MPS_PH_SOLVE));
     s->total_its += s->ppe.its;
+    if (s->pbody) PetscCall(BodyPressureFromFluid(s)); /* at the positions the pressure was solved at */
     if (s->ppe.reason < 0) {
       PetscCall(PetscSNPrintf(msg, sizeof(msg), "step %" PetscInt_FMT ", t = %.6g s: pressure solve did not converge (%s) after %" PetscInt_FMT " iterations, residual %g", s->step, (double)s->t, KSPConvergedReasons[s->ppe.reason], s->ppe.its, (double)s->ppe.rnorm));
       PetscCall(Stop(s, "ksp_diverged", msg));
@@ -494,7 +519,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
         PetscCall(PetscCalloc1(6 * s->ngroup, &contact));
         PetscCall(MpsContactForces(sc, &s->nb, &s->P, s->rigid, contact));
       }
-      PetscCall(MpsRigidForces(s->comm, s->ngroup, s->rigid, &s->P, sc->dim, sc->l0, contact));
+      PetscCall(MpsRigidForces(s->comm, s->ngroup, s->rigid, &s->P, s->pbody ? s->pbody : s->P.p, sc->dim, sc->l0, contact));
       PetscCall(PetscFree(contact));
       PetscCall(MpsRigidAdvance(s->comm, s->ngroup, s->rigid, sc->g, s->t, dt));
       PetscCall(MpsRigidPlace(s->ngroup, s->rigid, &s->P));
@@ -571,6 +596,7 @@ PetscErrorCode MpsSimDestroy(MpsSim *s)
   PetscCall(MpsParticlesDestroy(&s->P));
   PetscCall(PetscFree2(s->owner, s->cellw));
   PetscCall(PetscFree(s->scratch));
+  PetscCall(PetscFree(s->pbody));
   PetscCall(PetscFree(s->count));
   PetscCall(PetscFree(s->rigid));
   PetscCall(MpsSceneDestroy(&s->scene));

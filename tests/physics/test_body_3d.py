@@ -2,10 +2,10 @@
 coarse tank (l0 = 20 mm; the draft is 2 spacings):
 (a) held at its analytic draft, the box feels an upward fluid force and no
     net sideways force or moment (symmetry); the force is reported against
-    the weight (measured 0.72 W with a 0.3 W step-to-step noise at this
-    resolution: the draft is 2 l0 and
-    the surface particles sit l0/2 inside the box; the 2 % target needs a
-    finer 3D run than a test can afford, see docs/bodies.md);
+    the weight (measured 0.80 W with a 0.35 W step-to-step noise at this
+    resolution, where the draft is 2 l0; 0.92 W at l0 = 10 mm, within 1.5 %
+    of the hydrostatic force of the level the water stands at, a run longer
+    than a test can afford: docs/contact_and_3d.md);
 (b) released with 10 deg of heel it rolls back towards upright, and the
     roll, pitch, yaw, x, y, z columns agree at 1 and 2 ranks (within 1 % of
     the heel and of a spacing)."""
