@@ -32,6 +32,11 @@ typedef struct {
   char                 ckpt_path[8][PETSC_MAX_PATH_LEN + 64];
   PetscBool            restarted, same_partition;
   PetscInt             step, nrebalance;
+  /* parallel statistics for summary.json: this rank's ghosts summed over
+   * steps (the halo volume), and the load imbalance max/mean at the checks */
+  PetscReal            ghost_sum, imb_first, imb_max, imb_sum, imb_trigger, imb_after_sum;
+  PetscInt             imb_n, imb_after_n;
+  PetscBool            imb_after_pending;
   PetscInt64           nglobal0, pstep, total_its;
   double               setup_time, rss0;
   PetscBool            quiet;

@@ -327,6 +327,9 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   PetscCall(MPIU_Allreduce(&rss, &rss_sum, 1, MPI_DOUBLE, MPI_SUM, s->comm));
   PetscCall(MPIU_Allreduce(&rss0, &rss0_sum, 1, MPI_DOUBLE, MPI_SUM, s->comm));
   PetscCall(MPIU_Allreduce(&n, &nfinal, 1, MPIU_INT64, MPI_SUM, s->comm));
+  double par[2] = {s->step ? s->ghost_sum / (double)s->step : 0.0, (double)s->P.nown}, pmax[2], psum[2];
+  PetscCall(MPIU_Allreduce(par, pmax, 2, MPI_DOUBLE, MPI_MAX, s->comm));
+  PetscCall(MPIU_Allreduce(par, psum, 2, MPI_DOUBLE, MPI_SUM, s->comm));
   if (s->rank) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCallMPI(MPI_Get_library_version(mpiver, &len));
   for (int i = 0; i < len; i++)
@@ -342,6 +345,7 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   fprintf(fp, "  \"particles\": %lld,\n  \"particles_final\": %lld,\n  \"particles_lost\": %d,\n  \"steps\": %d,\n  \"sim_time\": %.17g,\n", (long long)s->nglobal0, (long long)nfinal, (int)s->halo.lost, (int)s->step, (double)s->t);
   fprintf(fp, "  \"wall_time_s\": %.6g,\n  \"setup_time_s\": %.6g,\n  \"particle_steps_per_s\": %.6g,\n", wall, setup, wall > 0 ? (double)s->pstep / wall : 0.0);
   fprintf(fp, "  \"us_per_particle_step\": %.6g,\n  \"mean_ksp_its\": %.4g,\n  \"rebalances\": %d,\n", s->pstep ? 1e6 * wall / (double)s->pstep : 0.0, s->step ? (double)s->total_its / s->step : 0.0, (int)s->nrebalance);
+  fprintf(fp, "  \"parallel\": {\"ghosts_per_rank_mean\": %.6g, \"ghosts_per_rank_max\": %.6g, \"owned_per_rank_mean\": %.6g, \"owned_per_rank_max\": %.6g, \"imbalance_initial\": %.4g, \"imbalance_mean\": %.4g, \"imbalance_max\": %.4g, \"imbalance_trigger_max\": %.4g, \"imbalance_after_repartition\": %.4g, \"imbalance_checks\": %d},\n", psum[0] / s->size, pmax[0], psum[1] / s->size, pmax[1], (double)s->imb_first, s->imb_n ? (double)(s->imb_sum / s->imb_n) : 1.0, (double)s->imb_max, (double)s->imb_trigger, s->imb_after_n ? (double)(s->imb_after_sum / s->imb_after_n) : 0.0, (int)s->imb_n);
   fprintf(fp, "  \"peak_rss_bytes\": %.0f,\n  \"baseline_rss_bytes\": %.0f,\n", rss_sum, rss0_sum);
   fprintf(fp, "  \"phases_s\": {\"neighbour_search\": %.6g, \"halo_migration\": %.6g, \"ppe_assembly\": %.6g, \"ppe_solve\": %.6g, \"output\": %.6g, \"other\": %.6g},\n", ph[MPS_PH_NEIGHBOUR], ph[MPS_PH_HALO], ph[MPS_PH_ASSEMBLY], ph[MPS_PH_SOLVE], ph[MPS_PH_OUTPUT], PetscMax(0.0, wall - named));
   fprintf(fp, "  \"phases_detail_s\": {");
@@ -452,6 +456,9 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     PetscCall(MpsOutputSnapshot(&s->out, sc, &s->P, s->t));
   }
   PetscCall(MpsPhaseEnd(MPS_PH_OUTPUT));
+  s->imb_first = 1;
+  if (s->size > 1) PetscCall(Imbalance(s, &s->imb_first)); /* of the initial METIS partition */
+  s->imb_max = s->imb_first;
   MpsPhaseReset();
   t0 = MPI_Wtime();
   while (s->t < sc->end_time * (1 - 1e-12)) {
@@ -468,6 +475,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     if (sc->ndamping) PetscCall(MpsDampingApply(&s->P, sc->ndamping, sc->damping, dt));
     PetscCall(MpsPhaseEnd(MPS_PH_EXPLICIT));
     PetscCall(Rebuild(s));
+    s->ghost_sum += s->P.nghost;
     if (sc->collision_distance > 0) {
       PetscCall(MpsPhaseBegin(MPS_PH_EXPLICIT));
       PetscCall(MpsCollision(&s->k, &s->nb, &s->P, sc->collision_distance * sc->l0, sc->restitution, dt, s->scratch));
@@ -533,9 +541,15 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     if (s->size > 1 && s->step % sc->rebalance_every == 0) {
       PetscReal ratio;
       PetscCall(Imbalance(s, &ratio));
+      s->imb_max = PetscMax(s->imb_max, ratio);
+      s->imb_sum += ratio;
+      s->imb_n++;
+      if (s->imb_after_pending) s->imb_after_sum += ratio, s->imb_after_n++, s->imb_after_pending = PETSC_FALSE;
       if (ratio > sc->rebalance_threshold) {
         PetscCall(Repartition(s));
         s->nrebalance++;
+        s->imb_trigger       = PetscMax(s->imb_trigger, ratio);
+        s->imb_after_pending = PETSC_TRUE;
         PetscCall(PetscInfo(NULL, "repartitioned at step %" PetscInt_FMT ": imbalance %g\n", s->step, (double)ratio));
       }
     }

@@ -98,6 +98,51 @@ static void CheckOperators(PetscInt dim)
   T(MpsParticlesDestroy(&P));
 }
 
+/* Wall pressure from the fluid: the centre particle of a lattice made a wall
+ * with its solid above (normal up); the fluid below carries a hydrostatic
+ * field, and whatever lies above is another face's water and has a
+ * different pressure. The face value is exact for the hydrostatic field. */
+static void CheckWallPressure(PetscInt dim)
+{
+  const PetscReal      l0 = 0.01, rho = 1000, h = 1.0;
+  const int            up = (int)dim - 1; /* the vertical axis: y in 2D, z in 3D */
+  PetscReal            g[3] = {0, 0, 0};
+  MpsParticles         P;
+  MpsNeighbours        nb = {0};
+  MpsOperatorConstants k;
+  PetscInt             c = -1;
+  PetscReal            n[3] = {0, 0, 0}, xs[3];
+
+  Lattice(dim, dim == 2 ? 13 : 9, l0, &P, &c);
+  T(MpsOperatorConstantsSetUp(&k, dim, l0, 2.1 * l0, 3.1 * l0, PETSC_FALSE));
+  T(MpsNeighboursBuild(&nb, dim, &P, 3.1 * l0));
+  n[up] = 1;
+  g[up] = -9.81;
+  P.kind[c] = MPS_WALL;
+  for (PetscInt i = 0; i < P.nown; i++) {
+    const PetscReal z = P.x[3 * i + up];
+    P.p[i] = z <= P.x[3 * c + up] + 1e-12 ? rho * 9.81 * (h - z) : 1e6; /* above: not this face's water */
+  }
+  for (int d = 0; d < 3; d++) xs[d] = P.x[3 * c + d] - 0.5 * l0 * n[d];
+  assert_float_equal(MpsWallPressureFromFluid(&k, &nb, &P, rho, g, n, xs, c), rho * 9.81 * (h - xs[up]), 1e-9);
+  /* a wall neighbour's pressure is not used; negative pressure clamps to zero */
+  for (PetscInt i = 0; i < P.nown; i++) P.p[i] = -50.0 + rho * 9.81 * (0.0 - P.x[3 * i + up]);
+  assert_float_equal(MpsWallPressureFromFluid(&k, &nb, &P, rho, g, n, xs, c), 0.0, 0);
+  /* no wet neighbours: zero */
+  for (PetscInt i = 0; i < P.nown; i++)
+    if (i != c) P.kind[i] = MPS_DUMMY;
+  assert_float_equal(MpsWallPressureFromFluid(&k, &nb, &P, rho, g, n, xs, c), 0.0, 0);
+  T(MpsNeighboursDestroy(&nb));
+  T(MpsParticlesDestroy(&P));
+}
+
+static void test_wall_pressure(void **state)
+{
+  (void)state;
+  CheckWallPressure(2);
+  CheckWallPressure(3);
+}
+
 static void test_operators_2d(void **state)
 {
   (void)state;
@@ -250,7 +295,7 @@ static void test_improved_3d(void **state)
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
-    cmocka_unit_test(test_kernel), cmocka_unit_test(test_lattice_constants), cmocka_unit_test(test_operators_2d), cmocka_unit_test(test_operators_3d), cmocka_unit_test(test_collision_pair), cmocka_unit_test(test_damping_zone), cmocka_unit_test(test_improved_2d), cmocka_unit_test(test_improved_3d),
+    cmocka_unit_test(test_kernel), cmocka_unit_test(test_lattice_constants), cmocka_unit_test(test_operators_2d), cmocka_unit_test(test_operators_3d), cmocka_unit_test(test_collision_pair), cmocka_unit_test(test_damping_zone), cmocka_unit_test(test_improved_2d), cmocka_unit_test(test_improved_3d), cmocka_unit_test(test_wall_pressure),
   };
   int failed;
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
