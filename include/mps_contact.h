@@ -17,6 +17,7 @@
 #include "mps_rigid.h"
 
 /* Adds the contact forces on every free body from its owned surface
- * particles to loc (6 per rigid group: force, then moment about G; in 2D
- * x, vertical and the out-of-plane moment). 2D bodies only in this version. */
+ * particles to loc (6 per rigid group: force, then the moment vector about
+ * G; in 2D the moment is its out-of-plane component). 2D and 3D alike: the
+ * walls' geometry (tank, box) and the body-body pairs are dimension-free. */
 PetscErrorCode MpsContactForces(const MpsScene *, const MpsNeighbours *, const MpsParticles *, const MpsRigid *, PetscReal *loc);

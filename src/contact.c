@@ -31,7 +31,7 @@ PetscErrorCode MpsContactForces(const MpsScene *sc, const MpsNeighbours *nb, con
   PetscInt        wgroup[64];
 
   PetscFunctionBegin;
-  if (!sc->nbody || !sc->contact || dim != 2) PetscFunctionReturn(PETSC_SUCCESS); /* 2D bodies only in this version */
+  if (!sc->nbody || !sc->contact) PetscFunctionReturn(PETSC_SUCCESS);
   for (PetscInt w = 0; w < sc->nsolid; w++) wgroup[w] = MpsWallGroup(sc, w);
   for (PetscInt i = 0; i < P->nown; i++) {
     const PetscInt g = P->group[i];
@@ -74,9 +74,11 @@ PetscErrorCode MpsContactForces(const MpsScene *sc, const MpsNeighbours *nb, con
       touch = PETSC_TRUE;
     }
     if (!touch) continue;
-    loc[6 * g] += f[0];
-    loc[6 * g + 1] += f[1];
-    loc[6 * g + 5] += (xi[0] - r->G[0]) * f[1] - (xi[1] - r->G[1]) * f[0];
+    const PetscReal a[3] = {xi[0] - r->G[0], xi[1] - r->G[1], xi[2] - r->G[2]}; /* all zero along z in 2D */
+    for (int d = 0; d < 3; d++) loc[6 * g + d] += f[d];
+    loc[6 * g + 3] += a[1] * f[2] - a[2] * f[1];
+    loc[6 * g + 4] += a[2] * f[0] - a[0] * f[2];
+    loc[6 * g + 5] += a[0] * f[1] - a[1] * f[0];
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }

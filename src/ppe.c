@@ -93,6 +93,7 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     maxrow = PetscMax(maxrow, dnz[r] + onz[r]);
     r++;
   }
+  PetscCall(KSPDestroy(&e->ksp)); /* first: it holds the last matrix and its GAMG hierarchy (the memory peak) */
   PetscCall(MatDestroy(&e->A));
   PetscCall(VecDestroy(&e->b));
   PetscCall(VecDestroy(&e->p));

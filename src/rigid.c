@@ -63,6 +63,20 @@ void MpsRigidDirectionToWorld(const MpsRigid *r, const PetscReal nl[3], PetscRea
   n[2] = nl[2];
 }
 
+void MpsRigidNormalToWorld(const MpsRigid *r, const PetscReal nl[3], PetscReal n[3])
+{
+  if (r->dim == 3) {
+    PetscReal R[9];
+    MpsQuaternionMatrix(r->q, R);
+    for (int d = 0; d < 3; d++) n[d] = R[3 * d] * nl[0] + R[3 * d + 1] * nl[1] + R[3 * d + 2] * nl[2];
+  } else {
+    const PetscReal c = PetscCosReal(r->theta), s = PetscSinReal(r->theta);
+    n[0] = c * nl[0] - s * nl[1];
+    n[1] = s * nl[0] + c * nl[1];
+    n[2] = nl[2];
+  }
+}
+
 void MpsRigidPointVelocity(const MpsRigid *r, const PetscReal x[3], PetscReal v[3])
 {
   v[0] = r->V[0] - r->omega * (x[1] - r->G[1]);

@@ -110,7 +110,7 @@ static PetscErrorCode BodyPressureFromFluid(MpsSim *s)
     PetscReal        n[3], xs[3];
     s->pbody[i] = P->p[i];
     if (g < 0 || P->kind[i] != MPS_WALL || (nl[0] == 0 && nl[1] == 0 && nl[2] == 0)) continue;
-    MpsRigidDirectionToWorld(&s->rigid[g], nl, n);
+    MpsRigidNormalToWorld(&s->rigid[g], nl, n);
     for (int d = 0; d < 3; d++) xs[d] = P->x[3 * i + d] - 0.5 * s->scene.l0 * n[d];
     s->pbody[i] = MpsWallPressureFromFluid(&s->k, &s->nb, P, s->scene.rho, s->scene.g, n, xs, i);
   }
@@ -523,7 +523,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     if (s->ngroup) { /* forces at this step's pressure; rank 0 integrates; all place */
       PetscCall(MpsPhaseBegin(MPS_PH_RIGID));
       PetscReal *contact = NULL;
-      if (sc->contact && sc->nbody && sc->dim == 2) {
+      if (sc->contact && sc->nbody) {
         PetscCall(PetscCalloc1(6 * s->ngroup, &contact));
         PetscCall(MpsContactForces(sc, &s->nb, &s->P, s->rigid, contact));
       }

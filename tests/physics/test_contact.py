@@ -7,7 +7,10 @@ acceleration g (sin a - mu cos a) along it (within 3%), the contact's
 normal force equal to m g cos a (within 3%), at 1 and 2 ranks alike.
 (c) Body on body: a box dropped onto another resting on the floor comes to
 rest on it, the net contact and fluid force on each balancing its weight
-(the base: the floor's push less the top box's) within 5%."""
+(the base: the floor's push less the top box's) within 5%.
+(d) 3D: a box dropped onto a dry floor comes to rest on it within the
+contact range, upright and where it was dropped (measured: 0.9 mm gap at
+l0 = 10 mm, still to 1e-8 m)."""
 import os, sys
 import numpy as np
 from mpsrun import run, series, check
@@ -67,4 +70,17 @@ for np_ in (1, 2):
     ok &= check(abs(fn / fn_ref - 1) < 0.03, f"slide, {np_} rank(s): contact force within 3%")
     runs[np_] = ser["hull_x"]
 ok &= check(np.max(np.abs(runs[1] - runs[2])) < 1e-6, f"slide: 1 and 2 ranks agree ({np.max(np.abs(runs[1] - runs[2])):.2e} m)")
+# 3D: the same drop with a box of 6 degrees of freedom
+out = os.path.abspath("phys_contact_drop_3d")
+s = run("tests/data/dry_drop_3d.yaml", out, 2)
+ser = series(out)
+sel = ser["t"] >= 0.2
+gap = ser["box_z"][sel].mean() - 0.02
+jitter = ser["box_z"][sel].max() - ser["box_z"][sel].min()
+tilt = max(abs(ser["box_roll"]).max(), abs(ser["box_pitch"]).max())
+moved = max(abs(ser["box_x"] - 0.1).max(), abs(ser["box_y"] - 0.12).max())
+print(f"3D dry drop: gap {1e3 * gap:.3f} mm, heave jitter {1e3 * jitter:.2e} mm, tilt {tilt:.2e} deg, moved {moved:.1e} m")
+ok &= check(s["status"] == "ok" and s["particles_lost"] == 0, "3D dry drop: run finished")
+ok &= check(0 < gap < 0.001, f"3D dry drop: resting on the floor within the contact range ({1e3 * gap:+.3f} mm)")
+ok &= check(jitter < 0.0005 and tilt < 0.5 and moved < 1e-4, "3D dry drop: at rest, upright, where it fell")
 sys.exit(0 if ok else 1)
