@@ -13,3 +13,12 @@ PetscErrorCode MpsFreeSurface(const MpsOperatorConstants *, MpsParticles *, cons
  * a lattice staircase too), i.e. gone through the wall; nleak on this
  * rank, and the id and wall of the first. */
 PetscErrorCode MpsWallLeaks(const MpsScene *, const MpsRigid *, const MpsParticles *, PetscInt *nleak, PetscInt64 *id, PetscInt *wall);
+
+/* Impermeability safety net: a fluid particle that has crossed a wall's
+ * surface (signed depth > 0) is put back on it and its velocity into the
+ * wall, relative to the wall, reversed with restitution e. Needed in 3D: the
+ * square lattice of a wall has holes of l0/sqrt(2) between its particles,
+ * wider than the collision distance, and at the waterline the wall carries
+ * no pressure, so a slowly sloshing particle slips through (the leak check
+ * caught it). nclamp: particles put back on this rank. */
+PetscErrorCode MpsWallClamp(const MpsScene *, const MpsRigid *, MpsParticles *, PetscReal e, PetscInt *nclamp);

@@ -75,6 +75,7 @@ typedef struct {
   PetscReal     relaxation, mixed_gamma;
   PetscBool     symmetric_gradient, hl; /* momentum-conserving gradient, higher-order Laplacian */
   PetscBool     body_pressure_fluid;    /* rigid surfaces take their pressure from the fluid next to them */
+  PetscBool     wall_clamp;             /* fluid that crossed a wall's surface is put back on it */
   PetscReal     shifting;  /* particle shifting coefficient, 0 = off */
   PetscReal     rebalance_threshold;
   PetscInt      rebalance_every;

@@ -32,6 +32,7 @@ typedef struct {
   char                 ckpt_path[8][PETSC_MAX_PATH_LEN + 64];
   PetscBool            restarted, same_partition;
   PetscInt             step, nrebalance;
+  PetscInt64           nclamp; /* fluid particles put back on a wall's surface (wall_clamp), this rank */
   /* parallel statistics for summary.json: this rank's ghosts summed over
    * steps (the halo volume), and the load imbalance max/mean at the checks */
   PetscReal            ghost_sum, imb_first, imb_max, imb_sum, imb_trigger, imb_after_sum;

@@ -156,7 +156,9 @@ def report(args, rows, model, mach, cores):
          "bodies, probes). Ghosts: the other ranks' particles each rank keeps within the halo (time mean over "
          "steps): the communication volume of a halo refresh. Imbalance: max/mean of the kind-weighted owned "
          "particles, at the start (the initial METIS partition of the cell grid), on average over the checks every "
-         "`rebalance_every` steps, the largest that triggered a repartition and the mean at the check after one.\n"]
+         "`rebalance_every` steps, the largest that triggered a repartition and the mean at the check after one. "
+         "Snapshot MB/s: the collective HDF5 write of the snapshots (here the one at t = 0; all ranks write one "
+         "file), bytes over the write time (item 5: the output cost must not grow with the rank count).\n"]
     for kind in ("strong", "weak"):
         L.append(f"## {kind.capitalize()} scaling\n")
         tab = []
@@ -173,10 +175,11 @@ def report(args, rows, model, mach, cores):
                         f"{r['ghosts_mean']:.0f}", f"{r['imb0']:.3f}", f"{r['imb_mean']:.3f}" if np.isfinite(r["imb_mean"]) else "–",
                         f"{r['imb_trig']:.3f}" if r["rebal"] else "–", f"{r['imb_after']:.3f}" if r["rebal"] else "–",
                         r["rebal"], grey(f"{eff:.2f}") if r["P"] > 1 else "1",
+                        grey(f"{r['s'].get('snapshot_MB_per_s', float('nan')):.0f}"),
                         ("ok" if r["ok"] else "FAILED") + ("" if r["timed"] or r["P"] > cores else " (load)")])
         L.append(M.md_table(["case", "d", "ranks", "particles", "l0 [m]", "steps", "ms/step", "neigh", "halo",
                              "assembly", "solve", "other", "KSP its", "ghosts/rank", "imb. start", "imb. mean",
-                             "imb. trigger", "imb. after", "repart.", "efficiency", "status"], tab) + "\n")
+                             "imb. trigger", "imb. after", "repart.", "efficiency", "snapshot MB/s", "status"], tab) + "\n")
         if kind == "strong":
             ag = [r for r in rows if r["kind"] == "strong" and "agree" in r]
             if ag:

@@ -245,18 +245,22 @@ def archimedes(args, runs, res):
         t = ser["t"]
         tend = t[-1]
         t0 = 0.5 * tend   # settled window: the second half of the run
+        level = time_mean(t, ser["level_eta"], t0)   # the water's volume is not kept exactly (docs/body_pressure.md)
         if key.startswith("held_"):
             fz = time_mean(t, ser["box_fz"], t0)
             se = block_se(t, ser["box_fz"], t0) / W
             val, ref = fz, W
             err = (fz - W) / W
+            err_level = fz / (RHO * G * c["B"] * (level - (0.2 - c["d"]))) - 1
         else:
             z = time_mean(t, ser["box_z"], t0)
             se = block_se(t, ser["box_z"], t0) / c["d"]
             val = c["d"] - (z - 0.2)
             ref = c["d"]
             err = (val - ref) / ref
+            err_level = (level - (z - c["D"] / 2)) / c["d"] - 1
         rows.append(dict(key=key, kind=key.split("_")[0], sp=float(opts["spacing"]), val=val, ref=ref, err=err, se=se,
+                         level=level, err_level=err_level,
                          t0=t0, tend=tend, wall=s["wall_time_s"], n=s["particles"], steps=s["steps"],
                          status=s["status"], s=s, t=t,
                          y=ser["box_fz"] if key.startswith("held_") else c["d"] - (ser["box_z"] - 0.2)))
@@ -372,6 +376,9 @@ def report(args, runs, res):
       "and the first runs also shared them with a benchmark of another process), so they are upper bounds of "
       "the cost, not benchmarks (µs/particle-step in the last table shows the spread).\n")
 
+    modes = sorted({s.get("modules", {}).get("body_pressure", "wall") for s in summaries})   # before the key: wall
+    A("Body force from: " + " and ".join(f"`body_pressure: {m}`" for m in modes) + " (docs/body_pressure.md "
+      "compares the two on the Archimedes, heel and roll cases).\n")
     S = []                        # summary lines, filled by the sections, inserted here
     at_summary = len(L)
     # (a)
@@ -380,15 +387,19 @@ def report(args, runs, res):
       f"weight m g = {c['m'] * G:.3f} N/m, analytic draft d = m/(ρ B) = {c['d']:g} m, water 0.2 m deep. "
       "*Held*: `-bodies_0_fix x,z,roll`, the time-mean of the vertical fluid force `box_fz` over the second "
       "half of the run against m g. *Free in heave* (the scene's default, x and roll fixed): time-mean draft "
-      "d = 0.05 − (z̄ − 0.2) over the second half against 0.05 m. The issue's target is 1 %.\n")
+      "d = 0.05 − (z̄ − 0.2) over the second half against 0.05 m. The issue's target is 1 %. *level*: the "
+      "time mean of the gauge `level`; *error against the level*: against ρ g B (level − keel) for the held box, "
+      "the draft level − keel for the free one (the water's volume drifts by about 1 %, docs/body_pressure.md); "
+      "the ≤ 1 % column is for the nominal error.\n")
     rows = archimedes(args, runs, res)
     tab = []
     for r in rows:
         tab.append([r["kind"], f"{r['sp']:g}", r["n"], f"{r['tend']:g}", f"[{r['t0']:.2f}, {r['tend']:.2f}]",
                     f"{r['val']:.4f}", f"{r['ref']:.4f}", f"{100 * r['err']:+.2f} %", f"± {100 * r['se']:.2f} %",
+                    f"{r['level']:.4f}", f"{100 * r['err_level']:+.2f} %",
                     "yes" if abs(r["err"]) <= 0.01 else "no", f"{r['wall']:.0f}", r["status"]])
     A(M.md_table(["case", "l0 [m]", "particles", "t_end [s]", "mean over [s]", "measured", "reference",
-                  "error", "± block SE", "≤ 1 %", "wall [s]", "status"], tab) + "\n")
+                  "error", "± block SE", "level [m]", "error against the level", "≤ 1 %", "wall [s]", "status"], tab) + "\n")
     for kind, what in (("held", "vertical force of the held box"), ("free", "mean draft of the free box")):
         rr = sorted([r for r in rows if r["kind"] == kind], key=lambda r: -r["sp"])
         if not rr:

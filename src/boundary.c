@@ -33,3 +33,36 @@ PetscErrorCode MpsWallLeaks(const MpsScene *sc, const MpsRigid *rigid, const Mps
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
+
+PetscErrorCode MpsWallClamp(const MpsScene *sc, const MpsRigid *rigid, MpsParticles *P, PetscReal e, PetscInt *nclamp)
+{
+  const PetscReal h = 1e-4 * sc->l0;
+  PetscInt        wgroup[64];
+
+  PetscFunctionBegin;
+  for (PetscInt w = 0; w < sc->nsolid; w++) wgroup[w] = MpsWallGroup(sc, w);
+  *nclamp = 0;
+  for (PetscInt i = 0; i < P->nown; i++) {
+    if (P->kind[i] != MPS_FLUID) continue;
+    PetscReal *x = &P->x[3 * i], *v = &P->v[3 * i];
+    for (PetscInt w = 0; w < sc->nsolid; w++) {
+      const MpsRigid *rw = wgroup[w] >= 0 ? &rigid[wgroup[w]] : NULL;
+      PetscReal       xl[3], nl[3], n[3], vw[3] = {0, 0, 0};
+      if (rw) MpsRigidToInitialFrame(rw, x, xl);
+      else PetscCall(PetscArraycpy(xl, x, 3));
+      const PetscReal depth = MpsSolidSignedDepth(&sc->solid[w], sc->dim, xl);
+      if (!(depth > 0) || !MpsSolidOutwardNormal(&sc->solid[w], sc->dim, xl, h, nl)) continue;
+      if (rw) {
+        MpsRigidDirectionToWorld(rw, nl, n);
+        MpsRigidPointVelocity(rw, x, vw);
+      } else PetscCall(PetscArraycpy(n, nl, 3));
+      const PetscReal un = (v[0] - vw[0]) * n[0] + (v[1] - vw[1]) * n[1] + (v[2] - vw[2]) * n[2];
+      for (int d = 0; d < 3; d++) {
+        x[d] += depth * n[d];
+        if (un < 0) v[d] -= (1 + e) * un * n[d];
+      }
+      (*nclamp)++;
+    }
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}

@@ -49,6 +49,7 @@ static const KeySpec schema[] = {
   {"headroom", T_REAL, "3", NULL, "room above the scene for splashes, in heights of the scene; a particle beyond it stops the run"},
   {"min_distance", T_REAL, "0.05", NULL, "stop with a diagnosis when two particles come closer than this [l0]"},
   {"max_density_ratio", T_REAL, "3", NULL, "stop with a diagnosis when a number density exceeds this times n0"},
+  {"wall_clamp", T_CHOICE, "auto", "auto|on|off", "put fluid that crossed a wall's surface back on it (auto: in 3D only, where particles slip between the wall's particles at the waterline)"},
   {"leak_check", T_BOOL, "true", NULL, "stop with a diagnosis when fluid has gone through a wall"},
   {"contact", T_BOOL, "true", NULL, "contact of bodies with walls and each other (only scenes with bodies pay for it)"},
   {"contact_stiffness", T_REAL, "1", NULL, "contact stiffness as a multiple of m_p (0.5/dt_max)^2, m_p the body's mass per surface particle"},
@@ -600,6 +601,8 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
   PetscCall(GetString(file, "laplacian", buf, sizeof(buf)));
   s->hl = (PetscBool)!strcmp(buf, "hl");
   PetscCheck(s->hl || !strcmp(buf, "standard"), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'laplacian' must be standard or hl, got '%s'", file, buf);
+  PetscCall(GetString(file, "wall_clamp", buf, sizeof(buf)));
+  s->wall_clamp = (PetscBool)(!strcmp(buf, "on") || (!strcmp(buf, "auto") && s->dim == 3));
   PetscCall(GetString(file, "body_pressure", buf, sizeof(buf)));
   s->body_pressure_fluid = (PetscBool)!strcmp(buf, "fluid");
   PetscCheck(s->body_pressure_fluid || !strcmp(buf, "wall"), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'body_pressure' must be wall or fluid, got '%s'", file, buf);

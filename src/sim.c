@@ -327,6 +327,8 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   PetscCall(MPIU_Allreduce(&rss, &rss_sum, 1, MPI_DOUBLE, MPI_SUM, s->comm));
   PetscCall(MPIU_Allreduce(&rss0, &rss0_sum, 1, MPI_DOUBLE, MPI_SUM, s->comm));
   PetscCall(MPIU_Allreduce(&n, &nfinal, 1, MPIU_INT64, MPI_SUM, s->comm));
+  PetscInt64 nclamp;
+  PetscCall(MPIU_Allreduce(&s->nclamp, &nclamp, 1, MPIU_INT64, MPI_SUM, s->comm));
   double par[2] = {s->step ? s->ghost_sum / (double)s->step : 0.0, (double)s->P.nown}, pmax[2], psum[2];
   PetscCall(MPIU_Allreduce(par, pmax, 2, MPI_DOUBLE, MPI_MAX, s->comm));
   PetscCall(MPIU_Allreduce(par, psum, 2, MPI_DOUBLE, MPI_SUM, s->comm));
@@ -345,12 +347,13 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   fprintf(fp, "  \"particles\": %lld,\n  \"particles_final\": %lld,\n  \"particles_lost\": %d,\n  \"steps\": %d,\n  \"sim_time\": %.17g,\n", (long long)s->nglobal0, (long long)nfinal, (int)s->halo.lost, (int)s->step, (double)s->t);
   fprintf(fp, "  \"wall_time_s\": %.6g,\n  \"setup_time_s\": %.6g,\n  \"particle_steps_per_s\": %.6g,\n", wall, setup, wall > 0 ? (double)s->pstep / wall : 0.0);
   fprintf(fp, "  \"us_per_particle_step\": %.6g,\n  \"mean_ksp_its\": %.4g,\n  \"rebalances\": %d,\n", s->pstep ? 1e6 * wall / (double)s->pstep : 0.0, s->step ? (double)s->total_its / s->step : 0.0, (int)s->nrebalance);
+  fprintf(fp, "  \"wall_clamps\": %lld,\n", (long long)nclamp);
   fprintf(fp, "  \"parallel\": {\"ghosts_per_rank_mean\": %.6g, \"ghosts_per_rank_max\": %.6g, \"owned_per_rank_mean\": %.6g, \"owned_per_rank_max\": %.6g, \"imbalance_initial\": %.4g, \"imbalance_mean\": %.4g, \"imbalance_max\": %.4g, \"imbalance_trigger_max\": %.4g, \"imbalance_after_repartition\": %.4g, \"imbalance_checks\": %d},\n", psum[0] / s->size, pmax[0], psum[1] / s->size, pmax[1], (double)s->imb_first, s->imb_n ? (double)(s->imb_sum / s->imb_n) : 1.0, (double)s->imb_max, (double)s->imb_trigger, s->imb_after_n ? (double)(s->imb_after_sum / s->imb_after_n) : 0.0, (int)s->imb_n);
   fprintf(fp, "  \"peak_rss_bytes\": %.0f,\n  \"baseline_rss_bytes\": %.0f,\n", rss_sum, rss0_sum);
   fprintf(fp, "  \"phases_s\": {\"neighbour_search\": %.6g, \"halo_migration\": %.6g, \"ppe_assembly\": %.6g, \"ppe_solve\": %.6g, \"output\": %.6g, \"other\": %.6g},\n", ph[MPS_PH_NEIGHBOUR], ph[MPS_PH_HALO], ph[MPS_PH_ASSEMBLY], ph[MPS_PH_SOLVE], ph[MPS_PH_OUTPUT], PetscMax(0.0, wall - named));
   fprintf(fp, "  \"phases_detail_s\": {");
   for (int p = 0; p < MPS_PH_COUNT; p++) fprintf(fp, "%s\"%s\": %.6g", p ? ", " : "", MpsPhaseName((MpsPhase)p), ph[p]);
-  fprintf(fp, "},\n  \"modules\": {\"viscosity\": %s, \"collision\": %s, \"source\": \"%s\", \"gradient\": \"%s\", \"laplacian\": \"%s\", \"shifting\": %g, \"body_pressure\": \"%s\", \"bodies\": %d, \"moving_walls\": %d, \"damping_zones\": %d, \"probes\": %d},\n", s->scene.nu > 0 ? "true" : "false", s->scene.collision_distance > 0 ? "true" : "false", MpsSourceName(s->scene.source), s->scene.symmetric_gradient ? "symmetric" : "standard", s->scene.hl ? "hl" : "standard", (double)s->scene.shifting, s->scene.body_pressure_fluid ? "fluid" : "wall", (int)s->scene.nbody, (int)(s->ngroup - s->scene.nbody), (int)s->scene.ndamping, (int)s->scene.nprobe);
+  fprintf(fp, "},\n  \"modules\": {\"viscosity\": %s, \"collision\": %s, \"source\": \"%s\", \"gradient\": \"%s\", \"laplacian\": \"%s\", \"shifting\": %g, \"body_pressure\": \"%s\", \"wall_clamp\": %s, \"bodies\": %d, \"moving_walls\": %d, \"damping_zones\": %d, \"probes\": %d},\n", s->scene.nu > 0 ? "true" : "false", s->scene.collision_distance > 0 ? "true" : "false", MpsSourceName(s->scene.source), s->scene.symmetric_gradient ? "symmetric" : "standard", s->scene.hl ? "hl" : "standard", (double)s->scene.shifting, s->scene.body_pressure_fluid ? "fluid" : "wall", s->scene.wall_clamp ? "true" : "false", (int)s->scene.nbody, (int)(s->ngroup - s->scene.nbody), (int)s->scene.ndamping, (int)s->scene.nprobe);
   fprintf(fp, "  \"snapshot_bytes\": %.0f,\n  \"snapshot_write_s\": %.6g,\n  \"snapshot_MB_per_s\": %.6g,\n", s->out.snap_bytes, s->out.snap_seconds, s->out.snap_seconds > 0 ? 1e-6 * s->out.snap_bytes / s->out.snap_seconds : 0.0);
   fprintf(fp, "  \"snapshots\": %d,\n  \"git_revision\": \"%s\",\n  \"petsc_version\": \"%s\",\n  \"mpi_version\": \"%s\"\n}\n", (int)s->out.nsnap, MPS_GIT_REV, petscver, mpiver);
   fclose(fp);
@@ -519,6 +522,13 @@ PetscErrorCode MpsSimRun(MpsSim *s)
       PetscCall(MpsPhaseBegin(MPS_PH_GRADIENT));
       PetscCall(MpsShift(&s->k, &s->nb, &s->P, sc->shifting, umax * dt, s->scratch));
       PetscCall(MpsPhaseEnd(MPS_PH_GRADIENT));
+    }
+    if (sc->wall_clamp) {
+      PetscInt nc;
+      PetscCall(MpsPhaseBegin(MPS_PH_GRADIENT));
+      PetscCall(MpsWallClamp(sc, s->rigid, &s->P, sc->restitution, &nc));
+      PetscCall(MpsPhaseEnd(MPS_PH_GRADIENT));
+      s->nclamp += nc;
     }
     if (s->ngroup) { /* forces at this step's pressure; rank 0 integrates; all place */
       PetscCall(MpsPhaseBegin(MPS_PH_RIGID));
