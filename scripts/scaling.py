@@ -52,6 +52,18 @@ def cases(quick):
     return strong + weak
 
 
+def group(col):
+    """The vector a series column belongs to: <body>_f (fx, fy, fz), _m, the position, the angles."""
+    head, _, tail = col.rpartition("_")
+    if tail in ("fx", "fy", "fz", "mx", "my", "mz"):
+        return f"{head}_{tail[0]}"
+    if tail in ("x", "y", "z"):
+        return f"{head}_pos"
+    if tail in ("roll", "pitch", "yaw"):
+        return f"{head}_angles"
+    return col
+
+
 def per_step(s):
     n = max(1, s["steps"])
     ph = {k: s["phases_s"][k] / n for k in PHASES}
@@ -64,10 +76,10 @@ def last_row(out):
 
 
 def fit_model(rows):
-    """t_step = c N/P + g G + n_its * r(P): c (per owned particle) from the 1-rank runs,
-    g (per ghost: the work on ghosts plus their exchange through shared memory) from the
-    timed 2-rank runs; r (the reductions per KSP iteration) is below what 2 ranks in one
-    node resolve and is taken from the network assumption for the prediction."""
+    """c, the time per particle-step on one rank; kappa, the overhead factor of the timed 2-rank
+    runs over an ideal halving (t_2 / (c N / 2): halo exchange, ghosts, imbalance and the two ranks
+    sharing the machine's memory bandwidth, which this machine cannot separate); k, the halo
+    surface coefficient of G = k (N/P)^((d-1)/d) at 2 ranks."""
     out = {}
     for dim in (2, 3):
         one = [r for r in rows if r["dim"] == dim and r["P"] == 1]
@@ -75,24 +87,28 @@ def fit_model(rows):
         if not one:
             continue
         c = float(np.median([r["t_step"] / r["N"] for r in one]))
-        g = float(np.median([max(0.0, r["t_step_max"] - c * r["owned_max"]) / max(1.0, r["ghosts_max"]) for r in two])) if two else float("nan")
-        # halo surface: ghosts per rank = k (N/P)^((d-1)/d) at P = 2 (one cut)
+        kappa = float(np.median([r["t_step"] / (c * r["N"] / 2) for r in two])) if two else float("nan")
         kk = float(np.median([r["ghosts_mean"] / (r["N"] / r["P"]) ** ((dim - 1) / dim) for r in two])) if two else float("nan")
-        out[dim] = dict(c=c, g=g, k=kk, its=float(np.median([r["its"] for r in one])))
+        halo = float(np.median([r["ph"]["halo_migration"] / r["t_step"] for r in two])) if two else float("nan")
+        out[dim] = dict(c=c, kappa=kappa, k=kk, halo_share=halo, its=float(np.median([r["its"] for r in one])))
     return out
 
 
+def ghosts_model(m, dim, N, P):
+    """Ghosts per rank: the halo surface of N/P particles times the neighbouring parts of a compact
+    METIS partition (P = 2: one)."""
+    return m["k"] * (N / P) ** ((dim - 1) / dim) * min(2 * dim, P - 1)
+
+
 def predict(m, dim, N, P, its, levels=4):
-    """Time per step on P ranks of a cluster: owned work + ghost work + halo messages + reductions."""
+    """Time per step on P ranks of a cluster: the measured per-rank work and overhead, plus the network's
+    halo messages and reductions (assumed constants)."""
     if P == 1:
         return m["c"] * N
-    nloc = N / P
-    # interior ranks of a compact METIS partition border up to 2d neighbours (P = 2: one face)
-    faces = min(2 * dim, P - 1)
-    ghosts = m["k"] * nloc ** ((dim - 1) / dim) * faces
-    halo = REFRESHES * (faces * NET_LATENCY_S + ghosts * GHOST_BYTES / NET_BANDWIDTH)
+    ghosts = ghosts_model(m, dim, N, P)
+    halo = REFRESHES * (min(2 * dim, P - 1) * NET_LATENCY_S + ghosts * GHOST_BYTES / NET_BANDWIDTH)
     reductions = its * (2 + 2 * levels) * NET_LATENCY_S * math.log2(P)   # CG dots + GAMG level norms
-    return m["c"] * nloc + m["g"] * ghosts + halo + reductions
+    return m["kappa"] * m["c"] * N / P + halo + reductions
 
 
 def main():
@@ -130,12 +146,18 @@ def main():
             r["t_step_max"] = t_step
             if P == 1:
                 base = r
-                r["last"] = last_row(out)
+                r["series"] = M.read_series(out)
             elif base and kind == "strong":
-                a, b = base["last"], last_row(out)
+                a, b = base["series"], M.read_series(out)
                 keys = [k for k in b if k not in ("t", "dt", "ksp_its", "ksp_rnorm", "n_particles") and k in a
-                        and np.isfinite(a[k]) and np.isfinite(b[k])]
-                r["agree"] = max((abs(b[k] - a[k]) / max(1e-12, abs(a[k])) for k in keys), default=float("nan"))
+                        and np.all(np.isfinite(a[k])) and np.all(np.isfinite(b[k])) and len(a[k]) == len(b[k])]
+                # each column against the scale of its vector over the run (a force's components, a body's
+                # angles): a component that should be zero by symmetry has no scale of its own
+                scale = {}
+                for k in keys:
+                    scale[group(k)] = max(scale.get(group(k), 0.0), float(np.max(np.abs(a[k]))))
+                r["agree"] = max((np.max(np.abs(b[k] - a[k])) / max(1e-300, scale[group(k)]) for k in keys),
+                                 default=float("nan"))
                 r["agree_keys"] = keys
             rows.append(r)
     model = fit_model(rows)
@@ -183,8 +205,11 @@ def report(args, rows, model, mach, cores):
         if kind == "strong":
             ag = [r for r in rows if r["kind"] == "strong" and "agree" in r]
             if ag:
-                L.append("Against 1 rank (the last row of series.csv: probes and body columns; the runs are short, "
-                         "so the results differ only through the solver tolerance and the summation order; series.csv keeps 8 significant digits): " +
+                L.append("Against 1 rank (every row of series.csv: probes and body columns, each difference over the "
+                         "largest magnitude of its vector in the 1-rank run (the three force components together, "
+                         "the three angles together); the runs differ only through the "
+                         "solver tolerance and the summation order, which a chaotic flow amplifies with time; "
+                         "series.csv keeps 8 significant digits): " +
                          "; ".join(f"{r['name']} on {r['P']} ranks: largest relative difference {r['agree']:.1e} "
                                    f"over {', '.join(r['agree_keys'])}" for r in ag) + ".\n")
     # plots
@@ -216,27 +241,33 @@ def report(args, rows, model, mach, cores):
     L.append("![scaling](img/scaling.png)\n")
     # model
     L.append("## Model\n")
-    L.append("t_step(N, P) = c N/P + g G(P) + H(P) + R(P), fitted per dimension: c, the time per owned "
-             "particle-step, from the 1-rank runs; g, the extra time per ghost particle (the neighbour search, "
-             "number density and assembly rows the ghosts add, plus their exchange through shared memory), from "
-             "the timed 2-rank runs (slowest rank: c N_owned,max + g G_max); G(P) = k (N/P)^((d-1)/d) f(P), the "
-             "halo surface against the volume, k measured at 2 ranks (one cut) and f(P) = min(2d, P − 1) "
-             f"neighbouring parts of a compact METIS partition; H(P) = {REFRESHES} halo refreshes per step, each of "
-             f"f(P) messages (latency {NET_LATENCY_S * 1e6:g} µs) carrying G records of {GHOST_BYTES} bytes at "
-             f"{NET_BANDWIDTH / 1e9:g} GB/s; R(P) = KSP its × (2 + 2·4) reductions × latency × log2 P (the CG dot "
-             "products and the norms of a four-level GAMG hierarchy). The network constants are assumptions for a "
-             "cluster (InfiniBand), not measured here: two ranks on one machine exchange through shared memory.\n")
+    L.append("t_step(N, P) = κ c N/P + H(P) + R(P), per dimension. c, the time per particle-step on one rank, "
+             "and κ, the overhead of the timed 2-rank runs over an ideal halving, t_2 / (c N / 2), are measured. "
+             "κ holds everything two ranks on this machine add: the halo exchange and the ghosts' bookkeeping, "
+             "the load imbalance, more KSP iterations, and the two ranks sharing the memory bandwidth (the PPE "
+             "solve, two thirds of a step, is bandwidth-bound); this machine cannot separate them, and the halo "
+             "phase itself is a small part (its share of the 2-rank step is in the table). The model assumes "
+             "that κ holds for every rank of a cluster node as full as this machine was. H(P) = "
+             f"{REFRESHES} halo refreshes per step over the network, each of f(P) messages (latency "
+             f"{NET_LATENCY_S * 1e6:g} µs) carrying G(P) records of {GHOST_BYTES} bytes at "
+             f"{NET_BANDWIDTH / 1e9:g} GB/s, with G(P) = k (N/P)^((d-1)/d) f(P) ghosts per rank (the halo "
+             "surface against the volume; k measured at 2 ranks, one cut; f(P) = min(2d, P − 1) neighbouring "
+             "parts of a compact METIS partition); R(P) = KSP its × (2 + 2·4) reductions × latency × log2 P (the "
+             "CG dot products and the norms of a four-level GAMG hierarchy). The network constants are "
+             "assumptions for a cluster (InfiniBand), not measured here.\n")
     tab = []
     for d, m in sorted(model.items()):
-        tab.append([d, f"{1e6 * m['c']:.2f}", f"{1e6 * m['g']:.2f}" if np.isfinite(m["g"]) else "–",
+        tab.append([d, f"{1e6 * m['c']:.2f}", f"{m['kappa']:.2f}" if np.isfinite(m["kappa"]) else "–",
+                    f"{100 * m['halo_share']:.1f} %" if np.isfinite(m["halo_share"]) else "–",
                     f"{m['k']:.2f}" if np.isfinite(m["k"]) else "–", f"{m['its']:.1f}"])
-    L.append(M.md_table(["d", "c [µs/particle-step]", "g [µs/ghost-step]", "k", "KSP its (1 rank)"], tab) + "\n")
+    L.append(M.md_table(["d", "c [µs/particle-step]", "κ (2 ranks)", "halo phase share at 2 ranks", "k",
+                         "KSP its (1 rank)"], tab) + "\n")
     # the model against the oversubscribed ghost counts (counts do not depend on speed)
     tab = []
     for r in rows:
         if r["P"] > 2 and r["dim"] in model and np.isfinite(model[r["dim"]]["k"]):
             m, d = model[r["dim"]], r["dim"]
-            G = m["k"] * (r["N"] / r["P"]) ** ((d - 1) / d) * min(2 * d, r["P"] - 1)
+            G = ghosts_model(m, d, r["N"], r["P"])
             tab.append([r["name"], r["P"], f"{r['ghosts_mean']:.0f}", f"{r['ghosts_max']:.0f}", f"{G:.0f}"])
     if tab:
         L.append("Ghost counts do not depend on speed, so the oversubscribed runs test the halo part of the model:\n")
@@ -245,7 +276,7 @@ def report(args, rows, model, mach, cores):
     for name in sorted({r["name"] for r in rows if r["kind"] == "strong"}):
         r0 = next(r for r in rows if r["name"] == name and r["P"] == 1)
         d = r0["dim"]
-        if d not in model or not np.isfinite(model[d]["g"]):
+        if d not in model or not np.isfinite(model[d]["kappa"]):
             continue
         line = [name, r0["N"]]
         for P in (2, 8, 32, 128, 512):
@@ -253,7 +284,8 @@ def report(args, rows, model, mach, cores):
             line.append(f"{1e3 * t:.2f} ({r0['t_step'] / (P * t):.2f})")
         tab.append(line)
     if tab:
-        L.append("Predicted time per step on a cluster in ms (parallel efficiency):\n")
+        L.append("Predicted time per step on a cluster in ms (parallel efficiency against 1 rank; it cannot "
+                 "exceed 1/κ, the measured 2-rank overhead):\n")
         L.append(M.md_table(["case", "particles", "P = 2", "8", "32", "128", "512"], tab) + "\n")
     L.append("Where it stops holding: (1) when the particles per rank fall to a few thousand the ghost layer "
              "(about 3 r_e thick) is as large as the owned set and the fixed per-step latencies (halo messages, "

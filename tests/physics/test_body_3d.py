@@ -2,10 +2,11 @@
 coarse tank (l0 = 20 mm; the draft is 2 spacings):
 (a) held at its analytic draft, the box feels an upward fluid force and no
     net sideways force or moment (symmetry); the force is reported against
-    the weight (measured 0.80 W with a 0.35 W step-to-step noise at this
-    resolution, where the draft is 2 l0; 0.92 W at l0 = 10 mm, within 1.5 %
-    of the hydrostatic force of the level the water stands at, a run longer
-    than a test can afford: docs/contact_and_3d.md);
+    the weight (measured 0.80-0.84 W with a 0.35-0.49 W step-to-step noise
+    at this resolution, where the draft is 2 l0: -11 % against the
+    hydrostatic force of the level the water stands at; at l0 = 10 mm -1.5 %,
+    and a free box floats at its draft to 0.6 %, runs longer than a test can
+    afford: docs/body_pressure.md);
 (b) released with 10 deg of heel it rolls back towards upright, and the
     roll, pitch, yaw, x, y, z columns agree at 1 and 2 ranks (within 1 % of
     the heel and of a spacing)."""
@@ -18,7 +19,7 @@ small = ["-walls_0_max", "0.4,0.4,0.25", "-fluid_0_max", "0.4,0.4,0.16", "-bodie
 W = 500 * 0.16 * 0.16 * 0.08 * 9.81
 ok = True
 out = os.path.abspath("phys_body3d_held")
-s = run("input/floating_box_3d.yaml", out, 2, *small, "-bodies_0_fix", "x,y,z,rotation")
+s = run("input/floating_box_3d.yaml", out, 2, *small, "-bodies_0_fix", "x,y,z,rotation", "-end_time", 0.5)
 ser = series(out)
 sel = ser["t"] >= 0.2
 fz, fx, fy = (ser[k][sel].mean() for k in ("box_fz", "box_fx", "box_fy"))
@@ -26,7 +27,10 @@ mx, my = ser["box_mx"][sel].mean(), ser["box_my"][sel].mean()
 print(f"held 3D box: vertical force {fz / W:.3f} W (std {ser['box_fz'][sel].std() / W:.3f} W), sideways {fx / W:.1e}, {fy / W:.1e} W,"
       f" moments {mx:.1e}, {my:.1e} N m")
 ok &= check(s["status"] == "ok" and s["particles_final"] == s["particles"], "held: run finished, nothing lost")
-ok &= check(0.5 < fz / W < 1.2, "held: the fluid carries the box (between 0.5 and 1.2 of its weight at this resolution)")
+level = ser["level_eta"][sel].mean()
+Fh = 1000 * 9.81 * 0.16 * 0.16 * (level - 0.12)
+print(f"held 3D box: against the hydrostatic force of the level {1e3 * level:.1f} mm: {100 * (fz / Fh - 1):+.1f}%")
+ok &= check(abs(fz / Fh - 1) < 0.2, "held: the fluid carries the box to 20% of the hydrostatic force at this resolution (with body_pressure: wall -24%)")
 ok &= check(abs(fx) < 1e-3 * W and abs(fy) < 1e-3 * W, "held: no net sideways force (symmetric)")
 ok &= check(np.all(ser["box_roll"] == 0) and np.all(ser["box_x"] == ser["box_x"][0]), "held: pose unchanged")
 
