@@ -24,7 +24,8 @@ PHASES = ["neighbour_search", "halo_migration", "ppe_assembly", "ppe_solve", "ou
 KIB = 1024.0
 
 # Targets (reported against, not tuned to).
-T_FLOOR = 2.0    # whole step within 2x the floor solve at the mid case, one rank
+T_FLOOR = 2.0    # whole step within 2x the floor solve at the mid case, one rank (core issue)
+T_FLOOR_LARGE = 1.5   # whole step within 1.5x the floor solve at the large case, one rank (scale-up issue)
 T_SCALE = 1.3    # us/particle-step of the large case within 1.3x the small case
 T_EFF = 0.80     # 2-rank parallel efficiency of the large case
 T_MEM = 1.0      # KiB per particle
@@ -324,6 +325,10 @@ def report(args, cases, hyp, floors, mach, path, img):
         v = by[(mid, 1)]["_d"]["r_step"]
         rows.append([f"whole step ≤ {T_FLOOR:g}× floor solve, {mid}, 1 rank", F(v, ".2f") + "×",
                      "yes" if v <= T_FLOOR else "no"])
+    if (large, 1) in by:
+        v = by[(large, 1)]["_d"]["r_step"]
+        rows.append([f"whole step ≤ {T_FLOOR_LARGE:g}× floor solve, {large}, 1 rank", F(v, ".2f") + "×",
+                     "yes" if v <= T_FLOOR_LARGE else "no"])
     for r in (1, 2):
         if (small, r) in by and (large, r) in by:
             v = by[(large, r)]["us_per_particle_step"] / by[(small, r)]["us_per_particle_step"]

@@ -281,10 +281,10 @@ def report(args, rows, model, mach, cores):
         line = [name, r0["N"]]
         for P in (2, 8, 32, 128, 512):
             t = predict(model[d], d, r0["N"], P, r0["its"])
-            line.append(f"{1e3 * t:.2f} ({r0['t_step'] / (P * t):.2f})")
+            line.append(f"{1e3 * t:.2f} ({predict(model[d], d, r0['N'], 1, r0['its']) / (P * t):.2f})")
         tab.append(line)
     if tab:
-        L.append("Predicted time per step on a cluster in ms (parallel efficiency against 1 rank; it cannot "
+        L.append("Predicted time per step on a cluster in ms (parallel efficiency against the model's 1 rank, c N; it cannot "
                  "exceed 1/κ, the measured 2-rank overhead):\n")
         L.append(M.md_table(["case", "particles", "P = 2", "8", "32", "128", "512"], tab) + "\n")
     L.append("Where it stops holding: (1) when the particles per rank fall to a few thousand the ghost layer "
