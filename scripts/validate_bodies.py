@@ -174,21 +174,12 @@ def wave_opts(sp, T, absorber, quick):
     return o
 
 
-COG_FIX = ("naito_B", "naito_D", "naito_E", "count_B", "count_E")   # scenes with an explicit bodies_0_cog (see --cog-fix-build)
-
-
-def binary_for(args, key):
-    if args.cog_fix_build and key.startswith(COG_FIX):
-        return os.path.join(args.cog_fix_build, "mpsfloat")
-    return M.MPSFLOAT
-
-
 def command_text(args, key, scene, out, opts):
     """The command line M.run_mps writes to command.txt for this run."""
     a = []
     for k, v in opts.items():
         a += [f"-{k}"] + ([] if v is None else [str(v)])
-    return shlex.join(M.mpiexec(args.ranks) + [binary_for(args, key), "-scene", scene, "-output_dir", out, "-overwrite",
+    return shlex.join(M.mpiexec(args.ranks) + [M.MPSFLOAT, "-scene", scene, "-output_dir", out, "-overwrite",
                                                "-quiet"] + a)
 
 
@@ -354,8 +345,11 @@ def wave_analysis(out, T):
 
 
 # ---------------------------------------------------------------- report
+DOCS = os.path.join(M.ROOT, "docs")   # --quick writes its report under its work directory instead
+
+
 def img(name):
-    return os.path.join(M.ROOT, "docs", "img", f"bodies_{name}.png")
+    return os.path.join(DOCS, "img", f"bodies_{name}.png")
 
 
 def report(args, runs, res):
@@ -596,7 +590,7 @@ def report(args, runs, res):
           "budget, or not finished): " + ", ".join(f"`{k}`" for k in missing) + ".\n")
     A("Command lines: `command.txt` in each run directory under `" + os.path.relpath(args.workdir, M.ROOT) +
       "/` (the options are those in the plan of `scripts/validate_bodies.py`).\n")
-    path = os.path.join(M.ROOT, "docs", "bodies.md")
+    path = os.path.join(DOCS, "bodies.md")
     with open(path, "w") as f:
         f.write("\n".join(L))
     M.log(f"wrote {path}")
@@ -611,11 +605,6 @@ def naito_section(args, runs, res, A, S):
       "the hull is 15 × 10 particles (the intact box shell 2 layers, 2 cm, thick; the damaged hull's walls one "
       "particle); the waves (H = 0.02 m) are 2 l0 high, "
       "so these runs show the set-up working, not converged motions.\n")
-    if args.cog_fix_build:
-        A("Cases B, D and E (explicit centre of gravity) were run with a private build of the same sources "
-          "plus a one-line fix of `src/scene.c` (an explicit `bodies_#_cog` in 2D leaves the third coordinate "
-          "at PETSC_MAX_REAL, and the body then feels no fluid force: see naito2002_reconstruction.md); their "
-          "revision shows as `unknown` below.\n")
     PAPER = {"A": 29655, "B": 29886, "C": 29655, "D": 29655, "E": 29886}
     tab = []
     for key, scene, out, opts in runs:
@@ -746,15 +735,14 @@ def main():
     ap.add_argument("--report-only", action="store_true", help="only analyse the runs already in the work directory")
     ap.add_argument("--naito-spacing", type=float, default=0.01)
     ap.add_argument("--naito-end", type=float, default=6.0)
-    ap.add_argument("--cog-fix-build", default="",
-                    help="build directory of an mpsfloat with the 2D bodies_#_cog fix, used for the runs of Cases B "
-                         "and D (explicit centre of gravity); in the solver of this revision an explicit cog in 2D "
-                         "leaves the third coordinate at PETSC_MAX_REAL and the body feels no fluid force")
     ap.add_argument("--fine", action="store_true", help="also Case B at l0 = 0.005, the free box at 0.0025 and the roll decay at 0.005")
     args = ap.parse_args()
     if args.quick and args.workdir == os.path.join(M.ROOT, "out", "validate_bodies"):
         args.workdir += "_quick"
-    os.makedirs(os.path.join(M.ROOT, "docs", "img"), exist_ok=True)
+    global DOCS
+    if args.quick:
+        DOCS = os.path.join(args.workdir, "docs")
+    os.makedirs(os.path.join(DOCS, "img"), exist_ok=True)
     runs = plan(args)
     if args.only:
         pre = tuple(args.only.split(","))
