@@ -46,8 +46,9 @@ enum { MPS_RIGID_NSTATE = 35 };
 void MpsRigidPack(const MpsRigid *, double v[MPS_RIGID_NSTATE]);
 void MpsRigidUnpack(const double v[MPS_RIGID_NSTATE], MpsRigid *);
 
-/* A surface normal of the upright body frame (MpsParticles.nrm) in the world. */
-void MpsRigidNormalToWorld(const MpsRigid *, const PetscReal nl[3], PetscReal n[3]);
+/* Rotation of the upright body frame (MpsParticles.nrm, r0) to the world:
+ * the roll theta in 2D, the quaternion in 3D. */
+void MpsRigidMatrix(const MpsRigid *, PetscInt dim, PetscReal R[9]);
 /* x in the frame where group r had its initial pose; a direction of that
  * frame back in the world; the velocity of the group's point at x. */
 void MpsRigidToInitialFrame(const MpsRigid *, const PetscReal x[3], PetscReal xl[3]);

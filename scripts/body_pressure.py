@@ -120,16 +120,9 @@ def report(path, rows, quick):
     sps = sorted({r["sp"] for r in by.values() if r["kind"].endswith("2")}, reverse=True)
     sps3 = sorted({r["sp"] for r in by.values() if r["kind"].endswith("3")}, reverse=True)
     tab = []
-    for kind, what in (("held2", "2D held box: force"), ("free2", "2D free box: draft")):
-        for sp in sps:
-            row = [what, f"{sp:g}"]
-            for m in MODES:
-                k = f"{kind}_{m}_{sp:g}"
-                row += [cell(k, lambda r: pct(r["err_nominal"])), cell(k, lambda r: pct(r["err_level"])),
-                        cell(k, lambda r: f"{r['level']:.4f}"), cell(k, lambda r: f"{r['noise']:.3f}")]
-            tab.append(row)
-    for kind, what in (("held3", "3D held box: force"), ("free3", "3D free box: draft")):
-        for sp in sps3:
+    for kind, what, spacings in (("held2", "2D held box: force", sps), ("free2", "2D free box: draft", sps),
+                                 ("held3", "3D held box: force", sps3), ("free3", "3D free box: draft", sps3)):
+        for sp in spacings:
             row = [what, f"{sp:g}"]
             for m in MODES:
                 k = f"{kind}_{m}_{sp:g}"

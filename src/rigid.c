@@ -63,17 +63,12 @@ void MpsRigidDirectionToWorld(const MpsRigid *r, const PetscReal nl[3], PetscRea
   n[2] = nl[2];
 }
 
-void MpsRigidNormalToWorld(const MpsRigid *r, const PetscReal nl[3], PetscReal n[3])
+void MpsRigidMatrix(const MpsRigid *r, PetscInt dim, PetscReal R[9])
 {
-  if (r->dim == 3) {
-    PetscReal R[9];
-    MpsQuaternionMatrix(r->q, R);
-    for (int d = 0; d < 3; d++) n[d] = R[3 * d] * nl[0] + R[3 * d + 1] * nl[1] + R[3 * d + 2] * nl[2];
-  } else {
-    const PetscReal c = PetscCosReal(r->theta), s = PetscSinReal(r->theta);
-    n[0] = c * nl[0] - s * nl[1];
-    n[1] = s * nl[0] + c * nl[1];
-    n[2] = nl[2];
+  if (dim == 3) MpsQuaternionMatrix(r->q, R);
+  else {
+    const PetscReal c = PetscCosReal(r->theta), s = PetscSinReal(r->theta), M2[9] = {c, -s, 0, s, c, 0, 0, 0, 1};
+    for (int k = 0; k < 9; k++) R[k] = M2[k];
   }
 }
 
@@ -234,13 +229,7 @@ PetscErrorCode MpsRigidForces(MPI_Comm comm, PetscInt ng, MpsRigid *b, const Mps
   if (!ng) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCall(PetscCalloc3(12 * ng, &loc, 12 * ng, &sum, 9 * ng, &R));
   if (contact) PetscCall(PetscArraycpy(&loc[6 * ng], contact, 6 * ng));
-  for (PetscInt g = 0; g < ng; g++) {
-    if (dim == 3) MpsQuaternionMatrix(b[g].q, &R[9 * g]);
-    else {
-      const PetscReal c = PetscCosReal(b[g].theta), s = PetscSinReal(b[g].theta), M2[9] = {c, -s, 0, s, c, 0, 0, 0, 1};
-      PetscCall(PetscArraycpy(&R[9 * g], M2, 9));
-    }
-  }
+  for (PetscInt g = 0; g < ng; g++) MpsRigidMatrix(&b[g], dim, &R[9 * g]);
   for (PetscInt i = 0; i < P->nown; i++) {
     const PetscInt g = P->group[i];
     if (g < 0 || P->kind[i] != MPS_WALL || p[i] == 0) continue;

@@ -102,18 +102,22 @@ static PetscErrorCode Rebuild(MpsSim *s)
 static PetscErrorCode BodyPressureFromFluid(MpsSim *s)
 {
   const MpsParticles *P = &s->P;
+  PetscReal          *R;
 
   PetscFunctionBegin;
+  PetscCall(PetscMalloc1(9 * s->ngroup, &R));
+  for (PetscInt g = 0; g < s->ngroup; g++) MpsRigidMatrix(&s->rigid[g], s->scene.dim, &R[9 * g]);
   for (PetscInt i = 0; i < P->nown; i++) {
     const PetscReal *nl = &P->nrm[3 * i];
     const PetscInt   g  = P->group[i];
     PetscReal        n[3], xs[3];
     s->pbody[i] = P->p[i];
     if (g < 0 || P->kind[i] != MPS_WALL || (nl[0] == 0 && nl[1] == 0 && nl[2] == 0)) continue;
-    MpsRigidNormalToWorld(&s->rigid[g], nl, n);
+    for (int d = 0; d < 3; d++) n[d] = R[9 * g + 3 * d] * nl[0] + R[9 * g + 3 * d + 1] * nl[1] + R[9 * g + 3 * d + 2] * nl[2];
     for (int d = 0; d < 3; d++) xs[d] = P->x[3 * i + d] - 0.5 * s->scene.l0 * n[d];
     s->pbody[i] = MpsWallPressureFromFluid(&s->k, &s->nb, P, s->scene.rho, s->scene.g, n, xs, i);
   }
+  PetscCall(PetscFree(R));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
