@@ -66,6 +66,7 @@ typedef struct {
   PetscInt      dim;
   PetscReal     l0, rho, g[3], nu;
   PetscReal     end_time, output_interval, courant, dt_max;
+  PetscReal     signal_speed; /* dt <= courant l0 / signal_speed; 0 = off */
   PetscReal     re_n, re_lap; /* influence radii in units of l0 */
   PetscReal     surface_beta, surface_count_ratio;
   PetscReal     collision_distance, restitution;

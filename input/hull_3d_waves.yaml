@@ -14,6 +14,10 @@ viscosity: 1.0e-6
 end_time: 8.0
 output_interval: 0.1
 dt_max: 2.0e-3
+# the relaxed source makes the water compressible (sound speed ~ l0/dt):
+# at dt = 1 ms and l0 = 10 mm a wave of T = 1 s came out 17-24 % low; the
+# step is bounded by courant l0 / signal_speed (docs/bodies.md)
+signal_speed: 4.0
 walls:
   - {type: tank, min: [0, 0, 0], max: [3.0, 0.4, 0.45]}
   - type: box                      # the piston paddle, across the tank

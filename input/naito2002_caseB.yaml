@@ -15,6 +15,10 @@ viscosity: 1.0e-6
 end_time: 10.0
 output_interval: 0.1
 dt_max: 1.0e-3
+# the relaxed source makes the water compressible (sound speed ~ l0/dt):
+# at dt = 1 ms and l0 = 10 mm a wave of T = 1 s came out 17-24 % low; the
+# step is bounded by courant l0 / signal_speed (docs/bodies.md)
+signal_speed: 4.0
 walls:
   - {type: tank, min: [0, 0], max: [1.0800, 0.34]}
   - type: polygon              # stair-like beach, four steps rising to the left wall

@@ -27,6 +27,7 @@ static const KeySpec schema[] = {
   {"end_time", T_REAL, NULL, NULL, "simulated end time [s]"},
   {"output_interval", T_REAL, "0.05", NULL, "simulated time between snapshots [s]"},
   {"courant", T_REAL, "0.2", NULL, "Courant number u_max dt / l0 of the adaptive time step"},
+  {"signal_speed", T_REAL, "0", NULL, "a speed the pressure response must outrun [m/s]: dt <= courant l0 / signal_speed (the relaxed source makes the water compressible, its sound speed ~ l0/dt; waves need it well above their celerity); 0 = off"},
   {"dt_max", T_REAL, "1e-3", NULL, "largest time step [s]"},
   {"radius_n", T_REAL, "2.1", NULL, "influence radius of number density and gradient [l0]"},
   {"radius_lap", T_REAL, "3.1", NULL, "influence radius of the Laplacian [l0]"},
@@ -568,6 +569,8 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
   PetscCall(GetReal(file, "output_interval", &s->output_interval));
   PetscCall(CheckPositive(file, "output_interval", s->output_interval));
   PetscCall(GetReal(file, "courant", &s->courant));
+  PetscCall(GetReal(file, "signal_speed", &s->signal_speed));
+  PetscCheck(s->signal_speed >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'signal_speed' must be >= 0, got %g", file, (double)s->signal_speed);
   PetscCheck(s->courant > 0 && s->courant <= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'courant' must lie in (0, 1], got %g", file, (double)s->courant);
   PetscCall(GetReal(file, "dt_max", &s->dt_max));
   PetscCall(CheckPositive(file, "dt_max", s->dt_max));

@@ -304,7 +304,7 @@ static PetscErrorCode TimeStep(MpsSim *s, PetscReal t_next, PetscReal *dt, Petsc
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &u2, 1, MPIU_REAL, MPI_MAX, s->comm));
   *umax = PetscSqrtReal(u2);
   *dt   = sc->dt_max;
-  if (*umax > 0) *dt = PetscMin(*dt, sc->courant * sc->l0 / *umax);
+  if (*umax > 0 || sc->signal_speed > 0) *dt = PetscMin(*dt, sc->courant * sc->l0 / PetscMax(*umax, sc->signal_speed));
   { /* from rest the speed bound says nothing: bound what gravity adds in one step */
     const PetscReal g = PetscSqrtReal(sc->g[0] * sc->g[0] + sc->g[1] * sc->g[1] + sc->g[2] * sc->g[2]);
     if (g > 0) *dt = PetscMin(*dt, sc->courant * PetscSqrtReal(sc->l0 / g));
