@@ -161,22 +161,28 @@ PetscInt MpsRigidGroupCount(const MpsScene *sc)
 }
 
 /* Body-frame normal into the solid at x (upright frame); inner: a surface
- * facing the inside of a shell. Box corners go to the horizontal faces, so
- * a box's bottom row carries the whole bottom area. */
+ * facing the inside of a shell (the normal points from the hollow into the
+ * shell). Box corners go to the horizontal faces, so a box's bottom row
+ * carries the whole bottom area; a shell's inner corners and edges face
+ * the hollow only diagonally and get none (the hollow's faces are then
+ * covered exactly by the other inner particles). */
 static void BodyNormal(const MpsSolid *s, PetscInt dim, const PetscReal *x, PetscBool inner, PetscReal n[3])
 {
   n[0] = n[1] = n[2] = 0;
   if (s->type == MPS_SOLID_BOX) {
     PetscReal best = PETSC_MAX_REAL;
+    PetscBool tie  = PETSC_FALSE;
     for (int d = (int)dim - 1; d >= 0; d--)
       for (int side = 0; side < 2; side++) {
         const PetscReal dist = side ? s->max[d] - x[d] : x[d] - s->min[d];
         if (dist < best - 1e-12) {
           best = dist;
+          tie  = PETSC_FALSE;
           n[0] = n[1] = n[2] = 0;
           n[d] = side ? -1 : 1; /* into the solid from the face */
-        }
+        } else if (dist < best + 1e-12) tie = PETSC_TRUE;
       }
+    if (inner && tie) n[0] = n[1] = n[2] = 0;
   } else {
     const PetscReal h = 1e-6;
     for (int d = 0; d < 2; d++) {
@@ -188,7 +194,8 @@ static void BodyNormal(const MpsSolid *s, PetscInt dim, const PetscReal *x, Pets
     const PetscReal l = PetscSqrtReal(n[0] * n[0] + n[1] * n[1]);
     if (l > 0) n[0] /= l, n[1] /= l;
   }
-  if (inner) n[0] = -n[0], n[1] = -n[1];
+  if (inner)
+    for (int d = 0; d < 3; d++) n[d] = -n[d];
 }
 
 /* The heel: about the out-of-plane axis in 2D, about x (roll) in 3D. */

@@ -141,6 +141,74 @@ static void test_overlap_is_an_error(void **state)
   T(PetscPopErrorHandler());
 }
 
+/* A shell box's surface normals point into its material: one spacing
+ * against the normal from any surface particle is water or the hollow,
+ * never the shell (inner faces included, in 2D and 3D). */
+typedef struct {
+  const MpsBodySpec *b;
+  PetscInt           dim, nsurf, ninner, nnone, bad;
+  PetscReal          l0;
+} NormalCheck;
+
+static PetscReal BoxDepth(const MpsBodySpec *b, PetscInt dim, const PetscReal x[3])
+{
+  PetscReal d = PETSC_MAX_REAL;
+  for (PetscInt k = 0; k < dim; k++) d = PetscMin(d, PetscMin(x[k] - b->min[k], b->max[k] - x[k]));
+  return d;
+}
+
+static PetscErrorCode NormalVisitor(void *ctx, const PetscReal x[3], PetscInt kind, PetscInt64 id, PetscInt group, const PetscReal r0[3], const PetscReal nrm[3])
+{
+  NormalCheck *c = (NormalCheck *)ctx;
+  PetscReal    y[3];
+  (void)id;
+  (void)r0;
+  if (group != 0 || kind != MPS_WALL) return 0;
+  if (nrm[0] == 0 && nrm[1] == 0 && nrm[2] == 0) { /* no face: the inner corners and edges */
+    c->nnone++;
+    return 0;
+  }
+  c->nsurf++;
+  if (BoxDepth(c->b, c->dim, x) > c->l0) c->ninner++;
+  for (int d = 0; d < 3; d++) y[d] = x[d] - c->l0 * nrm[d];
+  const PetscReal dy = BoxDepth(c->b, c->dim, y);
+  if (dy > 0 && dy < c->b->shell * c->l0) c->bad++; /* still in the shell's material */
+  return 0;
+}
+
+static void test_shell_normals(void **state)
+{
+  (void)state;
+  for (PetscInt dim = 2; dim <= 3; dim++) {
+    MpsScene    s;
+    MpsSolid    w;
+    MpsBlock    f;
+    MpsBodySpec b;
+    TinyScene(&s, &w, &f);
+    s.dim  = dim;
+    s.nfluid = 0;
+    w.max[0] = w.max[1] = w.max[2] = 0.2;
+    PetscMemzero(&b, sizeof(b));
+    b.dim   = dim;
+    b.type  = MPS_SOLID_BOX;
+    b.shell = 2;
+    b.wall_layers = 1;
+    b.mass  = -500;
+    b.cog[0] = PETSC_MAX_REAL;
+    for (int d = 0; d < 3; d++) b.min[d] = d < dim ? 0.05 : 0, b.max[d] = d < dim ? 0.13 : 0;
+    s.nbody = 1;
+    s.body  = &b;
+    NormalCheck c = {&b, dim, 0, 0, 0, 0, s.l0};
+    T(MpsGeometryGenerate(&s, NormalVisitor, &c));
+    /* 8 x 8 (x 8) particles: the inner ring (shell) is 6 x 6 (x 6); its
+     * 4 corners in 2D, 12 edges of 4 and 8 corners in 3D have no face */
+    assert_int_equal(c.nnone, dim == 2 ? 4 : 12 * 4 + 8);
+    assert_int_equal(c.ninner, dim == 2 ? 20 - 4 : 6 * 6 * 6 - 4 * 4 * 4 - 56);
+    assert_int_equal(c.nsurf, dim == 2 ? 28 + 16 : 8 * 8 * 8 - 6 * 6 * 6 + 6 * 6 * 6 - 4 * 4 * 4 - 56);
+    assert_int_equal(c.bad, 0);
+  }
+}
+
 /* A moving wall's whole stroke lies inside the bounds (and so the grid). */
 static void test_bounds_hold_stroke(void **state)
 {
@@ -169,7 +237,7 @@ static void test_bounds_hold_stroke(void **state)
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
-    cmocka_unit_test(test_neighbours_2d), cmocka_unit_test(test_neighbours_3d), cmocka_unit_test(test_generation), cmocka_unit_test(test_overlap_is_an_error), cmocka_unit_test(test_bounds_hold_stroke),
+    cmocka_unit_test(test_neighbours_2d), cmocka_unit_test(test_neighbours_3d), cmocka_unit_test(test_generation), cmocka_unit_test(test_overlap_is_an_error), cmocka_unit_test(test_bounds_hold_stroke), cmocka_unit_test(test_shell_normals),
   };
   int failed;
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
