@@ -366,8 +366,7 @@ def report(args, runs, res):
       f"repository revision `{mach['git']}`. {M.revisions_note(summaries)} "
       f"Runs: {args.jobs} at a time, {args.ranks} MPI rank(s) each (on 2 cores this gives more throughput than "
       "one 2-rank run); the wall times are those of `summary.json` and include the slowdown of sharing the "
-      "machine with the other runs (in this session up to six single-rank runs shared the 2 cores at times, "
-      "and the first runs also shared them with a benchmark of another process), so they are upper bounds of "
+      "machine with the other runs (and, at times, with builds and tests), so they are upper bounds of "
       "the cost, not benchmarks (µs/particle-step in the last table shows the spread).\n")
 
     modes = sorted({s.get("modules", {}).get("body_pressure", "wall") for s in summaries})   # before the key: wall
@@ -515,7 +514,10 @@ def report(args, runs, res):
       "absorber's front (x = 1.41 m) is steady at the gauges (ramp + travel at the linear group velocity + T/2) "
       "to the end of the run; the wave re-reflected by the paddle is then also present (a second-order effect "
       "in K_R). In this short tank no window holds the steady incident wave alone: the front of the "
-      "reflected wave is back at the gauges before the incident wave is steady there.\n")
+      "reflected wave is back at the gauges before the incident wave is steady there. Time step: the scene's "
+      "`signal_speed: 4` bounds it at courant l0 / 4 m/s = 0.5 ms (the relaxed source's water is compressible "
+      "with a sound speed ~ l0/dt; the runs of session 2 at dt = 1 ms gave H_I -24 / -14 % at T = 1 s, "
+      "docs/numerics.md).\n")
     tab, wv = [], []
     for key, scene, out, opts in runs:
         if key.startswith("wave_") and res.get(key):

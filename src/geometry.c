@@ -11,6 +11,19 @@ static PetscReal SegmentDistance(const PetscReal *a, const PetscReal *b, const P
   return PetscSqrtReal(dx * dx + dy * dy);
 }
 
+/* Signed depth of the 2D point p inside polygon s (> 0 inside). */
+static PetscReal PolygonDepth(const MpsSolid *s, const PetscReal p[2])
+{
+  PetscBool inside = PETSC_FALSE;
+  PetscReal dist   = PETSC_MAX_REAL;
+  for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) {
+    const PetscReal *a = &s->vert[2 * j], *b = &s->vert[2 * i];
+    if ((b[1] > p[1]) != (a[1] > p[1]) && p[0] < (a[0] - b[0]) * (p[1] - b[1]) / (a[1] - b[1]) + b[0]) inside = (PetscBool)!inside;
+    dist = PetscMin(dist, SegmentDistance(a, b, p));
+  }
+  return inside ? dist : -dist;
+}
+
 PetscReal MpsSolidDepth(const MpsSolid *s, PetscInt dim, const PetscReal x[3])
 {
   switch (s->type) {
@@ -28,14 +41,12 @@ PetscReal MpsSolidDepth(const MpsSolid *s, PetscInt dim, const PetscReal x[3])
     return depth;
   }
   case MPS_SOLID_POLYGON: {
-    PetscBool inside = PETSC_FALSE;
-    PetscReal dist   = PETSC_MAX_REAL;
-    for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) {
-      const PetscReal *a = &s->vert[2 * j], *b = &s->vert[2 * i];
-      if ((b[1] > x[1]) != (a[1] > x[1]) && x[0] < (a[0] - b[0]) * (x[1] - b[1]) / (a[1] - b[1]) + b[0]) inside = (PetscBool)!inside;
-      dist = PetscMin(dist, SegmentDistance(a, b, x));
-    }
-    return inside ? dist : -dist;
+    if (dim < 3) return PolygonDepth(s, x);
+    /* 3D: the section (y, z) extruded along x over [min[0], max[0]] */
+    const PetscReal dp = PolygonDepth(s, &x[1]), ds = PetscMin(x[0] - s->min[0], s->max[0] - x[0]);
+    if (dp > 0 && ds > 0) return PetscMin(dp, ds);
+    if (dp > 0 || ds > 0) return PetscMin(dp, ds);
+    return -PetscSqrtReal(dp * dp + ds * ds);
   }
   }
   return 0;
@@ -81,10 +92,49 @@ static MpsSolid BodyShape(const MpsBodySpec *b)
   return s;
 }
 
-/* Area, centroid and polar second moment about the centroid of the shape. */
+/* Area, centroid and second moments about the centroid of a polygon:
+ * Iuu = int (u - cu)^2, Ivv = int (v - cv)^2, Iuv = int (u - cu)(v - cv). */
+static void PolygonMoments(const PetscReal *vert, PetscInt n, PetscReal *area, PetscReal c[2], PetscReal *Iuu, PetscReal *Ivv, PetscReal *Iuv)
+{
+  PetscReal a = 0, cx = 0, cy = 0, ixx = 0, iyy = 0, ixy = 0;
+  for (PetscInt i = 0, j = n - 1; i < n; j = i++) {
+    const PetscReal x0 = vert[2 * j], y0 = vert[2 * j + 1], x1 = vert[2 * i], y1 = vert[2 * i + 1];
+    const PetscReal cr = x0 * y1 - x1 * y0;
+    a += cr;
+    cx += (x0 + x1) * cr;
+    cy += (y0 + y1) * cr;
+    ixx += (x0 * x0 + x0 * x1 + x1 * x1) * cr;
+    iyy += (y0 * y0 + y0 * y1 + y1 * y1) * cr;
+    ixy += (x0 * y1 + 2 * x0 * y0 + 2 * x1 * y1 + x1 * y0) * cr;
+  }
+  a *= 0.5;
+  c[0] = cx / (6 * a);
+  c[1] = cy / (6 * a);
+  /* about the origin (the signs follow the orientation), then shifted to the centroid */
+  *area = PetscAbsReal(a);
+  *Iuu  = ixx / (12 * a) * *area - *area * c[0] * c[0];
+  *Ivv  = iyy / (12 * a) * *area - *area * c[1] * c[1];
+  *Iuv  = ixy / (24 * a) * *area - *area * c[0] * c[1];
+}
+
+/* Area (volume in 3D), centroid and, in 2D, the polar second moment about
+ * the centroid of the shape. */
 static void ShapeMoments(const MpsBodySpec *b, PetscReal *area, PetscReal c[3], PetscReal *J)
 {
   c[2] = 0;
+  if (b->type == MPS_SOLID_POLYGON) {
+    PetscReal cs[2], Iuu, Ivv, Iuv;
+    PolygonMoments(b->vert, b->nvert, area, cs, &Iuu, &Ivv, &Iuv);
+    *J = Iuu + Ivv;
+    if (b->dim == 3) { /* the section (y, z) extruded along x */
+      *area *= b->max[0] - b->min[0];
+      c[0] = 0.5 * (b->min[0] + b->max[0]);
+      c[1] = cs[0];
+      c[2] = cs[1];
+      *J   = 0;
+    } else c[0] = cs[0], c[1] = cs[1];
+    return;
+  }
   if (b->type == MPS_SOLID_BOX && b->dim == 3) { /* volume, centroid; J unused */
     *area = 1;
     for (int d = 0; d < 3; d++) {
@@ -94,30 +144,11 @@ static void ShapeMoments(const MpsBodySpec *b, PetscReal *area, PetscReal c[3], 
     *J = 0;
     return;
   }
-  if (b->type == MPS_SOLID_BOX) {
-    const PetscReal B = b->max[0] - b->min[0], D = b->max[1] - b->min[1];
-    *area = B * D;
-    c[0]  = 0.5 * (b->min[0] + b->max[0]);
-    c[1]  = 0.5 * (b->min[1] + b->max[1]);
-    *J    = *area * (B * B + D * D) / 12;
-    return;
-  }
-  PetscReal a = 0, cx = 0, cy = 0, ixx = 0, iyy = 0;
-  for (PetscInt i = 0, j = b->nvert - 1; i < b->nvert; j = i++) {
-    const PetscReal x0 = b->vert[2 * j], y0 = b->vert[2 * j + 1], x1 = b->vert[2 * i], y1 = b->vert[2 * i + 1];
-    const PetscReal cr = x0 * y1 - x1 * y0;
-    a += cr;
-    cx += (x0 + x1) * cr;
-    cy += (y0 + y1) * cr;
-    ixx += (y0 * y0 + y0 * y1 + y1 * y1) * cr;
-    iyy += (x0 * x0 + x0 * x1 + x1 * x1) * cr;
-  }
-  a *= 0.5;
-  c[0]  = cx / (6 * a);
-  c[1]  = cy / (6 * a);
-  *area = PetscAbsReal(a);
-  /* about the origin, then shifted to the centroid */
-  *J = PetscAbsReal((ixx + iyy) / 12) - *area * (c[0] * c[0] + c[1] * c[1]);
+  const PetscReal B = b->max[0] - b->min[0], D = b->max[1] - b->min[1];
+  *area = B * D;
+  c[0]  = 0.5 * (b->min[0] + b->max[0]);
+  c[1]  = 0.5 * (b->min[1] + b->max[1]);
+  *J    = *area * (B * B + D * D) / 12;
 }
 
 void MpsBodyProperties(const MpsBodySpec *b, PetscReal *mass, PetscReal *inertia, PetscReal cog[3])
@@ -132,17 +163,24 @@ void MpsBodyProperties(const MpsBodySpec *b, PetscReal *mass, PetscReal *inertia
 
 void MpsBodyInertia3(const MpsBodySpec *b, PetscReal mass, const PetscReal cog[3], PetscReal Ip[3], PetscReal *offdiag)
 {
-  PetscReal e[3], d[3];
+  PetscReal s2[3], d[3], c[3], vol, J, pyz = 0; /* s2: per unit mass, int (x_k - c_k)^2 about the centroid */
+  ShapeMoments(b, &vol, c, &J);
+  if (b->type == MPS_SOLID_POLYGON) {
+    PetscReal cs[2], A, Iyy, Izz, Iyz, L = b->max[0] - b->min[0];
+    PolygonMoments(b->vert, b->nvert, &A, cs, &Iyy, &Izz, &Iyz);
+    s2[0] = L * L / 12;
+    s2[1] = Iyy / A;
+    s2[2] = Izz / A;
+    pyz   = mass * Iyz / A; /* zero for a section symmetric about its vertical */
+  } else
+    for (int k = 0; k < 3; k++) s2[k] = (b->max[k] - b->min[k]) * (b->max[k] - b->min[k]) / 12;
+  for (int k = 0; k < 3; k++) d[k] = cog[k] - c[k];
+  /* uniform solid about its centroid, then moved to the centre of gravity */
   for (int k = 0; k < 3; k++) {
-    e[k] = b->max[k] - b->min[k];
-    d[k] = cog[k] - 0.5 * (b->min[k] + b->max[k]);
+    const int a = (k + 1) % 3, e = (k + 2) % 3;
+    Ip[k] = mass * (s2[a] + s2[e]) + mass * (d[a] * d[a] + d[e] * d[e]);
   }
-  /* uniform box about its centre, then moved to the centre of gravity */
-  for (int k = 0; k < 3; k++) {
-    const int a = (k + 1) % 3, c = (k + 2) % 3;
-    Ip[k] = mass * (e[a] * e[a] + e[c] * e[c]) / 12 + mass * (d[a] * d[a] + d[c] * d[c]);
-  }
-  *offdiag = mass * PetscMax(PetscAbsReal(d[0] * d[1]), PetscMax(PetscAbsReal(d[1] * d[2]), PetscAbsReal(d[0] * d[2])));
+  *offdiag = PetscMax(mass * PetscMax(PetscAbsReal(d[0] * d[1]), PetscAbsReal(d[0] * d[2])), PetscAbsReal(pyz - mass * d[1] * d[2]));
 }
 
 PetscInt MpsWallGroup(const MpsScene *sc, PetscInt w)
@@ -184,15 +222,28 @@ static void BodyNormal(const MpsSolid *s, PetscInt dim, const PetscReal *x, Pets
       }
     if (inner && tie) n[0] = n[1] = n[2] = 0;
   } else {
-    const PetscReal h = 1e-6;
-    for (int d = 0; d < 2; d++) {
-      PetscReal a[3] = {x[0], x[1], 0}, b[3] = {x[0], x[1], 0};
-      a[d] += h;
-      b[d] -= h;
-      n[d] = (MpsSolidDepth(s, 2, a) - MpsSolidDepth(s, 2, b)) / (2 * h);
+    /* down the section's depth; in 3D the ends of the span only where they
+     * are nearer than the section's surface, so that the hull's surface
+     * carries its whole area (as a box's bottom row does) */
+    const PetscReal *q = dim == 3 ? &x[1] : x;
+    const int        u = dim == 3 ? 1 : 0;
+    const PetscReal ds = dim == 3 ? PetscMin(x[0] - s->min[0], s->max[0] - x[0]) : PETSC_MAX_REAL;
+    if (ds < PolygonDepth(s, q) - 1e-12) n[0] = x[0] - s->min[0] < s->max[0] - x[0] ? 1 : -1;
+    else { /* the nearest edge's inward normal; at a corner the more horizontal edge (as for a box) */
+      PetscReal area2 = 0, best = PETSC_MAX_REAL, up = -1;
+      for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) area2 += s->vert[2 * j] * s->vert[2 * i + 1] - s->vert[2 * i] * s->vert[2 * j + 1];
+      for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) {
+        const PetscReal *a = &s->vert[2 * j], *b = &s->vert[2 * i], dist = SegmentDistance(a, b, q);
+        const PetscReal  ex = b[0] - a[0], ey = b[1] - a[1], l = PetscSqrtReal(ex * ex + ey * ey), sg = area2 > 0 ? 1 : -1;
+        const PetscReal  m[2] = {-sg * ey / l, sg * ex / l}; /* into the polygon */
+        if (dist < best - 1e-12 || (dist < best + 1e-12 && PetscAbsReal(m[1]) > up)) {
+          best     = PetscMin(best, dist);
+          up       = PetscAbsReal(m[1]);
+          n[u]     = m[0];
+          n[u + 1] = m[1];
+        }
+      }
     }
-    const PetscReal l = PetscSqrtReal(n[0] * n[0] + n[1] * n[1]);
-    if (l > 0) n[0] /= l, n[1] /= l;
   }
   if (inner)
     for (int d = 0; d < 3; d++) n[d] = -n[d];
@@ -228,14 +279,7 @@ static PetscErrorCode GenerateBody(const MpsScene *sc, PetscInt ib, MpsLatticeVi
 
   PetscFunctionBegin;
   MpsBodyProperties(b, &m, &inert, cog);
-  if (s.type == MPS_SOLID_BOX)
-    for (int d = 0; d < b->dim; d++) lo[d] = b->min[d], hi[d] = b->max[d];
-  else {
-    lo[0] = hi[0] = b->vert[0];
-    lo[1] = hi[1] = b->vert[1];
-    for (PetscInt i = 1; i < b->nvert; i++)
-      for (int d = 0; d < 2; d++) lo[d] = PetscMin(lo[d], b->vert[2 * i + d]), hi[d] = PetscMax(hi[d], b->vert[2 * i + d]);
-  }
+  for (int d = 0; d < b->dim; d++) lo[d] = b->min[d], hi[d] = b->max[d]; /* polygons: their bounding box */
   const PetscInt ni = (PetscInt)PetscCeilReal((hi[0] - lo[0]) / l0), nj = (PetscInt)PetscCeilReal((hi[1] - lo[1]) / l0);
   const PetscInt nk = b->dim == 3 ? (PetscInt)PetscCeilReal((hi[2] - lo[2]) / l0) : 1;
   const int      up = (int)b->dim - 1;
@@ -253,8 +297,9 @@ static PetscErrorCode GenerateBody(const MpsScene *sc, PetscInt ib, MpsLatticeVi
           kind  = (depth < wl || inner) ? MPS_WALL : MPS_DUMMY;
         }
         if (kind < 0) continue;
-        if (b->opening_side) { /* the damage opening: a gap through the side of the shell */
-          const PetscBool side = b->opening_side > 0 ? (PetscBool)(p[0] > b->max[0] - T) : (PetscBool)(p[0] < b->min[0] + T);
+        if (b->opening_side) { /* the damage opening: a gap through the side of the shell (x; a 3D section's y) */
+          const int       a    = b->dim == 3 && s.type == MPS_SOLID_POLYGON ? 1 : 0;
+          const PetscBool side = b->opening_side > 0 ? (PetscBool)(p[a] > b->max[a] - T) : (PetscBool)(p[a] < b->min[a] + T);
           const PetscReal z    = p[up] - b->min[up];
           if (side && z > b->opening_bottom && z < b->opening_bottom + b->opening_size) continue;
         }

@@ -79,7 +79,8 @@ static const KeySpec schema[] = {
   {"bodies_#_type", T_CHOICE, NULL, "box|polygon", "body shape in its upright position"},
   {"bodies_#_min", T_REALS, NULL, NULL, "box: lower corner [m]"},
   {"bodies_#_max", T_REALS, NULL, NULL, "box: upper corner [m]"},
-  {"bodies_#_vertices", T_REALS, NULL, NULL, "polygon (2D) vertices [[x,y],...] [m]"},
+  {"bodies_#_vertices", T_REALS, NULL, NULL, "polygon vertices [[x,y],...] in 2D; in 3D the section [[y,z],...], extruded along x over 'span' [m]"},
+  {"bodies_#_span", T_REALS, "none", NULL, "3D polygon: [x0, x1], the extent of the extruded section along x [m]"},
   {"bodies_#_shell", T_INT, "0", NULL, "0: solid body; N: hollow shell N layers thick"},
   {"bodies_#_wall_layers", T_INT, "1", NULL, "surface layers (in the PPE; their pressure makes the force)"},
   {"bodies_#_dummy_layers", T_INT, "3", NULL, "dummy layers inside a solid body"},
@@ -736,10 +737,10 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscCall(GetString(file, key, buf, sizeof(buf)));
     b->type = !strcmp(buf, "box") ? MPS_SOLID_BOX : MPS_SOLID_POLYGON;
     b->dim  = s->dim;
-    PetscCheck(s->dim == 2 || b->type == MPS_SOLID_BOX, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'bodies_%" PetscInt_FMT "_type': 3D bodies are boxes in this version", file, i);
     PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT, i));
     if (b->type == MPS_SOLID_BOX) PetscCall(GetBox(file, key, s->dim, b->min, b->max));
     else {
+      const PetscInt u = s->dim == 3 ? 1 : 0; /* the section's first axis: y in 3D, x in 2D */
       PetscReal *v;
       PetscInt   n;
       PetscCall(PetscMalloc1(4096, &v));
@@ -751,6 +752,20 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
       PetscCall(PetscMalloc1(n, &b->vert));
       PetscCall(PetscArraycpy(b->vert, v, n));
       PetscCall(PetscFree(v));
+      for (PetscInt d = 0; d < 2; d++) { /* the bounding box: the section's, and the span in 3D */
+        b->min[u + d] = b->max[u + d] = b->vert[d];
+        for (PetscInt k = 1; k < b->nvert; k++) b->min[u + d] = PetscMin(b->min[u + d], b->vert[2 * k + d]), b->max[u + d] = PetscMax(b->max[u + d], b->vert[2 * k + d]);
+      }
+      PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_span", i));
+      PetscCall(GetString(file, key, buf, sizeof(buf)));
+      if (s->dim == 3) {
+        PetscCheck(strcmp(buf, "none"), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': body 'bodies_%" PetscInt_FMT "' is a 3D polygon and needs key '%s' ([x0, x1], the extent of the section along x)", file, i, key);
+        PetscReal span[2];
+        PetscCall(GetReals(file, key, 2, span, 2, NULL));
+        b->min[0] = span[0];
+        b->max[0] = span[1];
+        PetscCheck(span[1] > span[0], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' must be [x0, x1] with x1 > x0", file, key);
+      } else PetscCheck(!strcmp(buf, "none"), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' is for 3D polygons only", file, key);
     }
 #define BODY_INT(field, name, lo) \
   do { \
@@ -818,7 +833,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_opening_side", i));
     PetscCall(GetString(file, key, buf, sizeof(buf)));
     b->opening_side = !strcmp(buf, "left") ? -1 : !strcmp(buf, "right") ? 1 : 0;
-    PetscCheck(!b->opening_side || (b->shell && b->type == MPS_SOLID_BOX && b->opening_size > 0), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': an opening needs a box shell and a positive opening_size", file, key);
+    PetscCheck(!b->opening_side || (b->shell && (b->type == MPS_SOLID_BOX || s->dim == 3) && b->opening_size > 0), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': an opening needs a shell (a box, or a 3D polygon) and a positive opening_size", file, key);
   }
 
   PetscCall(CountEntries("damping", "from", &s->ndamping));

@@ -174,7 +174,7 @@ static PetscErrorCode SetUpRigid(MpsSim *s)
       PetscReal off;
       r->theta = r->theta0 = 0;
       MpsBodyInertia3(bs, r->mass, r->G, r->I3, &off);
-      PetscCheck(off <= 1e-9 * r->mass * (r->I3[0] + r->I3[1] + r->I3[2]) / r->mass, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': body '%s': in 3D the centre of gravity must lie on a line through the box centre along a box axis (the integrator uses principal axes)", sc->file, bs->name);
+      PetscCheck(off <= 1e-9 * r->mass * (r->I3[0] + r->I3[1] + r->I3[2]) / r->mass, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': body '%s': in 3D the centre of gravity must lie on a line through the centroid along a body axis, and a polygon section must be symmetric about its vertical (the integrator uses principal axes)", sc->file, bs->name);
       MpsRigidInit3(r, bs->heel);
       r->fix_rotation = bs->fix_rotation;
     }

@@ -209,6 +209,94 @@ static void test_shell_normals(void **state)
   }
 }
 
+/* A 3D polygon body is its section (y, z) extruded along x: a square
+ * section gives the box's particles, the box's bottom area on the hull's
+ * bottom, a closed surface (the normals sum to zero) and the box's mass,
+ * centroid and inertia. */
+typedef struct {
+  PetscInt  count[3], bottom, up; /* up: the vertical axis */
+  PetscReal nsum[3];
+} BodyCount;
+
+static PetscErrorCode BodyCounter(void *ctx, const PetscReal x[3], PetscInt kind, PetscInt64 id, PetscInt group, const PetscReal r0[3], const PetscReal nrm[3])
+{
+  BodyCount *c = (BodyCount *)ctx;
+  (void)x;
+  (void)id;
+  (void)r0;
+  if (group != 0) return 0;
+  c->count[kind]++;
+  for (int d = 0; d < 3; d++) c->nsum[d] += nrm[d];
+  c->bottom += nrm[c->up] > 0.999;
+  return 0;
+}
+
+static void test_prism_body(void **state)
+{
+  const PetscReal sq[8] = {0.05, 0.05, 0.13, 0.05, 0.13, 0.13, 0.05, 0.13};
+  MpsBodySpec     b[2];
+  BodyCount       c[2];
+  PetscReal       m[2], J[2], cog[2][3], Ip[2][3], off[2];
+  (void)state;
+  for (int k = 0; k < 2; k++) {
+    MpsScene s;
+    MpsSolid w;
+    MpsBlock f;
+    TinyScene(&s, &w, &f);
+    s.dim    = 3;
+    s.nfluid = 0;
+    w.max[0] = w.max[1] = w.max[2] = 0.2;
+    PetscMemzero(&b[k], sizeof(b[k]));
+    PetscMemzero(&c[k], sizeof(c[k]));
+    c[k].up          = 2;
+    b[k].dim         = 3;
+    b[k].wall_layers = 1;
+    b[k].dummy_layers = 2;
+    b[k].mass        = -500;
+    b[k].cog[0]      = PETSC_MAX_REAL;
+    for (int d = 0; d < 3; d++) b[k].min[d] = 0.05, b[k].max[d] = 0.13;
+    b[k].type = k ? MPS_SOLID_POLYGON : MPS_SOLID_BOX;
+    if (k) b[k].vert = (PetscReal *)sq, b[k].nvert = 4;
+    s.nbody = 1;
+    s.body  = &b[k];
+    T(MpsGeometryGenerate(&s, BodyCounter, &c[k]));
+    MpsBodyProperties(&b[k], &m[k], &J[k], cog[k]);
+    MpsBodyInertia3(&b[k], m[k], cog[k], Ip[k], &off[k]);
+  }
+  assert_int_equal(c[1].count[MPS_WALL], c[0].count[MPS_WALL]);
+  assert_int_equal(c[1].count[MPS_DUMMY], c[0].count[MPS_DUMMY]);
+  assert_int_equal(c[1].bottom, 64);
+  assert_int_equal(c[0].bottom, 64);
+  for (int d = 0; d < 3; d++) {
+    assert_float_equal(c[1].nsum[d], 0, 1e-9);
+    assert_float_equal(cog[1][d], cog[0][d], 1e-12);
+    assert_float_equal(Ip[1][d], Ip[0][d], 1e-9 * Ip[0][d]);
+  }
+  assert_float_equal(m[1], m[0], 1e-9 * m[0]);
+  assert_float_equal(m[0], 500 * 0.08 * 0.08 * 0.08, 1e-9);
+  assert_float_equal(off[1], 0, 1e-12);
+  { /* 2D: a square polygon is the box too, its corners on the bottom and the deck */
+    MpsScene s;
+    MpsSolid w;
+    MpsBlock f;
+    for (int k = 0; k < 2; k++) {
+      TinyScene(&s, &w, &f);
+      s.nfluid = 0;
+      w.max[0] = 0.2;
+      b[k].dim = 2;
+      PetscMemzero(&c[k], sizeof(c[k]));
+      c[k].up = 1;
+      s.nbody = 1;
+      s.body  = &b[k];
+      T(MpsGeometryGenerate(&s, BodyCounter, &c[k]));
+    }
+    assert_int_equal(c[1].count[MPS_WALL], c[0].count[MPS_WALL]);
+    assert_int_equal(c[1].bottom, 8);
+    assert_int_equal(c[0].bottom, 8);
+    for (int d = 0; d < 3; d++) assert_float_equal(c[1].nsum[d], 0, 1e-9);
+  }
+}
+
 /* A moving wall's whole stroke lies inside the bounds (and so the grid). */
 static void test_bounds_hold_stroke(void **state)
 {
@@ -237,7 +325,7 @@ static void test_bounds_hold_stroke(void **state)
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
-    cmocka_unit_test(test_neighbours_2d), cmocka_unit_test(test_neighbours_3d), cmocka_unit_test(test_generation), cmocka_unit_test(test_overlap_is_an_error), cmocka_unit_test(test_bounds_hold_stroke), cmocka_unit_test(test_shell_normals),
+    cmocka_unit_test(test_neighbours_2d), cmocka_unit_test(test_neighbours_3d), cmocka_unit_test(test_generation), cmocka_unit_test(test_overlap_is_an_error), cmocka_unit_test(test_bounds_hold_stroke), cmocka_unit_test(test_shell_normals), cmocka_unit_test(test_prism_body),
   };
   int failed;
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
