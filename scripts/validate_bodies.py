@@ -120,8 +120,9 @@ def plan(args):
     else:   # priority order: what is needed first runs first
         runs = counts + [held(0.01), free(0.01), roll(0.01, 4.0), roll(0.02, 4.0), held(0.005), free(0.005),
                 wave(1.0, "damping"), wave(1.0, "beach")]
+        runs += [wave(1.6, "damping"), wave(1.6, "beach")]
         runs += [naito(c, args.naito_spacing) for c in CASES]
-        runs += [wave(1.6, "damping"), wave(1.6, "beach"), held(0.0025)]
+        runs += [held(0.0025)]
         if args.fine:
             runs += [naito("B", 0.005), free(0.0025), roll(0.005, 3.0)]
     return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
