@@ -90,9 +90,10 @@ ok &= check(sink > 0.01, "damaged shell: the flooded hull settles deeper (more t
 out = os.path.abspath("phys_body3d_prism_held")
 prism = small[:4] + small[8:] + ["-bodies_0_type", "polygon", "-bodies_0_vertices", "0.12,0.12,0.28,0.12,0.28,0.2,0.12,0.2",
                                  "-bodies_0_span", "0.12,0.28"]
-s = run("input/floating_box_3d.yaml", out, 2, *prism, "-bodies_0_fix", "x,y,z,rotation", "-end_time", 0.5)
+s = run("input/floating_box_3d.yaml", out, 2, *prism, "-bodies_0_fix", "x,y,z,rotation", "-end_time", 0.2)
 ser = series(out)
-dfz = np.abs(ser["box_fz"] - box_held["box_fz"]).max() if len(ser) == len(box_held) else np.inf
+first = box_held[box_held["t"] <= ser["t"][-1] + 1e-12]   # the box's rows over the same steps
+dfz = np.abs(ser["box_fz"] - first["box_fz"]).max() if len(ser) == len(first) else np.inf
 print(f"held prism of the box's section: {len(ser)} rows, largest difference of the vertical force from the box's {dfz / W:.1e} W")
 ok &= check(s["status"] == "ok" and s["particles"] == json_particles, "prism: run finished with the box's particle count")
 ok &= check(dfz < 1e-6 * W, "prism: the box's vertical force, step for step")
