@@ -44,8 +44,7 @@ PetscReal MpsSolidDepth(const MpsSolid *s, PetscInt dim, const PetscReal x[3])
     if (dim < 3) return PolygonDepth(s, x);
     /* 3D: the section (y, z) extruded along x over [min[0], max[0]] */
     const PetscReal dp = PolygonDepth(s, &x[1]), ds = PetscMin(x[0] - s->min[0], s->max[0] - x[0]);
-    if (dp > 0 && ds > 0) return PetscMin(dp, ds);
-    if (dp > 0 || ds > 0) return PetscMin(dp, ds);
+    if (dp > 0 || ds > 0) return PetscMin(dp, ds); /* inside, or outside across one face */
     return -PetscSqrtReal(dp * dp + ds * ds);
   }
   }
@@ -222,9 +221,9 @@ static void BodyNormal(const MpsSolid *s, PetscInt dim, const PetscReal *x, Pets
       }
     if (inner && tie) n[0] = n[1] = n[2] = 0;
   } else {
-    /* down the section's depth; in 3D the ends of the span only where they
-     * are nearer than the section's surface, so that the hull's surface
-     * carries its whole area (as a box's bottom row does) */
+    /* the section's nearest edge; in 3D the ends of the span only where
+     * they are nearer than the section's surface, so that the hull's
+     * surface carries its whole area (as a box's bottom row does) */
     const PetscReal *q = dim == 3 ? &x[1] : x;
     const int        u = dim == 3 ? 1 : 0;
     const PetscReal ds = dim == 3 ? PetscMin(x[0] - s->min[0], s->max[0] - x[0]) : PETSC_MAX_REAL;
