@@ -1,8 +1,10 @@
 #pragma once
 #include "mps_compat.h"
 /* The pressure Poisson equation: a global MPIAIJ matrix (rows = owned
- * unknowns), solved with KSP under the options prefix ppe_ (default CG +
- * GAMG), warm started from the particles' previous pressure. */
+ * fluid and wall particles), solved with KSP under the options prefix ppe_
+ * (default CG + GAMG), warm started from the particles' previous pressure.
+ * The GAMG hierarchy is kept for up to ppe_reuse steps while the row set
+ * stays and the iterations do not grow past ppe_reuse_growth times. */
 #include <petscksp.h>
 #include "mps_halo.h"
 #include "mps_operators.h"
@@ -10,10 +12,13 @@
 
 typedef struct {
   MPI_Comm           comm;
-  KSP                ksp;
-  Mat                A;
+  KSP                ksp; /* NULL: a new preconditioner at the next solve */
+  Mat                A;   /* this step's operator */
+  Mat                M;   /* the matrix the preconditioner was built from */
   Vec                b, p;
-  PetscInt           nlocal, nglobal;
+  PetscInt           nlocal, nglobal, start; /* rows: all owned fluid and wall particles */
+  PetscInt           age, its_fresh;         /* solves since the set-up; iterations of the first */
+  PetscInt           nsetup;                 /* preconditioner set-ups so far */
   PetscInt           its;
   PetscReal          rnorm;
   KSPConvergedReason reason;
@@ -21,8 +26,13 @@ typedef struct {
 
 PetscErrorCode MpsPPECreate(MPI_Comm, MpsPPE *);
 PetscErrorCode MpsPPEDestroy(MpsPPE *);
-/* Numbers the unknowns (owned fluid and wall particles off the surface),
- * shares the numbers with ghosts, assembles A and b. */
+/* Numbers the rows (owned fluid and wall particles; those on the free
+ * surface are Dirichlet rows) unless the last preconditioner is kept, shares
+ * the numbers with ghosts, assembles A and b. */
 PetscErrorCode MpsPPEAssemble(MpsPPE *, const MpsScene *, const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, MpsHalo *, PetscReal dt);
+/* Drops the preconditioner and the matrix it was built from. */
+PetscErrorCode MpsPPEReset(MpsPPE *);
+/* Would the preconditioner be kept at the next step, if the rows stay? */
+PetscBool      MpsPPEMayKeep(const MpsPPE *, const MpsScene *);
 /* Solves and scatters the pressure to the particles (ghosts refreshed). */
 PetscErrorCode MpsPPESolve(MpsPPE *, const MpsScene *, MpsParticles *, MpsHalo *);

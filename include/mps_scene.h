@@ -72,6 +72,8 @@ typedef struct {
   PetscReal     collision_distance, restitution;
   PetscReal     compressibility; /* 1/Pa, Ikeda et al. 2001 */
   PetscBool     clamp_negative;
+  PetscInt      ppe_reuse;        /* steps a preconditioner may be kept */
+  PetscReal     ppe_reuse_growth; /* ... while its iterations stay below this factor */
   MpsSourceType source;
   PetscReal     relaxation, mixed_gamma;
   PetscBool     symmetric_gradient, hl; /* momentum-conserving gradient, higher-order Laplacian */

@@ -2,7 +2,8 @@
 """Benchmark of mpsfloat: the 2D dam break at about 5k, 20k and 80k
 particles on 1 and 2 ranks, against the cost floor of one CG+GAMG pressure
 solve on a perfect lattice with the same number of unknowns
-(build/mps_ppe_floor), plus GAMG against hypre (BoomerAMG) at 20k. Writes
+(build/mps_ppe_floor), plus GAMG against hypre (BoomerAMG) at 20k and the
+kept GAMG set-up against a new one every step (ppe_reuse 0) at 80k. Writes
 DOCS/benchmarks.md and DOCS/img/bench_*.png. Every number in the report comes
 from the runs made by this script."""
 import argparse
@@ -22,6 +23,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 SCENE = "input/dam_break_2d.yaml"
 PHASES = ["neighbour_search", "halo_migration", "ppe_assembly", "ppe_solve", "output", "other"]
 KIB = 1024.0
+# Variants of the default (GAMG, set-up kept for up to ppe_reuse steps): name -> options, floor PC
+VARIANTS = {"hypre": ({"ppe_pc_type": "hypre"}, "hypre"), "gamg-fresh": ({"ppe_reuse": 0}, "gamg")}
 
 # Targets (reported against, not tuned to).
 T_FLOOR = 2.0    # whole step within 2x the floor solve at the mid case, one rank (core issue)
@@ -61,7 +64,7 @@ def run_once(args, label, spacing, ranks, pc, rep):
     out = os.path.join(args.workdir, f"{tag}_r{rep}")
     opts = {"spacing": spacing, "end_time": args.end_time, "dt_max": args.dt_max, "output_interval": 100.0}
     if pc:
-        opts["ppe_pc_type"] = pc
+        opts.update(VARIANTS[pc][0])
     if args.max_wait > 0 and not (args.reuse and os.path.exists(os.path.join(out, "summary.json"))):
         M.wait_quiet(args.max_wait)
     s = M.run_mps(SCENE, out, ranks, opts, reuse=args.reuse, logfile=out + ".log")
@@ -70,7 +73,7 @@ def run_once(args, label, spacing, ranks, pc, rep):
         M.log(f"warning: {tag} ended with status {s['status']}: {s.get('message')}")
     s["_fluid"], s["_wall"] = fluid_wall_count(out)
     s["_label"], s["_ranks"], s["_pc"], s["_spacing"] = label, ranks, pc or "gamg", spacing
-    return s, floor_once(args, ranks, s["_fluid"] + s["_wall"], pc or "gamg", rep)
+    return s, floor_once(args, ranks, s["_fluid"] + s["_wall"], VARIANTS[pc][1] if pc else "gamg", rep)
 
 
 def best_of(runs):
@@ -129,9 +132,9 @@ def plot(cases, hyp, floors, path):
         a1.loglog([c["particles"] for c in cs], [1e6 * c["_d"]["floor_s"] / c["particles"] for c in cs],
                   mk + ":", color=col, mfc="none", label=f"floor solve / particles, {rr}")
     for c in hyp:
-        a1.loglog([c["particles"]], [c["us_per_particle_step"]], "^" if c["_ranks"] == 1 else "v",
-                  color="C0" if c["_ranks"] == 1 else "C1", mec="k",
-                  label=f"mpsfloat, hypre, {c['_ranks']} rank{'s' if c['_ranks'] > 1 else ''}")
+        a1.loglog([c["particles"]], [c["us_per_particle_step"]], ("^" if c["_ranks"] == 1 else "v") if c["_pc"] == "hypre"
+                  else ("D" if c["_ranks"] == 1 else "d"), color="C0" if c["_ranks"] == 1 else "C1", mec="k",
+                  label=f"mpsfloat, {c['_pc']}, {c['_ranks']} rank{'s' if c['_ranks'] > 1 else ''}")
     a1.set_xlabel("particles")
     a1.set_ylabel("µs per particle-step (wall)")
     a1.grid(alpha=0.3, which="both")
@@ -235,11 +238,12 @@ def report(args, cases, hyp, floors, mach, path, img):
       "the libraries. The total peak RSS per particle (libraries included) is given too.\n"
       "* Floor = `build/mps_ppe_floor -n N`: the MPS pressure matrix of a perfect square lattice (l0 = 1, "
       "r_e = 3.1 l0, a_ij = r_e/r − 1, diagonal = sum over all lattice neighbours, outside ones Dirichlet), "
-      "rows in contiguous blocks over the ranks, and ONE solve as the solver makes it each step: a fresh KSP "
+      "rows in contiguous blocks over the ranks, and ONE solve as the solver made it each step before it kept "
+      "GAMG set-ups (`ppe_reuse`): a fresh KSP "
       "(CG, GAMG, rtol 1e-8, unpreconditioned norm), set-up included, zero initial guess, right-hand side of "
       "ones; minimum of 10 repetitions, measured right after each run of the case (so under the same machine state) and the smallest of those kept. **N = the number of fluid + wall particles at t = 0** (read from "
-      "snap_00000.h5), an upper bound of the solver's PPE unknowns (free-surface particles are Dirichlet and "
-      "not unknowns; dummy particles never are). The lattice is √N × √N.\n"
+      "snap_00000.h5): the solver's rows (free-surface particles are decoupled Dirichlet rows; dummy particles "
+      "are no rows). The lattice is √N × √N.\n"
       "* Floor ratios: PPE per step = (`ppe_assembly` + `ppe_solve`)/steps; whole step = wall/steps; each "
       "divided by the floor solve time at the same rank count.\n")
 
@@ -282,10 +286,10 @@ def report(args, cases, hyp, floors, mach, path, img):
                   "PPE (assembly+solve)/step [ms]", "whole step [ms]", "solve / floor", "PPE / floor",
                   "whole step / floor", "floor memory [KiB/unknown]", "other jobs during floor [cores]"], rows))
     P("\n*solver PPE unknowns* is the size of the solver's own pressure matrix in its first two steps (from "
-      "`-ppe_ksp_view` in a separate 2-step run on 1 rank): fluid and wall particles off the free surface. "
-      "The floor, at fluid + wall, is therefore somewhat larger than the solver's system, and it starts "
-      "from a zero guess where the solver starts from the previous pressure: both make the floor a "
-      "generous bound, so ratios below 1 are possible. *floor memory* is the floor program's peak RSS growth "
+      "`-ppe_ksp_view` in a separate 2-step run on 1 rank): fluid and wall particles, those on the free "
+      "surface as decoupled Dirichlet rows. The floor sets GAMG up for every solve and starts from a zero "
+      "guess, where the solver keeps a set-up for up to `ppe_reuse` steps and starts from the previous "
+      "pressure, so ratios below 1 are expected. *floor memory* is the floor program's peak RSS growth "
       "(matrix, vectors, KSP, GAMG hierarchy; summed over ranks) per unknown.\n")
     P("\n2-rank parallel efficiency t1/(2 t2), with t the µs per particle-step:\n")
     rows = []
@@ -296,11 +300,35 @@ def report(args, cases, hyp, floors, mach, path, img):
             rows.append([l, by[(l, 1)]["particles"], F(100 * e, ".0f") + " %", F(100 * f1 / (2 * f2), ".0f") + " %"])
     P(M.md_table(["case", "particles", "mpsfloat efficiency", "floor solve efficiency"], rows))
 
+    # kept set-up vs a new one each step
+    fresh = [c for c in hyp if c["_pc"] == "gamg-fresh"]
+    if fresh:
+        fl = fresh[0]["_label"]
+        P(f"\n### GAMG set-up kept against a new one every step at {fl}\n")
+        P("The default keeps the GAMG hierarchy for up to `ppe_reuse` = 10 steps (while the rows stay on their "
+          "ranks and a solve needs at most `ppe_reuse_growth` = 1.5 times the iterations of the first one); "
+          "`gamg-fresh` is the same run with `-ppe_reuse 0`, i.e. the solver before this option. Both solve to "
+          "the same tolerance.\n")
+        rows = []
+        for c in fresh:
+            g = by[(fl, c["_ranks"])]
+            for x in (c, g):
+                rows.append([x["_pc"], x["_ranks"], F(x["us_per_particle_step"], ".2f"), F(x["mean_ksp_its"], ".1f"),
+                             x.get("ppe_setups", "?"), x["steps"], F(1e3 * x["_d"]["solve_step_s"], ".2f"),
+                             F(1e3 * x["_d"]["step_s"], ".2f"), F(x["_d"]["r_step"], ".2f"),
+                             F(x["_d"]["mem_b"] / KIB, ".2f")])
+        P(M.md_table(["variant", "ranks", "µs/particle-step", "mean KSP its", "GAMG set-ups", "steps",
+                      "solve/step [ms]", "whole step [ms]", "whole step / floor", "memory [KiB/particle]"], rows))
+        P("\nSpeed-up of the whole step from keeping the set-up: " + "; ".join(
+            f"{c['_ranks']} rank{'s' if c['_ranks'] > 1 else ''}: "
+            f"{c['_d']['step_s'] / by[(fl, c['_ranks'])]['_d']['step_s']:.2f}×" for c in fresh) + ".\n")
+
     # GAMG vs hypre
-    if hyp:
+    hyp_only = [c for c in hyp if c["_pc"] == "hypre"]
+    if hyp_only:
         P(f"\n### GAMG against hypre (BoomerAMG) at {mid}\n")
         rows = []
-        for c in hyp:
+        for c in hyp_only:
             g = by[(mid, c["_ranks"])]
             for x in (g, c):
                 rows.append([x["_pc"], x["_ranks"], F(x["us_per_particle_step"], ".2f"), F(x["mean_ksp_its"], ".1f"),
@@ -309,7 +337,7 @@ def report(args, cases, hyp, floors, mach, path, img):
         P(M.md_table(["PC", "ranks", "µs/particle-step", "mean KSP its", "solve/step [ms]", "whole step [ms]",
                       "floor solve [ms]"], rows))
         verdict = []
-        for c in hyp:
+        for c in hyp_only:
             g = by[(mid, c["_ranks"])]
             win = "hypre" if c["_d"]["solve_step_s"] < g["_d"]["solve_step_s"] else "GAMG"
             ratio = max(c["_d"]["solve_step_s"], g["_d"]["solve_step_s"]) / min(c["_d"]["solve_step_s"], g["_d"]["solve_step_s"])
@@ -404,7 +432,7 @@ def report(args, cases, hyp, floors, mach, path, img):
       "~3 KiB/particle.\n")
     P(f"![cost per particle-step and per phase](img/{img})\n")
     P("## Reproduce\n")
-    P("```\nscripts/bench            # full cases (about 10-20 minutes on 2 cores)\n"
+    P("```\nscripts/bench            # full cases (about 20-30 minutes on 2 cores)\n"
       "scripts/bench --quick    # small cases, report under out/bench_quick/docs\n```\n")
     P("Runs made:\n")
     P("```")
@@ -426,6 +454,7 @@ def main():
     ap.add_argument("--max-wait", type=float, help="seconds to wait for a quiet machine before each run "
                     "(default 120, 0 with --quick)")
     ap.add_argument("--no-hypre", action="store_true", help="skip the hypre comparison")
+    ap.add_argument("--no-fresh", action="store_true", help="skip the run with a new GAMG set-up every step")
     ap.add_argument("--reuse", action="store_true", help="reuse finished runs made with the same command")
     args = ap.parse_args()
     if args.quick:
@@ -449,10 +478,14 @@ def main():
     todo = [(label, sp, None) for label, sp in args.sizes]
     if not args.no_hypre:
         todo.append((mid[0], mid[1], "hypre"))
+    if not args.no_fresh:
+        todo.append((args.sizes[-1][0], args.sizes[-1][1], "gamg-fresh"))
     for k, (label, sp, pc) in enumerate(todo):
         # small cases are cheap: repeat them more, since their timings are the noisiest
         nrep = args.repeat + (2 if k == 0 and pc is None and args.repeat > 1 else 0) \
             + (1 if k == 1 and pc is None and args.repeat > 1 else 0)
+        if pc == "gamg-fresh":
+            nrep = 1  # the before-and-after comparison; one run each (the slowest case)
         runs = {1: [], 2: []}
         for rep in range(nrep):
             for r in (1, 2):  # alternate, so that a drift of the machine hits both rank counts alike

@@ -1,14 +1,13 @@
 #include "mps_ppe.h"
 #include "mps_kernel.h"
 
-/* A fresh KSP for every step: the unknowns change each step and GAMG in
- * PETSc 3.18 cannot be reset to other sizes. */
+/* A KSP with a new GAMG hierarchy. GAMG in PETSc 3.18 cannot be reset to
+ * other sizes, so a new row set needs a new KSP. */
 static PetscErrorCode NewKSP(MpsPPE *e)
 {
   PC pc;
 
   PetscFunctionBegin;
-  PetscCall(KSPDestroy(&e->ksp));
   PetscCall(KSPCreate(e->comm, &e->ksp));
   PetscCall(KSPSetOptionsPrefix(e->ksp, "ppe_"));
   PetscCall(KSPSetType(e->ksp, KSPCG));
@@ -18,6 +17,14 @@ static PetscErrorCode NewKSP(MpsPPE *e)
   PetscCall(KSPSetTolerances(e->ksp, 1e-8, 1e-50, PETSC_DEFAULT, 500));
   PetscCall(KSPSetInitialGuessNonzero(e->ksp, PETSC_TRUE)); /* warm start */
   PetscCall(KSPSetFromOptions(e->ksp));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsPPEReset(MpsPPE *e)
+{
+  PetscFunctionBegin;
+  PetscCall(KSPDestroy(&e->ksp));
+  PetscCall(MatDestroy(&e->M));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -32,16 +39,50 @@ PetscErrorCode MpsPPECreate(MPI_Comm comm, MpsPPE *e)
 PetscErrorCode MpsPPEDestroy(MpsPPE *e)
 {
   PetscFunctionBegin;
-  PetscCall(KSPDestroy(&e->ksp));
+  PetscCall(MpsPPEReset(e));
   PetscCall(MatDestroy(&e->A));
   PetscCall(VecDestroy(&e->b));
   PetscCall(VecDestroy(&e->p));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* Every fluid and wall particle is a row; those on the free surface are
+ * Dirichlet rows (p = 0, decoupled), so the row set only changes when
+ * particles leave, arrive or are lost, and a preconditioner can outlive a step. */
+static inline PetscBool Row(const MpsParticles *P, PetscInt i)
+{
+  return (PetscBool)(P->kind[i] == MPS_FLUID || P->kind[i] == MPS_WALL);
+}
+
 static inline PetscBool Unknown(const MpsParticles *P, PetscInt i)
 {
-  return (PetscBool)((P->kind[i] == MPS_FLUID || P->kind[i] == MPS_WALL) && P->flag[i] == MPS_INNER);
+  return (PetscBool)(P->gidx[i] >= 0 && P->flag[i] == MPS_INNER);
+}
+
+/* Keep the last preconditioner? Only while every rank has the rows it was
+ * built for (no particle gone or arrived: arrivals carry gidx = -1), it is
+ * younger than ppe_reuse steps and the last solve needed at most
+ * ppe_reuse_growth times the iterations of the solve right after its set-up. */
+PetscBool MpsPPEMayKeep(const MpsPPE *e, const MpsScene *sc)
+{
+  return (PetscBool)(e->ksp && e->age < sc->ppe_reuse && e->reason >= 0 && e->its <= sc->ppe_reuse_growth * e->its_fresh);
+}
+
+static PetscErrorCode KeepPreconditioner(MpsPPE *e, const MpsScene *sc, const MpsParticles *P, PetscBool *keep)
+{
+  PetscInt n = 0, ok;
+
+  PetscFunctionBegin;
+  ok = MpsPPEMayKeep(e, sc);
+  for (PetscInt i = 0; ok && i < P->nown; i++) {
+    if (!Row(P, i)) continue;
+    if (P->gidx[i] < 0) ok = 0;
+    n++;
+  }
+  if (n != e->nlocal) ok = 0;
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &ok, 1, MPIU_INT, MPI_MIN, e->comm));
+  *keep = (PetscBool)ok;
+  PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 /* Right-hand side of -lap P = b at unknown i (the sign flipped, so that the
@@ -63,37 +104,44 @@ static PetscReal Source(const MpsScene *sc, const MpsOperatorConstants *k, const
 
 PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, MpsHalo *halo, PetscReal dt)
 {
-  PetscInt    start = 0, *dnz, *onz, *cols, maxrow = 1;
+  PetscInt    *dnz, *onz, *cols, maxrow = 1;
+  PetscBool   keep = PETSC_FALSE;
   PetscReal  *vals, *bb, *pp;
   const PetscReal rdt2 = sc->rho / (dt * dt);
 
   PetscFunctionBegin;
-  e->nlocal = 0;
-  for (PetscInt i = 0; i < P->nown; i++) e->nlocal += Unknown(P, i);
-  PetscCallMPI(MPI_Exscan(&e->nlocal, &start, 1, MPIU_INT, MPI_SUM, e->comm));
-  {
-    PetscMPIInt rank;
-    PetscCallMPI(MPI_Comm_rank(e->comm, &rank));
-    if (rank == 0) start = 0;
+  PetscCall(KeepPreconditioner(e, sc, P, &keep));
+  if (!keep) { /* number the rows anew */
+    PetscInt start = 0;
+    PetscCall(MpsPPEReset(e)); /* first: it holds the last matrix and its GAMG hierarchy (the memory peak) */
+    e->nlocal = 0;
+    for (PetscInt i = 0; i < P->nown; i++) e->nlocal += Row(P, i);
+    PetscCallMPI(MPI_Exscan(&e->nlocal, &start, 1, MPIU_INT, MPI_SUM, e->comm));
+    {
+      PetscMPIInt rank;
+      PetscCallMPI(MPI_Comm_rank(e->comm, &rank));
+      if (rank == 0) start = 0;
+    }
+    PetscCall(MPIU_Allreduce(&e->nlocal, &e->nglobal, 1, MPIU_INT, MPI_SUM, e->comm));
+    for (PetscInt i = 0, g = start; i < P->nown; i++) P->gidx[i] = Row(P, i) ? g++ : -1;
+    e->start = start;
   }
-  PetscCall(MPIU_Allreduce(&e->nlocal, &e->nglobal, 1, MPIU_INT, MPI_SUM, e->comm));
-  for (PetscInt i = 0, g = start; i < P->nown; i++) P->gidx[i] = Unknown(P, i) ? g++ : -1;
-  PetscCall(MpsHaloRefreshInt(halo, P->gidx));
+  else PetscCall(KSPSetOperators(e->ksp, e->M, e->M)); /* frees the last step's operator before this step's is built */
+  PetscCall(MpsHaloRefreshInt(halo, P->gidx)); /* the ghosts are new each step */
 
   PetscCall(PetscCalloc2(e->nlocal + 1, &dnz, e->nlocal + 1, &onz));
-  for (PetscInt i = 0, r = 0; i < P->nown; i++) {
+  for (PetscInt i = 0; i < P->nown; i++) {
+    const PetscInt r = P->gidx[i] - e->start; /* particles are re-sorted each step; rows keep their numbers */
     if (P->gidx[i] < 0) continue;
     dnz[r] = 1;
-    for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
+    for (PetscInt q = P->flag[i] == MPS_INNER ? nb->off[i] : nb->off[i + 1]; q < nb->off[i + 1]; q++) {
       const PetscInt j = nb->idx[q];
-      if (P->gidx[j] < 0 || MpsDist2(&P->x[3 * i], &P->x[3 * j]) >= k->re_lap * k->re_lap) continue;
+      if (!Unknown(P, j) || MpsDist2(&P->x[3 * i], &P->x[3 * j]) >= k->re_lap * k->re_lap) continue;
       if (j < P->nown) dnz[r]++;
       else onz[r]++;
     }
     maxrow = PetscMax(maxrow, dnz[r] + onz[r]);
-    r++;
   }
-  PetscCall(KSPDestroy(&e->ksp)); /* first: it holds the last matrix and its GAMG hierarchy (the memory peak) */
   PetscCall(MatDestroy(&e->A));
   PetscCall(VecDestroy(&e->b));
   PetscCall(VecDestroy(&e->p));
@@ -109,9 +157,10 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
   PetscCall(VecGetArray(e->b, &bb));
   PetscCall(VecGetArray(e->p, &pp));
   PetscCall(PetscMalloc2(maxrow, &cols, maxrow, &vals));
-  for (PetscInt i = 0, r = 0; i < P->nown; i++) {
-    PetscInt  nc   = 1;
-    PetscReal diag = sc->compressibility * rdt2;
+  for (PetscInt i = 0; i < P->nown; i++) {
+    const PetscInt r    = P->gidx[i] - e->start;
+    PetscInt       nc   = 1;
+    PetscReal      diag = sc->compressibility * rdt2;
     if (P->gidx[i] < 0) continue;
     for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
       const PetscInt j = nb->idx[q];
@@ -119,17 +168,16 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
       const PetscReal a = MpsLaplacianCoefficient(k, PetscSqrtReal(MpsDist2(&P->x[3 * i], &P->x[3 * j])));
       if (a <= 0) continue;
       diag += a;
-      if (P->gidx[j] >= 0) {
+      if (P->flag[i] == MPS_INNER && Unknown(P, j)) {
         cols[nc]   = P->gidx[j];
         vals[nc++] = -a;
       }
     }
     cols[0] = P->gidx[i];
-    vals[0] = diag;
+    vals[0] = diag; /* a Dirichlet row keeps its diagonal: the same scale as its neighbours' */
     PetscCall(MatSetValues(e->A, 1, &P->gidx[i], nc, cols, vals, INSERT_VALUES));
-    bb[r] = Source(sc, k, nb, P, i, dt);
-    pp[r] = P->p[i];
-    r++;
+    bb[r] = P->flag[i] == MPS_INNER ? Source(sc, k, nb, P, i, dt) : 0;
+    pp[r] = P->flag[i] == MPS_INNER ? P->p[i] : 0;
   }
   PetscCall(PetscFree2(cols, vals));
   PetscCall(VecRestoreArray(e->b, &bb));
@@ -148,18 +196,32 @@ PetscErrorCode MpsPPESolve(MpsPPE *e, const MpsScene *sc, MpsParticles *P, MpsHa
   e->rnorm  = 0;
   e->reason = KSP_CONVERGED_ITS;
   if (e->nglobal > 0) {
-    PetscCall(NewKSP(e));
-    PetscCall(KSPSetOperators(e->ksp, e->A, e->A));
-    PetscCall(KSPSolve(e->ksp, e->b, e->p));
-    PetscCall(KSPGetConvergedReason(e->ksp, &e->reason));
+    if (e->ksp) { /* kept: the operator is this step's, the preconditioner the old one's */
+      PetscCall(KSPSetOperators(e->ksp, e->A, e->M));
+      PetscCall(KSPSolve(e->ksp, e->b, e->p));
+      PetscCall(KSPGetConvergedReason(e->ksp, &e->reason));
+      e->age++;
+      if (e->reason < 0) PetscCall(MpsPPEReset(e)); /* try once more with a fresh one */
+    }
+    if (!e->ksp) {
+      PetscCall(NewKSP(e));
+      PetscCall(PetscObjectReference((PetscObject)e->A));
+      e->M = e->A;
+      PetscCall(KSPSetOperators(e->ksp, e->A, e->M));
+      PetscCall(KSPSolve(e->ksp, e->b, e->p));
+      PetscCall(KSPGetConvergedReason(e->ksp, &e->reason));
+      e->age = 0;
+      e->nsetup++;
+    }
     PetscCall(KSPGetIterationNumber(e->ksp, &e->its));
     PetscCall(KSPGetResidualNorm(e->ksp, &e->rnorm));
+    if (e->age == 0) e->its_fresh = e->its;
   }
   PetscCall(VecGetArrayRead(e->p, &pp));
-  for (PetscInt i = 0, r = 0; i < P->nown; i++) {
-    if (P->gidx[i] < 0) P->p[i] = 0;
+  for (PetscInt i = 0; i < P->nown; i++) {
+    if (P->gidx[i] < 0 || P->flag[i] != MPS_INNER) P->p[i] = 0;
     else {
-      P->p[i] = pp[r++];
+      P->p[i] = pp[P->gidx[i] - e->start];
       if (sc->clamp_negative && P->p[i] < 0) P->p[i] = 0;
     }
   }

@@ -36,6 +36,8 @@ static const KeySpec schema[] = {
   {"collision_distance", T_REAL, "0.5", NULL, "collision model acts on pairs closer than this [l0]; 0 = off"},
   {"collision_restitution", T_REAL, "0.2", NULL, "coefficient of restitution of the collision model"},
   {"compressibility", T_REAL, "4.5e-10", NULL, "artificial compressibility of the PPE [1/Pa] (Ikeda et al. 2001); keeps a closed tank solvable"},
+  {"ppe_reuse", T_INT, "10", NULL, "steps a pressure preconditioner (GAMG hierarchy) may be kept while the particles it was built for stay on their ranks; 0 = a new one each step"},
+  {"ppe_reuse_growth", T_REAL, "1.5", NULL, "build a new preconditioner once a solve needs more than this times the iterations of the first solve with the kept one"},
   {"clamp_negative_pressure", T_BOOL, "true", NULL, "set negative pressures to zero after the solve"},
   {"source", T_CHOICE, "standard", "standard|mixed|hs|ecs", "PPE source: number density (standard), mixed with velocity divergence (Tanaka & Masunaga 2010), higher-order Dn/Dt (hs, Khayyer & Gotoh 2009) or hs with error compensation (ecs, Khayyer & Gotoh 2011)"},
   {"source_relaxation", T_REAL, "0.2", NULL, "relaxation factor of the number-density source (0.2 as in Koshizuka's MPS codes)"},
@@ -588,6 +590,10 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
   PetscCheck(s->restitution >= 0 && s->restitution <= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'collision_restitution' must lie in [0, 1]", file);
   PetscCall(GetReal(file, "compressibility", &s->compressibility));
   PetscCheck(s->compressibility >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'compressibility' must not be negative", file);
+  PetscCall(GetInt(file, "ppe_reuse", &s->ppe_reuse));
+  PetscCheck(s->ppe_reuse >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'ppe_reuse' must not be negative", file);
+  PetscCall(GetReal(file, "ppe_reuse_growth", &s->ppe_reuse_growth));
+  PetscCheck(s->ppe_reuse_growth >= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'ppe_reuse_growth' must be at least 1", file);
   PetscCall(GetBool(file, "clamp_negative_pressure", &s->clamp_negative));
   PetscCall(GetString(file, "source", buf, sizeof(buf)));
   if (!strcmp(buf, "standard")) s->source = MPS_SOURCE_STANDARD;

@@ -87,7 +87,7 @@ static PetscErrorCode Rebuild(MpsSim *s)
 {
   PetscFunctionBegin;
   PetscCall(MpsPhaseBegin(MPS_PH_HALO));
-  PetscCall(MpsHaloMigrate(&s->halo, &s->P, &s->grid, s->owner));
+  PetscCall(MpsHaloMigrate(&s->halo, &s->P, &s->grid, s->owner, (PetscBool)!MpsPPEMayKeep(&s->ppe, &s->scene)));
   PetscCall(MpsHaloBuildGhosts(&s->halo, &s->P, &s->grid, s->owner));
   PetscCall(MpsPhaseEnd(MPS_PH_HALO));
   PetscCall(MpsPhaseBegin(MPS_PH_NEIGHBOUR));
@@ -131,6 +131,7 @@ static PetscErrorCode Repartition(MpsSim *s)
   }
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, s->cellw, s->grid.ncell, MPIU_INT, MPI_SUM, s->comm));
   PetscCall(MpsDecompPartition(s->comm, &s->grid, s->cellw, s->owner));
+  PetscCall(MpsPPEReset(&s->ppe)); /* the rows move with the cells: a full migration and a new preconditioner */
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -265,6 +266,7 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   s->t_out  = sc->output_interval;
   s->t_ckpt = s->ckpt_every;
   PetscCall(MpsHaloCreate(comm, &s->halo));
+  if (s->size > 1 && sc->ppe_reuse > 0) s->halo.reach = 2; /* particles may stay off their cells while the preconditioner is kept */
   if (restart) { /* everything is checked before the output directory is touched */
     PetscCall(MpsCheckpointRead(s, restart));
     if (!s->same_partition) PetscCall(Repartition(s)); /* another rank count */
@@ -350,7 +352,7 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   fprintf(fp, "{\n  \"status\": \"%s\",\n  \"message\": \"%s\",\n  \"command\": \"%s\",\n  \"scene\": \"%s\",\n  \"dimension\": %d,\n  \"ranks\": %d,\n", s->status, s->message, s->command, s->scene.file, (int)s->scene.dim, s->size);
   fprintf(fp, "  \"particles\": %lld,\n  \"particles_final\": %lld,\n  \"particles_lost\": %d,\n  \"steps\": %d,\n  \"sim_time\": %.17g,\n", (long long)s->nglobal0, (long long)nfinal, (int)s->halo.lost, (int)s->step, (double)s->t);
   fprintf(fp, "  \"wall_time_s\": %.6g,\n  \"setup_time_s\": %.6g,\n  \"particle_steps_per_s\": %.6g,\n", wall, setup, wall > 0 ? (double)s->pstep / wall : 0.0);
-  fprintf(fp, "  \"us_per_particle_step\": %.6g,\n  \"mean_ksp_its\": %.4g,\n  \"rebalances\": %d,\n", s->pstep ? 1e6 * wall / (double)s->pstep : 0.0, s->step ? (double)s->total_its / s->step : 0.0, (int)s->nrebalance);
+  fprintf(fp, "  \"us_per_particle_step\": %.6g,\n  \"mean_ksp_its\": %.4g,\n  \"ppe_setups\": %d,\n  \"rebalances\": %d,\n", s->pstep ? 1e6 * wall / (double)s->pstep : 0.0, s->step ? (double)s->total_its / s->step : 0.0, (int)s->ppe.nsetup, (int)s->nrebalance);
   fprintf(fp, "  \"wall_clamps\": %lld,\n", (long long)nclamp);
   fprintf(fp, "  \"parallel\": {\"ghosts_per_rank_mean\": %.6g, \"ghosts_per_rank_max\": %.6g, \"owned_per_rank_mean\": %.6g, \"owned_per_rank_max\": %.6g, \"imbalance_initial\": %.4g, \"imbalance_mean\": %.4g, \"imbalance_max\": %.4g, \"imbalance_trigger_max\": %.4g, \"imbalance_after_repartition\": %.4g, \"imbalance_checks\": %d},\n", psum[0] / s->size, pmax[0], psum[1] / s->size, pmax[1], (double)s->imb_first, s->imb_n ? (double)(s->imb_sum / s->imb_n) : 1.0, (double)s->imb_max, (double)s->imb_trigger, s->imb_after_n ? (double)(s->imb_after_sum / s->imb_after_n) : 0.0, (int)s->imb_n);
   fprintf(fp, "  \"peak_rss_bytes\": %.0f,\n  \"baseline_rss_bytes\": %.0f,\n", rss_sum, rss0_sum);
@@ -587,6 +589,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
       if (s->ckpt_every > 0 && s->t >= s->t_ckpt * (1 - 1e-9)) {
         s->t_ckpt += s->ckpt_every;
         PetscCall(MpsCheckpointWrite(s));
+        PetscCall(MpsPPEReset(&s->ppe)); /* a run restarted from here starts with a new preconditioner: so does this one, and both continue bit for bit */
       } else if (any) PetscCall(MpsCheckpointWrite(s));
       if (any) {
         PetscCall(PetscSNPrintf(msg, sizeof(msg), "step %" PetscInt_FMT ", t = %.6g s: stopped by signal %d after writing a checkpoint", s->step, (double)s->t, any));

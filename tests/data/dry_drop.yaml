@@ -1,5 +1,7 @@
 # A box (0.2 x 0.05 m, density 500: 5 kg/m) dropped 2.5 cm onto the dry floor
-# of a tank; a little water sits in the far corner (a scene needs fluid).
+# of a tank; a little water sits in the far corner (a scene needs fluid),
+# held there by a block: without it the water spread to the box by 0.4 s
+# and, at random, under it.
 name: dry_drop
 dimension: 2
 spacing: 0.01
@@ -8,6 +10,7 @@ output_interval: 0.4
 dt_max: 1.0e-3
 walls:
   - {type: tank, min: [0, 0], max: [0.6, 0.3]}
+  - {type: box, min: [0.4, 0], max: [0.46, 0.1]}
 fluid:
   - {min: [0.5, 0], max: [0.6, 0.05]}
 bodies:

@@ -28,11 +28,13 @@ def fresh(d):
 ok = True
 for n in (1, 2):
     a, b = fresh(f"rs_straight_np{n}"), fresh(f"rs_split_np{n}")
-    ok &= check(mps(n, "-output_dir", a, "-end_time", 0.2).returncode == 0, f"np{n}: straight run")
+    # every run here writes checkpoints every 0.05 s: at each one the solver starts a new preconditioner
+    # (as a restarted run does), which changes the pressures within the solver's tolerance, not bit for bit
+    ok &= check(mps(n, "-output_dir", a, "-end_time", 0.2, "-checkpoint_every", 0.05).returncode == 0, f"np{n}: straight run")
     ok &= check(mps(n, "-output_dir", b, "-end_time", 0.1, "-checkpoint_every", 0.05).returncode == 0, f"np{n}: first half")
     ck = sorted(glob.glob(os.path.join(b, "checkpoint_*.h5")))
     ok &= check(len(ck) == 2, f"np{n}: two checkpoints kept ({[os.path.basename(c) for c in ck]})")
-    ok &= check(mps(n, "-output_dir", b, "-end_time", 0.2, "-restart", ck[-1]).returncode == 0, f"np{n}: restart")
+    ok &= check(mps(n, "-output_dir", b, "-end_time", 0.2, "-restart", ck[-1], "-checkpoint_every", 0.05).returncode == 0, f"np{n}: restart")
     same = open(os.path.join(a, "series.csv")).read() == open(os.path.join(b, "series.csv")).read()
     ok &= check(same, f"np{n}: series.csv identical to the last digit")
 

@@ -1,5 +1,6 @@
-/* Migration and ghost invariants (count, ids, mass, momentum) and ghost
- * refresh through PetscSF, at 1 and 2 ranks. */
+/* Migration and ghost invariants (count, ids, mass, momentum), ghost
+ * refresh through PetscSF and migration that lets particles stray a cell
+ * (reach 2), at 1 and 2 ranks. */
 #include "mps_test.h"
 #include "mps_decomp.h"
 #include "mps_halo.h"
@@ -53,7 +54,7 @@ static void test_halo(void **state)
     if (i % size == rank) T(MpsParticlesAppend(&P, X[i], V[i], MPS_FLUID, i));
   T(MpsHaloCreate(PETSC_COMM_WORLD, &h));
   Reduce(&P, s0);
-  T(MpsHaloMigrate(&h, &P, &g, owner));
+  T(MpsHaloMigrate(&h, &P, &g, owner, PETSC_TRUE));
   Reduce(&P, s1);
   for (int q = 0; q < 6; q++) assert_float_equal(s1[q], s0[q], 1e-9 * (1 + PetscAbsReal(s0[q])));
   assert_float_equal(s1[0], N, 0);
@@ -100,7 +101,7 @@ static void test_halo(void **state)
     if (P.id[i] == 7) P.x[3 * i] = 5.0;
   }
   Reduce(&P, s0);
-  T(MpsHaloMigrate(&h, &P, &g, owner));
+  T(MpsHaloMigrate(&h, &P, &g, owner, PETSC_TRUE));
   Reduce(&P, s1);
   assert_int_equal(h.lost, 1);
   assert_float_equal(s1[0], N - 1, 0);
@@ -133,7 +134,7 @@ static void test_empty_rank(void **state)
     if (i % size == rank) T(MpsParticlesAppend(&P, x, v, MPS_FLUID, i));
   }
   T(MpsHaloCreate(PETSC_COMM_WORLD, &h));
-  T(MpsHaloMigrate(&h, &P, &g, owner));
+  T(MpsHaloMigrate(&h, &P, &g, owner, PETSC_TRUE));
   T(MpsHaloBuildGhosts(&h, &P, &g, owner));
   T(MpsHaloRefreshReal(&h, P.p));
   nown = P.nown;
@@ -146,5 +147,74 @@ static void test_empty_rank(void **state)
   T(PetscFree2(w, owner));
 }
 
-static const struct CMUnitTest tests[] = {cmocka_unit_test(test_halo), cmocka_unit_test(test_empty_rank)};
+/* Migration that is not full (reach 2): a particle a cell past its rank's
+ * cells stays, one further goes; the ghosts still hold every particle within
+ * h of every owned one. */
+static void test_lazy_migration(void **state)
+{
+  MpsGrid      g;
+  MpsHalo      h;
+  MpsParticles P;
+  PetscMPIInt  rank, size;
+  PetscInt    *w, *owner, nown, nall, strays = 0, nstray;
+  PetscRandom  rnd;
+  static PetscReal Y[N][3];
+  const PetscReal lo[3] = {0, 0, 0}, hi[3] = {1.0, 0.5, 0}, hc = 0.05;
+  (void)state;
+  T(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  T(MPI_Comm_size(PETSC_COMM_WORLD, &size));
+  T(MpsGridSetUp(&g, 2, lo, hi, hc));
+  T(PetscMalloc2(g.ncell, &w, g.ncell, &owner));
+  for (PetscInt c = 0; c < g.ncell; c++) owner[c] = (c % g.nc[0]) < g.nc[0] / 2 ? 0 : size - 1;
+  T(PetscRandomCreate(PETSC_COMM_SELF, &rnd));
+  T(PetscRandomSetSeed(rnd, 7));
+  T(PetscRandomSeed(rnd));
+  for (int i = 0; i < N; i++) {
+    PetscReal a, b, d;
+    T(PetscRandomGetValueReal(rnd, &a));
+    T(PetscRandomGetValueReal(rnd, &b));
+    T(PetscRandomGetValueReal(rnd, &d));
+    X[i][0] = 0.1 + 0.8 * a;
+    X[i][1] = 0.499 * b;
+    X[i][2] = 0;
+    Y[i][0] = X[i][0] + 3 * hc * (d - 0.5); /* up to 1.5 cells */
+    Y[i][1] = X[i][1];
+    Y[i][2] = 0;
+  }
+  T(MpsParticlesCreate(&P));
+  for (int i = 0; i < N; i++)
+    if (i % size == rank) T(MpsParticlesAppend(&P, X[i], V[i], MPS_FLUID, i));
+  T(MpsHaloCreate(PETSC_COMM_WORLD, &h));
+  h.reach = 2;
+  T(MpsHaloMigrate(&h, &P, &g, owner, PETSC_TRUE));
+  for (PetscInt i = 0; i < P.nown; i++) PetscArraycpy(&P.x[3 * i], Y[P.id[i]], 3);
+  T(MpsHaloMigrate(&h, &P, &g, owner, PETSC_FALSE));
+  nown = P.nown;
+  T(MPI_Allreduce(&nown, &nall, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
+  assert_int_equal(nall, N);
+  for (PetscInt i = 0; i < P.nown; i++) {
+    PetscInt cc[3];
+    MpsGridCellCoords(&g, MpsGridCell(&g, &P.x[3 * i]), cc);
+    const PetscBool mine = (PetscBool)(owner[MpsGridCell(&g, &P.x[3 * i])] == rank);
+    if (!mine) {
+      strays++;
+      assert_true(rank == 0 ? cc[0] == g.nc[0] / 2 : cc[0] == g.nc[0] / 2 - 1); /* one cell past, no further */
+    }
+  }
+  T(MPI_Allreduce(&strays, &nstray, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
+  if (size > 1) assert_true(nstray > 0);
+  T(MpsHaloBuildGhosts(&h, &P, &g, owner));
+  for (PetscInt i = 0; i < P.nown; i++) {
+    PetscInt want = 0, have = 0;
+    for (int j = 0; j < N; j++) want += MpsDist2(&P.x[3 * i], Y[j]) < hc * hc;
+    for (PetscInt j = 0; j < P.nown + P.nghost; j++) have += MpsDist2(&P.x[3 * i], &P.x[3 * j]) < hc * hc;
+    assert_int_equal(have, want);
+  }
+  T(MpsHaloDestroy(&h));
+  T(MpsParticlesDestroy(&P));
+  T(PetscRandomDestroy(&rnd));
+  T(PetscFree2(w, owner));
+}
+
+static const struct CMUnitTest tests[] = {cmocka_unit_test(test_halo), cmocka_unit_test(test_empty_rank), cmocka_unit_test(test_lazy_migration)};
 MPS_TEST_MAIN(tests)

@@ -1,5 +1,7 @@
 /* The assembled PPE matrix: symmetric, positive diagonal, diagonally
- * dominant; the solve converges, also in a closed tank (1 and 2 ranks). */
+ * dominant, free-surface rows decoupled; the solve converges, also in a
+ * closed tank; a kept preconditioner gives the fresh one's pressure
+ * (1 and 2 ranks). */
 #include "mps_test.h"
 #include "mps_sim.h"
 #include "mps_boundary.h"
@@ -10,7 +12,7 @@ static void Check(const char *scene, PetscBool closed)
   MpsSim    s;
   PetscBool sym;
   Vec       one, r;
-  PetscInt  ncand = 0, nall;
+  PetscInt  ncand = 0, nall, ndir = 0, ndirall;
   const PetscReal *ra;
 
   T(PetscOptionsClear(NULL));
@@ -23,8 +25,18 @@ static void Check(const char *scene, PetscBool closed)
   assert_true(sym);
   for (PetscInt i = 0; i < s.P.nown; i++) ncand += s.P.kind[i] != MPS_DUMMY;
   T(MPI_Allreduce(&ncand, &nall, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
-  if (closed) assert_int_equal(s.ppe.nglobal, nall); /* no Dirichlet row anywhere */
-  else assert_true(s.ppe.nglobal < nall);
+  assert_int_equal(s.ppe.nglobal, nall); /* every fluid and wall particle is a row */
+  for (PetscInt i = 0; i < s.P.nown; i++) {
+    PetscInt ncols;
+    if (s.P.gidx[i] < 0 || s.P.flag[i] == MPS_INNER) continue;
+    ndir++;
+    T(MatGetRow(s.ppe.A, s.P.gidx[i], &ncols, NULL, NULL));
+    assert_int_equal(ncols, 1); /* Dirichlet: decoupled */
+    T(MatRestoreRow(s.ppe.A, s.P.gidx[i], &ncols, NULL, NULL));
+  }
+  T(MPI_Allreduce(&ndir, &ndirall, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
+  if (closed) assert_int_equal(ndirall, 0);
+  else assert_true(ndirall > 0);
   /* A 1 >= 0 row by row: diagonal dominance, the ground of CG's SPD requirement */
   T(MatCreateVecs(s.ppe.A, &one, &r));
   T(VecSet(one, 1.0));
@@ -36,6 +48,57 @@ static void Check(const char *scene, PetscBool closed)
   T(VecDestroy(&r));
   T(MpsPPESolve(&s.ppe, &s.scene, &s.P, &s.halo));
   assert_true(s.ppe.reason > 0);
+  T(MpsSimDestroy(&s));
+}
+
+/* Two steps' systems (particles moved a little in between): solved with the
+ * first step's preconditioner kept and with a new one, the pressures agree to
+ * the solver's tolerance. */
+static void test_kept_preconditioner(void **state)
+{
+  MpsSim      s;
+  PetscReal   rmin, err, pmax;
+  Vec         kept;
+  PetscRandom rnd;
+  (void)state;
+  T(PetscOptionsClear(NULL));
+  T(PetscOptionsSetValue(NULL, "-quiet", NULL));
+  T(MpsSimCreate(PETSC_COMM_WORLD, MPS_TEST_DATA "/tiny_tank.yaml", "test_ppe_out", PETSC_TRUE, NULL, &s));
+  assert_true(s.scene.ppe_reuse > 0); /* the default */
+  T(PetscRandomCreate(PETSC_COMM_SELF, &rnd));
+  for (int step = 0; step < 2; step++) {
+    if (step) {
+      for (PetscInt i = 0; i < s.P.nown; i++) {
+        PetscReal d;
+        if (s.P.kind[i] != MPS_FLUID) continue;
+        T(PetscRandomGetValueReal(rnd, &d));
+        s.P.x[3 * i] += 0.02 * s.scene.l0 * (d - 0.5);
+      }
+      T(MpsHaloRefreshVec(&s.halo, s.P.x));
+    }
+    T(MpsNumberDensity(&s.k, &s.nb, &s.P, s.count, &rmin));
+    T(MpsFreeSurface(&s.k, &s.P, s.count, s.scene.surface_beta, s.scene.surface_count_ratio));
+    T(MpsHaloRefreshInt(&s.halo, s.P.flag));
+    T(MpsPPEAssemble(&s.ppe, &s.scene, &s.k, &s.nb, &s.P, &s.halo, 1e-3));
+    T(MpsPPESolve(&s.ppe, &s.scene, &s.P, &s.halo));
+    assert_true(s.ppe.reason > 0);
+  }
+  assert_int_equal(s.ppe.nsetup, 1);
+  assert_int_equal(s.ppe.age, 1);
+  T(VecDuplicate(s.ppe.p, &kept));
+  T(VecCopy(s.ppe.p, kept));
+  for (PetscInt i = 0; i < s.P.nown; i++) s.P.p[i] = 0; /* the fresh solve starts from zero, not from the answer */
+  T(MpsPPEReset(&s.ppe));
+  T(MpsPPEAssemble(&s.ppe, &s.scene, &s.k, &s.nb, &s.P, &s.halo, 1e-3));
+  T(MpsPPESolve(&s.ppe, &s.scene, &s.P, &s.halo));
+  assert_int_equal(s.ppe.nsetup, 2);
+  T(VecNorm(s.ppe.p, NORM_INFINITY, &pmax)); /* the raw solution: here mostly suction, clipped on the particles */
+  T(VecAXPY(kept, -1.0, s.ppe.p));
+  T(VecNorm(kept, NORM_INFINITY, &err));
+  assert_true(pmax > 0);
+  assert_true(err < 1e-6 * pmax);
+  T(VecDestroy(&kept));
+  T(PetscRandomDestroy(&rnd));
   T(MpsSimDestroy(&s));
 }
 
@@ -53,7 +116,7 @@ static void test_closed_tank(void **state)
 
 int main(int argc, char **argv)
 {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_open_tank), cmocka_unit_test(test_closed_tank)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_open_tank), cmocka_unit_test(test_closed_tank), cmocka_unit_test(test_kept_preconditioner)};
   int failed, any;
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
   if (MpsLogRegister()) return 1;
