@@ -25,6 +25,10 @@ typedef struct {
 } MpsPPE;
 
 PetscErrorCode MpsPPECreate(MPI_Comm, MpsPPE *);
+/* The pressure solver as the solver and the floor benchmark use it: prefix
+ * ppe_, CG, GAMG, rtol 1e-8 on the unpreconditioned residual, warm start;
+ * -ppe_ options override. */
+PetscErrorCode MpsPPECreateKSP(MPI_Comm, KSP *);
 PetscErrorCode MpsPPEDestroy(MpsPPE *);
 /* Numbers the rows (owned fluid and wall particles; those on the free
  * surface are Dirichlet rows) unless the last preconditioner is kept, shares

@@ -3,7 +3,7 @@
 particles on 1 and 2 ranks, against the cost floor of one CG+GAMG pressure
 solve on a perfect lattice with the same number of unknowns
 (build/mps_ppe_floor), plus GAMG against hypre (BoomerAMG) at 20k and the
-kept GAMG set-up against a new one every step (ppe_reuse 0) at 80k. Writes
+solver before it kept GAMG set-ups (ppe_reuse 0, squared graph) at 80k. Writes
 DOCS/benchmarks.md and DOCS/img/bench_*.png. Every number in the report comes
 from the runs made by this script."""
 import argparse
@@ -24,7 +24,9 @@ SCENE = "input/dam_break_2d.yaml"
 PHASES = ["neighbour_search", "halo_migration", "ppe_assembly", "ppe_solve", "output", "other"]
 KIB = 1024.0
 # Variants of the default (GAMG, set-up kept for up to ppe_reuse steps): name -> options, floor PC
-VARIANTS = {"hypre": ({"ppe_pc_type": "hypre"}, "hypre"), "gamg-fresh": ({"ppe_reuse": 0}, "gamg")}
+# "gamg-before": the solver as it was before it kept set-ups (a new one every step, squared graph)
+VARIANTS = {"hypre": ({"ppe_pc_type": "hypre"}, "hypre"),
+            "gamg-before": ({"ppe_reuse": 0, "ppe_pc_gamg_aggressive_coarsening": 1}, "gamg")}
 
 # Targets (reported against, not tuned to).
 T_FLOOR = 2.0    # whole step within 2x the floor solve at the mid case, one rank (core issue)
@@ -238,9 +240,9 @@ def report(args, cases, hyp, floors, mach, path, img):
       "the libraries. The total peak RSS per particle (libraries included) is given too.\n"
       "* Floor = `build/mps_ppe_floor -n N`: the MPS pressure matrix of a perfect square lattice (l0 = 1, "
       "r_e = 3.1 l0, a_ij = r_e/r − 1, diagonal = sum over all lattice neighbours, outside ones Dirichlet), "
-      "rows in contiguous blocks over the ranks, and ONE solve as the solver made it each step before it kept "
-      "GAMG set-ups (`ppe_reuse`): a fresh KSP "
-      "(CG, GAMG, rtol 1e-8, unpreconditioned norm), set-up included, zero initial guess, right-hand side of "
+      "rows in contiguous blocks over the ranks, and ONE solve as the solver makes it at a step that builds a "
+      "new preconditioner: a fresh KSP configured as the solver's (`MpsPPECreateKSP`: "
+      "CG, GAMG on the unsquared graph, rtol 1e-8, unpreconditioned norm), set-up included, zero initial guess, right-hand side of "
       "ones; minimum of 10 repetitions, measured right after each run of the case (so under the same machine state) and the smallest of those kept. **N = the number of fluid + wall particles at t = 0** (read from "
       "snap_00000.h5): the solver's rows (free-surface particles are decoupled Dirichlet rows; dummy particles "
       "are no rows). The lattice is √N × √N.\n"
@@ -301,14 +303,15 @@ def report(args, cases, hyp, floors, mach, path, img):
     P(M.md_table(["case", "particles", "mpsfloat efficiency", "floor solve efficiency"], rows))
 
     # kept set-up vs a new one each step
-    fresh = [c for c in hyp if c["_pc"] == "gamg-fresh"]
+    fresh = [c for c in hyp if c["_pc"] == "gamg-before"]
     if fresh:
         fl = fresh[0]["_label"]
-        P(f"\n### GAMG set-up kept against a new one every step at {fl}\n")
+        P(f"\n### Before and after: GAMG set-up kept, graph not squared, at {fl}\n")
         P("The default keeps the GAMG hierarchy for up to `ppe_reuse` = 10 steps (while the rows stay on their "
-          "ranks and a solve needs at most `ppe_reuse_growth` = 1.5 times the iterations of the first one); "
-          "`gamg-fresh` is the same run with `-ppe_reuse 0`, i.e. the solver before this option. Both solve to "
-          "the same tolerance.\n")
+          "ranks and a solve needs at most `ppe_reuse_growth` = 1.5 times the iterations of the first one) and "
+          "aggregates on the matrix graph itself; `gamg-before` is the same run with `-ppe_reuse 0 "
+          "-ppe_pc_gamg_aggressive_coarsening 1`, i.e. the solver before these two changes (a new hierarchy every "
+          "step, PETSc's default squared graph). Both solve to the same tolerance.\n")
         rows = []
         for c in fresh:
             g = by[(fl, c["_ranks"])]
@@ -454,7 +457,7 @@ def main():
     ap.add_argument("--max-wait", type=float, help="seconds to wait for a quiet machine before each run "
                     "(default 120, 0 with --quick)")
     ap.add_argument("--no-hypre", action="store_true", help="skip the hypre comparison")
-    ap.add_argument("--no-fresh", action="store_true", help="skip the run with a new GAMG set-up every step")
+    ap.add_argument("--no-before", action="store_true", help="skip the run of the solver before set-ups were kept")
     ap.add_argument("--reuse", action="store_true", help="reuse finished runs made with the same command")
     args = ap.parse_args()
     if args.quick:
@@ -478,13 +481,13 @@ def main():
     todo = [(label, sp, None) for label, sp in args.sizes]
     if not args.no_hypre:
         todo.append((mid[0], mid[1], "hypre"))
-    if not args.no_fresh:
-        todo.append((args.sizes[-1][0], args.sizes[-1][1], "gamg-fresh"))
+    if not args.no_before:
+        todo.append((args.sizes[-1][0], args.sizes[-1][1], "gamg-before"))
     for k, (label, sp, pc) in enumerate(todo):
         # small cases are cheap: repeat them more, since their timings are the noisiest
         nrep = args.repeat + (2 if k == 0 and pc is None and args.repeat > 1 else 0) \
             + (1 if k == 1 and pc is None and args.repeat > 1 else 0)
-        if pc == "gamg-fresh":
+        if pc == "gamg-before":
             nrep = 1  # the before-and-after comparison; one run each (the slowest case)
         runs = {1: [], 2: []}
         for rep in range(nrep):

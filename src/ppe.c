@@ -1,22 +1,30 @@
 #include "mps_ppe.h"
 #include "mps_kernel.h"
 
-/* A KSP with a new GAMG hierarchy. GAMG in PETSc 3.18 cannot be reset to
- * other sizes, so a new row set needs a new KSP. */
-static PetscErrorCode NewKSP(MpsPPE *e)
+PetscErrorCode MpsPPECreateKSP(MPI_Comm comm, KSP *ksp)
 {
   PC pc;
 
   PetscFunctionBegin;
-  PetscCall(KSPCreate(e->comm, &e->ksp));
-  PetscCall(KSPSetOptionsPrefix(e->ksp, "ppe_"));
-  PetscCall(KSPSetType(e->ksp, KSPCG));
-  PetscCall(KSPGetPC(e->ksp, &pc));
+  PetscCall(KSPCreate(comm, ksp));
+  PetscCall(KSPSetOptionsPrefix(*ksp, "ppe_"));
+  PetscCall(KSPSetType(*ksp, KSPCG));
+  PetscCall(KSPGetPC(*ksp, &pc));
   PetscCall(PCSetType(pc, PCGAMG));
-  PetscCall(KSPSetNormType(e->ksp, KSP_NORM_UNPRECONDITIONED)); /* a residual users can read */
-  PetscCall(KSPSetTolerances(e->ksp, 1e-8, 1e-50, PETSC_DEFAULT, 500));
-  PetscCall(KSPSetInitialGuessNonzero(e->ksp, PETSC_TRUE)); /* warm start */
-  PetscCall(KSPSetFromOptions(e->ksp));
+  PetscCall(KSPSetNormType(*ksp, KSP_NORM_UNPRECONDITIONED)); /* a residual users can read */
+  PetscCall(KSPSetTolerances(*ksp, 1e-8, 1e-50, PETSC_DEFAULT, 500));
+  PetscCall(KSPSetInitialGuessNonzero(*ksp, PETSC_TRUE)); /* warm start */
+  PetscCall(KSPSetFromOptions(*ksp));
+  {
+    /* the MPS stencil (~30 neighbours in 2D) is wide already: aggregating on it
+     * without squaring the graph took 12.7 instead of 19 iterations and 1.45
+     * instead of 1.78 KiB/particle, 11 % less time (80k dam break, 1 rank).
+     * Set after the options (before them it is overwritten), unless given. */
+    PetscBool given, alias;
+    PetscCall(PetscOptionsHasName(NULL, "ppe_", "-pc_gamg_aggressive_coarsening", &given));
+    PetscCall(PetscOptionsHasName(NULL, "ppe_", "-pc_gamg_square_graph", &alias));
+    if (!given && !alias) PetscCall(PCGAMGSetAggressiveLevels(pc, 0));
+  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -174,7 +182,7 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
       }
     }
     cols[0] = P->gidx[i];
-    vals[0] = diag; /* a Dirichlet row keeps its diagonal: the same scale as its neighbours' */
+    vals[0] = diag > 0 ? diag : 1; /* a Dirichlet row keeps its diagonal, the scale of its neighbours' (1: spray alone, no compressibility) */
     PetscCall(MatSetValues(e->A, 1, &P->gidx[i], nc, cols, vals, INSERT_VALUES));
     bb[r] = P->flag[i] == MPS_INNER ? Source(sc, k, nb, P, i, dt) : 0;
     pp[r] = P->flag[i] == MPS_INNER ? P->p[i] : 0;
@@ -203,8 +211,8 @@ PetscErrorCode MpsPPESolve(MpsPPE *e, const MpsScene *sc, MpsParticles *P, MpsHa
       e->age++;
       if (e->reason < 0) PetscCall(MpsPPEReset(e)); /* try once more with a fresh one */
     }
-    if (!e->ksp) {
-      PetscCall(NewKSP(e));
+    if (!e->ksp) { /* GAMG in PETSc 3.18 cannot be reset to other sizes: a new hierarchy is a new KSP */
+      PetscCall(MpsPPECreateKSP(e->comm, &e->ksp));
       PetscCall(PetscObjectReference((PetscObject)e->A));
       e->M = e->A;
       PetscCall(KSPSetOperators(e->ksp, e->A, e->M));

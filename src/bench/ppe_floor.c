@@ -6,10 +6,11 @@
  * lattice neighbours, those outside the block included (they are Dirichlet
  * P = 0 and eliminated). Rows are numbered row-major and distributed over
  * the ranks in contiguous blocks (MPIAIJ). It then times ONE CG + GAMG solve
- * the way the solver does it every step: a fresh KSP (prefix ppe_), CG,
- * GAMG, rtol 1e-8, unpreconditioned norm, zero initial guess, preconditioner
- * set-up included; repeated -repeat times, the minimum is reported. Any
- * -ppe_ option overrides (e.g. -ppe_pc_type hypre).
+ * the way the solver does it at a step that builds a new preconditioner: a
+ * fresh KSP configured by MpsPPECreateKSP (prefix ppe_, CG, GAMG, rtol
+ * 1e-8, unpreconditioned norm), zero initial guess, preconditioner set-up
+ * included; repeated -repeat times, the minimum is reported. Any -ppe_
+ * option overrides (e.g. -ppe_pc_type hypre).
  *
  *   mpiexec -n 2 mps_ppe_floor -n 20000 [-nx NX -ny NY] [-repeat 5] [-rhs ones|random]
  *
@@ -20,6 +21,7 @@
 #include <sys/resource.h>
 #include <petscksp.h>
 #include "mps_compat.h"
+#include "mps_ppe.h"
 
 static double MaxRssBytes(void)
 {
@@ -109,15 +111,9 @@ static PetscErrorCode SolveOnce(Mat A, Vec b, Vec x, PetscInt *its, PetscReal *r
 
   PetscFunctionBegin;
   PetscCall(VecZeroEntries(x));
-  PetscCall(KSPCreate(PETSC_COMM_WORLD, &ksp));
-  PetscCall(KSPSetOptionsPrefix(ksp, "ppe_"));
-  PetscCall(KSPSetType(ksp, KSPCG));
-  PetscCall(KSPGetPC(ksp, &pc));
-  PetscCall(PCSetType(pc, PCGAMG));
-  PetscCall(KSPSetNormType(ksp, KSP_NORM_UNPRECONDITIONED));
-  PetscCall(KSPSetTolerances(ksp, 1e-8, 1e-50, PETSC_DEFAULT, 500));
+  PetscCall(MpsPPECreateKSP(PETSC_COMM_WORLD, &ksp)); /* the solver's own configuration */
   PetscCall(KSPSetInitialGuessNonzero(ksp, PETSC_FALSE));
-  PetscCall(KSPSetFromOptions(ksp));
+  PetscCall(KSPGetPC(ksp, &pc));
   PetscCall(KSPSetOperators(ksp, A, A));
   PetscCall(KSPSetUp(ksp));
   PetscCall(KSPSolve(ksp, b, x));
