@@ -322,7 +322,7 @@ def report(args, cases, hyp, floors, mach, path, img):
                              F(x["_d"]["mem_b"] / KIB, ".2f")])
         P(M.md_table(["variant", "ranks", "µs/particle-step", "mean KSP its", "GAMG set-ups", "steps",
                       "solve/step [ms]", "whole step [ms]", "whole step / floor", "memory [KiB/particle]"], rows))
-        P("\nSpeed-up of the whole step from keeping the set-up: " + "; ".join(
+        P("\nSpeed-up of the whole step, before → after: " + "; ".join(
             f"{c['_ranks']} rank{'s' if c['_ranks'] > 1 else ''}: "
             f"{c['_d']['step_s'] / by[(fl, c['_ranks'])]['_d']['step_s']:.2f}×" for c in fresh) + ".\n")
 
