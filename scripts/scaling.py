@@ -291,7 +291,7 @@ def report(args, rows, model, mach, cores):
              "(about 3 r_e thick) is as large as the owned set and the fixed per-step latencies (halo messages, "
              "two reductions per CG iteration, the body reduce and broadcast) dominate; the model then only bounds "
              "the time from below. (2) GAMG's coarse levels are solved on fewer ranks than P; at some hundreds of "
-             "ranks their set-up (redone every step: the matrix changes) and the coarse solve grow with P, which "
+             "ranks their set-up (redone every `ppe_reuse` steps at most, sooner when the rows change) and the coarse solve grow with P, which "
              "the log2 P term does not capture. (3) Memory bandwidth: c is measured with one or two ranks on a "
              "machine whose memory bandwidth is shared; a full cluster node with many ranks per node has less "
              "bandwidth per rank, so c grows with ranks per node. (4) Load imbalance of violent flows (spray, "
