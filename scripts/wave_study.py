@@ -45,7 +45,7 @@ def main():
 
     with cf.ThreadPoolExecutor(max_workers=args.jobs) as ex:
         done = list(ex.map(one, sorted(CASES, key=lambda c: -c[1] / c[0] ** 3)))  # dearest first
-    rows = []
+    rows, HI = [], {}
     for (sp, ss), out, s in done:
         ser = M.read_series(out)
         names = [f"g{i + 1}_eta" for i in range(len(V.GAUGES))]
@@ -57,6 +57,7 @@ def main():
         aI, aR = V.goda_suzuki(Z1, Z2, V.GAUGES[i1], V.GAUGES[i2], k)
         Hg = [2 * abs(V.first_harmonic(t, ser[nm] - V.WAVE_DEPTH, T, t0, t[-1])[0]) for nm in names]
         dt = 0.2 * sp / ss
+        HI[(sp, ss)] = (2 * aI, aR / aI if aI > 0 else float("nan"), Hg)
         rows.append([f"{1e3 * sp:g}", f"{ss:g}", f"{1e3 * min(dt, 1e-3):.3g}", f"{H_TARGET / sp:.1f}", s["particles"],
                      s["steps"], f"[{t0:.2f}, {t0 + n * T:.2f}] ({n} T)", f"{2 * aI:.4f}",
                      f"{100 * (2 * aI / H_TARGET - 1):+.1f} %", f"{aR / aI:.3f}" if aI > 0 else "n/a",
@@ -77,6 +78,16 @@ def main():
          M.md_table(["l0 [mm]", "signal_speed [m/s]", "dt bound [ms]", "H/l0", "particles", "steps", "window [s]",
                      "H_I [m]", "vs 0.04 m", "K_R", "first-harmonic H at each gauge [m]", "wall [s]", "status"], rows),
          ""]
+    errs = [100 * (v[0] / H_TARGET - 1) for v in HI.values()]
+    krs = [v[1] for v in HI.values()]
+    L.append(f"Across the runs H_I lies between {min(errs):+.1f} % and {max(errs):+.1f} % of the target and K_R "
+             f"between {min(krs):.2f} and {max(krs):.2f}, with no trend in l0 or dt: the damping zone's reflection "
+             "cannot change that much between runs, so the two-gauge separation over two periods appears dominated "
+             "by the gauges' noise (the free-surface elevation the solver finds from the particles is spiky, "
+             "docs/bodies.md), not by the wave. The per-gauge heights say the same: at one spacing they "
+             "differ by up to a factor " + f"{max(max(v[2]) / min(v[2]) for v in HI.values()):.1f}" + " along 0.9 m. "
+             "So this study does not settle whether the T = 1 s wave is too low; a longer window (a longer tank) "
+             "and a smoother gauge are needed first.\n")
     path = os.path.join(args.docs, "wave_study.md")
     with open(path, "w") as f:
         f.write("\n".join(L) + "\n")
