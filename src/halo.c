@@ -155,37 +155,24 @@ static PetscErrorCode SortByCell(MpsParticles *P, const MpsGrid *g)
 }
 
 /* Ranks other than this one that own a cell within `reach` cells of cell c
- * (at most 124). */
-static PetscInt NeighbourRanks(const MpsGrid *g, const PetscInt owner[], PetscInt c, PetscMPIInt rank, PetscInt reach, PetscInt out[125])
+ * (at most 124); *own: whether this rank owns one of them. */
+static PetscInt NeighbourRanks(const MpsGrid *g, const PetscInt owner[], PetscInt c, PetscMPIInt rank, PetscInt reach, PetscInt out[125], PetscBool *own)
 {
   PetscInt cc[3], n = 0;
   MpsGridCellCoords(g, c, cc);
   const PetscInt dz = g->dim > 2 ? reach : 0;
+  *own              = PETSC_FALSE;
   for (PetscInt k = cc[2] - dz; k <= cc[2] + dz; k++)
     for (PetscInt j = cc[1] - reach; j <= cc[1] + reach; j++)
       for (PetscInt i = cc[0] - reach; i <= cc[0] + reach; i++) {
         if (i < 0 || j < 0 || k < 0 || i >= g->nc[0] || j >= g->nc[1] || k >= g->nc[2]) continue;
         const PetscInt r = owner[(k * g->nc[1] + j) * g->nc[0] + i];
         PetscBool      seen = (PetscBool)(r == rank);
+        if (seen) *own = PETSC_TRUE;
         for (PetscInt q = 0; q < n && !seen; q++) seen = (PetscBool)(out[q] == r);
         if (!seen) out[n++] = r;
       }
   return n;
-}
-
-/* Does this rank own a cell within `reach` cells of cell c? */
-static PetscBool NearOwn(const MpsGrid *g, const PetscInt owner[], PetscInt c, PetscMPIInt rank, PetscInt reach)
-{
-  PetscInt cc[3];
-  MpsGridCellCoords(g, c, cc);
-  const PetscInt dz = g->dim > 2 ? reach : 0;
-  for (PetscInt k = cc[2] - dz; k <= cc[2] + dz; k++)
-    for (PetscInt j = cc[1] - reach; j <= cc[1] + reach; j++)
-      for (PetscInt i = cc[0] - reach; i <= cc[0] + reach; i++) {
-        if (i < 0 || j < 0 || k < 0 || i >= g->nc[0] || j >= g->nc[1] || k >= g->nc[2]) continue;
-        if (owner[(k * g->nc[1] + j) * g->nc[0] + i] == rank) return PETSC_TRUE;
-      }
-  return PETSC_FALSE;
 }
 
 PetscErrorCode MpsHaloMigrate(MpsHalo *h, MpsParticles *P, const MpsGrid *g, const PetscInt owner[], PetscBool full)
@@ -205,7 +192,12 @@ PetscErrorCode MpsHaloMigrate(MpsHalo *h, MpsParticles *P, const MpsGrid *g, con
   for (PetscInt i = 0; i < P->nown; i++) {
     const PetscInt c = MpsGridCell(g, &P->x[3 * i]);
     dest[i]          = c < 0 ? -1 : owner[c];
-    if (!full && dest[i] >= 0 && dest[i] != rank && NearOwn(g, owner, c, rank, h->reach - 1)) dest[i] = rank; /* a stray, within the ghost layer's slack */
+    if (!full && dest[i] >= 0 && dest[i] != rank) { /* a stray stays while within the ghost layer's slack */
+      PetscInt  rr[125];
+      PetscBool own;
+      NeighbourRanks(g, owner, c, rank, h->reach - 1, rr, &own);
+      if (own) dest[i] = rank;
+    }
     if (dest[i] >= 0 && dest[i] != rank) {
       count[dest[i]]++;
       nsend++;
@@ -244,6 +236,7 @@ PetscErrorCode MpsHaloBuildGhosts(MpsHalo *h, MpsParticles *P, const MpsGrid *g,
   PetscMPIInt  rank, size;
   int         *count, *off, *rcount;
   PetscInt     nrecv, nsend = 0, nr, rr[125], *ilocal;
+  PetscBool    own;
   PetscReal   *sbuf, *rbuf;
   PetscSFNode *iremote;
 
@@ -254,7 +247,7 @@ PetscErrorCode MpsHaloBuildGhosts(MpsHalo *h, MpsParticles *P, const MpsGrid *g,
   PetscCall(PetscSFDestroy(&h->sf));
   PetscCall(PetscCalloc2(size, &count, size + 1, &off));
   for (PetscInt i = 0; i < P->nown; i++) {
-    nr = NeighbourRanks(g, owner, MpsGridCell(g, &P->x[3 * i]), rank, h->reach, rr);
+    nr = NeighbourRanks(g, owner, MpsGridCell(g, &P->x[3 * i]), rank, h->reach, rr, &own);
     for (PetscInt q = 0; q < nr; q++) count[rr[q]]++;
     nsend += nr;
   }
@@ -262,7 +255,7 @@ PetscErrorCode MpsHaloBuildGhosts(MpsHalo *h, MpsParticles *P, const MpsGrid *g,
   const int w = Width(P, PETSC_TRUE);
   PetscCall(PetscMalloc1(w * nsend + 1, &sbuf));
   for (PetscInt i = 0; i < P->nown; i++) {
-    nr = NeighbourRanks(g, owner, MpsGridCell(g, &P->x[3 * i]), rank, h->reach, rr);
+    nr = NeighbourRanks(g, owner, MpsGridCell(g, &P->x[3 * i]), rank, h->reach, rr, &own);
     for (PetscInt q = 0; q < nr; q++) {
       PetscReal *rec = &sbuf[w * off[rr[q]]++];
       Pack(P, i, rec, PETSC_TRUE);

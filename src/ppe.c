@@ -142,7 +142,7 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     const PetscInt r = P->gidx[i] - e->start; /* particles are re-sorted each step; rows keep their numbers */
     if (P->gidx[i] < 0) continue;
     dnz[r] = 1;
-    for (PetscInt q = P->flag[i] == MPS_INNER ? nb->off[i] : nb->off[i + 1]; q < nb->off[i + 1]; q++) {
+    for (PetscInt q = nb->off[i]; q < nb->off[i + 1] && P->flag[i] == MPS_INNER; q++) { /* Dirichlet rows: the diagonal alone */
       const PetscInt j = nb->idx[q];
       if (!Unknown(P, j) || MpsDist2(&P->x[3 * i], &P->x[3 * j]) >= k->re_lap * k->re_lap) continue;
       if (j < P->nown) dnz[r]++;
@@ -195,6 +195,16 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* CG on this step's operator A, preconditioned from M (A itself after a set-up). */
+static PetscErrorCode SolveWithPreconditioner(MpsPPE *e)
+{
+  PetscFunctionBegin;
+  PetscCall(KSPSetOperators(e->ksp, e->A, e->M));
+  PetscCall(KSPSolve(e->ksp, e->b, e->p));
+  PetscCall(KSPGetConvergedReason(e->ksp, &e->reason));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode MpsPPESolve(MpsPPE *e, const MpsScene *sc, MpsParticles *P, MpsHalo *halo)
 {
   const PetscReal *pp;
@@ -205,9 +215,7 @@ PetscErrorCode MpsPPESolve(MpsPPE *e, const MpsScene *sc, MpsParticles *P, MpsHa
   e->reason = KSP_CONVERGED_ITS;
   if (e->nglobal > 0) {
     if (e->ksp) { /* kept: the operator is this step's, the preconditioner the old one's */
-      PetscCall(KSPSetOperators(e->ksp, e->A, e->M));
-      PetscCall(KSPSolve(e->ksp, e->b, e->p));
-      PetscCall(KSPGetConvergedReason(e->ksp, &e->reason));
+      PetscCall(SolveWithPreconditioner(e));
       e->age++;
       if (e->reason < 0) PetscCall(MpsPPEReset(e)); /* try once more with a fresh one */
     }
@@ -215,9 +223,7 @@ PetscErrorCode MpsPPESolve(MpsPPE *e, const MpsScene *sc, MpsParticles *P, MpsHa
       PetscCall(MpsPPECreateKSP(e->comm, &e->ksp));
       PetscCall(PetscObjectReference((PetscObject)e->A));
       e->M = e->A;
-      PetscCall(KSPSetOperators(e->ksp, e->A, e->M));
-      PetscCall(KSPSolve(e->ksp, e->b, e->p));
-      PetscCall(KSPGetConvergedReason(e->ksp, &e->reason));
+      PetscCall(SolveWithPreconditioner(e));
       e->age = 0;
       e->nsetup++;
     }
