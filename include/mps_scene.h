@@ -55,7 +55,8 @@ typedef struct {
   char         name[64];
   MpsProbeType type;
   PetscReal    at[3];
-  PetscInt     axis; /* front: axis along which the front advances */
+  PetscInt     axis;  /* front: axis along which the front advances */
+  PetscReal    width; /* gauge: half-width of the window the water column is averaged over; 0 = highest particle */
 } MpsProbe;
 
 typedef enum { MPS_SOURCE_STANDARD, MPS_SOURCE_MIXED, MPS_SOURCE_HS, MPS_SOURCE_ECS } MpsSourceType;

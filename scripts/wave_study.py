@@ -3,13 +3,20 @@
 the incident height 15 % low at l0 = 10 mm: its error against run time over
 the particle spacing and the time-step bound signal_speed (dt <= courant l0 /
 signal_speed). Same tank, absorber (damping zone), gauges and Goda & Suzuki
-analysis as scripts/validate_bodies.py (c). Writes DOCS/wave_study.md;
+analysis as scripts/validate_bodies.py (c), read from two kinds of gauge at
+the same stations: the highest particle (g1-g4, as in docs/bodies.md) and the
+water column's volume under a triangular window (v1-v4, probes width); the
+incident height from a gauge pair (Goda & Suzuki) and from all four gauges
+(least squares, Mansard & Funke). Writes DOCS/wave_study.md;
 every number comes from the runs made here (reused when the same command
 already finished in the work directory)."""
 import argparse
 import concurrent.futures as cf
+import math
 import os
 import sys
+
+import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mpslib as M  # noqa: E402
@@ -18,12 +25,31 @@ import validate_bodies as V  # noqa: E402
 T, H_TARGET = 1.0, 0.04
 # (spacing [m], signal_speed [m/s]); end time: the steady incident wave at the gauge pair, 2 periods
 CASES = [(0.02, 4.0), (0.014, 4.0), (0.01, 4.0), (0.01, 8.0)]
+WIDTH = 0.04     # volume gauges' window half-width [m]: 2-4 l0, kw = 0.18 at T = 1 s
+PERIODS = 3      # analysis window [periods], as docs/bodies.md
+
+
+def window_gain(k):
+    """A triangular window of half-width WIDTH scales a wave of wavenumber k by sinc^2(k WIDTH / 2)."""
+    a = 0.5 * k * WIDTH
+    return (math.sin(a) / a) ** 2
+
+
+def mansard_funke(Z, x, k):
+    """Incident and reflected amplitudes, least squares over all gauges (Mansard & Funke 1980)."""
+    A = np.array([[np.exp(1j * k * xj), np.exp(-1j * k * xj)] for xj in x])
+    (aI, aR), *_ = np.linalg.lstsq(A, np.array(Z), rcond=None)
+    return abs(aI), abs(aR)
 
 
 def opts(sp, ss, end):
     o = V.wave_opts(sp, T, "damping", False)
     o["end_time"] = end
     o["signal_speed"] = ss
+    n = len(V.GAUGES)
+    for i, x in enumerate(V.GAUGES):
+        o.update({f"probes_{n + i}_name": f"v{i + 1}", f"probes_{n + i}_type": "gauge",
+                  f"probes_{n + i}_at": x, f"probes_{n + i}_width": WIDTH})
     return o
 
 
@@ -35,7 +61,7 @@ def main():
     args = ap.parse_args()
     os.makedirs(args.workdir, exist_ok=True)
     t0 = V.wave_window(T)[0]
-    end = round(t0 + 2 * T + 0.05, 2)  # docs/bodies.md's window start, 2 periods (it takes 3)
+    end = round(t0 + PERIODS * T + 0.05, 2)  # docs/bodies.md's window
 
     def one(c):
         sp, ss = c
@@ -45,23 +71,24 @@ def main():
 
     with cf.ThreadPoolExecutor(max_workers=args.jobs) as ex:
         done = list(ex.map(one, sorted(CASES, key=lambda c: -c[1] / c[0] ** 3)))  # dearest first
-    rows, HI = [], {}
+    k = V.wavenumber(T, V.WAVE_DEPTH)
+    i1, i2 = V.GAUGE_PAIR
+    rows, res = [], {}
     for (sp, ss), out, s in done:
         ser = M.read_series(out)
-        names = [f"g{i + 1}_eta" for i in range(len(V.GAUGES))]
         t = ser["t"]
-        i1, i2 = V.GAUGE_PAIR
-        Z1, n = V.first_harmonic(t, ser[names[i1]] - V.WAVE_DEPTH, T, t0, t[-1])
-        Z2, _ = V.first_harmonic(t, ser[names[i2]] - V.WAVE_DEPTH, T, t0, t[-1])
-        k = V.wavenumber(T, V.WAVE_DEPTH)
-        aI, aR = V.goda_suzuki(Z1, Z2, V.GAUGES[i1], V.GAUGES[i2], k)
-        Hg = [2 * abs(V.first_harmonic(t, ser[nm] - V.WAVE_DEPTH, T, t0, t[-1])[0]) for nm in names]
-        dt = 0.2 * sp / ss
-        HI[(sp, ss)] = (2 * aI, aR / aI if aI > 0 else float("nan"), Hg)
-        rows.append([f"{1e3 * sp:g}", f"{ss:g}", f"{1e3 * min(dt, 1e-3):.3g}", f"{H_TARGET / sp:.1f}", s["particles"],
-                     s["steps"], f"[{t0:.2f}, {t0 + n * T:.2f}] ({n} T)", f"{2 * aI:.4f}",
-                     f"{100 * (2 * aI / H_TARGET - 1):+.1f} %", f"{aR / aI:.3f}" if aI > 0 else "n/a",
-                     " / ".join(f"{h:.4f}" for h in Hg), f"{s['wall_time_s']:.0f}", s["status"]])
+        for kind, gain in (("g", 1.0), ("v", window_gain(k))):
+            Z = [V.first_harmonic(t, ser[f"{kind}{i + 1}_eta"] - V.WAVE_DEPTH, T, t0, t[-1])[0] / gain
+                 for i in range(len(V.GAUGES))]
+            pI, pR = V.goda_suzuki(Z[i1], Z[i2], V.GAUGES[i1], V.GAUGES[i2], k)
+            mI, mR = mansard_funke(Z, V.GAUGES, k)
+            Hg = [2 * abs(z) for z in Z]
+            res[(sp, ss, kind)] = dict(pair=2 * pI, pair_kr=pR / pI, ls=2 * mI, ls_kr=mR / mI, Hg=Hg)
+            rows.append([f"{1e3 * sp:g}", f"{ss:g}", f"{1e3 * min(0.2 * sp / ss, 1e-3):.3g}", f"{H_TARGET / sp:.1f}",
+                         s["particles"], s["steps"], "highest particle" if kind == "g" else f"volume, w = {WIDTH:g} m",
+                         f"{2 * pI:.4f} ({100 * (2 * pI / H_TARGET - 1):+.1f} %)", f"{pR / pI:.3f}",
+                         f"{2 * mI:.4f} ({100 * (2 * mI / H_TARGET - 1):+.1f} %)", f"{mR / mI:.3f}",
+                         " / ".join(f"{h:.4f}" for h in Hg), f"{s['wall_time_s']:.0f}", s["status"]])
     mach = M.machine()
     L = ["# Wave maker at T = 1 s: error against run time\n",
          "Written by `scripts/wave_study.py`; every number comes from the runs it made. "
@@ -70,24 +97,32 @@ def main():
          "times include sharing the machine.\n",
          "Set-up: as in docs/bodies.md (c), damping-zone absorber: `input/wave_tank_2d.yaml` shortened to 3.2 m "
          f"(paddle face at x = {V.X_PADDLE:g} m, depth {V.WAVE_DEPTH:g} m), piston stroke from Biesel's transfer "
-         f"function for H = {H_TARGET:g} m at T = {T:g} s (kh = {V.wavenumber(T, V.WAVE_DEPTH) * V.WAVE_DEPTH:.2f}), "
-         "gauges at x = " + ", ".join(f"{x:g}" for x in V.GAUGES) + " m. Incident height from the gauge pair "
-         f"x = {V.GAUGES[V.GAUGE_PAIR[0]]:g} / {V.GAUGES[V.GAUGE_PAIR[1]]:g} m (Goda & Suzuki, first harmonic) over "
-         "2 periods from the time the wave reflected at the absorber's front is steady at the pair (docs/bodies.md "
-         "takes 3), so the runs end "f"at {end:g} s. dt is bounded by courant l0 / signal_speed (courant 0.2) and dt_max 1 ms.\n",
-         M.md_table(["l0 [mm]", "signal_speed [m/s]", "dt bound [ms]", "H/l0", "particles", "steps", "window [s]",
-                     "H_I [m]", "vs 0.04 m", "K_R", "first-harmonic H at each gauge [m]", "wall [s]", "status"], rows),
+         f"function for H = {H_TARGET:g} m at T = {T:g} s (kh = {k * V.WAVE_DEPTH:.2f}), "
+         "stations at x = " + ", ".join(f"{x:g}" for x in V.GAUGES) + " m. At each station two gauges: the "
+         "highest fluid particle within l0/2 (g1-g4, the gauge of docs/bodies.md) and the water column's volume "
+         f"under a triangular window of half-width {WIDTH:g} m over the bed (v1-v4, `probes: width`; smooth in the "
+         f"particle positions; its first harmonic is divided by the window's gain sinc^2(kw/2) = {window_gain(k):.4f}). "
+         "First-harmonic amplitudes by a Fourier sum over "
+         f"{PERIODS} periods from the time the wave reflected at the absorber's front is steady at the gauges "
+         f"(window [{t0:.2f}, {t0 + PERIODS * T:.2f}] s); incident height H_I and reflection K_R from the pair "
+         f"x = {V.GAUGES[i1]:g} / {V.GAUGES[i2]:g} m (Goda & Suzuki 1976) and from all four stations by least "
+         "squares (Mansard & Funke 1980). dt is bounded by courant l0 / signal_speed (courant 0.2) and dt_max 1 ms.\n",
+         M.md_table(["l0 [mm]", "signal_speed [m/s]", "dt bound [ms]", "H/l0", "particles", "steps", "gauge",
+                     "H_I pair [m]", "K_R pair", "H_I 4 gauges [m]", "K_R 4 gauges",
+                     "first-harmonic H at each station [m]", "wall [s]", "status"], rows),
          ""]
-    errs = [100 * (v[0] / H_TARGET - 1) for v in HI.values()]
-    krs = [v[1] for v in HI.values()]
-    L.append(f"Across the runs H_I lies between {min(errs):+.1f} % and {max(errs):+.1f} % of the target and K_R "
-             f"between {min(krs):.2f} and {max(krs):.2f}, with no trend in l0 or dt: the damping zone's reflection "
-             "cannot change that much between runs, so the two-gauge separation over two periods appears dominated "
-             "by the gauges' noise (the free-surface elevation the solver finds from the particles is spiky, "
-             "docs/bodies.md), not by the wave. The per-gauge heights say the same: at one spacing they "
-             "differ by up to a factor " + f"{max(max(v[2]) / min(v[2]) for v in HI.values()):.1f}" + " along 0.9 m. "
-             "So this study does not settle whether the T = 1 s wave is too low; a longer window (a longer tank) "
-             "and a smoother gauge are needed first.\n")
+    for kind, what in (("g", "highest-particle"), ("v", "volume")):
+        r = {key[:2]: v for key, v in res.items() if key[2] == kind}
+        e = [100 * (v["ls"] / H_TARGET - 1) for v in r.values()]
+        spread = max(max(v["Hg"]) / min(v["Hg"]) for v in r.values())
+        L.append(f"- {what} gauges: H_I (4 gauges) from {min(e):+.1f} % to {max(e):+.1f} % of the target, K_R "
+                 f"{min(v['ls_kr'] for v in r.values()):.2f}-{max(v['ls_kr'] for v in r.values()):.2f}; the "
+                 f"first-harmonic heights along the four stations differ by up to a factor {spread:.2f} in one run.")
+    L.append("")
+    vv = {key[:2]: v for key, v in res.items() if key[2] == "v"}
+    L.append("Error against run time (volume gauges, 4-gauge H_I): " + "; ".join(
+        f"l0 = {1e3 * sp:g} mm, signal_speed {ss:g}: {100 * (vv[(sp, ss)]['ls'] / H_TARGET - 1):+.1f} % in "
+        f"{next(s['wall_time_s'] for c, _, s in done if c == (sp, ss)):.0f} s" for sp, ss in sorted(vv, key=lambda c: (-c[0], c[1]))) + ".\n")
     path = os.path.join(args.docs, "wave_study.md")
     with open(path, "w") as f:
         f.write("\n".join(L) + "\n")

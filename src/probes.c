@@ -5,12 +5,16 @@ PetscErrorCode MpsProbesEvaluate(MPI_Comm comm, const MpsScene *sc, const MpsOpe
 {
   const PetscInt  np = sc->nprobe, up = sc->dim - 1;
   const PetscReal half = 0.5 * sc->l0, m = sc->rho * PetscPowRealInt(sc->l0, sc->dim);
-  PetscReal      *sum, *mx;
+  const PetscReal vol = PetscPowRealInt(sc->l0, sc->dim);
+  PetscReal      *sum, *mx, *lo;
 
   PetscFunctionBegin;
   if (!np) PetscFunctionReturn(PETSC_SUCCESS);
-  PetscCall(PetscCalloc2(2 * np, &sum, np, &mx));
-  for (PetscInt q = 0; q < np; q++) mx[q] = -PETSC_MAX_REAL;
+  PetscCall(PetscCalloc3(2 * np, &sum, np, &mx, np, &lo));
+  for (PetscInt q = 0; q < np; q++) {
+    mx[q] = -PETSC_MAX_REAL;
+    lo[q] = PETSC_MAX_REAL;
+  }
   for (PetscInt i = 0; i < P->nown; i++) {
     const PetscReal *x = &P->x[3 * i];
     for (PetscInt q = 0; q < np; q++) {
@@ -22,11 +26,21 @@ PetscErrorCode MpsProbesEvaluate(MPI_Comm comm, const MpsScene *sc, const MpsOpe
         sum[2 * q] += w * P->p[i];
         sum[2 * q + 1] += w;
       } break;
-      case MPS_PROBE_GAUGE: { /* column of fluid within l0/2 of the station */
-        PetscBool in = (PetscBool)(P->kind[i] == MPS_FLUID);
-        for (PetscInt d = 0; d < up && in; d++) in = (PetscBool)(PetscAbsReal(x[d] - pr->at[d]) <= half);
-        if (in) mx[q] = PetscMax(mx[q], x[up] + half);
-      } break;
+      case MPS_PROBE_GAUGE:
+        if (P->kind[i] != MPS_FLUID) break;
+        if (pr->width > 0) { /* water volume under a triangular window, and the bed below it */
+          PetscReal w = 1;
+          for (PetscInt d = 0; d < up; d++) w *= PetscMax(0, 1 - PetscAbsReal(x[d] - pr->at[d]) / pr->width);
+          if (w > 0) {
+            sum[2 * q] += w * vol;
+            lo[q] = PetscMin(lo[q], x[up] - half);
+          }
+        } else { /* the highest fluid particle within l0/2 of the station */
+          PetscBool in = PETSC_TRUE;
+          for (PetscInt d = 0; d < up && in; d++) in = (PetscBool)(PetscAbsReal(x[d] - pr->at[d]) <= half);
+          if (in) mx[q] = PetscMax(mx[q], x[up] + half);
+        }
+        break;
       case MPS_PROBE_FRONT: /* leading edge of the connected fluid (spray excluded) */
         if (P->kind[i] == MPS_FLUID && P->n[i] >= 0.5 * k->n0) mx[q] = PetscMax(mx[q], x[pr->axis] + half);
         break;
@@ -43,12 +57,14 @@ PetscErrorCode MpsProbesEvaluate(MPI_Comm comm, const MpsScene *sc, const MpsOpe
   }
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, sum, 2 * np, MPIU_REAL, MPI_SUM, comm));
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, mx, np, MPIU_REAL, MPI_MAX, comm));
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, lo, np, MPIU_REAL, MPI_MIN, comm));
   for (PetscInt q = 0; q < np; q++) {
-    const MpsProbeType t = sc->probe[q].type;
-    if (t == MPS_PROBE_PRESSURE) value[q] = sum[2 * q + 1] > 0 ? sum[2 * q] / sum[2 * q + 1] : 0;
-    else if (t == MPS_PROBE_ENERGY || t == MPS_PROBE_KINETIC) value[q] = sum[2 * q];
+    const MpsProbe *pr = &sc->probe[q];
+    if (pr->type == MPS_PROBE_PRESSURE) value[q] = sum[2 * q + 1] > 0 ? sum[2 * q] / sum[2 * q + 1] : 0;
+    else if (pr->type == MPS_PROBE_ENERGY || pr->type == MPS_PROBE_KINETIC) value[q] = sum[2 * q];
+    else if (pr->type == MPS_PROBE_GAUGE && pr->width > 0) value[q] = lo[q] < PETSC_MAX_REAL ? lo[q] + sum[2 * q] / PetscPowRealInt(pr->width, up) : NAN;
     else value[q] = mx[q] > -PETSC_MAX_REAL ? mx[q] : NAN;
   }
-  PetscCall(PetscFree2(sum, mx));
+  PetscCall(PetscFree3(sum, mx, lo));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -104,6 +104,7 @@ static const KeySpec schema[] = {
   {"probes_#_type", T_CHOICE, NULL, "pressure|gauge|front|energy|kinetic", "pressure at a point, free-surface elevation at a station, surge front, mechanical energy of the fluid (kinetic + potential above z = 0, per metre of span in 2D), its kinetic part"},
   {"probes_#_at", T_REALS, NULL, NULL, "pressure: point; gauge: horizontal position(s) [m]"},
   {"probes_#_axis", T_INT, "0", NULL, "front: axis along which the front advances"},
+  {"probes_#_width", T_REAL, "0", NULL, "gauge: half-width [m] of the triangular window over which the water column's volume is averaged (surface = bed + volume / window area, smooth in the particle positions; at least l0); 0: the highest fluid particle within l0/2 of the station"},
 };
 static const int nschema = sizeof(schema) / sizeof(schema[0]);
 
@@ -875,6 +876,9 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscCall(PetscSNPrintf(key, sizeof(key), "probes_%" PetscInt_FMT "_axis", i));
     PetscCall(GetInt(file, key, &p->axis));
     PetscCheck(p->axis >= 0 && p->axis < s->dim, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' must be an axis in [0, %" PetscInt_FMT ")", file, key, s->dim);
+    PetscCall(PetscSNPrintf(key, sizeof(key), "probes_%" PetscInt_FMT "_width", i));
+    PetscCall(GetReal(file, key, &p->width));
+    PetscCheck(p->width == 0 || p->width >= s->l0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' must be 0 or at least the spacing %g (a narrower window sees single particles)", file, key, (double)s->l0);
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -1,0 +1,135 @@
+/* Wave gauges at 1 and 2 ranks: the highest-particle gauge and the volume
+ * gauge on flat water (2D and 3D), a lifted bed, a spray particle, and a
+ * sinusoidal surface against its window-averaged elevation. */
+#include "mps_test.h"
+#include "mps_probes.h"
+
+#define L0 0.01
+
+typedef PetscReal (*Surface)(PetscReal x);
+
+static PetscReal Flat(PetscReal x)
+{
+  (void)x;
+  return 0.2;
+}
+
+static PetscReal Wavy(PetscReal x)
+{
+  return 0.2 + 0.02 * PetscCosReal(2 * PETSC_PI * x / 0.5);
+}
+
+/* Columns of fluid on a lattice over [0, 1] x [bed, bed + surface(x)] (column heights rounded to
+ * whole layers); rank r owns every size-th particle, plus an optional spray particle. */
+static void Fill(MpsParticles *P, Surface f, PetscReal bed, const PetscReal *spray)
+{
+  PetscMPIInt     rank, size;
+  PetscInt        n = 0;
+  const PetscReal v[3] = {0, 0, 0};
+  T(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  T(MPI_Comm_size(PETSC_COMM_WORLD, &size));
+  T(MpsParticlesCreate(P));
+  for (PetscInt i = 0; i < 100; i++) {
+    const PetscReal x      = (i + 0.5) * L0;
+    const PetscInt  layers = (PetscInt)PetscFloorReal(f(x) / L0 + 0.5);
+    for (PetscInt j = 0; j < layers; j++, n++) {
+      const PetscReal X[3] = {x, bed + (j + 0.5) * L0, 0};
+      if (n % size == rank) T(MpsParticlesAppend(P, X, v, MPS_FLUID, n));
+    }
+  }
+  if (spray && rank == size - 1) T(MpsParticlesAppend(P, spray, v, MPS_FLUID, n));
+}
+
+/* One highest-particle gauge and one volume gauge (half-width w) at station xs. */
+static void Gauges(const MpsParticles *P, PetscInt dim, const PetscReal xs[2], PetscReal w, PetscReal out[2])
+{
+  MpsScene             sc;
+  MpsProbe             pr[2];
+  MpsOperatorConstants k;
+  T(PetscMemzero(&sc, sizeof(sc)));
+  T(PetscMemzero(pr, sizeof(pr)));
+  sc.dim = dim;
+  sc.l0  = dim == 2 ? L0 : 2 * L0;
+  sc.rho = 1000;
+  for (PetscInt q = 0; q < 2; q++) {
+    pr[q].type  = MPS_PROBE_GAUGE;
+    pr[q].at[0] = xs[0];
+    pr[q].at[1] = xs[1];
+  }
+  pr[1].width = w;
+  sc.nprobe   = 2;
+  sc.probe    = pr;
+  T(MpsOperatorConstantsSetUp(&k, dim, sc.l0, 2.1 * sc.l0, 3.1 * sc.l0, PETSC_FALSE));
+  T(MpsProbesEvaluate(PETSC_COMM_WORLD, &sc, &k, P, out));
+}
+
+static void test_flat_and_spray(void **state)
+{
+  MpsParticles    P;
+  PetscReal       g[2];
+  const PetscReal xs[2] = {0.3137, 0}, spray[3] = {0.3141, 0.35, 0};
+  (void)state;
+  Fill(&P, Flat, 0, NULL);
+  Gauges(&P, 2, xs, 4 * L0, g);
+  assert_float_equal(g[0], 0.2, 1e-12);
+  assert_float_equal(g[1], 0.2, 1e-12); /* a hat of whole-l0 half-width sums to its width on the lattice */
+  T(MpsParticlesDestroy(&P));
+
+  Fill(&P, Flat, 0.1, NULL); /* the bed is found under the window */
+  Gauges(&P, 2, xs, 4 * L0, g);
+  assert_float_equal(g[1], 0.3, 1e-12);
+  T(MpsParticlesDestroy(&P));
+
+  /* one drop above the station: the highest particle jumps to it, the volume gauge by its volume only */
+  Fill(&P, Flat, 0, spray);
+  Gauges(&P, 2, xs, 4 * L0, g);
+  assert_float_equal(g[0], 0.355, 1e-12);
+  assert_true(g[1] > 0.2 && g[1] <= 0.2 + L0 / 4 + 1e-12);
+  T(MpsParticlesDestroy(&P));
+}
+
+static void test_wavy(void **state)
+{
+  MpsParticles P;
+  (void)state;
+  Fill(&P, Wavy, 0, NULL);
+  for (PetscInt s = 0; s < 7; s++) {
+    const PetscReal xs[2] = {0.2 + 0.0917 * s, 0}, w = 4 * L0, k = 2 * PETSC_PI / 0.5, a = 0.5 * k * w;
+    /* a triangular window of half-width w scales a cosine by sinc^2(k w / 2) */
+    const PetscReal expect = 0.2 + 0.02 * PetscCosReal(k * xs[0]) * PetscSqr(PetscSinReal(a) / a);
+    PetscReal       g[2];
+    Gauges(&P, 2, xs, w, g);
+    assert_float_equal(g[1], expect, 0.3 * L0); /* whole layers: the columns are rounded by up to l0/2 */
+  }
+  T(MpsParticlesDestroy(&P));
+}
+
+static void test_flat_3d(void **state)
+{
+  MpsParticles    P;
+  PetscMPIInt     rank, size;
+  PetscInt        n = 0;
+  PetscReal       g[2];
+  const PetscReal l = 2 * L0, v[3] = {0, 0, 0}, xs[2] = {0.093, 0.111};
+  (void)state;
+  T(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  T(MPI_Comm_size(PETSC_COMM_WORLD, &size));
+  T(MpsParticlesCreate(&P));
+  for (PetscInt a = 0; a < 10; a++)
+    for (PetscInt b = 0; b < 10; b++)
+      for (PetscInt c = 0; c < 10; c++, n++) {
+        const PetscReal X[3] = {(a + 0.5) * l, (b + 0.5) * l, (c + 0.5) * l};
+        if (n % size == rank) T(MpsParticlesAppend(&P, X, v, MPS_FLUID, n));
+      }
+  Gauges(&P, 3, xs, 2 * l, g);
+  assert_float_equal(g[0], 0.2, 1e-12);
+  assert_float_equal(g[1], 0.2, 1e-12);
+  T(MpsParticlesDestroy(&P));
+}
+
+static const struct CMUnitTest tests[] = {
+  cmocka_unit_test(test_flat_and_spray),
+  cmocka_unit_test(test_wavy),
+  cmocka_unit_test(test_flat_3d),
+};
+MPS_TEST_MAIN(tests)
