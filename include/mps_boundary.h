@@ -8,6 +8,13 @@
 
 PetscErrorCode MpsFreeSurface(const MpsOperatorConstants *, MpsParticles *, const PetscInt count[], PetscReal beta, PetscReal count_ratio);
 
+/* Dirichlet pressure of free-surface fluid particle i (surface_pressure:
+ * hydrostatic): the particle's centre lies l0/2 inside the water, so its
+ * pressure is rho (g . n) l0/2 with n the inward unit normal, -sum_j (x_i -
+ * x_j) w_ij normalised over the non-dummy neighbours; 0 where gravity points
+ * out of the water (a jet's underside, spray) or no normal is defined. */
+PetscReal MpsSurfacePressureHydrostatic(const MpsOperatorConstants *, const MpsNeighbours *, const MpsParticles *, PetscReal rho, const PetscReal g[3], PetscInt i);
+
 /* Leak detection: fluid particles deeper inside a wall's geometry than its
  * wall layers (wall_layers l0: behind the particles that carry pressure, on
  * a lattice staircase too), i.e. gone through the wall; nleak on this

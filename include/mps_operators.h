@@ -49,14 +49,23 @@ PetscErrorCode MpsExplicitStep(const MpsOperatorConstants *, const MpsNeighbours
 PetscErrorCode MpsDampingApply(MpsParticles *, PetscInt n, const MpsDamping *, PetscReal dt);
 /* Collision model on owned fluid (K&O 1996): pairs closer than dist approach. */
 PetscErrorCode MpsCollision(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, PetscReal dist, PetscReal e, PetscReal dt, PetscReal *scratch);
+/* Corrected gradient of owned particle i: C_i^-1 sum_j (phi_j - phat_i) x_ij w / r^2
+ * with the moment matrix C_i = sum_j x_ij x_ij^T w / r^2 over the same
+ * neighbours (those with a pressure), phat_i the neighbourhood minimum. The
+ * (d/n0) of the standard gradient becomes C_i^-1, which is (d/n0) I on a
+ * full lattice and corrects the gradient where neighbours are missing (near
+ * the free surface, at walls) or disordered: exact for a linear phi when the
+ * minimum is phi_i's own. Where C_i is near singular (det below 0.2
+ * (tr/d)^d: a line of neighbours, spray) the standard gradient is used. */
+void MpsGradientCorrected(const MpsOperatorConstants *, const MpsNeighbours *, const MpsParticles *, const PetscReal phi[], PetscInt i, PetscReal g[3]);
 /* u = u* - dt/rho grad P; x += dt (u - u*), owned fluid. The gradient is
- * the standard one (phat_i the neighbourhood minimum) or, with symmetric,
- * (d/n0) sum_j (P_i + P_j) x_ij w / r^2: pair forces equal and opposite
- * (momentum conserved), exact for linear P on a full stencil, and always
- * repulsive since P >= 0. (The corrected gradient of Khayyer & Gotoh 2008,
- * (P_i + P_j) - (phat_i + phat_j), cancels for a linear P: the minima
- * follow the field.) */
-PetscErrorCode MpsPressureCorrection(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, PetscBool symmetric, PetscReal rho, PetscReal dt, PetscReal *scratch);
+ * the standard one (phat_i the neighbourhood minimum), the corrected one
+ * (above) or, with symmetric, (d/n0) sum_j (P_i + P_j) x_ij w / r^2: pair
+ * forces equal and opposite (momentum conserved), exact for linear P on a
+ * full stencil, and always repulsive since P >= 0. (The corrected gradient
+ * of Khayyer & Gotoh 2008, (P_i + P_j) - (phat_i + phat_j), cancels for a
+ * linear P: the minima follow the field.) */
+PetscErrorCode MpsPressureCorrection(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, MpsGradientType, PetscReal rho, PetscReal dt, PetscReal *scratch);
 /* Pressure at the face point xs of owned wall particle i (the solid's
  * surface, l0/2 out of the particle along -n, n the world normal into the
  * solid), taken from i's fluid neighbours inside re_n on the wet side, each

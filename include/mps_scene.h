@@ -59,6 +59,8 @@ typedef struct {
   PetscReal    width; /* gauge: half-width of the window the water column is averaged over; 0 = highest particle */
 } MpsProbe;
 
+typedef enum { MPS_GRADIENT_STANDARD, MPS_GRADIENT_SYMMETRIC, MPS_GRADIENT_CORRECTED } MpsGradientType;
+
 typedef enum { MPS_SOURCE_STANDARD, MPS_SOURCE_MIXED, MPS_SOURCE_HS, MPS_SOURCE_ECS } MpsSourceType;
 
 typedef struct {
@@ -77,7 +79,9 @@ typedef struct {
   PetscReal     ppe_reuse_growth; /* ... while its iterations stay below this factor */
   MpsSourceType source;
   PetscReal     relaxation, mixed_gamma;
-  PetscBool     symmetric_gradient, hl; /* momentum-conserving gradient, higher-order Laplacian */
+  MpsGradientType gradient;
+  PetscBool     hl;                     /* higher-order Laplacian */
+  PetscBool     surface_hydrostatic;    /* free-surface particles at the hydrostatic pressure of their half spacing */
   PetscBool     body_pressure_fluid;    /* rigid surfaces take their pressure from the fluid next to them */
   PetscBool     wall_clamp;             /* fluid that crossed a wall's surface is put back on it */
   PetscReal     shifting;  /* particle shifting coefficient, 0 = off */
@@ -103,6 +107,10 @@ PetscErrorCode MpsSceneLoad(const char file[]);
 /* Resolves and validates the options into a scene. */
 PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *);
 PetscErrorCode MpsSceneDestroy(MpsScene *);
+static inline const char *MpsGradientName(MpsGradientType t)
+{
+  return t == MPS_GRADIENT_STANDARD ? "standard" : t == MPS_GRADIENT_SYMMETRIC ? "symmetric" : "corrected";
+}
 static inline const char *MpsSourceName(MpsSourceType t)
 {
   static const char *names[] = {"standard", "mixed", "hs", "ecs"};

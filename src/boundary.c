@@ -1,5 +1,6 @@
 #include "mps_boundary.h"
 #include "mps_geometry.h"
+#include "mps_kernel.h"
 
 PetscErrorCode MpsFreeSurface(const MpsOperatorConstants *k, MpsParticles *P, const PetscInt count[], PetscReal beta, PetscReal ratio)
 {
@@ -9,6 +10,21 @@ PetscErrorCode MpsFreeSurface(const MpsOperatorConstants *k, MpsParticles *P, co
     P->flag[i]          = (P->kind[i] != MPS_DUMMY && low) ? MPS_SURFACE : MPS_INNER;
   }
   PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscReal MpsSurfacePressureHydrostatic(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, PetscReal rho, const PetscReal g[3], PetscInt i)
+{
+  PetscReal s[3] = {0, 0, 0}, len, gn = 0;
+  for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
+    const PetscInt j = nb->idx[q];
+    if (P->kind[j] == MPS_DUMMY) continue;
+    const PetscReal w = MpsKernelW(PetscSqrtReal(MpsDist2(&P->x[3 * i], &P->x[3 * j])), k->re_n);
+    for (int d = 0; d < 3; d++) s[d] += w * (P->x[3 * j + d] - P->x[3 * i + d]);
+  }
+  len = PetscSqrtReal(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+  if (!(len > 0)) return 0;
+  for (int d = 0; d < 3; d++) gn += g[d] * s[d] / len;
+  return 0.5 * rho * k->l0 * PetscMax(gn, 0);
 }
 
 PetscErrorCode MpsWallLeaks(const MpsScene *sc, const MpsRigid *rigid, const MpsParticles *P, PetscInt *nleak, PetscInt64 *id, PetscInt *wall)

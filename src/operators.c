@@ -220,13 +220,58 @@ static void GradientSymmetric(const MpsOperatorConstants *k, const MpsNeighbours
   for (int d = 0; d < 3; d++) g[d] *= k->dim / k->n0;
 }
 
-PetscErrorCode MpsPressureCorrection(const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, PetscBool symmetric, PetscReal rho, PetscReal dt, PetscReal *du)
+/* x = C^-1 b for a symmetric d x d C (d = 2, 3); false where C is near singular. */
+static PetscBool SolveMoment(PetscInt dim, const PetscReal C[3][3], const PetscReal b[3], PetscReal x[3])
+{
+  const PetscReal tr = (C[0][0] + C[1][1] + (dim == 3 ? C[2][2] : 0)) / dim;
+  if (dim == 2) {
+    const PetscReal det = C[0][0] * C[1][1] - C[0][1] * C[1][0];
+    if (!(det > 0.2 * tr * tr)) return PETSC_FALSE;
+    x[0] = (C[1][1] * b[0] - C[0][1] * b[1]) / det;
+    x[1] = (C[0][0] * b[1] - C[1][0] * b[0]) / det;
+    x[2] = 0;
+    return PETSC_TRUE;
+  }
+  const PetscReal m00 = C[1][1] * C[2][2] - C[1][2] * C[2][1], m01 = C[1][2] * C[2][0] - C[1][0] * C[2][2], m02 = C[1][0] * C[2][1] - C[1][1] * C[2][0];
+  const PetscReal det = C[0][0] * m00 + C[0][1] * m01 + C[0][2] * m02;
+  if (!(det > 0.2 * tr * tr * tr)) return PETSC_FALSE;
+  const PetscReal inv[3][3] = {
+    {m00, C[0][2] * C[2][1] - C[0][1] * C[2][2], C[0][1] * C[1][2] - C[0][2] * C[1][1]},
+    {m01, C[0][0] * C[2][2] - C[0][2] * C[2][0], C[0][2] * C[1][0] - C[0][0] * C[1][2]},
+    {m02, C[0][1] * C[2][0] - C[0][0] * C[2][1], C[0][0] * C[1][1] - C[0][1] * C[1][0]},
+  };
+  for (int a = 0; a < 3; a++) x[a] = (inv[a][0] * b[0] + inv[a][1] * b[1] + inv[a][2] * b[2]) / det;
+  return PETSC_TRUE;
+}
+
+void MpsGradientCorrected(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, const PetscReal phi[], PetscInt i, PetscReal g[3])
+{
+  const PetscReal *xi  = &P->x[3 * i];
+  const PetscReal  ref = NeighbourhoodMin(k, nb, P, phi, i);
+  PetscReal        C[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}}, b[3] = {0, 0, 0};
+  for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
+    const PetscInt j = nb->idx[q];
+    if (!HasPressure(P->kind[j])) continue;
+    const PetscReal r2 = MpsDist2(xi, &P->x[3 * j]), w = MpsKernelW(PetscSqrtReal(r2), k->re_n);
+    if (!(w > 0)) continue;
+    const PetscReal d[3] = {P->x[3 * j] - xi[0], P->x[3 * j + 1] - xi[1], P->x[3 * j + 2] - xi[2]}, s = w / r2;
+    for (int a = 0; a < 3; a++) {
+      b[a] += s * (phi[j] - ref) * d[a];
+      for (int c = 0; c < 3; c++) C[a][c] += s * d[a] * d[c];
+    }
+  }
+  if (SolveMoment(k->dim, C, b, g)) return;
+  for (int a = 0; a < 3; a++) g[a] = b[a] * k->dim / k->n0;
+}
+
+PetscErrorCode MpsPressureCorrection(const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, MpsGradientType type, PetscReal rho, PetscReal dt, PetscReal *du)
 {
   PetscFunctionBegin;
   for (PetscInt i = 0; i < P->nown; i++) {
     PetscReal g[3] = {0, 0, 0};
     if (P->kind[i] == MPS_FLUID) {
-      if (symmetric) GradientSymmetric(k, nb, P, i, g);
+      if (type == MPS_GRADIENT_SYMMETRIC) GradientSymmetric(k, nb, P, i, g);
+      else if (type == MPS_GRADIENT_CORRECTED) MpsGradientCorrected(k, nb, P, P->p, i, g);
       else MpsGradient(k, nb, P, P->p, PETSC_TRUE, i, g);
     }
     for (int d = 0; d < 3; d++) du[3 * i + d] = -dt / rho * g[d];

@@ -1,5 +1,6 @@
 #include "mps_ppe.h"
 #include "mps_kernel.h"
+#include "mps_boundary.h"
 
 PetscErrorCode MpsPPECreateKSP(MPI_Comm comm, KSP *ksp)
 {
@@ -55,7 +56,7 @@ PetscErrorCode MpsPPEDestroy(MpsPPE *e)
 }
 
 /* Every fluid and wall particle is a row; those on the free surface are
- * Dirichlet rows (p = 0, decoupled), so the row set only changes when
+ * Dirichlet rows (p = 0, or surface_pressure: hydrostatic; decoupled), so the row set only changes when
  * particles leave, arrive or are lost, and a preconditioner can outlive a step. */
 static inline PetscBool Row(const MpsParticles *P, PetscInt i)
 {
@@ -95,6 +96,12 @@ static PetscErrorCode KeepPreconditioner(MpsPPE *e, const MpsScene *sc, const Mp
 
 /* Right-hand side of -lap P = b at unknown i (the sign flipped, so that the
  * matrix is positive definite). */
+/* A Dirichlet row's value: 0, or (surface_pressure: hydrostatic) the value Assemble put in P->p. */
+static inline PetscReal SurfaceValue(const MpsScene *sc, const MpsParticles *P, PetscInt i)
+{
+  return sc->surface_hydrostatic ? P->p[i] : 0;
+}
+
 static PetscReal Source(const MpsScene *sc, const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, PetscInt i, PetscReal dt)
 {
   const PetscReal rdt2 = sc->rho / (dt * dt), dn = (P->n[i] - k->n0) / k->n0;
@@ -136,6 +143,11 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
   }
   else PetscCall(KSPSetOperators(e->ksp, e->M, e->M)); /* frees the last step's operator before this step's is built */
   PetscCall(MpsHaloRefreshInt(halo, P->gidx)); /* the ghosts are new each step */
+  if (sc->surface_hydrostatic) { /* the surface values enter their neighbours' right-hand sides, ghosts' too */
+    for (PetscInt i = 0; i < P->nown; i++)
+      if (P->flag[i] != MPS_INNER) P->p[i] = P->kind[i] == MPS_FLUID ? MpsSurfacePressureHydrostatic(k, nb, P, sc->rho, sc->g, i) : 0;
+    PetscCall(MpsHaloRefreshReal(halo, P->p));
+  }
 
   PetscCall(PetscCalloc2(e->nlocal + 1, &dnz, e->nlocal + 1, &onz));
   for (PetscInt i = 0; i < P->nown; i++) {
@@ -168,7 +180,7 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
   for (PetscInt i = 0; i < P->nown; i++) {
     const PetscInt r    = P->gidx[i] - e->start;
     PetscInt       nc   = 1;
-    PetscReal      diag = sc->compressibility * rdt2;
+    PetscReal      diag = sc->compressibility * rdt2, bsurf = 0;
     if (P->gidx[i] < 0) continue;
     for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
       const PetscInt j = nb->idx[q];
@@ -179,13 +191,13 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
       if (P->flag[i] == MPS_INNER && Unknown(P, j)) {
         cols[nc]   = P->gidx[j];
         vals[nc++] = -a;
-      }
+      } else if (P->flag[i] == MPS_INNER && sc->surface_hydrostatic) bsurf += a * P->p[j]; /* a known neighbour's value */
     }
     cols[0] = P->gidx[i];
     vals[0] = diag > 0 ? diag : 1; /* a Dirichlet row keeps its diagonal, the scale of its neighbours' (1: spray alone, no compressibility) */
     PetscCall(MatSetValues(e->A, 1, &P->gidx[i], nc, cols, vals, INSERT_VALUES));
-    bb[r] = P->flag[i] == MPS_INNER ? Source(sc, k, nb, P, i, dt) : 0;
-    pp[r] = P->flag[i] == MPS_INNER ? P->p[i] : 0;
+    bb[r] = P->flag[i] == MPS_INNER ? Source(sc, k, nb, P, i, dt) + bsurf : vals[0] * SurfaceValue(sc, P, i);
+    pp[r] = P->flag[i] == MPS_INNER ? P->p[i] : SurfaceValue(sc, P, i);
   }
   PetscCall(PetscFree2(cols, vals));
   PetscCall(VecRestoreArray(e->b, &bb));
@@ -233,7 +245,8 @@ PetscErrorCode MpsPPESolve(MpsPPE *e, const MpsScene *sc, MpsParticles *P, MpsHa
   }
   PetscCall(VecGetArrayRead(e->p, &pp));
   for (PetscInt i = 0; i < P->nown; i++) {
-    if (P->gidx[i] < 0 || P->flag[i] != MPS_INNER) P->p[i] = 0;
+    if (P->gidx[i] < 0) P->p[i] = 0;
+    else if (P->flag[i] != MPS_INNER) P->p[i] = SurfaceValue(sc, P, i);
     else {
       P->p[i] = pp[P->gidx[i] - e->start];
       if (sc->clamp_negative && P->p[i] < 0) P->p[i] = 0;

@@ -42,7 +42,8 @@ static const KeySpec schema[] = {
   {"source", T_CHOICE, "standard", "standard|mixed|hs|ecs", "PPE source: number density (standard), mixed with velocity divergence (Tanaka & Masunaga 2010), higher-order Dn/Dt (hs, Khayyer & Gotoh 2009) or hs with error compensation (ecs, Khayyer & Gotoh 2011)"},
   {"source_relaxation", T_REAL, "0.2", NULL, "relaxation factor of the number-density source (0.2 as in Koshizuka's MPS codes)"},
   {"mixed_gamma", T_REAL, "0.01", NULL, "weight of the number-density term in the mixed source"},
-  {"gradient", T_CHOICE, "standard", "standard|symmetric", "pressure gradient: standard (K&O 1996, P_j - min P) or symmetric (P_i + P_j: momentum-conserving, in the spirit of Khayyer & Gotoh's CMPS 2008)"},
+  {"gradient", T_CHOICE, "standard", "standard|symmetric|corrected", "pressure gradient: standard (K&O 1996, P_j - min P), symmetric (P_i + P_j: momentum-conserving, in the spirit of Khayyer & Gotoh's CMPS 2008) or corrected (the standard one times the inverse of the neighbourhood's moment matrix: exact for a linear P on any neighbourhood, Khayyer & Gotoh 2011; docs/pressure_bias.md)"},
+  {"surface_pressure", T_CHOICE, "zero", "zero|hydrostatic", "Dirichlet value of free-surface fluid particles: zero (K&O 1996), or the hydrostatic pressure of the half spacing between the particle and the surface, rho g.n l0/2 with n the surface's inward normal (0 where gravity points out of the water; docs/pressure_bias.md)"},
   {"laplacian", T_CHOICE, "standard", "standard|hl", "PPE Laplacian: standard (K&O 1996) or higher-order (hl, Khayyer & Gotoh 2010)"},
   {"body_pressure", T_CHOICE, "fluid", "fluid|wall", "pressure on rigid surfaces for their force: taken from the fluid next to them and moved hydrostatically to the surface (fluid; docs/bodies.md), or the wall particles' own PPE pressure (wall, the paper's eq. 10 as printed)"},
   {"shifting", T_REAL, "0", NULL, "particle shifting coefficient C of inner fluid (Xu et al. 2009; 0 = off)"},
@@ -607,8 +608,13 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
   PetscCall(GetReal(file, "mixed_gamma", &s->mixed_gamma));
   PetscCheck(s->mixed_gamma > 0 && s->mixed_gamma <= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'mixed_gamma' must lie in (0, 1]", file);
   PetscCall(GetString(file, "gradient", buf, sizeof(buf)));
-  s->symmetric_gradient = (PetscBool)!strcmp(buf, "symmetric");
-  PetscCheck(s->symmetric_gradient || !strcmp(buf, "standard"), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'gradient' must be standard or symmetric, got '%s'", file, buf);
+  if (!strcmp(buf, "standard")) s->gradient = MPS_GRADIENT_STANDARD;
+  else if (!strcmp(buf, "symmetric")) s->gradient = MPS_GRADIENT_SYMMETRIC;
+  else if (!strcmp(buf, "corrected")) s->gradient = MPS_GRADIENT_CORRECTED;
+  else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'gradient' must be one of standard|symmetric|corrected, got '%s'", file, buf);
+  PetscCall(GetString(file, "surface_pressure", buf, sizeof(buf)));
+  s->surface_hydrostatic = (PetscBool)!strcmp(buf, "hydrostatic");
+  PetscCheck(s->surface_hydrostatic || !strcmp(buf, "zero"), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'surface_pressure' must be zero or hydrostatic, got '%s'", file, buf);
   PetscCall(GetString(file, "laplacian", buf, sizeof(buf)));
   s->hl = (PetscBool)!strcmp(buf, "hl");
   PetscCheck(s->hl || !strcmp(buf, "standard"), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'laplacian' must be standard or hl, got '%s'", file, buf);

@@ -2,6 +2,7 @@
 #include "mps_test.h"
 #include "mps_kernel.h"
 #include "mps_operators.h"
+#include "mps_boundary.h"
 
 static void test_kernel(void **state)
 {
@@ -225,12 +226,12 @@ static void CheckImproved(PetscInt dim)
   PetscReal *x0;
   T(PetscMalloc1(3 * P.nown, &x0));
   T(PetscArraycpy(x0, P.x, 3 * P.nown));
-  T(MpsPressureCorrection(&k, &nb, &P, PETSC_TRUE, rho, dt, du));
+  T(MpsPressureCorrection(&k, &nb, &P, MPS_GRADIENT_SYMMETRIC, rho, dt, du));
   for (int d = 0; d < 3; d++) assert_float_equal(du[3 * c + d], -dt / rho * a[d], 1e-12);
   /* ... and its pair forces cancel: the total momentum change of the cluster is zero, for any P */
   T(PetscArraycpy(P.x, x0, 3 * P.nown));
   for (PetscInt i = 0; i < P.nown; i++) P.p[i] = 50.0 + 30.0 * PetscSinReal(7.0 * i);
-  T(MpsPressureCorrection(&k, &nb, &P, PETSC_TRUE, rho, dt, du));
+  T(MpsPressureCorrection(&k, &nb, &P, MPS_GRADIENT_SYMMETRIC, rho, dt, du));
   for (int d = 0; d < 3; d++) {
     PetscReal sum = 0, mag = 0;
     for (PetscInt i = 0; i < P.nown; i++) {
@@ -241,7 +242,7 @@ static void CheckImproved(PetscInt dim)
   }
   /* the standard one does not conserve momentum at the cluster's edges */
   T(PetscArraycpy(P.x, x0, 3 * P.nown));
-  T(MpsPressureCorrection(&k, &nb, &P, PETSC_FALSE, rho, dt, du));
+  T(MpsPressureCorrection(&k, &nb, &P, MPS_GRADIENT_STANDARD, rho, dt, du));
   {
     PetscReal sum = 0, mag = 0;
     for (PetscInt i = 0; i < P.nown; i++) {
@@ -280,6 +281,99 @@ static void CheckImproved(PetscInt dim)
   T(MpsParticlesDestroy(&P));
 }
 
+/* The corrected gradient: the standard one on a full lattice; exact for a
+ * linear field at a corner (the neighbourhood's minimum is the particle's
+ * own value), jittered or not, where the standard one is far off; the
+ * standard one where the moment matrix is singular (a line). And the
+ * hydrostatic surface pressure on the faces of a block of water. */
+static void CheckCorrected(PetscInt dim)
+{
+  const PetscReal      l0 = 0.01, a[3] = {3.0, 2.5, dim > 2 ? 2.0 : 0}, g[3] = {0, dim == 2 ? -9.81 : 0, dim == 3 ? -9.81 : 0};
+  const PetscInt       m = dim == 2 ? 13 : 9, up = dim - 1;
+  MpsParticles         P;
+  MpsNeighbours        nb = {0};
+  MpsOperatorConstants k;
+  PetscInt             c = -1, *count;
+  PetscReal            gs[3], gc[3];
+  PetscRandom          rnd;
+
+  T(MpsOperatorConstantsSetUp(&k, dim, l0, 2.1 * l0, 3.1 * l0, PETSC_FALSE));
+  T(PetscRandomCreate(PETSC_COMM_SELF, &rnd));
+  T(PetscRandomSetInterval(rnd, -0.1 * l0, 0.1 * l0)); /* small enough that the corner keeps the smallest value */
+  for (int jitter = 0; jitter < 2; jitter++) {
+    Lattice(dim, m, l0, &P, &c);
+    for (PetscInt i = 0; i < P.nown && jitter; i++)
+      for (PetscInt d = 0; d < dim; d++) {
+        PetscReal r;
+        T(PetscRandomGetValueReal(rnd, &r));
+        P.x[3 * i + d] += r;
+      }
+    T(MpsNeighboursBuild(&nb, dim, &P, 3.1 * l0));
+    T(PetscMalloc1(P.nown, &count));
+    T(MpsNumberDensity(&k, &nb, &P, count, NULL));
+    for (PetscInt i = 0; i < P.nown; i++) P.p[i] = 100.0 + a[0] * P.x[3 * i] + a[1] * P.x[3 * i + 1] + a[2] * P.x[3 * i + 2];
+    if (!jitter) { /* full lattice: the two agree for any field */
+      for (PetscInt i = 0; i < P.nown; i++) P.p[i] += 40.0 * PetscSinReal(5.0 * i);
+      MpsGradient(&k, &nb, &P, P.p, PETSC_TRUE, c, gs);
+      MpsGradientCorrected(&k, &nb, &P, P.p, c, gc);
+      for (int d = 0; d < 3; d++) assert_float_equal(gc[d], gs[d], 1e-9 * (1 + PetscAbsReal(gs[d])));
+      for (PetscInt i = 0; i < P.nown; i++) P.p[i] -= 40.0 * PetscSinReal(5.0 * i);
+    }
+    /* particle 0, the corner with the smallest x, y, z: a quarter (eighth) of a neighbourhood */
+    MpsGradient(&k, &nb, &P, P.p, PETSC_TRUE, 0, gs);
+    MpsGradientCorrected(&k, &nb, &P, P.p, 0, gc);
+    for (int d = 0; d < 3; d++) assert_float_equal(gc[d], a[d], 1e-9);
+    assert_true(PetscAbsReal(gs[0] - a[0]) > 0.2 * a[0]);
+    if (!jitter) { /* hydrostatic surface pressure: rho g l0/2 on top, 0 at the bottom and on the sides */
+      const PetscReal top[3] = {(m / 2) * l0, dim == 2 ? (m - 1) * l0 : (m / 2) * l0, dim == 3 ? (m - 1) * l0 : 0};
+      PetscInt        itop = -1, ibot = -1, iside = -1;
+      for (PetscInt i = 0; i < P.nown; i++) {
+        PetscBool mid = PETSC_TRUE;
+        for (PetscInt d = 0; d < up; d++) mid = (PetscBool)(mid && PetscAbsReal(P.x[3 * i + d] - top[d]) < 1e-9);
+        if (mid && PetscAbsReal(P.x[3 * i + up] - top[up]) < 1e-9) itop = i;
+        if (mid && PetscAbsReal(P.x[3 * i + up]) < 1e-9) ibot = i;
+        if (PetscAbsReal(P.x[3 * i]) < 1e-9 && PetscAbsReal(P.x[3 * i + up] - top[up] / 2) < 0.6 * l0 && (dim == 2 || PetscAbsReal(P.x[3 * i + 1] - top[1]) < 1e-9)) iside = i;
+      }
+      assert_true(itop >= 0 && ibot >= 0 && iside >= 0);
+      assert_float_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, itop), 0.5 * 1000 * 9.81 * l0, 1e-9);
+      assert_float_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, ibot), 0, 0);
+      assert_float_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, iside), 0, 1e-9);
+    }
+    T(PetscFree(count));
+    T(MpsNeighboursDestroy(&nb));
+    T(MpsParticlesDestroy(&P));
+  }
+  /* a line of particles: C is singular across it, the standard gradient stands in */
+  {
+    const PetscReal v[3] = {0, 0, 0};
+    T(MpsParticlesCreate(&P));
+    for (PetscInt i = 0; i < 7; i++) {
+      const PetscReal x[3] = {i * l0, 0, 0};
+      T(MpsParticlesAppend(&P, x, v, MPS_FLUID, i));
+      P.p[i] = 10.0 * i * i;
+    }
+    T(MpsNeighboursBuild(&nb, dim, &P, 3.1 * l0));
+    MpsGradient(&k, &nb, &P, P.p, PETSC_TRUE, 3, gs);
+    MpsGradientCorrected(&k, &nb, &P, P.p, 3, gc);
+    for (int d = 0; d < 3; d++) assert_float_equal(gc[d], gs[d], 1e-12 * (1 + PetscAbsReal(gs[d])));
+    T(MpsNeighboursDestroy(&nb));
+    T(MpsParticlesDestroy(&P));
+  }
+  T(PetscRandomDestroy(&rnd));
+}
+
+static void test_corrected_2d(void **state)
+{
+  (void)state;
+  CheckCorrected(2);
+}
+
+static void test_corrected_3d(void **state)
+{
+  (void)state;
+  CheckCorrected(3);
+}
+
 static void test_improved_2d(void **state)
 {
   (void)state;
@@ -295,7 +389,7 @@ static void test_improved_3d(void **state)
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
-    cmocka_unit_test(test_kernel), cmocka_unit_test(test_lattice_constants), cmocka_unit_test(test_operators_2d), cmocka_unit_test(test_operators_3d), cmocka_unit_test(test_collision_pair), cmocka_unit_test(test_damping_zone), cmocka_unit_test(test_improved_2d), cmocka_unit_test(test_improved_3d), cmocka_unit_test(test_wall_pressure),
+    cmocka_unit_test(test_kernel), cmocka_unit_test(test_lattice_constants), cmocka_unit_test(test_operators_2d), cmocka_unit_test(test_operators_3d), cmocka_unit_test(test_collision_pair), cmocka_unit_test(test_damping_zone), cmocka_unit_test(test_improved_2d), cmocka_unit_test(test_improved_3d), cmocka_unit_test(test_wall_pressure), cmocka_unit_test(test_corrected_2d), cmocka_unit_test(test_corrected_3d),
   };
   int failed;
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
