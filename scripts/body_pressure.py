@@ -9,7 +9,6 @@ actually stands at), the free 2D box (draft), the box held at 5 deg of heel
 (restoring moment), the roll decay (period, damping), the held and free 3D
 box. Every number comes from the runs this script makes (reused with
 --reuse when the command line is unchanged)."""
-import argparse
 import math
 import os
 import sys
@@ -162,21 +161,13 @@ def report(path, rows, quick):
              "half-cycle decrements; the first extremes.\n")
     L.append(M.md_table(["l0 [m]", "mode", "T [s]", "vs estimate", "ζ", "|θ| extremes [deg]"], tab) + "\n")
     L.append("## Runs\n")
-    L.append(M.md_table(["run", "particles", "steps", "wall [s]", "status"],
-                        [[r["key"], r["s"]["particles"], r["s"]["steps"], f"{r['s']['wall_time_s']:.0f}", r["s"]["status"]]
-                         for r in rows]) + "\n")
+    L.append(M.runs_table(rows))
     L.append(M.revisions_note([r["s"] for r in rows]) + "\n")
-    with open(path, "w") as f:
-        f.write("\n".join(L))
-    M.log(f"wrote {path}")
+    M.write_doc(path, L)
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--quick", action="store_true", help="coarse and short (a smoke test of the script)")
-    ap.add_argument("--reuse", action="store_true", help="take finished runs with the same command line as they are")
-    ap.add_argument("--workdir", default=os.path.join(M.ROOT, "out", "body_pressure"))
-    ap.add_argument("--docs", default=os.path.join(M.ROOT, "docs"))
+    ap = M.study_parser(__doc__, "body_pressure")
     args = ap.parse_args()
     rows = []
     for key, scene, opts, t0 in cases(args.quick):

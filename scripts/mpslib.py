@@ -1,8 +1,10 @@
 """Shared helpers of scripts/validate.py and scripts/bench.py: running
 mpsfloat, reading what a run leaves behind (summary.json, series.csv,
 options.txt, HDF5 snapshots), reference tables and machine facts."""
+import argparse
 import datetime
 import glob
+import hashlib
 import json
 import os
 import platform
@@ -84,10 +86,17 @@ def wait_quiet(max_wait, threshold=0.3, sample=3.0):
         time.sleep(7)
 
 
+def scene_digest(scene):
+    with open(os.path.join(ROOT, scene), "rb") as f:
+        return hashlib.sha1(f.read()).hexdigest()
+
+
 def run_mps(scene, outdir, ranks, opts, reuse=False, logfile=None):
     """Runs mpsfloat on `ranks` ranks with extra options `opts` (a dict or a
     list); returns the summary (dict). With reuse, an earlier run in outdir
-    made with the same command line and status ok is taken as it is."""
+    made with the same command line and scene file and status ok is taken as
+    it is (a stamp from before the scene's digest was recorded counts when it
+    is newer than the scene file)."""
     if isinstance(opts, dict):
         args = []
         for k, v in opts.items():
@@ -97,12 +106,13 @@ def run_mps(scene, outdir, ranks, opts, reuse=False, logfile=None):
     cmd = mpiexec(ranks) + [MPSFLOAT, "-scene", scene, "-output_dir", outdir, "-overwrite", "-quiet"] + args
     stamp = os.path.join(outdir, "command.txt")
     summ = os.path.join(outdir, "summary.json")
-    text = shlex.join(cmd)
+    text = shlex.join(cmd) + f"\n# scene sha1 {scene_digest(scene)}"  # an edited scene file is a new run
     if reuse and os.path.exists(stamp) and os.path.exists(summ):
         with open(stamp) as f:
             old = f.read().strip()
         s = read_summary(outdir)
-        if old == text and s.get("status") == "ok":
+        legacy = old == shlex.join(cmd) and os.path.getmtime(stamp) > os.path.getmtime(os.path.join(ROOT, scene))
+        if (old == text or legacy) and s.get("status") == "ok":
             try:
                 with open(os.path.join(outdir, "other_load.json")) as f:
                     ol = json.load(f)
@@ -277,6 +287,29 @@ def fmt(x, spec=".3g"):
     if x is None or (isinstance(x, float) and not np.isfinite(x)):
         return "n/a"
     return format(x, spec)
+
+
+def study_parser(doc, name):
+    """Command-line options shared by the validation studies that write docs/NAME.md."""
+    ap = argparse.ArgumentParser(description=doc.split("\n\n")[0])
+    ap.add_argument("--quick", action="store_true", help="coarse and short (a smoke test of the script)")
+    ap.add_argument("--reuse", action="store_true", help="take finished runs with the same command line as they are")
+    ap.add_argument("--workdir", default=os.path.join(ROOT, "out", name))
+    ap.add_argument("--docs", default=os.path.join(ROOT, "docs"))
+    return ap
+
+
+def write_doc(path, lines):
+    with open(path, "w") as f:
+        f.write("\n".join(lines))
+    log(f"wrote {path}")
+
+
+def runs_table(rows):
+    """The table of runs (dicts with key and summary s) that ends a validation doc."""
+    return md_table(["run", "particles", "steps", "wall [s]", "status"],
+                    [[r["key"], r["s"]["particles"], r["s"]["steps"], f"{r['s']['wall_time_s']:.0f}", r["s"]["status"]]
+                     for r in rows]) + "\n"
 
 
 def revisions_note(summaries):

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The piston wave maker at T = 1 s (kh = 1.37), where docs/bodies.md finds
 the incident height 15 % low at l0 = 10 mm: its error against run time over
-the particle spacing and the time-step bound signal_speed (dt <= courant l0 /
-signal_speed). Same tank, absorber (damping zone), gauges and Goda & Suzuki
+three particle spacings at the wave scenes' time-step bound (signal_speed
+4 m/s: dt <= courant l0 / signal_speed). Same tank, absorber (damping zone), gauges and Goda & Suzuki
 analysis as scripts/validate_bodies.py (c), read from two kinds of gauge at
 the same stations: the highest particle (g1-g4, as in docs/bodies.md) and the
 water column's volume under a triangular window (v1-v4, probes width); the
@@ -23,8 +23,8 @@ import mpslib as M  # noqa: E402
 import validate_bodies as V  # noqa: E402
 
 T, H_TARGET = 1.0, 0.04
-# (spacing [m], signal_speed [m/s]); end time: the steady incident wave at the gauge pair, 2 periods
-CASES = [(0.02, 4.0), (0.014, 4.0), (0.01, 4.0), (0.01, 8.0)]
+# (spacing [m], signal_speed [m/s])
+CASES = [(0.02, 4.0), (0.014, 4.0), (0.01, 4.0)]
 WIDTH = 0.04     # volume gauges' window half-width [m]: 2-4 l0, kw = 0.18 at T = 1 s
 PERIODS = 3      # analysis window [periods], as docs/bodies.md
 
