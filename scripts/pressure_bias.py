@@ -118,10 +118,13 @@ def report(path, rows, quick):
          "normal from the number-density gradient (0 where gravity points out of the water): the particle's "
          "centre lies half a spacing below the surface it represents, so p = 0 there puts the surface l0/2 "
          "too low.\n",
-         "Why standard MPS reads high at rest: near the surface a particle misses neighbours, so (d/n0) Σ "
-         "underestimates the gradient; to hold the water up the pressure below must rise by about ρ g l0/2, "
-         "which on a box with a 50 mm draft is +5 to +10 % of its weight (docs/bodies.md had +5.3 % and "
-         "+7.0 %, and took the gauge's level, raised by the rough surface, as the explanation).\n"]
+         "Why standard MPS reads high at rest (the reading of the tables below): near the surface a particle "
+         "misses neighbours, so (d/n0) Σ underestimates the gradient, and the pressure below must rise to hold "
+         "the water up. The corrected gradient removes that and leaves the error of p = 0 at the surface "
+         "particles' centres, −ρ g l0/2 (−1.7 % at the bottom probe, −3.3 % at mid-depth at 10 mm: as "
+         "measured); the hydrostatic surface value removes that too. The water's volume is not the cause: the "
+         "volume gauge reads the filled level to 0.1–0.3 % in every run (docs/body_pressure.md read the "
+         "highest-particle gauge, which a rough surface raises by 2–3 mm, as a 1 % volume growth).\n"]
     sps = sorted({r["sp"] for r in by.values() if r["kind"] == "hydro"}, reverse=True)
     V = list(VARIANTS)
     L.append("## Hydrostatic tank\n")
@@ -176,6 +179,37 @@ def report(path, rows, quick):
                     cell(k, lambda r: f"{r['bar']:.3f}"), cell(k, lambda r: "yes" if r["rms"] < r["bar"] else "no"), cost(k)])
     L.append(M.md_table(["variant", "front RMS [L]", "mean (ahead +) [L]", "K&O MPS RMS [L]", "within the bar",
                          "wall [s]"], tab) + "\n")
+    L.append("## Reading\n")
+    ch = "corrected+hydrostatic"
+
+    def val(k, f):
+        return f(by[k]) if k in by else float("nan")
+    fine, coarse = (min(sps), max(sps)) if sps else (float("nan"), float("nan"))
+    L.append(f"- At rest `{ch}` is right to {max(abs(val(f'hydro_{ch}_{sp:g}', lambda r: r[p])) for sp in sps for p in ('bottom', 'mid')) * 100:.1f} % "
+             f"at both probes and spacings, with " + " and ".join(f"1/{val(f'hydro_standard_{sp:g}', lambda r: r['bottom_noise']) / val(f'hydro_{ch}_{sp:g}', lambda r: r['bottom_noise']):.0f}" for sp in sps)
+             + " of standard MPS's pressure noise (the spacings in turn) and a quieter tank; "
+             f"standard MPS is {min(val(f'hydro_standard_{sp:g}', lambda r: r['bottom']) for sp in sps) * 100:+.1f} "
+             f"to {max(val(f'hydro_standard_{sp:g}', lambda r: r['mid']) for sp in sps) * 100:+.1f} % high.")
+    L.append(f"- Archimedes (2D) with `{ch}`: held force {pct(val(f'held2_{ch}_{coarse:g}', lambda r: r['err_nominal']))} "
+             f"at {coarse:g} m and {pct(val(f'held2_{ch}_{fine:g}', lambda r: r['err_nominal']))} at {fine:g} m, draft "
+             f"{pct(val(f'free2_{ch}_{coarse:g}', lambda r: r['err_nominal']))} and {pct(val(f'free2_{ch}_{fine:g}', lambda r: r['err_nominal']))}, "
+             f"force noise {val(f'held2_{ch}_{coarse:g}', lambda r: r['noise']):.2f} and {val(f'held2_{ch}_{fine:g}', lambda r: r['noise']):.2f} "
+             f"weights; standard MPS: held {pct(val(f'held2_standard_{coarse:g}', lambda r: r['err_nominal']))} and "
+             f"{pct(val(f'held2_standard_{fine:g}', lambda r: r['err_nominal']))}, draft "
+             f"{pct(val(f'free2_standard_{coarse:g}', lambda r: r['err_nominal']))} and {pct(val(f'free2_standard_{fine:g}', lambda r: r['err_nominal']))}, "
+             f"noise {val(f'held2_standard_{coarse:g}', lambda r: r['noise']):.2f} and {val(f'held2_standard_{fine:g}', lambda r: r['noise']):.2f}.")
+    heel = [val(f"heel2_{v}_{sp:g}", lambda r: r["err"]) for v in V for sp in sps]
+    held3 = [val(f"held3_{v}_0.02", lambda r: r["err_nominal"]) for v in V]
+    L.append(f"- Not improved: the heeling moment is {100 * min(heel):+.0f} to {100 * max(heel):+.0f} % off over all "
+             "variants; the roll period against the estimate is " + ", ".join(
+                 f"{pct(val(f'roll2_{v}_0.01', lambda r: r['T_err']))} ({v})" for v in V)
+             + " (one 3 s run each); the coarse 3D held box (l0 = 0.02 m, 4 particles across the draft) is "
+             f"{100 * min(held3):+.0f} to {100 * max(held3):+.0f} % off; the dam-break front's mean lead on the "
+             "experiment is " + ", ".join(f"{val(f'dam_{v}_default', lambda r: r['mean']):+.2f} L ({v})" for v in V)
+             + ", so the corrected gradient leaves the K&O MPS bar.")
+    L.append("- So the defaults stay standard MPS; `gradient: corrected` with `surface_pressure: hydrostatic` "
+             "is the choice for water at or near rest (hydrostatics, floating bodies' equilibrium), at the same "
+             "cost per step.\n")
     L.append("## Runs\n")
     L.append(M.runs_table(rows))
     M.write_doc(path, L)

@@ -23,8 +23,10 @@ import mpslib as M  # noqa: E402
 import validate_bodies as V  # noqa: E402
 
 T, H_TARGET = 1.0, 0.04
-# (spacing [m], signal_speed [m/s])
-CASES = [(0.02, 4.0), (0.014, 4.0), (0.01, 4.0)]
+SS = 4.0         # signal_speed [m/s], as the wave scenes
+NUMERICS = {"standard": {}, "corrected": {"gradient": "corrected", "surface_pressure": "hydrostatic"}}
+# (spacing [m], numerics): three spacings with standard MPS, two with the corrected pressure (docs/pressure_bias.md)
+CASES = [(0.02, "standard"), (0.014, "standard"), (0.01, "standard"), (0.014, "corrected"), (0.01, "corrected")]
 WIDTH = 0.04     # volume gauges' window half-width [m]: 2-4 l0, kw = 0.18 at T = 1 s
 PERIODS = 3      # analysis window [periods], as docs/bodies.md
 
@@ -35,6 +37,32 @@ def window_gain(k):
     return (math.sin(a) / a) ** 2
 
 
+def attenuation(H):
+    """Spatial decay rate [1/m] of the first-harmonic heights along the stations (away from the paddle)."""
+    d = np.array([V.X_PADDLE - x for x in V.GAUGES])
+    return float(-np.polyfit(d, np.log(np.array(H)), 1)[0])
+
+
+def decaying_fit(Z, x, k):
+    """Incident wave that loses height as it travels from the paddle, a_I e^{ikx} e^{delta (x - x_paddle)},
+    plus a reflected one, a_R e^{-ikx} e^{-delta (x - x_mean)}: least squares over the stations for each
+    delta in [0, 2] 1/m, the best kept. Returns (H_I at the paddle, K_R at the stations' mean, delta)."""
+    x, xm = np.array(x), float(np.mean(x))
+    best = None
+    for delta in np.linspace(0.0, 2.0, 401):
+        A = np.array([np.exp(1j * k * x + delta * (x - V.X_PADDLE)), np.exp(-1j * k * x - delta * (x - xm))]).T
+        sol, *_ = np.linalg.lstsq(A, np.array(Z), rcond=None)
+        res = float(np.linalg.norm(A @ sol - np.array(Z)))
+        if best is None or res < best[0]:
+            best = (res, sol, delta)
+    _, (aI, aR), delta = best
+    return 2 * abs(aI), abs(aR) / (abs(aI) * math.exp(delta * (xm - V.X_PADDLE))), float(delta)
+
+
+def step_rms(ser, name, t0):
+    return float(np.sqrt(np.mean(np.diff(ser[name][ser["t"] >= t0]) ** 2)))
+
+
 def mansard_funke(Z, x, k):
     """Incident and reflected amplitudes, least squares over all gauges (Mansard & Funke 1980)."""
     A = np.array([[np.exp(1j * k * xj), np.exp(-1j * k * xj)] for xj in x])
@@ -42,14 +70,15 @@ def mansard_funke(Z, x, k):
     return abs(aI), abs(aR)
 
 
-def opts(sp, ss, end):
+def opts(sp, numerics, end):
     o = V.wave_opts(sp, T, "damping", False)
     o["end_time"] = end
-    o["signal_speed"] = ss
+    o["signal_speed"] = SS
     n = len(V.GAUGES)
     for i, x in enumerate(V.GAUGES):
         o.update({f"probes_{n + i}_name": f"v{i + 1}", f"probes_{n + i}_type": "gauge",
                   f"probes_{n + i}_at": x, f"probes_{n + i}_width": WIDTH})
+    o.update(NUMERICS[numerics])
     return o
 
 
@@ -64,31 +93,38 @@ def main():
     end = round(t0 + PERIODS * T + 0.05, 2)  # docs/bodies.md's window
 
     def one(c):
-        sp, ss = c
-        out = os.path.join(args.workdir, f"l{1e3 * sp:g}mm_ss{ss:g}")
-        s = M.run_mps(V.WAVE, out, 1, opts(sp, ss, end), reuse=True, logfile=out + ".log")
+        sp, num = c
+        out = os.path.join(args.workdir, f"l{1e3 * sp:g}mm_ss{SS:g}" + ("" if num == "standard" else f"_{num}"))
+        s = M.run_mps(V.WAVE, out, 1, opts(sp, num, end), reuse=True, logfile=out + ".log")
         return c, out, s
 
     with cf.ThreadPoolExecutor(max_workers=args.jobs) as ex:
-        done = list(ex.map(one, sorted(CASES, key=lambda c: -c[1] / c[0] ** 3)))  # dearest first
+        done = list(ex.map(one, sorted(CASES, key=lambda c: c[0])))  # dearest first
     k = V.wavenumber(T, V.WAVE_DEPTH)
     i1, i2 = V.GAUGE_PAIR
-    rows, res = [], {}
-    for (sp, ss), out, s in done:
+    rows, res, steps, steps_g = [], {}, {}, {}
+    for (sp, num), out, s in done:
         ser = M.read_series(out)
         t = ser["t"]
+        if num == "standard":
+            steps[sp], steps_g[sp] = step_rms(ser, "v2_eta", t0), step_rms(ser, "g2_eta", t0)
         for kind, gain in (("g", 1.0), ("v", window_gain(k))):
             Z = [V.first_harmonic(t, ser[f"{kind}{i + 1}_eta"] - V.WAVE_DEPTH, T, t0, t[-1])[0] / gain
                  for i in range(len(V.GAUGES))]
             pI, pR = V.goda_suzuki(Z[i1], Z[i2], V.GAUGES[i1], V.GAUGES[i2], k)
             mI, mR = mansard_funke(Z, V.GAUGES, k)
             Hg = [2 * abs(z) for z in Z]
-            res[(sp, ss, kind)] = dict(pair=2 * pI, pair_kr=pR / pI, ls=2 * mI, ls_kr=mR / mI, Hg=Hg)
-            rows.append([f"{1e3 * sp:g}", f"{ss:g}", f"{1e3 * min(0.2 * sp / ss, 1e-3):.3g}", f"{H_TARGET / sp:.1f}",
-                         s["particles"], s["steps"], "highest particle" if kind == "g" else f"volume, w = {WIDTH:g} m",
+            att = attenuation(Hg)
+            dH, dK, delta = decaying_fit(Z, V.GAUGES, k)
+            res[(sp, num, kind)] = dict(pair=2 * pI, pair_kr=pR / pI, ls=2 * mI, ls_kr=mR / mI, Hg=Hg, att=att,
+                                        dH=dH, dK=dK, delta=delta, wall=s["wall_time_s"])
+            rows.append([f"{1e3 * sp:g}", num, f"{H_TARGET / sp:.1f}", s["particles"], s["steps"],
+                         "highest particle" if kind == "g" else f"volume, w = {WIDTH:g} m",
                          f"{2 * pI:.4f} ({100 * (2 * pI / H_TARGET - 1):+.1f} %)", f"{pR / pI:.3f}",
                          f"{2 * mI:.4f} ({100 * (2 * mI / H_TARGET - 1):+.1f} %)", f"{mR / mI:.3f}",
-                         " / ".join(f"{h:.4f}" for h in Hg), f"{s['wall_time_s']:.0f}", s["status"]])
+                         " / ".join(f"{h:.4f}" for h in Hg), f"{att:.2f}",
+                         f"{dH:.4f} ({100 * (dH / H_TARGET - 1):+.1f} %), {delta:.2f}, {dK:.3f}",
+                         f"{s['wall_time_s']:.0f}", s["status"]])
     mach = M.machine()
     L = ["# Wave maker at T = 1 s: error against run time\n",
          "Written by `scripts/wave_study.py`; every number comes from the runs it made. "
@@ -106,27 +142,38 @@ def main():
          f"{PERIODS} periods from the time the wave reflected at the absorber's front is steady at the gauges "
          f"(window [{t0:.2f}, {t0 + PERIODS * T:.2f}] s); incident height H_I and reflection K_R from the pair "
          f"x = {V.GAUGES[i1]:g} / {V.GAUGES[i2]:g} m (Goda & Suzuki 1976) and from all four stations by least "
-         "squares (Mansard & Funke 1980). dt is bounded by courant l0 / signal_speed (courant 0.2) and dt_max 1 ms.\n",
-         M.md_table(["l0 [mm]", "signal_speed [m/s]", "dt bound [ms]", "H/l0", "particles", "steps", "gauge",
-                     "H_I pair [m]", "K_R pair", "H_I 4 gauges [m]", "K_R 4 gauges",
-                     "first-harmonic H at each station [m]", "wall [s]", "status"], rows),
+         "squares (Mansard & Funke 1980); both assume waves of constant height, so a wave that loses height as "
+         "it travels biases them. Attenuation: the slope of ln H against the distance from the paddle over the "
+         "four stations. Decaying fit: an incident wave whose height falls as e^(-δ (distance from the paddle)) "
+         "plus a reflected one, fitted to the four stations by least squares for δ in [0, 2] 1/m (5 real "
+         "unknowns, 8 real data): its height extrapolated to the paddle (what Biesel's transfer predicts), δ, "
+         "and K_R at the stations. dt is bounded by courant l0 / signal_speed (signal_speed {SS:g} m/s, courant 0.2) and "
+         "dt_max 1 ms. Numerics: `standard` MPS, or `corrected` (`gradient: corrected`, `surface_pressure: "
+         "hydrostatic`, docs/pressure_bias.md).\n",
+         M.md_table(["l0 [mm]", "numerics", "H/l0", "particles", "steps", "gauge", "H_I pair [m]", "K_R pair",
+                     "H_I 4 gauges [m]", "K_R 4 gauges", "first-harmonic H at each station [m]",
+                     "attenuation [1/m]", "decaying fit: H at the paddle, δ [1/m], K_R", "wall [s]", "status"], rows),
          ""]
-    for kind, what in (("g", "highest-particle"), ("v", "volume")):
-        r = {key[:2]: v for key, v in res.items() if key[2] == kind}
-        e = [100 * (v["ls"] / H_TARGET - 1) for v in r.values()]
-        spread = max(max(v["Hg"]) / min(v["Hg"]) for v in r.values())
-        L.append(f"- {what} gauges: H_I (4 gauges) from {min(e):+.1f} % to {max(e):+.1f} % of the target, K_R "
-                 f"{min(v['ls_kr'] for v in r.values()):.2f}-{max(v['ls_kr'] for v in r.values()):.2f}; the "
-                 f"first-harmonic heights along the four stations differ by up to a factor {spread:.2f} in one run.")
-    L.append("")
+    g = {key[:2]: v for key, v in res.items() if key[2] == "g"}
     vv = {key[:2]: v for key, v in res.items() if key[2] == "v"}
-    L.append("Error against run time (volume gauges, 4-gauge H_I): " + "; ".join(
-        f"l0 = {1e3 * sp:g} mm, signal_speed {ss:g}: {100 * (vv[(sp, ss)]['ls'] / H_TARGET - 1):+.1f} % in "
-        f"{next(s['wall_time_s'] for c, _, s in done if c == (sp, ss)):.0f} s" for sp, ss in sorted(vv, key=lambda c: (-c[0], c[1]))) + ".\n")
+    L.append("The volume gauges' signal is smooth (step-to-step change " + ", ".join(
+        f"{1e3 * steps[c]:.2f} mm" for c in sorted(steps)) + " in the standard runs against " + ", ".join(
+        f"{1e3 * steps_g[c]:.2f} mm" for c in sorted(steps_g)) + " for the highest particle, RMS over the window).\n")
+    L.append("Volume gauges, against the target H = 0.04 m:\n")
+    L.append("| l0 [mm] | numerics | H at the station nearest the paddle (0.5 m) | H_I 4 gauges (constant height) | "
+             "decaying fit: H at the paddle | δ [1/m] | wall [s] |")
+    L.append("|---|---|---|---|---|---|---|")
+    for c in sorted(vv, key=lambda c: (c[1], -c[0])):
+        v = vv[c]
+        L.append(f"| {1e3 * c[0]:g} | {c[1]} | {v['Hg'][-1]:.4f} ({100 * (v['Hg'][-1] / H_TARGET - 1):+.1f} %) | "
+                 f"{v['ls']:.4f} ({100 * (v['ls'] / H_TARGET - 1):+.1f} %) | {v['dH']:.4f} "
+                 f"({100 * (v['dH'] / H_TARGET - 1):+.1f} %) | {v['delta']:.2f} | {v['wall']:.0f} |")
+    L.append("")
+    L.append("(volume gauges; the highest-particle gauges give " + "; ".join(
+        f"{1e3 * c[0]:g} mm {c[1]}: H_I {100 * (g[c]['ls'] / H_TARGET - 1):+.1f} %" for c in sorted(g, key=lambda c: (c[1], -c[0])))
+        + ".)\n")
     path = os.path.join(args.docs, "wave_study.md")
-    with open(path, "w") as f:
-        f.write("\n".join(L) + "\n")
-    M.log(f"wrote {path}")
+    M.write_doc(path, L + [""])
     for r in rows:
         M.log(" | ".join(str(x) for x in r))
 
