@@ -1,18 +1,17 @@
 """Archimedes for a floating box (B = 0.2 m, D = 0.1 m, density 500, analytic
-draft d = m/(rho B) = 0.05 m): (a) held at the analytic draft, the time-mean
-vertical fluid force (seed eq. 10 with the surface pressure taken from the
-fluid, body_pressure: fluid) against the hydrostatic force of the water it
-stands in, rho g B (level - keel); (b) free in heave, the time-mean draft
-(measured level - keel) against d.
-
-The water level is measured (gauge 'level') rather than taken as the 0.2 m
-it was filled to: standard MPS does not keep the water at rest and its
-volume grows by about 1 % (the level rises 2-3 mm by t = 1 s at both
-l0 = 10 and 5 mm, docs/bodies.md). Against the level, measured: held force
-+0.4 % at l0 = 5 mm; free draft -0.4 % at 10 mm, -0.9 % at 5 mm. Against
-the nominal 0.2 m: +4.8 % and -4.0 %, which the test prints. Checked: 2 %
-for both here (the issue's 1 % for the draft holds at both resolutions but
-its time mean wanders by a few tenths of a per cent between builds).
+draft d = m/(rho B) = 0.05 m), with the pressure numerics for water at rest
+(gradient: corrected, surface_pressure: hydrostatic; docs/pressure_bias.md):
+(a) held at the analytic draft, the time-mean vertical fluid force (seed
+eq. 10 with the surface pressure taken from the fluid, body_pressure:
+fluid) against the weight m g; (b) free in heave, the time-mean draft below
+the nominal level 0.2 m against d. Measured at 1 rank (docs/pressure_bias.md):
+held -0.41 % at l0 = 5 mm (-3.3 % at 10 mm), draft +0.36 % at 10 mm
+(+1.14 % at 5 mm); checked here at those spacings: 2 %, the issue's 1 %
+plus the run-to-run wander of a time mean of a noisy force. Standard MPS
+reads high at rest and its errors are not ordered in l0 (held -0.4 / +5.7 %,
+draft -3.0 / -5.6 % at 10 / 5 mm), which the gauge 'level' (the highest
+particle, raised 2-3 mm by the rough surface) used to hide; the test prints
+the errors against that level too.
 (c) held at 5 degrees of heel, the time-mean fluid moment about G against the
 restoring moment -m g GM sin(theta) (GM = 0.0417 m). Measured: +28 % at
 l0 = 0.01 m, +16 % at l0 = 0.005 m, with a step-to-step noise of 1.4 times
@@ -24,8 +23,9 @@ from mpsrun import run, series, check
 
 W = 0.2 * 0.1 * 500 * 9.81
 out = os.path.abspath("phys_box_fixed")
+AT_REST = ("-gradient", "corrected", "-surface_pressure", "hydrostatic")
 s = run("input/floating_box_2d.yaml", out, 2, "-spacing", 0.005, "-end_time", 1.0, "-output_interval", 0.5,
-        "-bodies_0_fix", "x,z,roll")
+        "-bodies_0_fix", "x,z,roll", *AT_REST)
 ser = series(out)
 sel = ser["t"] >= 0.4
 fz, level = ser["box_fz"][sel].mean(), ser["level_eta"][sel].mean()
@@ -33,10 +33,10 @@ Fh = 1000 * 9.81 * 0.2 * (level - 0.15)
 print(f"held box, l0 = 0.005: mean vertical force {fz:.2f} N against {Fh:.2f} N for the level {1e3*level:.2f} mm"
       f" ({100*(fz/Fh-1):+.2f}%; against the weight {W:.2f} N: {100*(fz/W-1):+.2f}%), std {ser['box_fz'][sel].std():.1f} N")
 ok = check(s["status"] == "ok" and s["particles_lost"] == 0, "held box: run finished")
-ok &= check(abs(fz / Fh - 1) < 0.02, f"held box: force within 2% of the hydrostatic force ({100*(fz/Fh-1):+.2f}%)")
+ok &= check(abs(fz / W - 1) < 0.02, f"held box: force within 2% of the weight ({100*(fz/W-1):+.2f}%)")
 
 out = os.path.abspath("phys_box_free")
-s = run("input/floating_box_2d.yaml", out, 2, "-end_time", 3.0, "-output_interval", 0.5)
+s = run("input/floating_box_2d.yaml", out, 2, "-end_time", 3.0, "-output_interval", 0.5, *AT_REST)
 ser = series(out)
 sel = ser["t"] >= 1.0
 level = ser["level_eta"][sel].mean()
@@ -44,7 +44,7 @@ draft, draft0 = level - (ser["box_z"][sel].mean() - 0.05), 0.05 - (ser["box_z"][
 print(f"free box, l0 = 0.01: mean draft {1e3*draft:.2f} mm below the level {1e3*level:.2f} mm against {50:.2f} mm"
       f" ({100*(draft/0.05-1):+.2f}%; below the nominal 200 mm: {100*(draft0/0.05-1):+.2f}%); heave std {1e3*ser['box_z'][sel].std():.2f} mm")
 ok &= check(s["status"] == "ok" and s["particles_lost"] == 0, "free box: run finished")
-ok &= check(abs(draft / 0.05 - 1) < 0.02, f"free box: draft within 2% ({100*(draft/0.05-1):+.2f}%)")
+ok &= check(abs(draft0 / 0.05 - 1) < 0.02, f"free box: draft below the nominal level within 2% ({100*(draft0/0.05-1):+.2f}%)")
 ok &= check(np.all(ser["box_x"] == ser["box_x"][0]) and np.all(ser["box_roll"] == 0), "held sway and roll stay put")
 
 out = os.path.abspath("phys_box_heel")
