@@ -86,6 +86,14 @@ def wait_quiet(max_wait, threshold=0.3, sample=3.0):
         time.sleep(7)
 
 
+def same_run(a, b):
+    """Two stamps name the same run whatever build directory the executable was in (summary.json records
+    the build, and the docs say which builds made their runs)."""
+    def norm(t):
+        return re.sub(r"\S*/mpsfloat\b", "mpsfloat", t)
+    return norm(a) == norm(b)
+
+
 def scene_digest(scene):
     with open(os.path.join(ROOT, scene), "rb") as f:
         return hashlib.sha1(f.read()).hexdigest()
@@ -111,8 +119,8 @@ def run_mps(scene, outdir, ranks, opts, reuse=False, logfile=None):
         with open(stamp) as f:
             old = f.read().strip()
         s = read_summary(outdir)
-        legacy = old == shlex.join(cmd) and os.path.getmtime(stamp) > os.path.getmtime(os.path.join(ROOT, scene))
-        if (old == text or legacy) and s.get("status") == "ok":
+        legacy = same_run(old, shlex.join(cmd)) and os.path.getmtime(stamp) > os.path.getmtime(os.path.join(ROOT, scene))
+        if (same_run(old, text) or legacy) and s.get("status") == "ok":
             try:
                 with open(os.path.join(outdir, "other_load.json")) as f:
                     ol = json.load(f)
