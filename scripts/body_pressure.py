@@ -105,12 +105,13 @@ def report(path, rows, quick):
          "and, where the fluid stands off the wall, its number density is below n0, so its PPE pressure reads low "
          "(3D box at 20 mm: 234 Pa where the fluid next to it gives 343, docs/contact_and_3d.md). The fluid's "
          "dynamics are the same with both; only the force on the body changes.\n",
-         "The water does not stay at the level it was filled to: standard MPS does not keep water at rest, and "
-         "its volume grows by about 1 % in 2D (the level rises 2–3 mm, the same with both modes and in a tank "
-         "without a body) and shrinks a little in 3D. The Archimedes errors are therefore given twice: against "
-         "the nominal level (0.2 m in 2D, 0.16 m in 3D) and against the level the gauge measures over the same "
-         "window (the hydrostatic force ρ g B (level − keel), the draft level − keel). The second is the body's "
-         "own error; the first adds the fluid's volume error.\n"]
+         "The Archimedes errors are given twice: against the nominal level (0.2 m in 2D, 0.16 m in 3D) and "
+         "against the level the gauge `level` measures over the same window (the hydrostatic force "
+         "ρ g B (level − keel), the draft level − keel). That gauge is the highest fluid particle, which the "
+         "rough surface of standard MPS raises by 2–3 mm in 2D; there the water's volume itself stays at the filled "
+         "level to 0.1–0.3 % (a volume gauge, docs/pressure_bias.md), and what reads high is standard MPS's "
+         "pressure at rest. So the errors against the nominal level are the ones that count; "
+         "docs/pressure_bias.md measures the remedy.\n"]
     by = {r["key"]: r for r in rows if r["s"].get("status") == "ok"}   # failed runs: in the last table only
 
     def cell(k, f):
