@@ -23,6 +23,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mpslib as M  # noqa: E402
 import validate_bodies as VB  # noqa: E402
 import body_pressure as BP  # noqa: E402
+import stress as S  # noqa: E402
 
 sys.path.insert(0, os.path.join(M.ROOT, "tests", "physics"))
 from mpsrun import reference  # noqa: E402
@@ -78,7 +79,9 @@ def analyse(key, out, t0):
         sel = (ref["T"] <= T_end) & (ref["T"] > 0)
         err = np.interp(ref["T"][sel], T, Z) - ref["Z"][sel]
         bar = np.interp(ref["T"][sel], ko["T"], ko["Z"]) - ref["Z"][sel]
-        return dict(rms=float(np.sqrt(np.mean(err ** 2))), mean=float(err.mean()), bar=float(np.sqrt(np.mean(bar ** 2))))
+        rise, lost = S.energy_rise(out, ser)
+        return dict(rms=float(np.sqrt(np.mean(err ** 2))), mean=float(err.mean()), bar=float(np.sqrt(np.mean(bar ** 2))),
+                    rise=rise, lost=lost)
     r = BP.analyse(key, out, t0)
     if "vol_eta" in ser:
         r["vol"] = float(ser["vol_eta"][ser["t"] >= t0].mean())
@@ -176,9 +179,13 @@ def report(path, rows, quick):
     for v in V:
         k = f"dam_{v}_default"
         tab.append([v, cell(k, lambda r: f"{r['rms']:.3f}"), cell(k, lambda r: f"{r['mean']:+.3f}"),
-                    cell(k, lambda r: f"{r['bar']:.3f}"), cell(k, lambda r: "yes" if r["rms"] < r["bar"] else "no"), cost(k)])
+                    cell(k, lambda r: f"{r['bar']:.3f}"), cell(k, lambda r: "yes" if r["rms"] < r["bar"] else "no"),
+                    cell(k, lambda r: f"{r['rise']:+.3f}"), cell(k, lambda r: f"{r['lost']:+.3f}"), cost(k)])
     L.append(M.md_table(["variant", "front RMS [L]", "mean (ahead +) [L]", "K&O MPS RMS [L]", "within the bar",
-                         "wall [s]"], tab) + "\n")
+                         "largest energy rise", "energy lost by the end", "wall [s]"], tab) + "\n")
+    L.append("Energy: the fluid's mechanical energy (probe `energy`) as a fraction of what the collapse can "
+             "release (E0 minus the water spread flat, as in docs/stress.md): its largest rise above E0, and "
+             "what is lost by the end (negative: gained). A scheme that conserves or dissipates has no rise.\n")
     L.append("## Reading\n")
     ch = "corrected+hydrostatic"
 
@@ -206,10 +213,18 @@ def report(path, rows, quick):
              + " (one 3 s run each); the coarse 3D held box (l0 = 0.02 m, 4 particles across the draft) is "
              f"{100 * min(held3):+.0f} to {100 * max(held3):+.0f} % off; the dam-break front's mean lead on the "
              "experiment is " + ", ".join(f"{val(f'dam_{v}_default', lambda r: r['mean']):+.2f} L ({v})" for v in V)
-             + ", so the corrected gradient leaves the K&O MPS bar.")
+             + ", so the corrected gradient leaves the K&O MPS bar, and it does so by adding energy: the largest "
+             "rise of the fluid's mechanical energy is " + ", ".join(
+                 f"{val(f'dam_{v}_default', lambda r: r['rise']):+.3f} ({v})" for v in V)
+             + " of the available. The corrective matrix makes the pair forces unequal, so momentum and energy "
+             "are not conserved; in violent flows that shows (a run of `scripts/stress --quick --numerics corrected` "
+             "on 2026-12-15, not made by this script: the impact, thin-wall and fragmentation cases gained 6-13 % "
+             "and the coarse dam break of the Courant sweep 23 % of their available energy, where standard MPS "
+             "stays under the 1 % criterion).")
     L.append("- So the defaults stay standard MPS; `gradient: corrected` with `surface_pressure: hydrostatic` "
-             "is the choice for water at or near rest (hydrostatics, floating bodies' equilibrium), at the same "
-             "cost per step.\n")
+             "is the choice for water at or near rest and gentle waves (hydrostatics, floating bodies' "
+             "equilibrium, the wave maker: docs/wave_study.md), at the same cost per step, and not for impacts, "
+             "breaking or fragmentation.\n")
     L.append("## Runs\n")
     L.append(M.runs_table(rows))
     M.write_doc(path, L)

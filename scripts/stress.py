@@ -77,10 +77,14 @@ def front_rms(ser, ref_ser, L=0.146):
 
 
 # ------------------------------------------------------------------ cases
+# --numerics corrected: every case with the pressure numerics for water at rest (docs/pressure_bias.md)
+NUMERICS = {"standard": {}, "corrected": {"gradient": "corrected", "surface_pressure": "hydrostatic"}}
+
+
 class Case:
     def __init__(self, args, name, scene_name, opts, ranks=None):
         self.args, self.name, self.scene = args, name, scene(scene_name)
-        self.opts, self.ranks = dict(opts), ranks or args.ranks
+        self.opts, self.ranks = dict(opts, **NUMERICS[args.numerics]), ranks or args.ranks
         self.out = os.path.join(args.workdir, name)
         self.fail, self.notes = [], []
 
@@ -313,6 +317,8 @@ def main():
     ap.add_argument("--workdir", default=os.path.join(M.ROOT, "out", "stress"))
     ap.add_argument("--docs", default=os.path.join(M.ROOT, "docs"))
     ap.add_argument("--reuse", action="store_true")
+    ap.add_argument("--numerics", choices=sorted(NUMERICS), default="standard",
+                    help="standard MPS (the scenes' own) or the corrected gradient with the hydrostatic surface value")
     args = ap.parse_args()
     q = args.quick
     args.sp = (lambda full: 2 * full) if q else (lambda full: full)
