@@ -183,6 +183,10 @@ def main():
     L.append("(volume gauges; the highest-particle gauges give " + "; ".join(
         f"T = {c[0]:g} s, {1e3 * c[1]:g} mm {c[2]}: H_I {100 * (g[c]['ls'] / H_TARGET - 1):+.1f} %" for c in order)
         + ".)\n")
+    L.append("Caveat: the corrected gradient does not conserve energy (its pair forces are unequal; in the dam "
+             "break it adds 5-7 % of the available energy where standard MPS dissipates, docs/pressure_bias.md), "
+             "so part of its smaller decay here may be energy it adds rather than less numerical damping; the "
+             "waves' energy budget is not measured.\n")
     path = os.path.join(args.docs, "wave_study.md")
     M.write_doc(path, L + [""])
     for r in rows:
