@@ -297,6 +297,10 @@ def fmt(x, spec=".3g"):
     return format(x, spec)
 
 
+# The pressure numerics for water near rest and gentle waves (docs/pressure_bias.md): scene keys as options
+AT_REST = {"gradient": "corrected", "surface_pressure": "hydrostatic"}
+
+
 def study_parser(doc, name):
     """Command-line options shared by the validation studies that write docs/NAME.md."""
     ap = argparse.ArgumentParser(description=doc.split("\n\n")[0])

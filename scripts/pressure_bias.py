@@ -31,7 +31,7 @@ from mpsrun import reference  # noqa: E402
 VARIANTS = {
     "standard": {"gradient": "standard", "surface_pressure": "zero"},
     "corrected": {"gradient": "corrected", "surface_pressure": "zero"},
-    "corrected+hydrostatic": {"gradient": "corrected", "surface_pressure": "hydrostatic"},
+    "corrected+hydrostatic": M.AT_REST,
 }
 HYDRO, DAM = "input/hydrostatic_2d.yaml", "input/dam_break_2d.yaml"
 VOL = {"probes_1_name": "vol", "probes_1_type": "gauge", "probes_1_at": 0.1, "probes_1_width": 0.04}

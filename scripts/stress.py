@@ -78,7 +78,7 @@ def front_rms(ser, ref_ser, L=0.146):
 
 # ------------------------------------------------------------------ cases
 # --numerics corrected: every case with the pressure numerics for water at rest (docs/pressure_bias.md)
-NUMERICS = {"standard": {}, "corrected": {"gradient": "corrected", "surface_pressure": "hydrostatic"}}
+NUMERICS = {"standard": {}, "corrected": M.AT_REST}
 
 
 class Case:

@@ -26,7 +26,7 @@ import validate_bodies as V  # noqa: E402
 
 T, H_TARGET = 1.0, 0.04
 SS = 4.0         # signal_speed [m/s], as the wave scenes
-NUMERICS = {"standard": {}, "corrected": {"gradient": "corrected", "surface_pressure": "hydrostatic"}}
+NUMERICS = {"standard": {}, "corrected": M.AT_REST}
 # (spacing [m], numerics): three spacings with standard MPS, two with the corrected pressure (docs/pressure_bias.md)
 CASES = [(1.0, 0.02, "standard"), (1.0, 0.014, "standard"), (1.0, 0.01, "standard"), (1.0, 0.014, "corrected"),
          (1.0, 0.01, "corrected"), (1.6, 0.014, "corrected"), (1.6, 0.01, "corrected")]
@@ -56,27 +56,29 @@ def decaying_fit(Z, x, k):
     """Incident wave that loses height as it travels from the paddle, a_I e^{ikx} e^{delta (x - x_paddle)},
     plus a reflected one, a_R e^{-ikx} e^{-delta (x - x_mean)}: least squares over the stations for each
     delta in [0, 2] 1/m, the best kept. Returns (H_I at the paddle, K_R at the stations' mean, delta)."""
-    x, xm = np.array(x), float(np.mean(x))
-    best = None
-    for delta in np.linspace(0.0, 2.0, 401):
-        A = np.array([np.exp(1j * k * x + delta * (x - V.X_PADDLE)), np.exp(-1j * k * x - delta * (x - xm))]).T
-        sol, *_ = np.linalg.lstsq(A, np.array(Z), rcond=None)
-        res = float(np.linalg.norm(A @ sol - np.array(Z)))
-        if best is None or res < best[0]:
-            best = (res, sol, delta)
-    _, (aI, aR), delta = best
-    return 2 * abs(aI), abs(aR) / (abs(aI) * math.exp(delta * (xm - V.X_PADDLE))), float(delta)
+    xm = float(np.mean(x))
+    best = min((incident_reflected(Z, x, k, delta, xm) + (delta,) for delta in np.linspace(0.0, 2.0, 401)),
+               key=lambda f: f[2])
+    aI, aR, _, delta = best
+    return 2 * aI, aR / (aI * math.exp(delta * (xm - V.X_PADDLE))), float(delta)
 
 
 def step_rms(ser, name, t0):
     return float(np.sqrt(np.mean(np.diff(ser[name][ser["t"] >= t0]) ** 2)))
 
 
+def incident_reflected(Z, x, k, delta=0.0, xm=0.0):
+    """|a_I|, |a_R| and the residual of the least-squares fit of the stations' complex amplitudes Z to
+    a_I e^{ikx} e^{delta (x - x_paddle)} + a_R e^{-ikx} e^{-delta (x - xm)}."""
+    x, Z = np.array(x), np.array(Z)
+    A = np.array([np.exp(1j * k * x + delta * (x - V.X_PADDLE)), np.exp(-1j * k * x - delta * (x - xm))]).T
+    (aI, aR), *_ = np.linalg.lstsq(A, Z, rcond=None)
+    return abs(aI), abs(aR), float(np.linalg.norm(A @ np.array([aI, aR]) - Z))
+
+
 def mansard_funke(Z, x, k):
     """Incident and reflected amplitudes, least squares over all gauges (Mansard & Funke 1980)."""
-    A = np.array([[np.exp(1j * k * xj), np.exp(-1j * k * xj)] for xj in x])
-    (aI, aR), *_ = np.linalg.lstsq(A, np.array(Z), rcond=None)
-    return abs(aI), abs(aR)
+    return incident_reflected(Z, x, k)[:2]
 
 
 def opts(sp, numerics, end, period=T):

@@ -4,8 +4,7 @@
 PetscErrorCode MpsProbesEvaluate(MPI_Comm comm, const MpsScene *sc, const MpsOperatorConstants *k, const MpsParticles *P, PetscReal value[])
 {
   const PetscInt  np = sc->nprobe, up = sc->dim - 1;
-  const PetscReal half = 0.5 * sc->l0, m = sc->rho * PetscPowRealInt(sc->l0, sc->dim);
-  const PetscReal vol = PetscPowRealInt(sc->l0, sc->dim);
+  const PetscReal half = 0.5 * sc->l0, vol = PetscPowRealInt(sc->l0, sc->dim), m = sc->rho * vol;
   PetscReal      *sum, *mx, *lo;
 
   PetscFunctionBegin;
