@@ -11,9 +11,11 @@ typedef struct {
   PetscReal origin[3], h; /* h >= largest influence radius */
   PetscInt  nc[3];        /* cells per direction (1 in unused directions) */
   PetscInt  ncell;
+  PetscInt *sfc; /* each cell's place along a Z-order (Morton) curve: the order particles are stored in */
 } MpsGrid;
 
 PetscErrorCode MpsGridSetUp(MpsGrid *, PetscInt dim, const PetscReal lo[3], const PetscReal hi[3], PetscReal h);
+PetscErrorCode MpsGridDestroy(MpsGrid *);
 /* Global cell of a point, or -1 outside the grid. */
 PetscInt MpsGridCell(const MpsGrid *, const PetscReal x[3]);
 void     MpsGridCellCoords(const MpsGrid *, PetscInt cell, PetscInt c[3]);

@@ -1,7 +1,8 @@
 #pragma once
 #include "mps_compat.h"
 /* Phase timing: one PetscLogEvent per phase (for -log_view) plus wall-clock
- * accumulators that feed summary.json. */
+ * accumulators that feed summary.json; and the heap's set-up, so that the
+ * resident set (peak_rss) is what is in use. */
 #include <petscsys.h>
 
 typedef enum {
@@ -23,3 +24,9 @@ PetscErrorCode MpsPhaseEnd(MpsPhase);
 double         MpsPhaseSeconds(MpsPhase);
 const char    *MpsPhaseName(MpsPhase);
 void           MpsPhaseReset(void);
+/* Large arrays (the pressure matrix, neighbour lists: rebuilt every step,
+ * each a little larger or smaller than the last) get their own mappings,
+ * returned when freed: in the heap they rarely fit their predecessor's hole,
+ * which stayed resident, and the peak resident set counted a second matrix
+ * (80k dam break: 1.43 -> 1.18 KiB/particle). Call once after MPI is up. */
+void MpsHeapSetUp(void);

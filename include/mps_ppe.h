@@ -13,8 +13,7 @@
 typedef struct {
   MPI_Comm           comm;
   KSP                ksp; /* NULL: a new preconditioner at the next solve */
-  Mat                A;   /* this step's operator */
-  Mat                M;   /* the matrix the preconditioner was built from */
+  Mat                A;   /* this step's operator, refilled in place while the preconditioner is kept */
   Vec                b, p;
   PetscInt           nlocal, nglobal, start; /* rows: all owned fluid and wall particles */
   PetscInt           age, its_fresh;         /* solves since the set-up; iterations of the first */
@@ -34,7 +33,7 @@ PetscErrorCode MpsPPEDestroy(MpsPPE *);
  * surface are Dirichlet rows) unless the last preconditioner is kept, shares
  * the numbers with ghosts, assembles A and b. */
 PetscErrorCode MpsPPEAssemble(MpsPPE *, const MpsScene *, const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, MpsHalo *, PetscReal dt);
-/* Drops the preconditioner and the matrix it was built from. */
+/* Drops the preconditioner. */
 PetscErrorCode MpsPPEReset(MpsPPE *);
 /* Would the preconditioner be kept at the next step, if the rows stay? */
 PetscBool      MpsPPEMayKeep(const MpsPPE *, const MpsScene *);

@@ -2,8 +2,9 @@
 """Benchmark of mpsfloat: the 2D dam break at about 5k, 20k and 80k
 particles on 1 and 2 ranks, against the cost floor of one CG+GAMG pressure
 solve on a perfect lattice with the same number of unknowns
-(build/mps_ppe_floor), plus GAMG against hypre (BoomerAMG) at 20k and the
-solver before it kept GAMG set-ups (ppe_reuse 0, squared graph) at 80k. Writes
+(build/mps_ppe_floor), plus GAMG against hypre (BoomerAMG) at 20k, the
+solver before it kept GAMG set-ups (ppe_reuse 0, squared graph) at 80k and,
+given --before-build, another build (an earlier revision) at 80k. Writes
 DOCS/benchmarks.md and DOCS/img/bench_*.png. Every number in the report comes
 from the runs made by this script."""
 import argparse
@@ -25,8 +26,10 @@ PHASES = ["neighbour_search", "halo_migration", "ppe_assembly", "ppe_solve", "ou
 KIB = 1024.0
 # Variants of the default (GAMG, set-up kept for up to ppe_reuse steps): name -> options, floor PC
 # "gamg-before": the solver as it was before it kept set-ups (a new one every step, squared graph)
+# "build-before": the default options with the executable of --before-build
 VARIANTS = {"hypre": ({"ppe_pc_type": "hypre"}, "hypre"),
-            "gamg-before": ({"ppe_reuse": 0, "ppe_pc_gamg_aggressive_coarsening": 1}, "gamg")}
+            "gamg-before": ({"ppe_reuse": 0, "ppe_pc_gamg_aggressive_coarsening": 1}, "gamg"),
+            "build-before": ({}, "gamg")}
 
 # Targets (reported against, not tuned to).
 T_FLOOR = 2.0    # whole step within 2x the floor solve at the mid case, one rank (core issue)
@@ -69,7 +72,8 @@ def run_once(args, label, spacing, ranks, pc, rep):
         opts.update(VARIANTS[pc][0])
     if args.max_wait > 0 and not (args.reuse and os.path.exists(os.path.join(out, "summary.json"))):
         M.wait_quiet(args.max_wait)
-    s = M.run_mps(SCENE, out, ranks, opts, reuse=args.reuse, logfile=out + ".log")
+    binary = os.path.join(args.before_build, "mpsfloat") if pc == "build-before" else None
+    s = M.run_mps(SCENE, out, ranks, opts, reuse=args.reuse, logfile=out + ".log", binary=binary)
     s["_dir"] = out
     if s["status"] != "ok":
         M.log(f"warning: {tag} ended with status {s['status']}: {s.get('message')}")
@@ -134,8 +138,8 @@ def plot(cases, hyp, floors, path):
         a1.loglog([c["particles"] for c in cs], [1e6 * c["_d"]["floor_s"] / c["particles"] for c in cs],
                   mk + ":", color=col, mfc="none", label=f"floor solve / particles, {rr}")
     for c in hyp:
-        a1.loglog([c["particles"]], [c["us_per_particle_step"]], ("^" if c["_ranks"] == 1 else "v") if c["_pc"] == "hypre"
-                  else ("D" if c["_ranks"] == 1 else "d"), color="C0" if c["_ranks"] == 1 else "C1", mec="k",
+        mk = {"hypre": "^v", "gamg-before": "Dd", "build-before": "Xx"}[c["_pc"]][c["_ranks"] - 1]
+        a1.loglog([c["particles"]], [c["us_per_particle_step"]], mk, color="C0" if c["_ranks"] == 1 else "C1", mec="k",
                   label=f"mpsfloat, {c['_pc']}, {c['_ranks']} rank{'s' if c['_ranks'] > 1 else ''}")
     a1.set_xlabel("particles")
     a1.set_ylabel("µs per particle-step (wall)")
@@ -197,6 +201,27 @@ def memory_fit(cases, ranks):
     return a, b
 
 
+def before_after(P, before, by, label):
+    """Table and speed-up of `before` runs against the default runs of the same case."""
+    F = M.fmt
+    rows = []
+    for c in before:
+        g = by[(label, c["_ranks"])]
+        for x in (c, g):
+            rows.append([x["_pc"], x["_ranks"], F(x["us_per_particle_step"], ".2f"), F(x["mean_ksp_its"], ".1f"),
+                         x.get("ppe_setups", "?"), x["steps"], F(1e3 * x["_d"]["solve_step_s"], ".2f"),
+                         F(1e3 * x["_d"]["step_s"], ".2f"), F(x["_d"]["r_step"], ".2f"),
+                         F(x["_d"]["mem_b"] / KIB, ".2f")])
+    P(M.md_table(["variant", "ranks", "µs/particle-step", "mean KSP its", "GAMG set-ups", "steps",
+                  "solve/step [ms]", "whole step [ms]", "whole step / floor", "memory [KiB/particle]"], rows))
+    P("\nSpeed-up of the whole step, before → after: " + "; ".join(
+        f"{c['_ranks']} rank{'s' if c['_ranks'] > 1 else ''}: "
+        f"{c['_d']['step_s'] / by[(label, c['_ranks'])]['_d']['step_s']:.2f}×" for c in before)
+        + "; memory per particle, before → after: " + "; ".join(
+        f"{c['_ranks']} rank{'s' if c['_ranks'] > 1 else ''}: {c['_d']['mem_b'] / KIB:.2f} → "
+        f"{by[(label, c['_ranks'])]['_d']['mem_b'] / KIB:.2f} KiB" for c in before) + ".\n")
+
+
 def report(args, cases, hyp, floors, mach, path, img):
     F = M.fmt
     L = []
@@ -212,7 +237,7 @@ def report(args, cases, hyp, floors, mach, path, img):
         ["git revision", f"`{mach['git']}`"], ["MPI", mach["mpi"]],
         ["PETSc", cases[0].get("petsc_version", "?").strip()],
         ["solver revision in summary.json", f"`{cases[0].get('git_revision', '?')}`"]]))
-    P("\n" + M.revisions_note(cases + hyp))
+    P("\n" + M.revisions_note([c for c in cases + hyp if c["_pc"] != "build-before"]))
     P("\n**The machine has 2 cores and is shared**: other sessions ran their own solver jobs at the same time. "
       "Before each run the script waits (up to " + f"{args.max_wait:g}" + " s) until other jobs use less than 0.3 "
       "core, and it measures what they used during the run: *other jobs [cores]* = (busy CPU time of the whole "
@@ -302,7 +327,7 @@ def report(args, cases, hyp, floors, mach, path, img):
             rows.append([l, by[(l, 1)]["particles"], F(100 * e, ".0f") + " %", F(100 * f1 / (2 * f2), ".0f") + " %"])
     P(M.md_table(["case", "particles", "mpsfloat efficiency", "floor solve efficiency"], rows))
 
-    # kept set-up vs a new one each step
+    # kept set-up vs a new one each step; another build against this one
     fresh = [c for c in hyp if c["_pc"] == "gamg-before"]
     if fresh:
         fl = fresh[0]["_label"]
@@ -312,19 +337,15 @@ def report(args, cases, hyp, floors, mach, path, img):
           "aggregates on the matrix graph itself; `gamg-before` is the same run with `-ppe_reuse 0 "
           "-ppe_pc_gamg_aggressive_coarsening 1`, i.e. the solver before these two changes (a new hierarchy every "
           "step, PETSc's default squared graph). Both solve to the same tolerance.\n")
-        rows = []
-        for c in fresh:
-            g = by[(fl, c["_ranks"])]
-            for x in (c, g):
-                rows.append([x["_pc"], x["_ranks"], F(x["us_per_particle_step"], ".2f"), F(x["mean_ksp_its"], ".1f"),
-                             x.get("ppe_setups", "?"), x["steps"], F(1e3 * x["_d"]["solve_step_s"], ".2f"),
-                             F(1e3 * x["_d"]["step_s"], ".2f"), F(x["_d"]["r_step"], ".2f"),
-                             F(x["_d"]["mem_b"] / KIB, ".2f")])
-        P(M.md_table(["variant", "ranks", "µs/particle-step", "mean KSP its", "GAMG set-ups", "steps",
-                      "solve/step [ms]", "whole step [ms]", "whole step / floor", "memory [KiB/particle]"], rows))
-        P("\nSpeed-up of the whole step, before → after: " + "; ".join(
-            f"{c['_ranks']} rank{'s' if c['_ranks'] > 1 else ''}: "
-            f"{c['_d']['step_s'] / by[(fl, c['_ranks'])]['_d']['step_s']:.2f}×" for c in fresh) + ".\n")
+        before_after(P, fresh, by, fl)
+    older = [c for c in hyp if c["_pc"] == "build-before"]
+    if older:
+        fl = older[0]["_label"]
+        P(f"\n### Before and after: build `{older[0].get('git_revision', '?')}` → this build, at {fl}\n")
+        P(f"`build-before` is the executable of `--before-build {args.before_build}` (its summary.json names the "
+          f"revision above) with this build's options and case, run right before this build's runs of the same "
+          f"case; this build is `{by[(fl, 1)].get('git_revision', '?')}`. Both solve to the same tolerance.\n")
+        before_after(P, older, by, fl)
 
     # GAMG vs hypre
     hyp_only = [c for c in hyp if c["_pc"] == "hypre"]
@@ -458,6 +479,8 @@ def main():
                     "(default 120, 0 with --quick)")
     ap.add_argument("--no-hypre", action="store_true", help="skip the hypre comparison")
     ap.add_argument("--no-before", action="store_true", help="skip the run of the solver before set-ups were kept")
+    ap.add_argument("--before-build", help="build directory of an earlier revision: its mpsfloat is run on the "
+                    "largest case too and reported as before -> after")
     ap.add_argument("--reuse", action="store_true", help="reuse finished runs made with the same command")
     args = ap.parse_args()
     if args.quick:
@@ -481,14 +504,19 @@ def main():
     todo = [(label, sp, None) for label, sp in args.sizes]
     if not args.no_hypre:
         todo.append((mid[0], mid[1], "hypre"))
+    if args.before_build:
+        args.before_build = os.path.abspath(args.before_build)
+        if not os.access(os.path.join(args.before_build, "mpsfloat"), os.X_OK):
+            ap.error(f"--before-build {args.before_build}: no executable mpsfloat there")
+        todo.insert(len(todo) - 1, (args.sizes[-1][0], args.sizes[-1][1], "build-before"))  # next to the large case
     if not args.no_before:
         todo.append((args.sizes[-1][0], args.sizes[-1][1], "gamg-before"))
     for k, (label, sp, pc) in enumerate(todo):
         # small cases are cheap: repeat them more, since their timings are the noisiest
         nrep = args.repeat + (2 if k == 0 and pc is None and args.repeat > 1 else 0) \
             + (1 if k == 1 and pc is None and args.repeat > 1 else 0)
-        if pc == "gamg-before":
-            nrep = 1  # the before-and-after comparison; one run each (the slowest case)
+        if pc in ("gamg-before", "build-before"):
+            nrep = 1  # the before-and-after comparisons; one run each (the slowest case)
         runs = {1: [], 2: []}
         for rep in range(nrep):
             for r in (1, 2):  # alternate, so that a drift of the machine hits both rank counts alike

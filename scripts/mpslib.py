@@ -99,9 +99,9 @@ def scene_digest(scene):
         return hashlib.sha1(f.read()).hexdigest()
 
 
-def run_mps(scene, outdir, ranks, opts, reuse=False, logfile=None):
-    """Runs mpsfloat on `ranks` ranks with extra options `opts` (a dict or a
-    list); returns the summary (dict). With reuse, an earlier run in outdir
+def run_mps(scene, outdir, ranks, opts, reuse=False, logfile=None, binary=None):
+    """Runs mpsfloat (or `binary`, another build's) on `ranks` ranks with extra
+    options `opts` (a dict or a list); returns the summary (dict). With reuse, an earlier run in outdir
     made with the same command line and scene file and status ok is taken as
     it is (a stamp from before the scene's digest was recorded counts when it
     is newer than the scene file)."""
@@ -111,7 +111,7 @@ def run_mps(scene, outdir, ranks, opts, reuse=False, logfile=None):
             args += [f"-{k}"] + ([] if v is None else [str(v)])
     else:
         args = list(opts)
-    cmd = mpiexec(ranks) + [MPSFLOAT, "-scene", scene, "-output_dir", outdir, "-overwrite", "-quiet"] + args
+    cmd = mpiexec(ranks) + [binary or MPSFLOAT, "-scene", scene, "-output_dir", outdir, "-overwrite", "-quiet"] + args
     stamp = os.path.join(outdir, "command.txt")
     summ = os.path.join(outdir, "summary.json")
     text = shlex.join(cmd) + f"\n# scene sha1 {scene_digest(scene)}"  # an edited scene file is a new run

@@ -1,4 +1,45 @@
+#include <stdint.h>
 #include "mps_grid.h"
+
+/* The low 21 bits of v with dim - 1 zero bits after each: one coordinate's
+ * share of a Morton code. */
+static uint64_t Spread(uint64_t v, PetscInt dim)
+{
+  uint64_t r = 0;
+  for (int b = 0; b < 21; b++) r |= ((v >> b) & 1u) << (dim * b);
+  return r;
+}
+
+static int CompareCode(const void *a, const void *b, void *ctx)
+{
+  const uint64_t x = *(const uint64_t *)a, y = *(const uint64_t *)b;
+  (void)ctx;
+  return (x > y) - (x < y);
+}
+
+/* Cells numbered along a Z-order curve: neighbouring cells, and so the
+ * particles of a neighbourhood, lie close in memory in 3D too, where the
+ * row-major order puts the layer above a whole plane of cells away. */
+static PetscErrorCode SpaceFillingOrder(MpsGrid *g)
+{
+  uint64_t *code;
+  PetscInt *cell;
+
+  PetscFunctionBegin;
+  PetscCheck(PetscMax(g->nc[0], PetscMax(g->nc[1], g->nc[2])) < (1 << 21), PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "too many cells along one direction for the Morton order");
+  PetscCall(PetscMalloc1(g->ncell, &g->sfc));
+  PetscCall(PetscMalloc2(g->ncell, &code, g->ncell, &cell));
+  for (PetscInt c = 0; c < g->ncell; c++) {
+    PetscInt cc[3];
+    MpsGridCellCoords(g, c, cc);
+    code[c] = Spread((uint64_t)cc[0], g->dim) | Spread((uint64_t)cc[1], g->dim) << 1 | (g->dim > 2 ? Spread((uint64_t)cc[2], g->dim) << 2 : 0);
+    cell[c] = c;
+  }
+  PetscCall(PetscTimSortWithArray(g->ncell, code, sizeof(*code), cell, sizeof(*cell), CompareCode, NULL));
+  for (PetscInt r = 0; r < g->ncell; r++) g->sfc[cell[r]] = r;
+  PetscCall(PetscFree2(code, cell));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
 
 PetscErrorCode MpsGridSetUp(MpsGrid *g, PetscInt dim, const PetscReal lo[3], const PetscReal hi[3], PetscReal h)
 {
@@ -13,6 +54,14 @@ PetscErrorCode MpsGridSetUp(MpsGrid *g, PetscInt dim, const PetscReal lo[3], con
     PetscCheck((double)g->ncell * g->nc[d] < 2e9, PETSC_COMM_SELF, PETSC_ERR_ARG_OUTOFRANGE, "too many cells: domain too large for the spacing");
     g->ncell *= g->nc[d];
   }
+  PetscCall(SpaceFillingOrder(g));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsGridDestroy(MpsGrid *g)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(g->sfc));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -104,7 +153,7 @@ PetscErrorCode MpsNeighboursBuild(MpsNeighbours *nb, PetscInt dim, const MpsPart
             const PetscInt j = nb->order[k];
             if (j == i || MpsDist2(xi, &P->x[3 * j]) >= r2max) continue;
             if (nnz == nb->cap) {
-              nb->cap = 2 * nb->cap;
+              nb->cap = nb->cap + nb->cap / 4; /* not doubled: the list is a large share of the memory */
               PetscCall(PetscRealloc(sizeof(PetscInt) * nb->cap, &nb->idx));
             }
             nb->idx[nnz++] = j;

@@ -98,8 +98,8 @@ static PetscErrorCode Exchange(MPI_Comm comm, int w, const int *count, const Pet
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Owned particles sorted by cell, then id: cache locality, and an order that
- * does not depend on the rank count. */
+/* Owned particles sorted by cell along the grid's Morton curve, then id:
+ * cache locality, and an order that does not depend on the rank count. */
 static PetscErrorCode SortByCell(MpsParticles *P, const MpsGrid *g)
 {
   const PetscInt n = P->nown;
@@ -113,7 +113,7 @@ static PetscErrorCode SortByCell(MpsParticles *P, const MpsGrid *g)
   PetscCall(PetscCalloc1(g->ncell + 1, &start));
   PetscCall(PetscMalloc2(n, &perm, n, &cell));
   for (PetscInt i = 0; i < n; i++) {
-    cell[i] = MpsGridCell(g, &P->x[3 * i]);
+    cell[i] = g->sfc[MpsGridCell(g, &P->x[3 * i])];
     start[cell[i] + 1]++;
   }
   for (PetscInt c = 0; c < g->ncell; c++) start[c + 1] += start[c];

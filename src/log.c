@@ -1,4 +1,7 @@
 #include "mps_log.h"
+#if defined(__GLIBC__)
+  #include <malloc.h>
+#endif
 
 static const char   *names[MPS_PH_COUNT] = {"Neighbours", "HaloMigrate", "PPEAssembly", "PPESolve", "Output", "Explicit", "NumberDensity", "PressureGrad", "RigidBodies"};
 static PetscLogEvent events[MPS_PH_COUNT];
@@ -35,4 +38,13 @@ const char *MpsPhaseName(MpsPhase ph) { return names[ph]; }
 void        MpsPhaseReset(void)
 {
   for (int i = 0; i < MPS_PH_COUNT; i++) total[i] = 0;
+}
+
+void MpsHeapSetUp(void)
+{
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 1 << 20); /* fixed: no dynamic threshold that grows past our arrays */
+  mallopt(M_MMAP_MAX, 1 << 20);
+  mallopt(M_TRIM_THRESHOLD, 1 << 22);
+#endif
 }

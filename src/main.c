@@ -26,6 +26,7 @@ static PetscErrorCode Run(int argc, char **argv, int *status)
   PetscCall(PetscOptionsGetString(NULL, NULL, "-restart", restart, sizeof(restart), &has_restart));
   PetscCall(MpsSimInstallSignals());
   PetscCall(MpsLogRegister());
+  MpsHeapSetUp();
   PetscCall(MpsSimCreate(PETSC_COMM_WORLD, scene, outdir, overwrite, has_restart ? restart : NULL, &sim));
   sim.setup_time = MPI_Wtime() - t0;
   for (int i = 0; i < argc; i++) { /* JSON-safe: quotes and backslashes dropped */

@@ -33,7 +33,6 @@ PetscErrorCode MpsPPEReset(MpsPPE *e)
 {
   PetscFunctionBegin;
   PetscCall(KSPDestroy(&e->ksp));
-  PetscCall(MatDestroy(&e->M));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -129,6 +128,9 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
   if (!keep) { /* number the rows anew */
     PetscInt start = 0;
     PetscCall(MpsPPEReset(e)); /* first: it holds the last matrix and its GAMG hierarchy (the memory peak) */
+    PetscCall(MatDestroy(&e->A));
+    PetscCall(VecDestroy(&e->b));
+    PetscCall(VecDestroy(&e->p));
     e->nlocal = 0;
     for (PetscInt i = 0; i < P->nown; i++) e->nlocal += Row(P, i);
     PetscCallMPI(MPI_Exscan(&e->nlocal, &start, 1, MPIU_INT, MPI_SUM, e->comm));
@@ -141,7 +143,6 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     for (PetscInt i = 0, g = start; i < P->nown; i++) P->gidx[i] = Row(P, i) ? g++ : -1;
     e->start = start;
   }
-  else PetscCall(KSPSetOperators(e->ksp, e->M, e->M)); /* frees the last step's operator before this step's is built */
   PetscCall(MpsHaloRefreshInt(halo, P->gidx)); /* the ghosts are new each step */
   if (sc->surface_hydrostatic) { /* the surface values enter their neighbours' right-hand sides, ghosts' too */
     for (PetscInt i = 0; i < P->nown; i++)
@@ -162,18 +163,19 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     }
     maxrow = PetscMax(maxrow, dnz[r] + onz[r]);
   }
-  PetscCall(MatDestroy(&e->A));
-  PetscCall(VecDestroy(&e->b));
-  PetscCall(VecDestroy(&e->p));
-  PetscCall(MatCreate(e->comm, &e->A));
-  PetscCall(MatSetSizes(e->A, e->nlocal, e->nlocal, e->nglobal, e->nglobal));
-  PetscCall(MatSetType(e->A, MATAIJ));
-  PetscCall(MatSeqAIJSetPreallocation(e->A, 0, dnz));
-  PetscCall(MatMPIAIJSetPreallocation(e->A, 0, dnz, 0, onz));
+  if (!e->A) {
+    PetscCall(MatCreate(e->comm, &e->A));
+    PetscCall(MatSetSizes(e->A, e->nlocal, e->nlocal, e->nglobal, e->nglobal));
+    PetscCall(MatSetType(e->A, MATAIJ));
+  }
+  /* a kept preconditioner's matrix is refilled in place (its old arrays freed
+   * first), so that its finest level smooths with this step's operator and
+   * one matrix is held, not two */
+  PetscCall(MatXAIJSetPreallocation(e->A, 1, dnz, onz, NULL, NULL));
   PetscCall(MatSetOption(e->A, MAT_SYMMETRIC, PETSC_TRUE));
   PetscCall(MatSetOption(e->A, MAT_SPD, PETSC_TRUE));
   PetscCall(PetscFree2(dnz, onz));
-  PetscCall(MatCreateVecs(e->A, &e->p, &e->b));
+  if (!e->b) PetscCall(MatCreateVecs(e->A, &e->p, &e->b));
   PetscCall(VecGetArray(e->b, &bb));
   PetscCall(VecGetArray(e->p, &pp));
   PetscCall(PetscMalloc2(maxrow, &cols, maxrow, &vals));
@@ -207,11 +209,24 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* CG on this step's operator A, preconditioned from M (A itself after a set-up). */
-static PetscErrorCode SolveWithPreconditioner(MpsPPE *e)
+/* CG on this step's operator; GAMG's coarse levels are those of the last
+ * set-up unless `fresh`, its finest level is this step's operator (refilled
+ * in place) and its smoother's Jacobi diagonal is recomputed. */
+static PetscErrorCode SolveWithPreconditioner(MpsPPE *e, PetscBool fresh)
 {
+  PC pc;
+
   PetscFunctionBegin;
-  PetscCall(KSPSetOperators(e->ksp, e->A, e->M));
+  PetscCall(KSPGetPC(e->ksp, &pc));
+  PetscCall(PCSetReusePreconditioner(pc, (PetscBool)!fresh));
+  PetscCall(KSPSetOperators(e->ksp, e->A, e->A));
+  if (!fresh) {
+    PetscInt nl;
+    KSP      smoother;
+    PetscCall(PCMGGetLevels(pc, &nl));
+    PetscCall(PCMGGetSmoother(pc, nl - 1, &smoother));
+    PetscCall(KSPSetOperators(smoother, e->A, e->A));
+  }
   PetscCall(KSPSolve(e->ksp, e->b, e->p));
   PetscCall(KSPGetConvergedReason(e->ksp, &e->reason));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -227,15 +242,13 @@ PetscErrorCode MpsPPESolve(MpsPPE *e, const MpsScene *sc, MpsParticles *P, MpsHa
   e->reason = KSP_CONVERGED_ITS;
   if (e->nglobal > 0) {
     if (e->ksp) { /* kept: the operator is this step's, the preconditioner the old one's */
-      PetscCall(SolveWithPreconditioner(e));
+      PetscCall(SolveWithPreconditioner(e, PETSC_FALSE));
       e->age++;
       if (e->reason < 0) PetscCall(MpsPPEReset(e)); /* try once more with a fresh one */
     }
     if (!e->ksp) { /* GAMG in PETSc 3.18 cannot be reset to other sizes: a new hierarchy is a new KSP */
       PetscCall(MpsPPECreateKSP(e->comm, &e->ksp));
-      PetscCall(PetscObjectReference((PetscObject)e->A));
-      e->M = e->A;
-      PetscCall(SolveWithPreconditioner(e));
+      PetscCall(SolveWithPreconditioner(e, PETSC_TRUE));
       e->age = 0;
       e->nsetup++;
     }

@@ -624,6 +624,7 @@ PetscErrorCode MpsSimDestroy(MpsSim *s)
   PetscCall(MpsPPEDestroy(&s->ppe));
   PetscCall(MpsHaloDestroy(&s->halo));
   PetscCall(MpsNeighboursDestroy(&s->nb));
+  PetscCall(MpsGridDestroy(&s->grid));
   PetscCall(MpsParticlesDestroy(&s->P));
   PetscCall(PetscFree2(s->owner, s->cellw));
   PetscCall(PetscFree(s->scratch));

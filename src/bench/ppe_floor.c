@@ -22,6 +22,7 @@
 #include <petscksp.h>
 #include "mps_compat.h"
 #include "mps_ppe.h"
+#include "mps_log.h"
 
 static double MaxRssBytes(void)
 {
@@ -140,6 +141,7 @@ int main(int argc, char **argv)
 
   PetscCall(PetscInitialize(&argc, &argv, NULL, "mps_ppe_floor: time one CG+GAMG MPS pressure solve on a perfect lattice"));
   double rss0 = MaxRssBytes(), rss1;
+  MpsHeapSetUp(); /* as the solver */
   PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "PPE floor options", NULL);
   PetscCall(PetscOptionsInt("-n", "target number of unknowns (square lattice)", NULL, n, &n, NULL));

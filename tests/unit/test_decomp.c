@@ -26,6 +26,7 @@ static void test_partition(void **state)
   }
   for (PetscMPIInt r = 0; r < size; r++) assert_true(load[r] <= 1.1 * total / size);
   T(PetscFree2(w, owner));
+  T(MpsGridDestroy(&g));
 }
 
 static const struct CMUnitTest tests[] = {cmocka_unit_test(test_partition)};

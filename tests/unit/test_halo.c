@@ -59,6 +59,10 @@ static void test_halo(void **state)
   for (int q = 0; q < 6; q++) assert_float_equal(s1[q], s0[q], 1e-9 * (1 + PetscAbsReal(s0[q])));
   assert_float_equal(s1[0], N, 0);
   for (PetscInt i = 0; i < P.nown; i++) assert_int_equal(owner[MpsGridCell(&g, &P.x[3 * i])], rank);
+  for (PetscInt i = 1; i < P.nown; i++) { /* stored along the Morton curve, then by id */
+    const PetscInt a = g.sfc[MpsGridCell(&g, &P.x[3 * (i - 1)])], b = g.sfc[MpsGridCell(&g, &P.x[3 * i])];
+    assert_true(a < b || (a == b && P.id[i - 1] < P.id[i]));
+  }
 
   /* ghosts: exactly the particles of other ranks in cells adjacent to our cells */
   T(MpsHaloBuildGhosts(&h, &P, &g, owner));
@@ -107,6 +111,7 @@ static void test_halo(void **state)
   assert_float_equal(s1[0], N - 1, 0);
   assert_float_equal(s1[1], s0[1] - 7, 0);
   T(MpsHaloDestroy(&h));
+  T(MpsGridDestroy(&g));
   T(MpsParticlesDestroy(&P));
   T(PetscRandomDestroy(&rnd));
   T(PetscFree2(w, owner));
@@ -143,6 +148,7 @@ static void test_empty_rank(void **state)
   if (rank == size - 1 && size > 1) assert_int_equal(P.nown, 0);
   assert_int_equal(P.nghost, 0);
   T(MpsHaloDestroy(&h));
+  T(MpsGridDestroy(&g));
   T(MpsParticlesDestroy(&P));
   T(PetscFree2(w, owner));
 }
@@ -211,10 +217,45 @@ static void test_lazy_migration(void **state)
     assert_int_equal(have, want);
   }
   T(MpsHaloDestroy(&h));
+  T(MpsGridDestroy(&g));
   T(MpsParticlesDestroy(&P));
   T(PetscRandomDestroy(&rnd));
   T(PetscFree2(w, owner));
 }
 
-static const struct CMUnitTest tests[] = {cmocka_unit_test(test_halo), cmocka_unit_test(test_empty_rank), cmocka_unit_test(test_lazy_migration)};
+/* The cells' Morton order: a permutation; Z-shaped on a 4 x 4 grid; on an
+ * odd 3D grid, the eight cells of each 2 x 2 x 2 block consecutive. */
+static void test_morton(void **state)
+{
+  MpsGrid         g;
+  const PetscReal lo[3] = {0, 0, 0}, hi2[3] = {4, 4, 0}, hi3[3] = {5, 3, 7};
+  const PetscInt  z[4][4] = {{0, 1, 4, 5}, {2, 3, 6, 7}, {8, 9, 12, 13}, {10, 11, 14, 15}}; /* [j][i] */
+  (void)state;
+  T(MpsGridSetUp(&g, 2, lo, hi2, 1.0));
+  for (PetscInt j = 0; j < 4; j++)
+    for (PetscInt i = 0; i < 4; i++) assert_int_equal(g.sfc[j * 4 + i], z[j][i]);
+  T(MpsGridDestroy(&g));
+  T(MpsGridSetUp(&g, 3, lo, hi3, 1.0));
+  {
+    PetscInt *seen;
+    T(PetscCalloc1(g.ncell, &seen));
+    for (PetscInt c = 0; c < g.ncell; c++) seen[g.sfc[c]]++;
+    for (PetscInt c = 0; c < g.ncell; c++) assert_int_equal(seen[c], 1);
+    T(PetscFree(seen));
+  }
+  for (PetscInt k = 0; k + 1 < 7; k += 2) /* full 2 x 2 x 2 blocks: their ranks are 8 in a row */
+    for (PetscInt j = 0; j + 1 < 3; j += 2)
+      for (PetscInt i = 0; i + 1 < 5; i += 2) {
+        PetscInt mn = g.ncell, mx = -1;
+        for (PetscInt c = 0; c < 8; c++) {
+          const PetscInt r = g.sfc[((k + c / 4) * 3 + j + (c / 2) % 2) * 5 + i + c % 2];
+          mn = PetscMin(mn, r);
+          mx = PetscMax(mx, r);
+        }
+        assert_int_equal(mx - mn, 7);
+      }
+  T(MpsGridDestroy(&g));
+}
+
+static const struct CMUnitTest tests[] = {cmocka_unit_test(test_halo), cmocka_unit_test(test_morton), cmocka_unit_test(test_empty_rank), cmocka_unit_test(test_lazy_migration)};
 MPS_TEST_MAIN(tests)
