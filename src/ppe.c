@@ -214,13 +214,15 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
  * in place) and its smoother's Jacobi diagonal is recomputed. */
 static PetscErrorCode SolveWithPreconditioner(MpsPPE *e, PetscBool fresh)
 {
-  PC pc;
+  PC        pc;
+  PetscBool multigrid;
 
   PetscFunctionBegin;
   PetscCall(KSPGetPC(e->ksp, &pc));
   PetscCall(PCSetReusePreconditioner(pc, (PetscBool)!fresh));
   PetscCall(KSPSetOperators(e->ksp, e->A, e->A));
-  if (!fresh) {
+  PetscCall(PetscObjectTypeCompareAny((PetscObject)pc, &multigrid, PCGAMG, PCMG, ""));
+  if (!fresh && multigrid) { /* other preconditioners (hypre's copy, Jacobi's diagonal) stay as they were built */
     PetscInt nl;
     KSP      smoother;
     PetscCall(PCMGGetLevels(pc, &nl));

@@ -52,17 +52,19 @@ static void Check(const char *scene, PetscBool closed)
 }
 
 /* Two steps' systems (particles moved a little in between): solved with the
- * first step's preconditioner kept and with a new one, the pressures agree to
- * the solver's tolerance. */
-static void test_kept_preconditioner(void **state)
+ * first step's preconditioner kept (its matrix refilled in place) and with a
+ * new one, the pressures agree to the solver's tolerance; with GAMG (finest
+ * level on the new operator), hypre and Jacobi (as they were built). */
+static void KeptPreconditioner(const char *pc)
 {
   MpsSim      s;
   PetscReal   rmin, err, pmax;
   Vec         kept;
+  Mat         first = NULL;
   PetscRandom rnd;
-  (void)state;
   T(PetscOptionsClear(NULL));
   T(PetscOptionsSetValue(NULL, "-quiet", NULL));
+  if (pc) T(PetscOptionsSetValue(NULL, "-ppe_pc_type", pc));
   T(MpsSimCreate(PETSC_COMM_WORLD, MPS_TEST_DATA "/tiny_tank.yaml", "test_ppe_out", PETSC_TRUE, NULL, &s));
   assert_true(s.scene.ppe_reuse > 0); /* the default */
   T(PetscRandomCreate(PETSC_COMM_SELF, &rnd));
@@ -82,9 +84,11 @@ static void test_kept_preconditioner(void **state)
     T(MpsPPEAssemble(&s.ppe, &s.scene, &s.k, &s.nb, &s.P, &s.halo, 1e-3));
     T(MpsPPESolve(&s.ppe, &s.scene, &s.P, &s.halo));
     assert_true(s.ppe.reason > 0);
+    if (!step) first = s.ppe.A;
   }
   assert_int_equal(s.ppe.nsetup, 1);
   assert_int_equal(s.ppe.age, 1);
+  assert_ptr_equal(s.ppe.A, first); /* refilled in place */
   T(VecDuplicate(s.ppe.p, &kept));
   T(VecCopy(s.ppe.p, kept));
   for (PetscInt i = 0; i < s.P.nown; i++) s.P.p[i] = 0; /* the fresh solve starts from zero, not from the answer */
@@ -100,6 +104,27 @@ static void test_kept_preconditioner(void **state)
   T(VecDestroy(&kept));
   T(PetscRandomDestroy(&rnd));
   T(MpsSimDestroy(&s));
+  T(PetscOptionsClear(NULL));
+}
+
+static void test_kept_gamg(void **state)
+{
+  (void)state;
+  KeptPreconditioner(NULL);
+}
+
+/* preconditioners that are not multigrid keep what they built (hypre its own
+ * copy of the matrix) */
+static void test_kept_hypre(void **state)
+{
+  (void)state;
+  KeptPreconditioner("hypre");
+}
+
+static void test_kept_jacobi(void **state)
+{
+  (void)state;
+  KeptPreconditioner("jacobi");
 }
 
 static void test_open_tank(void **state)
@@ -116,7 +141,7 @@ static void test_closed_tank(void **state)
 
 int main(int argc, char **argv)
 {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_open_tank), cmocka_unit_test(test_closed_tank), cmocka_unit_test(test_kept_preconditioner)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_open_tank), cmocka_unit_test(test_closed_tank), cmocka_unit_test(test_kept_gamg), cmocka_unit_test(test_kept_hypre), cmocka_unit_test(test_kept_jacobi)};
   int failed, any;
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
   if (MpsLogRegister()) return 1;
