@@ -53,7 +53,7 @@ def floor_once(args, ranks, n, pc, rep):
     if args.reuse and os.path.exists(cache):
         with open(cache) as f:
             old = json.load(f)
-        if "peak_rss_growth_bytes" in old:
+        if "spmv_ns_per_nonzero" in old:
             M.log(f"reusing {cache}")
             return old
     r = M.run_floor(ranks, n, extra, repeat=10)
@@ -420,7 +420,13 @@ def report(args, cases, hyp, floors, mach, path, img):
               f"{cl['us_per_particle_step']:.2f} ({cl['us_per_particle_step'] / cs['us_per_particle_step']:.2f}×); "
               f"mean KSP iterations {cs['mean_ksp_its']:.1f} → {cl['mean_ksp_its']:.1f}; the floor solve per unknown "
               f"{1e6 * fs['seconds'] / fs['unknowns']:.2f} → {1e6 * fl['seconds'] / fl['unknowns']:.2f} µs "
-              f"({q:.2f}×, {fs['its']} → {fl['its']} iterations). " + growth_note(cs, cl, q))
+              f"({q:.2f}×, {fs['its']} → {fl['its']} iterations). " + growth_note(cs, cl, q)
+              + (f" One bare product A x of the floor's lattice matrix costs {fs['spmv_ns_per_nonzero']:.2f} → "
+                 f"{fl['spmv_ns_per_nonzero']:.2f} ns per nonzero "
+                 f"({fl['spmv_ns_per_nonzero'] / fs['spmv_ns_per_nonzero']:.2f}×, "
+                 f"{fs['nonzeros'] * 12 / 2**20:.1f} → {fl['nonzeros'] * 12 / 2**20:.1f} MiB of values and column "
+                 "indices): what the memory hierarchy charges the solve's main kernel as the matrix outgrows the "
+                 "caches, the same for any solver built on it." if "spmv_ns_per_nonzero" in fs else ""))
     if (large, 1) in by and (large, 2) in by:
         e = by[(large, 1)]["us_per_particle_step"] / (2 * by[(large, 2)]["us_per_particle_step"])
         fe = floors[(large, 1, "gamg")]["seconds"] / (2 * floors[(large, 2, "gamg")]["seconds"])

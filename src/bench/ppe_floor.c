@@ -16,7 +16,9 @@
  *
  * Prints one line of JSON on rank 0; peak_rss_growth_bytes is the growth of the
  * peak resident set (ru_maxrss) from after PetscInitialize to the end, summed
- * over ranks: matrix, vectors, KSP and preconditioner.
+ * over ranks: matrix, vectors, KSP and preconditioner. spmv_ns_per_nonzero is
+ * one bare product A x (fastest of 20) per stored nonzero: what the memory
+ * hierarchy charges for the solve's main kernel at this size.
  */
 #include <sys/resource.h>
 #include <petscksp.h>
@@ -192,9 +194,21 @@ int main(int argc, char **argv)
       its_min = its;
     }
   }
+  double   tspmv = 1e300;
+  MatInfo  info;
+  for (int k = 0; k < 20; k++) {
+    double dt;
+    PetscCallMPI(MPI_Barrier(PETSC_COMM_WORLD));
+    t = MPI_Wtime();
+    PetscCall(MatMult(A, b, x));
+    dt = MPI_Wtime() - t;
+    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &dt, 1, MPI_DOUBLE, MPI_MAX, PETSC_COMM_WORLD));
+    tspmv = PetscMin(tspmv, dt);
+  }
+  PetscCall(MatGetInfo(A, MAT_GLOBAL_SUM, &info));
   rss1 = MaxRssBytes() - rss0;
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &rss1, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "{\"peak_rss_growth_bytes\": %.0f, ", rss1));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "{\"peak_rss_growth_bytes\": %.0f, \"nonzeros\": %.0f, \"spmv_ns_per_nonzero\": %.4g, ", rss1, (double)info.nz_used, 1e9 * tspmv / PetscMax(1.0, (double)info.nz_used)));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "\"unknowns\": %" PetscInt_FMT ", \"nx\": %" PetscInt_FMT ", \"ny\": %" PetscInt_FMT ", \"ranks\": %d, \"re\": %g, \"pc_type\": \"%s\", \"rhs\": \"%s\", \"its\": %" PetscInt_FMT ", \"converged_reason\": \"%s\", \"rel_residual\": %.3e, \"seconds\": %.6g, \"assembly_seconds\": %.6g, \"seconds_all\": [",
                         nx * ny, nx, ny, (int)size, (double)re, pctype, rhs, its_min, KSPConvergedReasons[reason], (double)(bnorm > 0 ? rnorm / bnorm : rnorm), tmin, tasm));
   for (PetscInt k = 0; k < repeat; k++) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s%.6g", k ? ", " : "", all[k]));
