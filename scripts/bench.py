@@ -343,7 +343,7 @@ def report(args, cases, hyp, floors, mach, path, img):
         fl = older[0]["_label"]
         P(f"\n### Before and after: build `{older[0].get('git_revision', '?')}` → this build, at {fl}\n")
         P(f"`build-before` is the executable of `--before-build {args.before_build}` (its summary.json names the "
-          f"revision above) with this build's options and case, run right before this build's runs of the same "
+          f"revision above) with this build's options and case, run right after this build's runs of the same "
           f"case; this build is `{by[(fl, 1)].get('git_revision', '?')}`. Both solve to the same tolerance.\n")
         before_after(P, older, by, fl)
 
