@@ -4,6 +4,7 @@
  * owners of their cells and ghost copies (PetscSF: roots = owned particles,
  * leaves = ghosts) refreshed field by field. */
 #include <petscsf.h>
+#include <petscbt.h>
 #include "mps_grid.h"
 
 typedef struct {
@@ -11,18 +12,23 @@ typedef struct {
   PetscSF      sf;
   MPI_Datatype vec3;
   PetscInt     lost;     /* particles that left the domain, all ranks */
-  PetscInt     reach;    /* ghost layer in cells: 1, or 2 so that a particle may stray a cell past its rank's cells between full migrations */
+  PetscReal    slack;    /* how far [m] a particle may stray outside its rank's cells between full migrations (0: not at all) */
+  PetscBT      border;   /* cells with another rank's cell within two cells: only their particles can be ghosts elsewhere */
 } MpsHalo;
 
 PetscErrorCode MpsHaloCreate(MPI_Comm, MpsHalo *);
 PetscErrorCode MpsHaloDestroy(MpsHalo *);
 /* Drops ghosts, sends owned particles whose cell has another owner (unless
- * not full and the cell lies within reach - 1 cells of this rank's: particles
- * then stay put, and with them the pressure system's rows), removes those
- * outside the grid, sorts owned particles by cell. */
+ * not full and the particle lies within slack of this rank's cells:
+ * particles then stay put, and with them the pressure system's rows),
+ * removes those outside the grid, sorts owned particles by cell. */
 PetscErrorCode MpsHaloMigrate(MpsHalo *, MpsParticles *, const MpsGrid *, const PetscInt owner[], PetscBool full);
-/* Rebuilds the ghosts: copies of particles in cells within reach cells of
- * cells of another rank. */
+/* Marks the border cells of this rank's partition; after every change of the
+ * owners, before the next MpsHaloBuildGhosts. */
+PetscErrorCode MpsHaloSetOwners(MpsHalo *, const MpsGrid *, const PetscInt owner[]);
+/* Rebuilds the ghosts: copies of the particles nearer than the cell size
+ * plus slack to another rank's cells (its particles lie within slack of
+ * them, and interact within a cell size). */
 PetscErrorCode MpsHaloBuildGhosts(MpsHalo *, MpsParticles *, const MpsGrid *, const PetscInt owner[]);
 /* Copies owned values to the ghosts. */
 PetscErrorCode MpsHaloRefreshReal(MpsHalo *, PetscReal *field);

@@ -77,6 +77,7 @@ typedef struct {
   PetscBool     clamp_negative;
   PetscInt      ppe_reuse;        /* steps a preconditioner may be kept */
   PetscReal     ppe_reuse_growth; /* ... while its iterations stay below this factor */
+  PetscReal     halo_slack;       /* stray distance allowed meanwhile, in cells */
   MpsSourceType source;
   PetscReal     relaxation, mixed_gamma;
   MpsGradientType gradient;

@@ -10,7 +10,6 @@ PetscErrorCode MpsHaloCreate(MPI_Comm comm, MpsHalo *h)
   PetscFunctionBegin;
   PetscCall(PetscMemzero(h, sizeof(*h)));
   h->comm  = comm;
-  h->reach = 1;
   PetscCallMPI(MPI_Type_contiguous(3, MPIU_REAL, &h->vec3));
   PetscCallMPI(MPI_Type_commit(&h->vec3));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -20,6 +19,7 @@ PetscErrorCode MpsHaloDestroy(MpsHalo *h)
 {
   PetscFunctionBegin;
   PetscCall(PetscSFDestroy(&h->sf));
+  PetscCall(PetscBTDestroy(&h->border));
   if (h->vec3 != MPI_DATATYPE_NULL && h->vec3) PetscCallMPI(MPI_Type_free(&h->vec3));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -154,23 +154,32 @@ static PetscErrorCode SortByCell(MpsParticles *P, const MpsGrid *g)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Ranks other than this one that own a cell within `reach` cells of cell c
- * (at most 124); *own: whether this rank owns one of them. */
-static PetscInt NeighbourRanks(const MpsGrid *g, const PetscInt owner[], PetscInt c, PetscMPIInt rank, PetscInt reach, PetscInt out[125], PetscBool *own)
+/* Ranks other than this one that own a cell nearer than `radius` to x (at
+ * most 124; radius at most two cell sizes); *own: whether this rank owns one. */
+static PetscInt NeighbourRanks(const MpsGrid *g, const PetscInt owner[], const PetscReal x[3], PetscMPIInt rank, PetscReal radius, PetscInt out[125], PetscBool *own)
 {
-  PetscInt cc[3], n = 0;
-  MpsGridCellCoords(g, c, cc);
-  const PetscInt dz = g->dim > 2 ? reach : 0;
-  *own              = PETSC_FALSE;
+  PetscInt        cc[3], n = 0;
+  const PetscInt  reach = PetscMin(2, (PetscInt)PetscCeilReal(radius / g->h - 1e-6)), dz = g->dim > 2 ? reach : 0;
+  const PetscReal r2    = radius * radius;
+  MpsGridCellCoords(g, MpsGridCell(g, x), cc);
+  *own = PETSC_FALSE;
   for (PetscInt k = cc[2] - dz; k <= cc[2] + dz; k++)
     for (PetscInt j = cc[1] - reach; j <= cc[1] + reach; j++)
       for (PetscInt i = cc[0] - reach; i <= cc[0] + reach; i++) {
         if (i < 0 || j < 0 || k < 0 || i >= g->nc[0] || j >= g->nc[1] || k >= g->nc[2]) continue;
-        const PetscInt r = owner[(k * g->nc[1] + j) * g->nc[0] + i];
-        PetscBool      seen = (PetscBool)(r == rank);
-        if (seen) *own = PETSC_TRUE;
+        const PetscInt r    = owner[(k * g->nc[1] + j) * g->nc[0] + i];
+        const PetscInt c[3] = {i, j, k};
+        PetscBool      seen = (PetscBool)(r == rank && *own);
+        PetscReal      d2   = 0;
         for (PetscInt q = 0; q < n && !seen; q++) seen = (PetscBool)(out[q] == r);
-        if (!seen) out[n++] = r;
+        if (seen) continue;
+        for (PetscInt d = 0; d < g->dim; d++) { /* x to the cell's box */
+          const PetscReal a = g->origin[d] + c[d] * g->h, e = x[d] < a ? a - x[d] : x[d] > a + g->h ? x[d] - a - g->h : 0;
+          d2 += e * e;
+        }
+        if (d2 >= r2) continue;
+        if (r == rank) *own = PETSC_TRUE;
+        else out[n++] = r;
       }
   return n;
 }
@@ -192,10 +201,10 @@ PetscErrorCode MpsHaloMigrate(MpsHalo *h, MpsParticles *P, const MpsGrid *g, con
   for (PetscInt i = 0; i < P->nown; i++) {
     const PetscInt c = MpsGridCell(g, &P->x[3 * i]);
     dest[i]          = c < 0 ? -1 : owner[c];
-    if (!full && dest[i] >= 0 && dest[i] != rank) { /* a stray stays while within the ghost layer's slack */
+    if (!full && h->slack > 0 && dest[i] >= 0 && dest[i] != rank) { /* a stray stays while within the ghost layer's slack */
       PetscInt  rr[125];
       PetscBool own;
-      NeighbourRanks(g, owner, c, rank, h->reach - 1, rr, &own);
+      NeighbourRanks(g, owner, &P->x[3 * i], rank, h->slack, rr, &own);
       if (own) dest[i] = rank;
     }
     if (dest[i] >= 0 && dest[i] != rank) {
@@ -231,6 +240,27 @@ PetscErrorCode MpsHaloMigrate(MpsHalo *h, MpsParticles *P, const MpsGrid *g, con
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+PetscErrorCode MpsHaloSetOwners(MpsHalo *h, const MpsGrid *g, const PetscInt owner[])
+{
+  PetscMPIInt rank;
+
+  PetscFunctionBegin;
+  PetscCallMPI(MPI_Comm_rank(h->comm, &rank));
+  PetscCall(PetscBTDestroy(&h->border));
+  PetscCall(PetscBTCreate(g->ncell, &h->border));
+  for (PetscInt c = 0; c < g->ncell; c++) {
+    PetscInt        cc[3];
+    const PetscInt  dz = g->dim > 2 ? 2 : 0;
+    PetscBool       other = PETSC_FALSE;
+    MpsGridCellCoords(g, c, cc);
+    for (PetscInt k = PetscMax(0, cc[2] - dz); !other && k <= PetscMin(g->nc[2] - 1, cc[2] + dz); k++)
+      for (PetscInt j = PetscMax(0, cc[1] - 2); !other && j <= PetscMin(g->nc[1] - 1, cc[1] + 2); j++)
+        for (PetscInt i = PetscMax(0, cc[0] - 2); !other && i <= PetscMin(g->nc[0] - 1, cc[0] + 2); i++) other = (PetscBool)(owner[(k * g->nc[1] + j) * g->nc[0] + i] != rank);
+    if (other) PetscCall(PetscBTSet(h->border, c));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode MpsHaloBuildGhosts(MpsHalo *h, MpsParticles *P, const MpsGrid *g, const PetscInt owner[])
 {
   PetscMPIInt  rank, size;
@@ -239,6 +269,7 @@ PetscErrorCode MpsHaloBuildGhosts(MpsHalo *h, MpsParticles *P, const MpsGrid *g,
   PetscBool    own;
   PetscReal   *sbuf, *rbuf;
   PetscSFNode *iremote;
+  const PetscReal radius = g->h * (1 + 1e-9) + h->slack; /* the margin: a pair at exactly the cell size is no pair anyway */
 
   PetscFunctionBegin;
   PetscCallMPI(MPI_Comm_rank(h->comm, &rank));
@@ -246,8 +277,10 @@ PetscErrorCode MpsHaloBuildGhosts(MpsHalo *h, MpsParticles *P, const MpsGrid *g,
   P->nghost = 0;
   PetscCall(PetscSFDestroy(&h->sf));
   PetscCall(PetscCalloc2(size, &count, size + 1, &off));
+  PetscCheck(h->border, h->comm, PETSC_ERR_ORDER, "MpsHaloSetOwners must come before MpsHaloBuildGhosts");
   for (PetscInt i = 0; i < P->nown; i++) {
-    nr = NeighbourRanks(g, owner, MpsGridCell(g, &P->x[3 * i]), rank, h->reach, rr, &own);
+    if (!PetscBTLookup(h->border, MpsGridCell(g, &P->x[3 * i]))) continue; /* inside the partition: no other rank near */
+    nr = NeighbourRanks(g, owner, &P->x[3 * i], rank, radius, rr, &own);
     for (PetscInt q = 0; q < nr; q++) count[rr[q]]++;
     nsend += nr;
   }
@@ -255,7 +288,8 @@ PetscErrorCode MpsHaloBuildGhosts(MpsHalo *h, MpsParticles *P, const MpsGrid *g,
   const int w = Width(P, PETSC_TRUE);
   PetscCall(PetscMalloc1(w * nsend + 1, &sbuf));
   for (PetscInt i = 0; i < P->nown; i++) {
-    nr = NeighbourRanks(g, owner, MpsGridCell(g, &P->x[3 * i]), rank, h->reach, rr, &own);
+    if (!PetscBTLookup(h->border, MpsGridCell(g, &P->x[3 * i]))) continue;
+    nr = NeighbourRanks(g, owner, &P->x[3 * i], rank, radius, rr, &own);
     for (PetscInt q = 0; q < nr; q++) {
       PetscReal *rec = &sbuf[w * off[rr[q]]++];
       Pack(P, i, rec, PETSC_TRUE);

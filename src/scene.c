@@ -38,6 +38,7 @@ static const KeySpec schema[] = {
   {"compressibility", T_REAL, "4.5e-10", NULL, "artificial compressibility of the PPE [1/Pa] (Ikeda et al. 2001); keeps a closed tank solvable"},
   {"ppe_reuse", T_INT, "10", NULL, "steps a pressure preconditioner (GAMG hierarchy) may be kept while the particles it was built for stay on their ranks; 0 = a new one each step"},
   {"ppe_reuse_growth", T_REAL, "1.5", NULL, "build a new preconditioner once a solve needs more than this times the iterations of the first solve with the kept one"},
+  {"halo_slack", T_REAL, "1", NULL, "while a preconditioner is kept (more than one rank), how far a particle may stray outside its rank's cells before it migrates, in cell sizes (the largest influence radius) from 0 to 1; the ghost layer is 1 + halo_slack cells deep"},
   {"clamp_negative_pressure", T_BOOL, "true", NULL, "set negative pressures to zero after the solve"},
   {"source", T_CHOICE, "standard", "standard|mixed|hs|ecs", "PPE source: number density (standard), mixed with velocity divergence (Tanaka & Masunaga 2010), higher-order Dn/Dt (hs, Khayyer & Gotoh 2009) or hs with error compensation (ecs, Khayyer & Gotoh 2011)"},
   {"source_relaxation", T_REAL, "0.2", NULL, "relaxation factor of the number-density source (0.2 as in Koshizuka's MPS codes)"},
@@ -596,6 +597,8 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
   PetscCheck(s->ppe_reuse >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'ppe_reuse' must not be negative", file);
   PetscCall(GetReal(file, "ppe_reuse_growth", &s->ppe_reuse_growth));
   PetscCheck(s->ppe_reuse_growth >= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'ppe_reuse_growth' must be at least 1", file);
+  PetscCall(GetReal(file, "halo_slack", &s->halo_slack));
+  PetscCheck(s->halo_slack >= 0 && s->halo_slack <= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'halo_slack' must lie in [0, 1] (cell sizes)", file);
   PetscCall(GetBool(file, "clamp_negative_pressure", &s->clamp_negative));
   PetscCall(GetString(file, "source", buf, sizeof(buf)));
   if (!strcmp(buf, "standard")) s->source = MPS_SOURCE_STANDARD;

@@ -131,6 +131,7 @@ static PetscErrorCode Repartition(MpsSim *s)
   }
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, s->cellw, s->grid.ncell, MPIU_INT, MPI_SUM, s->comm));
   PetscCall(MpsDecompPartition(s->comm, &s->grid, s->cellw, s->owner));
+  PetscCall(MpsHaloSetOwners(&s->halo, &s->grid, s->owner));
   PetscCall(MpsPPEReset(&s->ppe)); /* the rows move with the cells: a full migration and a new preconditioner */
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -266,7 +267,7 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   s->t_out  = sc->output_interval;
   s->t_ckpt = s->ckpt_every;
   PetscCall(MpsHaloCreate(comm, &s->halo));
-  if (s->size > 1 && sc->ppe_reuse > 0) s->halo.reach = 2; /* particles may stay off their cells while the preconditioner is kept */
+  if (s->size > 1 && sc->ppe_reuse > 0) s->halo.slack = sc->halo_slack * h; /* particles may stay off their cells while the preconditioner is kept */
   if (restart) { /* everything is checked before the output directory is touched */
     PetscCall(MpsCheckpointRead(s, restart));
     if (!s->same_partition) PetscCall(Repartition(s)); /* another rank count */
@@ -286,6 +287,7 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   }
   PetscCall(CountSurface(s));
   PetscCall(MpsPPECreate(comm, &s->ppe));
+  PetscCall(MpsHaloSetOwners(&s->halo, &s->grid, s->owner)); /* the partition made or read above */
   PetscCall(Rebuild(s));
   PetscCall(MpsNumberDensity(&s->k, &s->nb, &s->P, s->count, NULL));
   if (!s->quiet) PetscCall(PetscPrintf(comm, "mpsfloat: %" PetscInt64_FMT " particles; n0 = %.4f, lambda0/l0^2 = %.4f; output in %s\n", s->nglobal0, (double)s->k.n0, (double)(s->k.lambda0 / (sc->l0 * sc->l0)), outdir));

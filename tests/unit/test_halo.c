@@ -1,6 +1,6 @@
 /* Migration and ghost invariants (count, ids, mass, momentum), ghost
  * refresh through PetscSF and migration that lets particles stray a cell
- * (reach 2), at 1 and 2 ranks. */
+ * (by up to halo_slack), at 1 and 2 ranks. */
 #include "mps_test.h"
 #include "mps_decomp.h"
 #include "mps_halo.h"
@@ -65,6 +65,7 @@ static void test_halo(void **state)
   }
 
   /* ghosts: exactly the particles of other ranks in cells adjacent to our cells */
+  T(MpsHaloSetOwners(&h, &g, owner));
   T(MpsHaloBuildGhosts(&h, &P, &g, owner));
   PetscInt   expect = 0;
   PetscReal  idsum = 0, gsum = 0;
@@ -140,6 +141,7 @@ static void test_empty_rank(void **state)
   }
   T(MpsHaloCreate(PETSC_COMM_WORLD, &h));
   T(MpsHaloMigrate(&h, &P, &g, owner, PETSC_TRUE));
+  T(MpsHaloSetOwners(&h, &g, owner));
   T(MpsHaloBuildGhosts(&h, &P, &g, owner));
   T(MpsHaloRefreshReal(&h, P.p));
   nown = P.nown;
@@ -153,10 +155,11 @@ static void test_empty_rank(void **state)
   T(PetscFree2(w, owner));
 }
 
-/* Migration that is not full (reach 2): a particle a cell past its rank's
- * cells stays, one further goes; the ghosts still hold every particle within
- * h of every owned one. */
-static void test_lazy_migration(void **state)
+/* Migration that is not full, with slack (a fraction of the cell size h): a
+ * particle within the slack of its rank's cells stays, one further goes; the
+ * ghosts (h + slack deep) still hold every particle within h of every owned
+ * one. Returns the ghosts of this rank. */
+static PetscInt LazyMigration(PetscReal slack)
 {
   MpsGrid      g;
   MpsHalo      h;
@@ -166,7 +169,6 @@ static void test_lazy_migration(void **state)
   PetscRandom  rnd;
   static PetscReal Y[N][3];
   const PetscReal lo[3] = {0, 0, 0}, hi[3] = {1.0, 0.5, 0}, hc = 0.05;
-  (void)state;
   T(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
   T(MPI_Comm_size(PETSC_COMM_WORLD, &size));
   T(MpsGridSetUp(&g, 2, lo, hi, hc));
@@ -191,7 +193,7 @@ static void test_lazy_migration(void **state)
   for (int i = 0; i < N; i++)
     if (i % size == rank) T(MpsParticlesAppend(&P, X[i], V[i], MPS_FLUID, i));
   T(MpsHaloCreate(PETSC_COMM_WORLD, &h));
-  h.reach = 2;
+  h.slack = slack * hc;
   T(MpsHaloMigrate(&h, &P, &g, owner, PETSC_TRUE));
   for (PetscInt i = 0; i < P.nown; i++) PetscArraycpy(&P.x[3 * i], Y[P.id[i]], 3);
   T(MpsHaloMigrate(&h, &P, &g, owner, PETSC_FALSE));
@@ -199,16 +201,15 @@ static void test_lazy_migration(void **state)
   T(MPI_Allreduce(&nown, &nall, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
   assert_int_equal(nall, N);
   for (PetscInt i = 0; i < P.nown; i++) {
-    PetscInt cc[3];
-    MpsGridCellCoords(&g, MpsGridCell(&g, &P.x[3 * i]), cc);
     const PetscBool mine = (PetscBool)(owner[MpsGridCell(&g, &P.x[3 * i])] == rank);
-    if (!mine) {
+    if (!mine) { /* past the cut at x = nc/2 h by at most the slack */
       strays++;
-      assert_true(rank == 0 ? cc[0] == g.nc[0] / 2 : cc[0] == g.nc[0] / 2 - 1); /* one cell past, no further */
+      assert_true(PetscAbsReal(P.x[3 * i] - g.nc[0] / 2 * hc) <= slack * hc);
     }
   }
   T(MPI_Allreduce(&strays, &nstray, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
   if (size > 1) assert_true(nstray > 0);
+  T(MpsHaloSetOwners(&h, &g, owner));
   T(MpsHaloBuildGhosts(&h, &P, &g, owner));
   for (PetscInt i = 0; i < P.nown; i++) {
     PetscInt want = 0, have = 0;
@@ -216,11 +217,22 @@ static void test_lazy_migration(void **state)
     for (PetscInt j = 0; j < P.nown + P.nghost; j++) have += MpsDist2(&P.x[3 * i], &P.x[3 * j]) < hc * hc;
     assert_int_equal(have, want);
   }
+  const PetscInt nghost = P.nghost;
   T(MpsHaloDestroy(&h));
   T(MpsGridDestroy(&g));
   T(MpsParticlesDestroy(&P));
   T(PetscRandomDestroy(&rnd));
   T(PetscFree2(w, owner));
+  return nghost;
+}
+
+static void test_lazy_migration(void **state)
+{
+  PetscMPIInt size;
+  (void)state;
+  T(MPI_Comm_size(PETSC_COMM_WORLD, &size));
+  const PetscInt full = LazyMigration(1.0), thin = LazyMigration(0.3);
+  if (size > 1) assert_true(thin < 0.8 * full); /* the layer is 1.3 instead of 2 cells deep */
 }
 
 /* The cells' Morton order: a permutation; Z-shaped on a 4 x 4 grid; on an
