@@ -237,7 +237,7 @@ def archimedes(args, runs, res):
         t = ser["t"]
         tend = t[-1]
         t0 = 0.5 * tend   # settled window: the second half of the run
-        level = time_mean(t, ser["level_eta"], t0)   # the water's volume is not kept exactly (docs/body_pressure.md)
+        level = time_mean(t, ser["level_eta"], t0)   # the highest-particle gauge reads the rough surface high (docs/pressure_bias.md)
         if key.startswith("held_"):
             fz = time_mean(t, ser["box_fz"], t0)
             se = block_se(t, ser["box_fz"], t0) / W
@@ -383,7 +383,7 @@ def report(args, runs, res):
       "half of the run against m g. *Free in heave* (the scene's default, x and roll fixed): time-mean draft "
       "d = 0.05 − (z̄ − 0.2) over the second half against 0.05 m. The issue's target is 1 %. *level*: the "
       "time mean of the gauge `level`; *error against the level*: against ρ g B (level − keel) for the held box, "
-      "the draft level − keel for the free one (the water's volume drifts by about 1 %, docs/body_pressure.md); "
+      "the draft level − keel for the free one (the gauge is the highest particle, which the rough surface lifts 2-3 mm; the water's volume itself stays to 0.1-0.3 %, docs/pressure_bias.md); "
       "the ≤ 1 % column is for the nominal error.\n")
     rows = archimedes(args, runs, res)
     tab = []
