@@ -154,27 +154,28 @@ static PetscErrorCode SortByCell(MpsParticles *P, const MpsGrid *g)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Ranks other than this one that own a cell nearer than `radius` to x (at
- * most 124; radius at most two cell sizes); *own: whether this rank owns one. */
-static PetscInt NeighbourRanks(const MpsGrid *g, const PetscInt owner[], const PetscReal x[3], PetscMPIInt rank, PetscReal radius, PetscInt out[125], PetscBool *own)
+/* Ranks other than this one that own a cell nearer than `radius` to x, which
+ * lies in cell c (at most 124; radius at most two cell sizes); *own: whether
+ * this rank owns one. */
+static PetscInt NeighbourRanks(const MpsGrid *g, const PetscInt owner[], const PetscReal x[3], PetscInt c, PetscMPIInt rank, PetscReal radius, PetscInt out[125], PetscBool *own)
 {
   PetscInt        cc[3], n = 0;
   const PetscInt  reach = PetscMin(2, (PetscInt)PetscCeilReal(radius / g->h - 1e-6)), dz = g->dim > 2 ? reach : 0;
   const PetscReal r2    = radius * radius;
-  MpsGridCellCoords(g, MpsGridCell(g, x), cc);
+  MpsGridCellCoords(g, c, cc);
   *own = PETSC_FALSE;
   for (PetscInt k = cc[2] - dz; k <= cc[2] + dz; k++)
     for (PetscInt j = cc[1] - reach; j <= cc[1] + reach; j++)
       for (PetscInt i = cc[0] - reach; i <= cc[0] + reach; i++) {
         if (i < 0 || j < 0 || k < 0 || i >= g->nc[0] || j >= g->nc[1] || k >= g->nc[2]) continue;
         const PetscInt r    = owner[(k * g->nc[1] + j) * g->nc[0] + i];
-        const PetscInt c[3] = {i, j, k};
+        const PetscInt ijk[3] = {i, j, k};
         PetscBool      seen = (PetscBool)(r == rank && *own);
         PetscReal      d2   = 0;
         for (PetscInt q = 0; q < n && !seen; q++) seen = (PetscBool)(out[q] == r);
         if (seen) continue;
         for (PetscInt d = 0; d < g->dim; d++) { /* x to the cell's box */
-          const PetscReal a = g->origin[d] + c[d] * g->h, e = x[d] < a ? a - x[d] : x[d] > a + g->h ? x[d] - a - g->h : 0;
+          const PetscReal a = g->origin[d] + ijk[d] * g->h, e = x[d] < a ? a - x[d] : x[d] > a + g->h ? x[d] - a - g->h : 0;
           d2 += e * e;
         }
         if (d2 >= r2) continue;
@@ -204,7 +205,7 @@ PetscErrorCode MpsHaloMigrate(MpsHalo *h, MpsParticles *P, const MpsGrid *g, con
     if (!full && h->slack > 0 && dest[i] >= 0 && dest[i] != rank) { /* a stray stays while within the ghost layer's slack */
       PetscInt  rr[125];
       PetscBool own;
-      NeighbourRanks(g, owner, &P->x[3 * i], rank, h->slack, rr, &own);
+      NeighbourRanks(g, owner, &P->x[3 * i], c, rank, h->slack, rr, &own);
       if (own) dest[i] = rank;
     }
     if (dest[i] >= 0 && dest[i] != rank) {
@@ -279,8 +280,9 @@ PetscErrorCode MpsHaloBuildGhosts(MpsHalo *h, MpsParticles *P, const MpsGrid *g,
   PetscCall(PetscCalloc2(size, &count, size + 1, &off));
   PetscCheck(h->border, h->comm, PETSC_ERR_ORDER, "MpsHaloSetOwners must come before MpsHaloBuildGhosts");
   for (PetscInt i = 0; i < P->nown; i++) {
-    if (!PetscBTLookup(h->border, MpsGridCell(g, &P->x[3 * i]))) continue; /* inside the partition: no other rank near */
-    nr = NeighbourRanks(g, owner, &P->x[3 * i], rank, radius, rr, &own);
+    const PetscInt c = MpsGridCell(g, &P->x[3 * i]);
+    if (!PetscBTLookup(h->border, c)) continue; /* inside the partition: no other rank near */
+    nr = NeighbourRanks(g, owner, &P->x[3 * i], c, rank, radius, rr, &own);
     for (PetscInt q = 0; q < nr; q++) count[rr[q]]++;
     nsend += nr;
   }
@@ -288,8 +290,9 @@ PetscErrorCode MpsHaloBuildGhosts(MpsHalo *h, MpsParticles *P, const MpsGrid *g,
   const int w = Width(P, PETSC_TRUE);
   PetscCall(PetscMalloc1(w * nsend + 1, &sbuf));
   for (PetscInt i = 0; i < P->nown; i++) {
-    if (!PetscBTLookup(h->border, MpsGridCell(g, &P->x[3 * i]))) continue;
-    nr = NeighbourRanks(g, owner, &P->x[3 * i], rank, radius, rr, &own);
+    const PetscInt c = MpsGridCell(g, &P->x[3 * i]);
+    if (!PetscBTLookup(h->border, c)) continue;
+    nr = NeighbourRanks(g, owner, &P->x[3 * i], c, rank, radius, rr, &own);
     for (PetscInt q = 0; q < nr; q++) {
       PetscReal *rec = &sbuf[w * off[rr[q]]++];
       Pack(P, i, rec, PETSC_TRUE);
