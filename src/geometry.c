@@ -197,15 +197,12 @@ PetscInt MpsRigidGroupCount(const MpsScene *sc)
   return n;
 }
 
-/* Body-frame normal into the solid at x (upright frame); inner: a surface
- * facing the inside of a shell (the normal points from the hollow into the
- * shell). Box corners go to the horizontal faces, so a box's bottom row
- * carries the whole bottom area; a shell's inner corners and edges face
- * the hollow only diagonally and get none (the hollow's faces are then
- * covered exactly by the other inner particles). */
-static void BodyNormal(const MpsSolid *s, PetscInt dim, const PetscReal *x, PetscBool inner, PetscReal n[3])
+/* Inner surface of a shell (the normal points from the hollow into the
+ * shell): the nearest face's, reversed. The hollow's corners and edges face
+ * it only diagonally and get none (its faces are then covered exactly by the
+ * other inner particles). */
+static void InnerNormal(const MpsSolid *s, PetscInt dim, const PetscReal *x, PetscReal n[3])
 {
-  n[0] = n[1] = n[2] = 0;
   if (s->type == MPS_SOLID_BOX) {
     PetscReal best = PETSC_MAX_REAL;
     PetscBool tie  = PETSC_FALSE;
@@ -216,36 +213,83 @@ static void BodyNormal(const MpsSolid *s, PetscInt dim, const PetscReal *x, Pets
           best = dist;
           tie  = PETSC_FALSE;
           n[0] = n[1] = n[2] = 0;
-          n[d] = side ? -1 : 1; /* into the solid from the face */
+          n[d] = side ? 1 : -1;
         } else if (dist < best + 1e-12) tie = PETSC_TRUE;
       }
-    if (inner && tie) n[0] = n[1] = n[2] = 0;
-  } else {
-    /* the section's nearest edge; in 3D the ends of the span only where
-     * they are nearer than the section's surface, so that the hull's
-     * surface carries its whole area (as a box's bottom row does) */
-    const PetscReal *q = dim == 3 ? &x[1] : x;
-    const int        u = dim == 3 ? 1 : 0;
-    const PetscReal ds = dim == 3 ? PetscMin(x[0] - s->min[0], s->max[0] - x[0]) : PETSC_MAX_REAL;
-    if (ds < PolygonDepth(s, q) - 1e-12) n[0] = x[0] - s->min[0] < s->max[0] - x[0] ? 1 : -1;
-    else { /* the nearest edge's inward normal; at a corner the more horizontal edge (as for a box) */
-      PetscReal area2 = 0, best = PETSC_MAX_REAL, up = -1;
-      for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) area2 += s->vert[2 * j] * s->vert[2 * i + 1] - s->vert[2 * i] * s->vert[2 * j + 1];
-      for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) {
-        const PetscReal *a = &s->vert[2 * j], *b = &s->vert[2 * i], dist = SegmentDistance(a, b, q);
-        const PetscReal  ex = b[0] - a[0], ey = b[1] - a[1], l = PetscSqrtReal(ex * ex + ey * ey), sg = area2 > 0 ? 1 : -1;
-        const PetscReal  m[2] = {-sg * ey / l, sg * ex / l}; /* into the polygon */
-        if (dist < best - 1e-12 || (dist < best + 1e-12 && PetscAbsReal(m[1]) > up)) {
-          best     = PetscMin(best, dist);
-          up       = PetscAbsReal(m[1]);
-          n[u]     = m[0];
-          n[u + 1] = m[1];
-        }
-      }
+    if (tie) n[0] = n[1] = n[2] = 0;
+    return;
+  }
+  const PetscReal *q = dim == 3 ? &x[1] : x;
+  const int        u = dim == 3 ? 1 : 0;
+  PetscReal        area2 = 0, best = PETSC_MAX_REAL, up = -1;
+  if (dim == 3 && PetscMin(x[0] - s->min[0], s->max[0] - x[0]) < PolygonDepth(s, q) - 1e-12) {
+    n[0] = x[0] - s->min[0] < s->max[0] - x[0] ? -1 : 1;
+    return;
+  }
+  for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) area2 += s->vert[2 * j] * s->vert[2 * i + 1] - s->vert[2 * i] * s->vert[2 * j + 1];
+  for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) {
+    const PetscReal *a = &s->vert[2 * j], *b = &s->vert[2 * i], dist = SegmentDistance(a, b, q);
+    const PetscReal  ex = b[0] - a[0], ey = b[1] - a[1], l = PetscSqrtReal(ex * ex + ey * ey), sg = area2 > 0 ? 1 : -1;
+    if (dist < best - 1e-12 || (dist < best + 1e-12 && PetscAbsReal(ex / l) > up)) { /* at a corner the more horizontal edge */
+      best     = PetscMin(best, dist);
+      up       = PetscAbsReal(ex / l);
+      n[u]     = sg * ey / l;
+      n[u + 1] = -sg * ex / l;
     }
   }
-  if (inner)
-    for (int d = 0; d < 3; d++) n[d] = -n[d];
+}
+
+/* Body-frame normal into the solid of an outer surface particle, weighted by
+ * the area it carries: the sum of the unit normals of every face within one
+ * spacing whose foot lies on the face. A lattice particle stands l0/2 from
+ * each face it touches, so a box's corner carries l0 of both faces (giving
+ * it one face only loses the other face's pressure at the keel, which put
+ * the heeling moment of a box 22 % high at l0 = B/20: a wall-sided moment is
+ * a small difference of large ones). Of two opposite faces within a spacing
+ * (a wall one particle thick) only the nearer counts. Particles deeper than
+ * one spacing carry no area. */
+static void OuterNormal(const MpsSolid *s, PetscInt dim, const PetscReal *x, PetscReal l0, PetscReal n[3])
+{
+  if (s->type == MPS_SOLID_BOX) {
+    for (int d = 0; d < (int)dim; d++) {
+      const PetscReal lo = x[d] - s->min[d], hi = s->max[d] - x[d];
+      if (PetscMin(lo, hi) < l0) n[d] = lo <= hi ? 1 : -1;
+    }
+    return;
+  }
+  const PetscReal *q = dim == 3 ? &x[1] : x;
+  const int        u = dim == 3 ? 1 : 0;
+  PetscReal        area2 = 0;
+  if (dim == 3) {
+    const PetscReal lo = x[0] - s->min[0], hi = s->max[0] - x[0];
+    if (PetscMin(lo, hi) < l0) n[0] = lo <= hi ? 1 : -1;
+  }
+  for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) area2 += s->vert[2 * j] * s->vert[2 * i + 1] - s->vert[2 * i] * s->vert[2 * j + 1];
+  PetscReal usedd = 0;
+  PetscInt  used  = -1;
+  for (;;) { /* the section's edges within a spacing, nearest first (ties by index) */
+    PetscReal best = l0, m[2] = {0, 0};
+    PetscInt  pick = -1;
+    for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) {
+      const PetscReal *a = &s->vert[2 * j], *b = &s->vert[2 * i];
+      const PetscReal  ex = b[0] - a[0], ey = b[1] - a[1], l = PetscSqrtReal(ex * ex + ey * ey), sg = area2 > 0 ? 1 : -1;
+      const PetscReal  t = ((q[0] - a[0]) * ex + (q[1] - a[1]) * ey) / (l * l), dist = sg * ((q[1] - a[1]) * ex - (q[0] - a[0]) * ey) / l;
+      if (!(t > 0 && t < 1 && dist > 0 && dist < l0)) continue;
+      if (used >= 0 && (dist < usedd || (dist == usedd && i <= used))) continue;
+      if (dist < best) {
+        best = dist;
+        pick = i;
+        m[0] = -sg * ey / l; /* into the polygon */
+        m[1] = sg * ex / l;
+      }
+    }
+    if (pick < 0) break;
+    used  = pick;
+    usedd = best;
+    if (m[0] * n[u] + m[1] * n[u + 1] < -1e-12) continue; /* the far side of a thin wall */
+    n[u] += m[0];
+    n[u + 1] += m[1];
+  }
 }
 
 /* The heel: about the out-of-plane axis in 2D, about x (roll) in 3D. */
@@ -303,7 +347,8 @@ static PetscErrorCode GenerateBody(const MpsScene *sc, PetscInt ib, MpsLatticeVi
           if (side && z > b->opening_bottom && z < b->opening_bottom + b->opening_size) continue;
         }
         PetscReal r0[3] = {p[0] - cog[0], p[1] - cog[1], p[2] - cog[2]}, n[3] = {0, 0, 0}, x[3];
-        if (kind == MPS_WALL) BodyNormal(&s, b->dim, p, inner, n);
+        if (kind == MPS_WALL && inner) InnerNormal(&s, b->dim, p, n);
+        else if (kind == MPS_WALL) OuterNormal(&s, b->dim, p, l0, n);
         Rotate(b->dim, b->heel, r0, x);
         for (int d = 0; d < 3; d++) x[d] += cog[d];
         PetscCall(visit(ctx, x, kind, (*id)++, ib, r0, n));
