@@ -19,6 +19,10 @@ dt_max: 1.0e-3
 # at dt = 1 ms and l0 = 10 mm a wave of T = 1 s came out 17-24 % low; the
 # step is bounded by courant l0 / signal_speed (docs/bodies.md)
 signal_speed: 4.0
+# standard MPS pressure (the paper's): the corrected gradient gains energy
+# where water falls and splashes (docs/pressure_bias.md), as it does when the
+# damaged hull floods
+gradient: standard
 walls:
   - {type: tank, min: [0, 0], max: [1.0800, 0.34]}
   - type: polygon              # stair-like beach, four steps rising to the left wall

@@ -11,6 +11,11 @@ viscosity: 1.0e-6
 end_time: 4.0
 output_interval: 0.05
 dt_max: 1.0e-3
+# Pressure numerics for water near rest (docs/pressure_bias.md): the
+# corrected gradient and the hydrostatic free-surface value read the
+# pressure at rest to 0.3 % where standard MPS reads 2-4 % high.
+gradient: corrected
+surface_pressure: hydrostatic
 walls:
   - {type: tank, min: [0, 0], max: [1.6, 0.45]}
 fluid:

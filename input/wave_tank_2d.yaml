@@ -13,6 +13,11 @@ dt_max: 1.0e-3
 # at dt = 1 ms and l0 = 10 mm a wave of T = 1 s came out 17-24 % low; the
 # step is bounded by courant l0 / signal_speed (docs/bodies.md)
 signal_speed: 4.0
+# the corrected gradient with the hydrostatic free-surface value: at l0 = 10 mm
+# and T = 1 s the wave comes out 7 % low along the tank where standard MPS
+# loses 25 % (volume gauges, docs/wave_study.md)
+gradient: corrected
+surface_pressure: hydrostatic
 walls:
   - {type: tank, min: [0, 0], max: [4.2, 0.5]}
   - type: box                  # the piston paddle

@@ -42,7 +42,7 @@ HYD_SCENE, DAM_SCENE, BOX_SCENE = "input/hydrostatic_2d.yaml", "input/dam_break_
 
 def run(args, scene, tag, variant, opts):
     out = os.path.join(args.workdir, f"{tag}_{variant}")
-    o = dict(VARIANTS[variant][0])
+    o = dict(M.STANDARD, **VARIANTS[variant][0])  # each variant against standard MPS, whatever the scene sets
     o.update(opts)
     s = M.run_mps(scene, out, args.ranks, o, reuse=args.reuse, logfile=out + ".log")
     return out, s

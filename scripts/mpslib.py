@@ -299,6 +299,8 @@ def fmt(x, spec=".3g"):
 
 # The pressure numerics for water near rest and gentle waves (docs/pressure_bias.md): scene keys as options
 AT_REST = {"gradient": "corrected", "surface_pressure": "hydrostatic"}
+# Standard MPS (K&O 1996), whatever the scene file sets
+STANDARD = {"gradient": "standard", "surface_pressure": "zero"}
 
 
 def study_parser(doc, name):

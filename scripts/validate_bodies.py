@@ -54,6 +54,10 @@ WAVE_H, WAVE_DEPTH = 0.04, 0.3
 X_PADDLE = 3.0
 GAUGES = [1.6, 1.9, 2.2, 2.5]          # x [m]; the pair used is GAUGE_PAIR
 GAUGE_PAIR = (1, 2)                     # 1.9 and 2.2: 1.1 and 0.8 m (3.7 h, 2.7 h) from the paddle
+# at each station two gauges: the highest particle (g1-g4, the scene's) and the water column's volume
+# under a triangular window (v1-v4, probes width; smooth in the particle positions, docs/wave_study.md)
+VOL_WIDTH = 0.04
+KINDS = (("v", "volume"), ("g", "highest particle"))
 ABSORBER_LEN = 1.41                     # damping zone 1.41 -> 0 (the scene's 1.4, on the lattice), or the beach
 # stair-like beach: five steps of equal length rising from 0.06 m to 0.33 m (above the 0.3 m water)
 STAIR_X = [1.41, 1.13, 0.85, 0.56, 0.28, 0.0]
@@ -90,8 +94,8 @@ def group_velocity(T, h):
 def plan(args):
     """(key, scene, outdir, options) of every run, in priority order."""
     q = args.quick
-    held_end = {0.02: 0.3, 0.01: 2.0, 0.005: 1.5, 0.0025: 1.0}
-    free_end = {0.02: 0.3, 0.01: 3.0, 0.005: 2.0, 0.0025: 1.0}
+    held_end = {0.02: 2.0, 0.01: 2.0, 0.005: 1.5, 0.0025: 1.0}
+    free_end = {0.02: 3.0, 0.01: 3.0, 0.005: 2.0, 0.0025: 1.0}
 
     def held(sp):
         return (f"held_{sp:g}", BOX, {"spacing": sp, "end_time": 0.3 if q else held_end[sp], "output_interval": 0.5,
@@ -99,6 +103,10 @@ def plan(args):
 
     def free(sp):
         return (f"free_{sp:g}", BOX, {"spacing": sp, "end_time": 0.3 if q else free_end[sp], "output_interval": 0.5})
+
+    def heel(sp):
+        return (f"heel_{sp:g}", BOX, {"spacing": sp, "end_time": 0.3 if q else 1.0, "output_interval": 0.5,
+                                      "bodies_0_fix": "x,z,roll", "bodies_0_heel": HEEL_DEG})
 
     def roll(sp, end):
         return (f"roll_{sp:g}", ROLL, {"spacing": sp, "end_time": 0.3 if q else end, "output_interval": 0.5})
@@ -115,16 +123,17 @@ def plan(args):
     # the Cases A-E as written (l0 = 2.5 mm): one step, for the initial particle counts
     counts = [(f"count_{c}", NAITO.format(c), {"end_time": 0.001, "output_interval": 0.001}) for c in CASES]
     if q:
-        runs = counts[:2] + [held(0.02), free(0.02), roll(0.02, 0.3), wave(1.0, "damping"), wave(1.0, "beach"),
+        runs = counts[:2] + [held(0.02), free(0.02), heel(0.02), roll(0.02, 0.3), wave(1.0, "damping"), wave(1.0, "beach"),
                 naito("A", 0.01), naito("B", 0.01)]
     else:   # priority order: what is needed first runs first
-        runs = counts + [held(0.01), free(0.01), roll(0.01, 4.0), roll(0.02, 4.0), held(0.005), free(0.005),
+        runs = counts + [held(0.01), free(0.01), heel(0.01), roll(0.01, 4.0), held(0.02), free(0.02), heel(0.02),
+                roll(0.02, 4.0), held(0.005), free(0.005), heel(0.005), roll(0.005, 3.0),
                 wave(1.0, "damping"), wave(1.0, "beach")]
         runs += [wave(1.6, "damping"), wave(1.6, "beach")]
         runs += [naito(c, args.naito_spacing) for c in CASES]
         runs += [held(0.0025)]
         if args.fine:
-            runs += [naito("B", 0.005), free(0.0025), roll(0.005, 3.0)]
+            runs += [naito("B", 0.005), free(0.0025)]
     return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
 
 
@@ -159,6 +168,9 @@ def wave_opts(sp, T, absorber, quick):
         o["walls_1_ramp"] = WAVE_RAMP[T]
     for i, x in enumerate(GAUGES):
         o[f"probes_{i}_at"] = x
+        n = len(GAUGES) + i
+        o.update({f"probes_{n}_name": f"v{i + 1}", f"probes_{n}_type": "gauge", f"probes_{n}_at": x,
+                  f"probes_{n}_width": VOL_WIDTH})
     if absorber == "beach":
         # no damping zone (a negligible rate: the key must be positive), plain walls instead
         o["damping_0_rate"] = 1e-9
@@ -259,6 +271,30 @@ def archimedes(args, runs, res):
     return rows
 
 
+HEEL_DEG = 5
+
+
+def heeling(runs, res):
+    """The box held at HEEL_DEG: time-mean moment about G over t >= 0.4 s against the wall-sided restoring
+    moment -m g sin(theta) (GM + BM tan^2(theta) / 2) (exact while the deck and keel stay dry and wet)."""
+    c = box_consts()
+    th = math.radians(HEEL_DEG)
+    BM = c["B"] ** 2 / (12 * c["d"])
+    ref = -c["m"] * G * math.sin(th) * (c["GM"] + 0.5 * BM * math.tan(th) ** 2)
+    rows = []
+    for key, scene, out, opts in runs:
+        if not key.startswith("heel_") or not res.get(key):
+            continue
+        s, ser = res[key], M.read_series(out)
+        t, t0 = ser["t"], 0.4
+        mean = time_mean(t, ser["box_m"], t0)
+        rows.append(dict(sp=float(opts["spacing"]), n=s["particles"], val=mean, ref=ref, err=mean / ref - 1,
+                         se=block_se(t, ser["box_m"], t0) / abs(ref), noise=float(np.std(ser["box_m"][t >= t0]) / abs(ref)),
+                         fz=time_mean(t, ser["box_fz"], t0) / (c["m"] * G) - 1, t0=t0, tend=t[-1],
+                         wall=s["wall_time_s"], status=s["status"]))
+    return sorted(rows, key=lambda r: -r["sp"])
+
+
 def zero_crossings(t, y):
     s = np.sign(y)
     idx = np.where((s[:-1] != 0) & (s[:-1] != s[1:]))[0]
@@ -323,14 +359,20 @@ def goda_suzuki(Z1, Z2, x1, x2, k):
     return abs(aI), abs(aR)
 
 
-def wave_analysis(out, T):
+def wave_analysis(out, T, kind="v"):
+    """Incident and reflected heights from gauges of one kind (v: volume, g: highest particle); a volume
+    gauge's triangular window scales a wave of wavenumber k by sinc^2(k w / 2), divided out here."""
     ser = M.read_series(out)
     t = ser["t"]
     k = wavenumber(T, WAVE_DEPTH)
+    gain = np.sinc(k * VOL_WIDTH / 2 / np.pi) ** 2 if kind == "v" else 1.0
     t0, ti, tr = wave_window(T)
     i1, i2 = GAUGE_PAIR
     x1, x2 = GAUGES[i1], GAUGES[i2]
-    names = [f"g{i + 1}_eta" for i in range(len(GAUGES))]
+    names = [f"{kind}{i + 1}_eta" for i in range(len(GAUGES))]
+    ser = dict(ser)
+    for nm in names:
+        ser[nm] = WAVE_DEPTH + (ser[nm] - WAVE_DEPTH) / gain
     e1, e2 = ser[names[i1]] - WAVE_DEPTH, ser[names[i2]] - WAVE_DEPTH
     Z1, n = first_harmonic(t, e1, T, t0, t[-1])
     Z2, _ = first_harmonic(t, e2, T, t0, t[-1])
@@ -373,6 +415,10 @@ def report(args, runs, res):
     modes = sorted({s.get("modules", {}).get("body_pressure", "wall") for s in summaries})   # before the key: wall
     A("Body force from: " + " and ".join(f"`body_pressure: {m}`" for m in modes) + " (docs/body_pressure.md "
       "compares the two on the Archimedes, heel and roll cases).\n")
+    num = sorted({(s.get("scene", ""), s.get("modules", {}).get("gradient", "standard"),
+                   s.get("modules", {}).get("surface_pressure", "zero")) for s in summaries if s.get("modules")})
+    A("Pressure numerics (scene keys `gradient`, `surface_pressure`, from each run's summary.json): "
+      + "; ".join(sorted({f"`{g}` / `{p}`" + (f" ({os.path.basename(sc)})" if sc else "") for sc, g, p in num})) + ".\n")
     S = []                        # summary lines, filled by the sections, inserted here
     at_summary = len(L)
     # (a)
@@ -416,17 +462,22 @@ def report(args, runs, res):
                          f"{np.percentile(y, 5):.2f}–{np.percentile(y, 95):.2f} m g, {100 * np.mean(y == 0):.1f} % of "
                          "the steps with zero force")
     if noise:
-        A("Noise of the held box's force (a property of the solver's pressure field with the standard "
-          "number-density source): " + "; ".join(noise) + ". The force is smooth for the first few tenths of a "
-          "second and then becomes noisy step to step (right-hand plot); the noise does not shrink at the finer "
-          "spacing.\n")
+        A("Noise of the held box's force (step to step, from the pressure of the surface particles): "
+          + "; ".join(noise) + " (right-hand plot).\n")
     A("± block SE: the standard error of the time mean estimated from five consecutive blocks of the window "
       "(the step-to-step noise is correlated, so this is the honest uncertainty of the mean; where it is "
       "larger than 1 % the window is too short to decide the 1 % target either way).\n")
     A("Measured: N/m (held, time-mean `box_fz`) or m (free, mean draft). The force on a held box is noisy from "
       "step to step (the pressure of the surface particles); only its time mean is meaningful.\n")
+    hrows = heeling(runs, res)
     if rows:
         fig, ax = plt.subplots(1, 2, figsize=(11, 4))
+        if hrows:
+            rr = sorted(hrows, key=lambda r: r["wall"])
+            ax[0].loglog([r["wall"] for r in rr], [max(abs(r["err"]), 1e-5) * 100 for r in rr], "^-",
+                         label=f"held at {HEEL_DEG} deg: moment")
+            for r in rr:
+                ax[0].annotate(f"l0={r['sp']:g}", (r["wall"], max(abs(r["err"]), 1e-5) * 100), fontsize=8)
         for kind, mk in (("held", "o-"), ("free", "s-")):
             rr = sorted([r for r in rows if r["kind"] == kind], key=lambda r: r["wall"])
             if rr:
@@ -452,6 +503,22 @@ def report(args, runs, res):
         fig.savefig(img("archimedes"), dpi=110)
         plt.close(fig)
         A("![Archimedes](img/bodies_archimedes.png)\n")
+
+    A("## (a2) Heeling moment\n")
+    A(f"The box of (a) held at {HEEL_DEG}° of heel about G (`-bodies_0_fix x,z,roll -bodies_0_heel {HEEL_DEG}`, 1 s): "
+      "the time-mean moment `box_m` about G over t ≥ 0.4 s against the wall-sided restoring moment "
+      "−m g sin θ (GM + BM tan²θ / 2) (exact while deck and keel stay dry and wet; GM = "
+      f"{c['GM']:.4f} m, BM = {c['B'] ** 2 / (12 * c['d']):.4f} m). GM is a small difference of KB + BM and KG, so "
+      "the moment is a demanding measure of the surface integral: a box whose keel corners carried one face "
+      "each (the code before 2026-12-15) read it +22 % high at l0 = 0.01 m even with the exact pressure "
+      "(tests/unit/test_geometry.c). Noise: step-to-step standard deviation in units of the reference.\n")
+    A(M.md_table(["l0 [m]", "particles", "mean moment [N m/m]", "reference [N m/m]", "error", "± block SE", "noise",
+                  "vertical force vs m g", "wall [s]", "status"],
+                 [[f"{r['sp']:g}", r["n"], f"{r['val']:.4f}", f"{r['ref']:.4f}", f"{100 * r['err']:+.1f} %",
+                   f"± {100 * r['se']:.1f} %", f"{r['noise']:.2f}", f"{100 * r['fz']:+.2f} %", f"{r['wall']:.0f}",
+                   r["status"]] for r in hrows]) + "\n")
+    if hrows:
+        S.append("Heeling moment at " + f"{HEEL_DEG}°: " + ", ".join(f"{100 * r['err']:+.1f} % (± {100 * r['se']:.1f}) at l0 = {r['sp']:g} m" for r in hrows) + ".")
 
     # (b)
     A("## (b) Roll decay\n")
@@ -523,47 +590,59 @@ def report(args, runs, res):
     for key, scene, out, opts in runs:
         if key.startswith("wave_") and res.get(key):
             T = float(opts["walls_1_period"])
-            a = wave_analysis(out, T)
-            wv.append((key, T, a))
             s = res[key]
-            tab.append([key.split("_")[2], f"{T:g}", f"{a['kh']:.3f}", f"{a['k']:.3f}", f"{a['dx']:g}",
-                        f"{a['kdx']:.2f}", f"{float(opts['spacing']):g}", s["particles"],
-                        f"[{a['t0']:.2f}, {a['t1']:.2f}] ({a['n']} T)", f"{a['HI']:.4f}",
-                        f"{100 * (a['HI'] / WAVE_H - 1):+.1f} %", f"{a['KR']:.3f}",
-                        " / ".join(f"{h:.4f}" for h in a["Hg"]),
-                        f"{s['wall_time_s']:.0f}", s["status"]])
-    A(M.md_table(["absorber", "T [s]", "kh", "k [1/m]", "gauge spacing [m]", "kΔx", "l0 [m]", "particles",
+            for kind, kname in KINDS:
+                a = wave_analysis(out, T, kind)
+                if kind == "v":
+                    wv.append((key, T, a, wave_analysis(out, T, "g")))
+                tab.append([key.split("_")[2], f"{T:g}", kname, f"{a['kh']:.3f}", f"{a['k']:.3f}", f"{a['dx']:g}",
+                            f"{a['kdx']:.2f}", f"{float(opts['spacing']):g}", s["particles"],
+                            f"[{a['t0']:.2f}, {a['t1']:.2f}] ({a['n']} T)", f"{a['HI']:.4f}",
+                            f"{100 * (a['HI'] / WAVE_H - 1):+.1f} %", f"{a['KR']:.3f}",
+                            " / ".join(f"{h:.4f}" for h in a["Hg"]),
+                            f"{s['wall_time_s']:.0f}", s["status"]])
+    A(M.md_table(["absorber", "T [s]", "gauge", "kh", "k [1/m]", "gauge spacing [m]", "kΔx", "l0 [m]", "particles",
                   "window [s]", "H_I [m]", "vs target", "K_R",
-                  "first-harmonic H at each gauge, x = " + " / ".join(f"{x:g}" for x in GAUGES) + " m",
+                  "first-harmonic H at each station, x = " + " / ".join(f"{x:g}" for x in GAUGES) + " m",
                   "wall [s]", "status"], tab) + "\n")
-    for key, T, a in wv:
+    A(f"Two gauges at each station: the water column's volume under a triangular window of half-width "
+      f"{VOL_WIDTH:g} m over the bed (`probes: width`; smooth in the particle positions; its first harmonic is "
+      "divided by the window's gain sinc²(k w/2), "
+      + ", ".join(f"{np.sinc(wavenumber(T, WAVE_DEPTH) * VOL_WIDTH / 2 / np.pi) ** 2:.3f} at T = {T:g} s" for T in sorted({T for _, T, _, _ in wv}))
+      + ") and the highest fluid particle within l0/2 "
+      "(spiky: a rough surface reads high). docs/wave_study.md compares them over spacings and numerics.\n")
+    for key, T, a, g in wv:
         S.append(f"Wave maker, {key.split('_')[2]} absorber, T = {T:g} s (kh = {a['kh']:.2f}): incident H = "
                  f"{a['HI']:.4f} m ({100 * (a['HI'] / WAVE_H - 1):+.1f} % against {WAVE_H} m; goal 10 %), "
-                 f"K_R = {a['KR']:.2f}.")
+                 f"K_R = {a['KR']:.2f} (volume gauges; highest-particle gauges: {100 * (g['HI'] / WAVE_H - 1):+.1f} %, "
+                 f"K_R = {g['KR']:.2f}).")
     loss = ""
-    for key, T, a in wv:
+    for key, T, a, g in wv:
         if key == "wave_T1_damping":
-            loss = (f" (with the damping zone: {a['Hg'][-1]:.3f} m at {X_PADDLE - GAUGES[-1]:.1f} m from the paddle, "
-                    f"{a['Hg'][0]:.3f} m at {X_PADDLE - GAUGES[0]:.1f} m; H/l0 = {WAVE_H / 0.01:g} at this spacing)")
-    A("The gauge signals (the free-surface elevation the solver finds from the particles) are spiky at "
-      "l0 = 0.01 m (see the plot); the first-harmonic fit filters the spikes. The per-gauge heights vary along "
-      "the tank: the partial standing wave of the reflection, and at T = 1 s a loss of height away from the "
-      "paddle" + loss + ".\n")
+            loss = (f" (with the damping zone, volume gauges: {a['Hg'][-1]:.3f} m at {X_PADDLE - GAUGES[-1]:.1f} m "
+                    f"from the paddle, {a['Hg'][0]:.3f} m at {X_PADDLE - GAUGES[0]:.1f} m; H/l0 = {WAVE_H / 0.01:g} "
+                    "at this spacing)")
+    A("The highest-particle signals are spiky at l0 = 0.01 m (see the plot); the first-harmonic fit filters the "
+      "spikes. The per-station heights vary along the tank: the partial standing wave of the reflection, and "
+      "at T = 1 s a loss of height away from the paddle" + loss + ".\n")
     A(f"Target H = {WAVE_H} m; the goal is within 10 %. "
-      + " ".join(f"{key}: H_I {100 * (a['HI'] / WAVE_H - 1):+.1f} % "
-                 f"({'within' if abs(a['HI'] / WAVE_H - 1) <= 0.1 else '**outside**'} 10 %), K_R = {a['KR']:.2f}."
-                 for key, T, a in wv) + "\n")
+      + " ".join(f"{key}: H_I {100 * (a['HI'] / WAVE_H - 1):+.1f} % with the volume gauges "
+                 f"({'within' if abs(a['HI'] / WAVE_H - 1) <= 0.1 else '**outside**'} 10 %), "
+                 f"{100 * (g['HI'] / WAVE_H - 1):+.1f} % with the highest particle "
+                 f"({'within' if abs(g['HI'] / WAVE_H - 1) <= 0.1 else '**outside**'}), K_R = {a['KR']:.2f} / {g['KR']:.2f}."
+                 for key, T, a, g in wv) + "\n")
     if wv:
         fig, axs = plt.subplots(len(wv), 1, figsize=(10, 2.3 * len(wv)), sharex=False)
         axs = np.atleast_1d(axs)
-        for ax, (key, T, a) in zip(axs, wv):
+        for ax, (key, T, a, g) in zip(axs, wv):
             for j in GAUGE_PAIR:
-                ax.plot(a["t"], a["eta"][j], lw=0.7, label=f"x={GAUGES[j]:g}")
+                ax.plot(g["t"], g["eta"][j], lw=0.5, alpha=0.5, label=f"highest particle, x={GAUGES[j]:g}")
+                ax.plot(a["t"], a["eta"][j], lw=0.8, label=f"volume, x={GAUGES[j]:g}")
             ax.axvspan(a["t0"], a["t1"], color="0.9")
             ax.axhline(WAVE_H / 2, color="k", lw=0.5, ls="--")
             ax.axhline(-WAVE_H / 2, color="k", lw=0.5, ls="--")
             ax.set_ylabel("η [m]")
-            ax.set_title(f"{key}: H_I = {a['HI']:.4f} m, K_R = {a['KR']:.3f}", fontsize=9)
+            ax.set_title(f"{key}: H_I = {a['HI']:.4f} m, K_R = {a['KR']:.3f} (volume gauges)", fontsize=9)
             ax.legend(fontsize=7, loc="upper left")
         axs[-1].set_xlabel("t [s]")
         fig.tight_layout()

@@ -26,7 +26,7 @@ import validate_bodies as V  # noqa: E402
 
 T, H_TARGET = 1.0, 0.04
 SS = 4.0         # signal_speed [m/s], as the wave scenes
-NUMERICS = {"standard": {}, "corrected": M.AT_REST}
+NUMERICS = {"standard": M.STANDARD, "corrected": M.AT_REST}
 # (spacing [m], numerics): three spacings with standard MPS, two with the corrected pressure (docs/pressure_bias.md)
 CASES = [(1.0, 0.02, "standard"), (1.0, 0.014, "standard"), (1.0, 0.01, "standard"), (1.0, 0.014, "corrected"),
          (1.0, 0.01, "corrected"), (1.6, 0.014, "corrected"), (1.6, 0.01, "corrected")]

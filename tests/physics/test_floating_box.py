@@ -1,6 +1,7 @@
 """Archimedes for a floating box (B = 0.2 m, D = 0.1 m, density 500, analytic
-draft d = m/(rho B) = 0.05 m), with the pressure numerics for water at rest
-(gradient: corrected, surface_pressure: hydrostatic; docs/pressure_bias.md):
+draft d = m/(rho B) = 0.05 m), with the scene's pressure numerics for water
+at rest (gradient: corrected, surface_pressure: hydrostatic;
+docs/pressure_bias.md):
 (a) held at the analytic draft, the time-mean vertical fluid force (seed
 eq. 10 with the surface pressure taken from the fluid, body_pressure:
 fluid) against the weight m g; (b) free in heave, the time-mean draft below
@@ -13,19 +14,19 @@ draft -3.0 / -5.6 % at 10 / 5 mm), which the gauge 'level' (the highest
 particle, raised 2-3 mm by the rough surface) used to hide; the test prints
 the errors against that level too.
 (c) held at 5 degrees of heel, the time-mean fluid moment about G against the
-restoring moment -m g GM sin(theta) (GM = 0.0417 m). Measured: +28 % at
-l0 = 0.01 m, +16 % at l0 = 0.005 m, with a step-to-step noise of 1.4 times
-the moment (GM is a small difference of KB + BM and KG, resolved by few
-particles); checked here: the sign and 30 % at 0.01 m."""
+wall-sided restoring moment -m g sin(theta) (GM + BM tan^2(theta)/2)
+(GM = 0.0417 m, a small difference of KB + BM and KG). Measured at 1 rank:
++1.5 % at l0 = 0.01 m (docs/pressure_bias.md), with a step-to-step noise of
+about 1.4 times the moment; +22 to +28 % before the keel corners carried
+both faces' area (tests/unit/test_geometry.c); checked here: 10 %."""
 import os, sys
 import numpy as np
 from mpsrun import run, series, check
 
 W = 0.2 * 0.1 * 500 * 9.81
 out = os.path.abspath("phys_box_fixed")
-AT_REST = ("-gradient", "corrected", "-surface_pressure", "hydrostatic")
 s = run("input/floating_box_2d.yaml", out, 2, "-spacing", 0.005, "-end_time", 1.0, "-output_interval", 0.5,
-        "-bodies_0_fix", "x,z,roll", *AT_REST)
+        "-bodies_0_fix", "x,z,roll")
 ser = series(out)
 sel = ser["t"] >= 0.4
 fz, level = ser["box_fz"][sel].mean(), ser["level_eta"][sel].mean()
@@ -36,7 +37,7 @@ ok = check(s["status"] == "ok" and s["particles_lost"] == 0, "held box: run fini
 ok &= check(abs(fz / W - 1) < 0.02, f"held box: force within 2% of the weight ({100*(fz/W-1):+.2f}%)")
 
 out = os.path.abspath("phys_box_free")
-s = run("input/floating_box_2d.yaml", out, 2, "-end_time", 3.0, "-output_interval", 0.5, *AT_REST)
+s = run("input/floating_box_2d.yaml", out, 2, "-end_time", 3.0, "-output_interval", 0.5)
 ser = series(out)
 sel = ser["t"] >= 1.0
 level = ser["level_eta"][sel].mean()
@@ -52,9 +53,9 @@ s = run("input/floating_box_2d.yaml", out, 2, "-end_time", 1.0, "-output_interva
         "-bodies_0_fix", "x,z,roll", "-bodies_0_heel", 5)
 ser = series(out)
 sel = ser["t"] >= 0.4
-GM = 0.025 + 0.2 ** 2 / (12 * 0.05) - 0.05
-Mref = -10.0 * 9.81 * GM * np.sin(np.radians(5))
+GM, BM, th = 0.025 + 0.2 ** 2 / (12 * 0.05) - 0.05, 0.2 ** 2 / (12 * 0.05), np.radians(5)
+Mref = -10.0 * 9.81 * np.sin(th) * (GM + 0.5 * BM * np.tan(th) ** 2)
 M = ser["box_m"][sel].mean()
-print(f"held at 5 deg, l0 = 0.01: mean moment {M:.4f} N m against -m g GM sin(5 deg) = {Mref:.4f} N m ({100*(M/Mref-1):+.1f}%)")
-ok &= check(M < 0 and abs(M / Mref - 1) < 0.3, "heeling moment restoring, within 30%")
+print(f"held at 5 deg, l0 = 0.01: mean moment {M:.4f} N m against the wall-sided {Mref:.4f} N m ({100*(M/Mref-1):+.1f}%)")
+ok &= check(M < 0 and abs(M / Mref - 1) < 0.1, "heeling moment restoring, within 10%")
 sys.exit(0 if ok else 1)
