@@ -207,24 +207,31 @@ def report(path, rows, quick):
              f"noise {val(f'held2_standard_{coarse:g}', lambda r: r['noise']):.2f} and {val(f'held2_standard_{fine:g}', lambda r: r['noise']):.2f}.")
     heel = [val(f"heel2_{v}_{sp:g}", lambda r: r["err"]) for v in V for sp in sps]
     held3 = [val(f"held3_{v}_0.02", lambda r: r["err_nominal"]) for v in V]
-    L.append(f"- Not improved: the heeling moment is {100 * min(heel):+.0f} to {100 * max(heel):+.0f} % off over all "
-             "variants; the roll period against the estimate is " + ", ".join(
+    heel_ch = ", ".join(f"{pct(val(f'heel2_{ch}_{sp:g}', lambda r: r['err']))} at {sp:g} m" for sp in sps)
+    L.append(f"- The heeling moment is {100 * min(heel):+.1f} to {100 * max(heel):+.1f} % off over all variants "
+             f"({heel_ch} with `{ch}`); "
+             "the roll period against the estimate is " + ", ".join(
                  f"{pct(val(f'roll2_{v}_0.01', lambda r: r['T_err']))} ({v})" for v in V)
-             + " (one 3 s run each); the coarse 3D held box (l0 = 0.02 m, 4 particles across the draft) is "
-             f"{100 * min(held3):+.0f} to {100 * max(held3):+.0f} % off; the dam-break front's mean lead on the "
-             "experiment is " + ", ".join(f"{val(f'dam_{v}_default', lambda r: r['mean']):+.2f} L ({v})" for v in V)
-             + ", so the corrected gradient leaves the K&O MPS bar, and it does so by adding energy: the largest "
-             "rise of the fluid's mechanical energy is " + ", ".join(
-                 f"{val(f'dam_{v}_default', lambda r: r['rise']):+.3f} ({v})" for v in V)
+             + " (one 3 s run each; the estimate's added inertia is a flat plate's, docs/bodies.md). Not improved: "
+             f"the coarse 3D held box (l0 = 0.02 m, 4 particles across the draft) is "
+             f"{100 * min(held3):+.0f} to {100 * max(held3):+.0f} % off.")
+    dams = [(v, by.get(f"dam_{v}_default")) for v in V]
+    failed = [v for v, r in dams if r is None]
+    L.append("- Dam break: the front's mean lead on the experiment is "
+             + ", ".join(f"{r['mean']:+.2f} L ({v})" for v, r in dams if r is not None)
+             + (f"; the `{'`, `'.join(failed)}` run did not finish (status in the runs table)" if failed else "")
+             + ". The corrected gradient leaves the K&O MPS bar by adding energy: the largest rise of the fluid's "
+             "mechanical energy is " + ", ".join(f"{r['rise']:+.3f} ({v})" for v, r in dams if r is not None)
              + " of the available. The corrective matrix makes the pair forces unequal, so momentum and energy "
              "are not conserved; in violent flows that shows (a run of `scripts/stress --quick --numerics corrected` "
              "on 2026-12-15, not made by this script: the impact, thin-wall and fragmentation cases gained 6-13 % "
              "and the coarse dam break of the Courant sweep 23 % of their available energy, where standard MPS "
              "stays under the 1 % criterion).")
-    L.append("- So the defaults stay standard MPS; `gradient: corrected` with `surface_pressure: hydrostatic` "
-             "is the choice for water at or near rest and gentle waves (hydrostatics, floating bodies' "
-             "equilibrium, the wave maker: docs/wave_study.md), at the same cost per step, and not for impacts, "
-             "breaking or fragmentation.\n")
+    L.append("- So the solver's defaults stay standard MPS; `gradient: corrected` with `surface_pressure: "
+             "hydrostatic` is the choice for water at or near rest and gentle waves, at the same cost per step, "
+             "and not for impacts, breaking or fragmentation. The scenes of floating bodies at rest and in gentle "
+             "waves set it (`input/floating_box_2d.yaml`, `roll_decay_2d.yaml`, `wave_tank_2d.yaml`: "
+             "docs/bodies.md, docs/wave_study.md); the Naito cases, whose damaged hulls flood, keep standard MPS.\n")
     L.append("## Runs\n")
     L.append(M.runs_table(rows))
     M.write_doc(path, L)

@@ -5,10 +5,12 @@ docs/pressure_bias.md):
 (a) held at the analytic draft, the time-mean vertical fluid force (seed
 eq. 10 with the surface pressure taken from the fluid, body_pressure:
 fluid) against the weight m g; (b) free in heave, the time-mean draft below
-the nominal level 0.2 m against d. Measured at 1 rank (docs/pressure_bias.md):
-held -0.41 % at l0 = 5 mm (-3.3 % at 10 mm), draft +0.36 % at 10 mm
-(+1.14 % at 5 mm); checked here at those spacings: 2 %, the issue's 1 %
-plus the run-to-run wander of a time mean of a noisy force. Standard MPS
+the nominal level 0.2 m against d. Measured at 1 rank over these windows
+(docs/pressure_bias.md): held -0.44 % at l0 = 5 mm (-3.0 % at 10 mm), draft
++0.44 % at 10 mm (+1.6 % at 5 mm); here at 2 ranks -0.52 % and -0.90 %
+(2026-12-15); checked at those spacings: 2 %, the issue's 1 % plus the
+run-to-run wander of a time mean of a noisy force (docs/bodies.md has
+the 1 % target over longer windows at three spacings). Standard MPS
 reads high at rest and its errors are not ordered in l0 (held -0.4 / +5.7 %,
 draft -3.0 / -5.6 % at 10 / 5 mm), which the gauge 'level' (the highest
 particle, raised 2-3 mm by the rough surface) used to hide; the test prints
