@@ -133,7 +133,7 @@ def plan(args):
         runs += [naito(c, args.naito_spacing) for c in CASES]
         runs += [held(0.0025)]
         if args.fine:
-            runs += [naito("B", 0.005), free(0.0025)]
+            runs += [naito("C", 0.005), naito("E", 0.005), naito("B", 0.005), free(0.0025)]
     return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
 
 
@@ -748,6 +748,11 @@ def naito_section(args, runs, res, A, S):
             if c in st:
                 S.append(f"Naito Case {c} (l0 = 0.01 m, {st[c]['tend']:g} s): max |roll| {st[c]['maxabs']:.1f}°, "
                          f"mean roll in the second half {st[c]['mean']:+.1f}°.")
+        for c, t, th, out, opts in fine:
+            late = t > 0.5 * t[-1]
+            A(f"- Case {c} at l0 = {float(opts['spacing']):g} m ({t[-1]:g} s): max |roll| {np.max(np.abs(th)):.1f}°, "
+              f"mean roll in the second half {np.mean(th[late]):+.1f}°"
+              + (f" (at {float(cs[0][4]['spacing']):g} m: {st[c]['maxabs']:.1f}°, {st[c]['mean']:+.1f}°)" if c in st else "") + ".")
         A("- The shift of Case E's resonance to a higher frequency after flooding cannot be judged from runs this "
           "short (a few wave periods after the ramp).\n")
         fig, axs = plt.subplots(len(cs), 1, figsize=(8, 1.7 * len(cs)), sharex=True)
@@ -817,7 +822,7 @@ def main():
     ap.add_argument("--report-only", action="store_true", help="only analyse the runs already in the work directory")
     ap.add_argument("--naito-spacing", type=float, default=0.01)
     ap.add_argument("--naito-end", type=float, default=6.0)
-    ap.add_argument("--fine", action="store_true", help="also Case B at l0 = 0.005, the free box at 0.0025 and the roll decay at 0.005")
+    ap.add_argument("--fine", action="store_true", help="also Cases C, E and B at l0 = 0.005 and the free box at 0.0025")
     args = ap.parse_args()
     if args.quick and args.workdir == os.path.join(M.ROOT, "out", "validate_bodies"):
         args.workdir += "_quick"
