@@ -842,7 +842,9 @@ def main():
     for key, scene, out, opts in runs:   # every finished run in the work directory goes into the report
         if key not in res and os.path.exists(os.path.join(out, "summary.json")):
             stamp = os.path.join(out, "command.txt")
-            if os.path.exists(stamp) and open(stamp).read().strip() == command_text(args, key, scene, out, opts):
+            lines = open(stamp).read().strip().split("\n") if os.path.exists(stamp) else [""]
+            if M.same_run(lines[0], command_text(args, key, scene, out, opts)) and \
+                    lines[1:2] in ([], [f"# scene sha1 {M.scene_digest(scene)}"]):
                 res[key] = M.read_summary(out)
     report(args, runs, res)
 
