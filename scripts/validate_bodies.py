@@ -418,7 +418,7 @@ def report(args, runs, res):
     num = sorted({(s.get("scene", ""), s.get("modules", {}).get("gradient", "standard"),
                    s.get("modules", {}).get("surface_pressure", "zero")) for s in summaries if s.get("modules")})
     A("Pressure numerics (scene keys `gradient`, `surface_pressure`, from each run's summary.json): "
-      + "; ".join(sorted({f"`{g}` / `{p}`" + (f" ({os.path.basename(sc)})" if sc else "") for sc, g, p in num})) + ".\n")
+      + "; ".join(f"`{g}` / `{p}`" + (f" ({os.path.basename(sc)})" if sc else "") for sc, g, p in num) + ".\n")
     S = []                        # summary lines, filled by the sections, inserted here
     at_summary = len(L)
     # (a)

@@ -197,6 +197,22 @@ PetscInt MpsRigidGroupCount(const MpsScene *sc)
   return n;
 }
 
+/* Unit normal of the polygon's edge a -> b pointing into the polygon (ccw:
+ * whether the vertices run counter-clockwise). */
+static void EdgeInwardNormal(const PetscReal *a, const PetscReal *b, PetscBool ccw, PetscReal m[2])
+{
+  const PetscReal ex = b[0] - a[0], ey = b[1] - a[1], l = PetscSqrtReal(ex * ex + ey * ey), sg = ccw ? 1 : -1;
+  m[0] = -sg * ey / l;
+  m[1] = sg * ex / l;
+}
+
+static PetscBool PolygonCCW(const MpsSolid *s)
+{
+  PetscReal area2 = 0;
+  for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) area2 += s->vert[2 * j] * s->vert[2 * i + 1] - s->vert[2 * i] * s->vert[2 * j + 1];
+  return (PetscBool)(area2 > 0);
+}
+
 /* Inner surface of a shell (the normal points from the hollow into the
  * shell): the nearest face's, reversed. The hollow's corners and edges face
  * it only diagonally and get none (its faces are then covered exactly by the
@@ -221,20 +237,21 @@ static void InnerNormal(const MpsSolid *s, PetscInt dim, const PetscReal *x, Pet
   }
   const PetscReal *q = dim == 3 ? &x[1] : x;
   const int        u = dim == 3 ? 1 : 0;
-  PetscReal        area2 = 0, best = PETSC_MAX_REAL, up = -1;
+  const PetscBool  ccw = PolygonCCW(s);
+  PetscReal        best = PETSC_MAX_REAL, up = -1;
   if (dim == 3 && PetscMin(x[0] - s->min[0], s->max[0] - x[0]) < PolygonDepth(s, q) - 1e-12) {
     n[0] = x[0] - s->min[0] < s->max[0] - x[0] ? -1 : 1;
     return;
   }
-  for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) area2 += s->vert[2 * j] * s->vert[2 * i + 1] - s->vert[2 * i] * s->vert[2 * j + 1];
   for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) {
     const PetscReal *a = &s->vert[2 * j], *b = &s->vert[2 * i], dist = SegmentDistance(a, b, q);
-    const PetscReal  ex = b[0] - a[0], ey = b[1] - a[1], l = PetscSqrtReal(ex * ex + ey * ey), sg = area2 > 0 ? 1 : -1;
-    if (dist < best - 1e-12 || (dist < best + 1e-12 && PetscAbsReal(ex / l) > up)) { /* at a corner the more horizontal edge */
+    PetscReal        m[2];
+    EdgeInwardNormal(a, b, ccw, m);
+    if (dist < best - 1e-12 || (dist < best + 1e-12 && PetscAbsReal(m[1]) > up)) { /* at a corner the more horizontal edge */
       best     = PetscMin(best, dist);
-      up       = PetscAbsReal(ex / l);
-      n[u]     = sg * ey / l;
-      n[u + 1] = -sg * ex / l;
+      up       = PetscAbsReal(m[1]);
+      n[u]     = -m[0];
+      n[u + 1] = -m[1];
     }
   }
 }
@@ -259,28 +276,28 @@ static void OuterNormal(const MpsSolid *s, PetscInt dim, const PetscReal *x, Pet
   }
   const PetscReal *q = dim == 3 ? &x[1] : x;
   const int        u = dim == 3 ? 1 : 0;
-  PetscReal        area2 = 0;
+  const PetscBool  ccw = PolygonCCW(s);
   if (dim == 3) {
     const PetscReal lo = x[0] - s->min[0], hi = s->max[0] - x[0];
     if (PetscMin(lo, hi) < l0) n[0] = lo <= hi ? 1 : -1;
   }
-  for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) area2 += s->vert[2 * j] * s->vert[2 * i + 1] - s->vert[2 * i] * s->vert[2 * j + 1];
   PetscReal usedd = 0;
   PetscInt  used  = -1;
   for (;;) { /* the section's edges within a spacing, nearest first (ties by index) */
     PetscReal best = l0, m[2] = {0, 0};
     PetscInt  pick = -1;
     for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) {
-      const PetscReal *a = &s->vert[2 * j], *b = &s->vert[2 * i];
-      const PetscReal  ex = b[0] - a[0], ey = b[1] - a[1], l = PetscSqrtReal(ex * ex + ey * ey), sg = area2 > 0 ? 1 : -1;
-      const PetscReal  t = ((q[0] - a[0]) * ex + (q[1] - a[1]) * ey) / (l * l), dist = sg * ((q[1] - a[1]) * ex - (q[0] - a[0]) * ey) / l;
+      const PetscReal *a = &s->vert[2 * j], *b = &s->vert[2 * i], ex = b[0] - a[0], ey = b[1] - a[1];
+      PetscReal        e[2];
+      EdgeInwardNormal(a, b, ccw, e);
+      const PetscReal t = ((q[0] - a[0]) * ex + (q[1] - a[1]) * ey) / (ex * ex + ey * ey), dist = (q[0] - a[0]) * e[0] + (q[1] - a[1]) * e[1];
       if (!(t > 0 && t < 1 && dist > 0 && dist < l0)) continue;
       if (used >= 0 && (dist < usedd || (dist == usedd && i <= used))) continue;
       if (dist < best) {
         best = dist;
         pick = i;
-        m[0] = -sg * ey / l; /* into the polygon */
-        m[1] = sg * ex / l;
+        m[0] = e[0];
+        m[1] = e[1];
       }
     }
     if (pick < 0) break;

@@ -35,49 +35,44 @@ static void Load(const char *file, const char *spacing, MpsScene *sc, Surface *S
   T(MpsGeometryGenerate(sc, Keep, S));
 }
 
-/* Sum of n dS and of |n_d| dS over the surface particles (body frame). */
-static void AreaVectors(const Surface *S, PetscReal dS, PetscReal sum[3], PetscReal abs[3])
+/* Sum of n dS and of |n_d| dS over the surface particles of FILE's body
+ * (body frame). */
+static void AreaVectors(const char *file, PetscReal dS, PetscReal sum[3], PetscReal abs[3])
 {
+  MpsScene sc;
+  Surface *S;
+  T(PetscNew(&S));
+  Load(file, NULL, &sc, S);
   for (int d = 0; d < 3; d++) sum[d] = abs[d] = 0;
   for (PetscInt i = 0; i < S->n; i++)
     for (int d = 0; d < 3; d++) sum[d] += S->nrm[i][d] * dS, abs[d] += PetscAbsReal(S->nrm[i][d]) * dS;
+  T(MpsSceneDestroy(&sc));
+  T(PetscFree(S));
 }
 
 /* A closed box: every face covered once, corners and edges included. */
 static void test_box_3d_area(void **state)
 {
-  MpsScene  sc;
-  Surface  *S;
   PetscReal sum[3], abs[3];
   (void)state;
-  T(PetscNew(&S));
-  Load(MPS_TEST_DATA "/surface_box_3d.yaml", NULL, &sc, S);
-  AreaVectors(S, 0.02 * 0.02, sum, abs);
+  AreaVectors(MPS_TEST_DATA "/surface_box_3d.yaml", 0.02 * 0.02, sum, abs);
   for (int d = 0; d < 3; d++) assert_float_equal(sum[d], 0, 1e-12);
   assert_float_equal(abs[0], 2 * 0.16 * 0.12, 1e-12); /* faces normal to x: y-by-z */
   assert_float_equal(abs[1], 2 * 0.2 * 0.12, 1e-12);
   assert_float_equal(abs[2], 2 * 0.2 * 0.16, 1e-12);
-  T(MpsSceneDestroy(&sc));
-  T(PetscFree(S));
 }
 
 /* The damaged hull: reflex corners carry no area, the thin walls their own
  * side only; every edge covered once. */
 static void test_hull_polygon_area(void **state)
 {
-  MpsScene  sc;
-  Surface  *S;
   PetscReal sum[3], abs[3];
   (void)state;
-  T(PetscNew(&S));
-  Load(MPS_TEST_DATA "/surface_hull.yaml", NULL, &sc, S);
-  AreaVectors(S, 0.0025, sum, abs);
+  AreaVectors(MPS_TEST_DATA "/surface_hull.yaml", 0.0025, sum, abs);
   assert_float_equal(sum[0], 0, 1e-12);
   assert_float_equal(sum[1], 0, 1e-12);
   assert_float_equal(abs[0], 0.06 + 0.03 + 0.01 + 0.02 + 0.10, 1e-12); /* the vertical edges */
   assert_float_equal(abs[1], 0.15 + 0.14 + 0.13 + 0.01 + 0.15, 1e-12); /* the horizontal ones */
-  T(MpsSceneDestroy(&sc));
-  T(PetscFree(S));
 }
 
 /* The box B x D heeled by theta about its centroid G on the still level:
