@@ -3,7 +3,13 @@
 # (Biesel stroke for H = 0.02 m, T = 0.8 s: kh = 1.415, wavelength 0.888 m);
 # stair-like beach + two blocks (plain walls) at the LEFT as the absorber, no damping zone.
 # Hull: B = 0.15 m (60 l0), D = 0.1 m, mass 7.50 kg/m (draft 0.05 m),
-# DAMAGED: polygon hull, solid (wall + 3 dummy layers) up to an inner deck 0.06 m above the keel, a compartment above it (0.06-0.09 m) with the damage opening in the right side 0.06-0.08 m above the keel (still waterline at 0.05);
+# DAMAGED: polygon hull (wall + 3 dummy layers inside its outline) with a dry compartment: a double
+# bottom 0.015-0.035 m above the keel across the hull (x 0.675-0.795) and a wing trunk at the right side
+# (x 0.775-0.795) up to 0.09 m; the damage opening is a gap in the right side 0.06-0.08 m above the keel
+# (still waterline at 0.05). Walls between sea and compartment are 1.5 cm (3 particles at l0 = 5 mm: a
+# wall backed by a void needs them; the hull cannot be resolved at l0 = 1 cm).
+# scripts/naito_hydrostatics.py, compartment open to the sea: the hull settles at -15.0 deg (KG 0.05)
+# or -7.3 deg (KG 0.03), the opening under water;
 # KG = 0.03 m (cog z = 0.180), I_G = m (0.35 B)^2 = 0.02067 kg m^2/m;
 # GM = d/2 + B^2/(12 d) - KG = 0.0325 m; with the added inertia pi rho (B/2)^4/16 = 0.00621
 # the linear roll period (intact) is 0.666 s.
@@ -44,11 +50,13 @@ fluid:
   - {min: [0.36, 0.08], max: [0.40, 0.2]}
   - {min: [0.40, 0], max: [0.46, 0.2]}
   - {min: [0.46, 0.12], max: [0.50, 0.2]}
-  - {min: [0.50, 0], max: [0.9800, 0.2]}
+  - {min: [0.50, 0], max: [0.6750, 0.2]}      # the compartment (x 0.675-0.795, below 0.2) starts dry
+  - {min: [0.6750, 0], max: [0.7950, 0.165]}
+  - {min: [0.7950, 0], max: [0.9800, 0.2]}
 bodies:
   - name: hull
-    type: polygon              # damaged hull: solid below the inner deck, flooded compartment above, opening on the right
-    vertices: [[0.6600, 0.1500], [0.8100, 0.1500], [0.8100, 0.2100], [0.6700, 0.2100], [0.6700, 0.2400], [0.8000, 0.2400], [0.8000, 0.2300], [0.8100, 0.2300], [0.8100, 0.2500], [0.6600, 0.2500]]
+    type: polygon              # damaged hull: double bottom and right wing trunk, opening in the right side
+    vertices: [[0.6600, 0.1500], [0.8100, 0.1500], [0.8100, 0.2100], [0.7950, 0.2100], [0.7950, 0.1650], [0.6750, 0.1650], [0.6750, 0.1850], [0.7750, 0.1850], [0.7750, 0.2400], [0.7950, 0.2400], [0.7950, 0.2300], [0.8100, 0.2300], [0.8100, 0.2500], [0.6600, 0.2500]]
     mass: 7.5000
     cog: [0.7350, 0.1800]   # explicit (needs the scene.c fix of 2D cog, see docs/naito2002_reconstruction.md)
     inertia: 0.020672

@@ -1,12 +1,13 @@
 # Naito & Sueyoshi (2002), Case C: reconstruction (docs/naito2002_reconstruction.md).
 # 2D tank, l0 = 2.5 mm, water depth h = 0.2 m; piston wave maker at the RIGHT wall
-# (Biesel stroke for H = 0.02 m, T = 1.07 s: kh = 0.950, wavelength 1.323 m);
+# (Biesel stroke for H = 0.02 m, T = 0.97 s: kh = 1.079, wavelength 1.165 m);
 # stair-like beach + two blocks (plain walls) at the LEFT as the absorber, no damping zone.
 # Hull: B = 0.15 m (60 l0), D = 0.1 m, box shell of 4 layers (1 cm), mass 7.50 kg/m (draft 0.05 m),
 # intact;
 # KG = 0.05 m (cog z = 0.200, the centroid: cog auto), I_G = m (0.35 B)^2 = 0.02067 kg m^2/m;
 # GM = d/2 + B^2/(12 d) - KG = 0.0125 m; with the added inertia pi rho (B/2)^4/16 = 0.00621
-# the linear roll period (intact) is 1.074 s.
+# the linear roll period (intact) is 1.074 s; the free decay of this hull at l0 = 5 mm
+# (input/naito2002_roll_decay.yaml, docs/naito2002.md) rolls with 0.97 s: the wave period.
 name: naito2002_caseC
 description: Naito & Sueyoshi 2002 Case C (reconstruction)
 dimension: 2
@@ -34,7 +35,7 @@ walls:
     max: [1.0000, 0.34]
     motion: piston
     wave_height: 0.02
-    period: 1.07
+    period: 0.97
     depth: 0.2
 fluid:
   - {min: [0.08, 0.15], max: [0.16, 0.2]}

@@ -291,6 +291,40 @@ def md_table(headers, rows):
     return "\n".join(out)
 
 
+def plan_runs_table(runs, res):
+    """Markdown table of a study's runs [(key, scene, out, opts)] and their summaries."""
+    tab = []
+    for key, scene, out, opts in runs:
+        s = res.get(key)
+        tab.append([key, f"`{scene}`"] + ([s["particles"], s["steps"], f"{s['sim_time']:g}", s["ranks"],
+                                           f"{s['wall_time_s']:.0f}", f"{s['us_per_particle_step']:.1f}", s["status"],
+                                           s.get("git_revision", "?")] if s else ["—"] * 6 + ["not run / failed", "—"]))
+    return md_table(["run", "scene", "particles", "steps", "t_end [s]", "ranks", "wall [s]", "µs/particle-step",
+                     "status", "revision"], tab)
+
+
+def add_study_options(ap, workdir):
+    """The options every study script of bodies shares: work directory, ranks
+    and jobs, --quick and --report-only."""
+    ap.add_argument("--workdir", default=workdir)
+    ap.add_argument("--ranks", type=int, default=1, help="MPI ranks per run (default 1)")
+    ap.add_argument("--jobs", type=int, default=2, help="runs at a time (default 2)")
+    ap.add_argument("--quick", action="store_true", help="tiny runs to test the script (not a validation)")
+    ap.add_argument("--report-only", action="store_true", help="only analyse the runs already in the work directory")
+
+
+def add_finished_runs(runs, res, command_text):
+    """Adds to res every run of the plan that already finished in its directory
+    with the same command line (command_text(key, scene, out, opts)) and scene."""
+    for key, scene, out, opts in runs:
+        if not res.get(key) and os.path.exists(os.path.join(out, "summary.json")):
+            stamp = os.path.join(out, "command.txt")
+            lines = open(stamp).read().strip().split("\n") if os.path.exists(stamp) else [""]
+            if same_run(lines[0], command_text(key, scene, out, opts)) and \
+                    lines[1:2] in ([], [f"# scene sha1 {scene_digest(scene)}"]):
+                res[key] = read_summary(out)
+
+
 def fmt(x, spec=".3g"):
     if x is None or (isinstance(x, float) and not np.isfinite(x)):
         return "n/a"

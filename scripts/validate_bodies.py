@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""Validation of mpsfloat's floating bodies, wave maker and absorbers, and the
-reconstruction of Naito & Sueyoshi's Cases A-E. Writes docs/bodies.md and
+"""Validation of mpsfloat's floating bodies, wave maker and absorbers. Writes
+docs/bodies.md and
 docs/img/bodies_*.png. Every number in the report comes from the runs made
 (or reused, when the same command line already ran to the end) by this
 script; nothing is typed in by hand.
@@ -16,8 +16,7 @@ script; nothing is typed in by hand.
       from the first harmonic at two gauges (Goda & Suzuki 1976) against the
       target, and the reflection coefficient of the damping zone and of a
       stair-like beach made of plain walls (same length, no damping zone).
-  (d) Naito & Sueyoshi Cases A-E (input/naito2002_case?.yaml): roll against
-      time for all cases, snapshots of Case B every 1.0 s.
+The Naito & Sueyoshi cases have their own script, scripts/naito_cases.
 
 Runs are independent, so they are made N at a time (--jobs), each on
 --ranks ranks (on a 2-core machine 2 jobs x 1 rank has the best throughput).
@@ -46,8 +45,6 @@ REFDIR = os.path.join(M.ROOT, "tests", "data", "reference")
 BOX = "input/floating_box_2d.yaml"
 ROLL = "input/roll_decay_2d.yaml"
 WAVE = "input/wave_tank_2d.yaml"
-NAITO = "input/naito2002_case{}.yaml"
-CASES = "ABCDE"
 
 # wave tank: the scene's tank shortened to 3.2 m (paddle face at 3.0 m) to fit the time budget
 WAVE_H, WAVE_DEPTH = 0.04, 0.3
@@ -114,26 +111,16 @@ def plan(args):
     def wave(T, ab):
         return (f"wave_T{T:g}_{ab}", WAVE, wave_opts(0.01, T, ab, q))
 
-    def naito(c, sp):
-        o = {"spacing": sp, "end_time": 0.3 if q else args.naito_end, "output_interval": 0.1}
-        if sp > 0.0025 and c not in "BE":   # B, E: solid polygon hulls (no shell)
-            o["bodies_0_shell"] = max(2, int(round(0.01 / sp)))  # keep the 1 cm shell where the lattice allows
-        return (f"naito_{c}" + ("" if sp == args.naito_spacing else f"_{sp:g}"), NAITO.format(c), o)
-
-    # the Cases A-E as written (l0 = 2.5 mm): one step, for the initial particle counts
-    counts = [(f"count_{c}", NAITO.format(c), {"end_time": 0.001, "output_interval": 0.001}) for c in CASES]
     if q:
-        runs = counts[:2] + [held(0.02), free(0.02), heel(0.02), roll(0.02, 0.3), wave(1.0, "damping"), wave(1.0, "beach"),
-                naito("A", 0.01), naito("B", 0.01)]
+        runs = [held(0.02), free(0.02), heel(0.02), roll(0.02, 0.3), wave(1.0, "damping"), wave(1.0, "beach")]
     else:   # priority order: what is needed first runs first
-        runs = counts + [held(0.01), free(0.01), heel(0.01), roll(0.01, 4.0), held(0.02), free(0.02), heel(0.02),
+        runs = [held(0.01), free(0.01), heel(0.01), roll(0.01, 4.0), held(0.02), free(0.02), heel(0.02),
                 roll(0.02, 4.0), held(0.005), free(0.005), heel(0.005), roll(0.005, 3.0),
                 wave(1.0, "damping"), wave(1.0, "beach")]
         runs += [wave(1.6, "damping"), wave(1.6, "beach")]
-        runs += [naito(c, args.naito_spacing) for c in CASES]
         runs += [held(0.0025)]
         if args.fine:
-            runs += [naito("C", 0.005), naito("E", 0.005), naito("B", 0.005), free(0.0025)]
+            runs += [free(0.0025)]
     return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
 
 
@@ -304,9 +291,9 @@ def zero_crossings(t, y):
 NHALF = 4   # half-periods (and decrements) used: the first two cycles
 
 
-def roll_analysis(out):
+def roll_analysis(out, body="box"):
     ser = M.read_series(out)
-    t, th = ser["t"], ser["box_roll"]
+    t, th = ser["t"], ser[f"{body}_roll"]
     zc = zero_crossings(t, th)
     res = {"t": t, "th": th, "zc": zc}
     if zc.size >= 3:
@@ -651,178 +638,24 @@ def report(args, runs, res):
         A("![waves](img/bodies_waves.png)\n")
 
     # (d)
-    naito_section(args, runs, res, A, S)
 
     L[at_summary:at_summary] = ["## Summary\n", "\n".join(f"- {x}" for x in S) + "\n"]
     A("## Runs\n")
-    tab = []
-    for key, scene, out, opts in runs:
-        s = res.get(key)
-        if s:
-            tab.append([key, f"`{scene}`", s["particles"], s["steps"], f"{s['sim_time']:g}", s["ranks"],
-                        f"{s['wall_time_s']:.0f}", f"{s['us_per_particle_step']:.1f}", s["status"],
-                        s.get("git_revision", "?")])
-        else:
-            tab.append([key, f"`{scene}`", "—", "—", "—", "—", "—", "—", "not run / failed", "—"])
-    A(M.md_table(["run", "scene", "particles", "steps", "t_end [s]", "ranks", "wall [s]", "µs/particle-step",
-                  "status", "revision"], tab) + "\n")
+    A(M.plan_runs_table(runs, res) + "\n")
     missing = [key for key, scene, out, opts in runs if not res.get(key)]
     if missing:
         A("Planned in `scripts/validate_bodies.py` but not in this report (not run within this session's time "
           "budget, or not finished): " + ", ".join(f"`{k}`" for k in missing) + ".\n")
     A("Command lines: `command.txt` in each run directory under `" + os.path.relpath(args.workdir, M.ROOT) +
       "/` (the options are those in the plan of `scripts/validate_bodies.py`).\n")
-    path = os.path.join(DOCS, "bodies.md")
-    with open(path, "w") as f:
-        f.write("\n".join(L))
-    M.log(f"wrote {path}")
-
-
-def naito_section(args, runs, res, A, S):
-    A("## (d) Naito & Sueyoshi (2002), Cases A–E (reconstruction)\n")
-    A("Scenes `input/naito2002_caseA.yaml` … `caseE.yaml`; what the paper gives and what was chosen is in "
-      "[naito2002_reconstruction.md](naito2002_reconstruction.md). The scenes are written for l0 = 2.5 mm "
-      "(the paper's resolution); the runs here used the spacing and end time in the table (the time budget of "
-      "this machine did not allow l0 = 2.5 mm: about 30k particles for 10 s is hours on 2 cores). At l0 = 0.01 m "
-      "the hull is 15 × 10 particles (the intact box shell 2 layers, 2 cm, thick; the damaged hull's walls one "
-      "particle); the waves (H = 0.02 m) are 2 l0 high, "
-      "so these runs show the set-up working, not converged motions.\n")
-    PAPER = {"A": 29655, "B": 29886, "C": 29655, "D": 29655, "E": 29886}
-    tab = []
-    for key, scene, out, opts in runs:
-        if key.startswith("count_") and res.get(key):
-            c = key[-1]
-            n = res[key]["particles"]
-            tab.append([c, "damaged" if c in "BE" else "intact", n, PAPER[c], f"{100 * (n / PAPER[c] - 1):+.2f} %"])
-    if tab:
-        A("Initial particle counts of the scenes as written (l0 = 2.5 mm, `summary.json` \"particles\" of a "
-          "one-step run) against the paper's:\n")
-        A(M.md_table(["case", "hull", "particles (this scene)", "paper", "difference"], tab) + "\n")
-    tab, cs, fine = [], [], []
-    for key, scene, out, opts in runs:
-        if key.startswith("naito_") and res.get(key):
-            s = res[key]
-            ser = M.read_series(out)
-            t, th = ser["t"], ser["hull_roll"]
-            case = key.split("_")[1]
-            if key == f"naito_{case}":          # the Fig. 3 set: all cases at the same spacing
-                cs.append((case, t, th, out, opts))
-            else:
-                fine.append((case, t, th, out, opts))
-            late = t > 0.5 * t[-1]
-            tab.append([case, f"{float(opts['spacing']):g}",
-                        "solid polygon" if case in "BE" else opts.get("bodies_0_shell", 4), s["particles"],
-                        f"{t[-1]:g}", f"{np.max(np.abs(th)):.1f}", f"{np.mean(th[late]):+.1f}",
-                        f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}", f"{s['wall_time_s']:.0f}", s["status"]])
-    A(M.md_table(["case", "l0 [m]", "hull (shell layers)", "particles", "t_end [s]", "max |roll| [deg]",
-                  "mean roll, 2nd half [deg]", "half range, 2nd half [deg]", "wall [s]", "status"], tab) + "\n")
-    if cs:
-        st = {}
-        for c, t, th, out, opts in cs:
-            late = t > 0.5 * t[-1]
-            st[c] = dict(maxabs=float(np.max(np.abs(th))), mean=float(np.mean(th[late])),
-                         half=float(0.5 * (np.max(th[late]) - np.min(th[late]))), tend=float(t[-1]))
-        A("Against the behaviour the paper describes (computed from the runs above; 'second half' = the second "
-          "half of each run):\n")
-        if "C" in st:
-            others = [st[k]["half"] for k in "AD" if k in st]
-            A(f"- **Case C** (wave period at the estimated resonance; paper: roll over 30°): max |roll| "
-              f"{st['C']['maxabs']:.1f}°, half range in the second half {st['C']['half']:.1f}°"
-              + (f" against {', '.join(f'{x:.1f}°' for x in others)} for the intact off-resonance cases A/D" if others else "")
-              + (". Over 30°: **reproduced**." if st['C']['maxabs'] > 30 else ". **Not** over 30° in this run."))
-        if "E" in st:
-            A(f"- **Case E** (damaged, normal KG; paper: heels over as water floods in, settles at a new "
-              f"equilibrium soon): mean roll in the second half {st['E']['mean']:+.1f}°"
-              + (f" (Case A, intact, same KG and waves: {st['A']['mean']:+.1f}°)" if "A" in st else "")
-              + (f". The hull **capsized** (max |roll| {st['E']['maxabs']:.0f}°, past 90°): more than the heel to "
-                 "a new equilibrium the paper describes." if st['E']['maxabs'] > 90 else
-                 ". A heel to a new equilibrium: **seen**." if abs(st['E']['mean']) > 3 else
-                 ". No clear heel to a new equilibrium (|mean| ≤ 3°) in this run."))
-        if "B" in st:
-            A(f"- **Case B** (damaged, low KG; paper: the equilibrium hardly moves): mean roll in the second half "
-              f"{st['B']['mean']:+.1f}°"
-              + (f", against {st['E']['mean']:+.1f}° for Case E" if "E" in st else "")
-              + (". Little shift of the equilibrium: **consistent**." if abs(st['B']['mean']) <= 3 else
-                 ". The equilibrium moved by more than 3°: not what the paper describes."))
-        for c in "ABCDE":
-            if c in st:
-                S.append(f"Naito Case {c} (l0 = 0.01 m, {st[c]['tend']:g} s): max |roll| {st[c]['maxabs']:.1f}°, "
-                         f"mean roll in the second half {st[c]['mean']:+.1f}°.")
-        for c, t, th, out, opts in fine:
-            late = t > 0.5 * t[-1]
-            A(f"- Case {c} at l0 = {float(opts['spacing']):g} m ({t[-1]:g} s): max |roll| {np.max(np.abs(th)):.1f}°, "
-              f"mean roll in the second half {np.mean(th[late]):+.1f}°"
-              + (f" (at {float(cs[0][4]['spacing']):g} m: {st[c]['maxabs']:.1f}°, {st[c]['mean']:+.1f}°)" if c in st else "") + ".")
-        A("- The shift of Case E's resonance to a higher frequency after flooding cannot be judged from runs this "
-          "short (a few wave periods after the ramp).\n")
-        fig, axs = plt.subplots(len(cs), 1, figsize=(8, 1.7 * len(cs)), sharex=True)
-        axs = np.atleast_1d(axs)
-        for ax, (c, t, th, out, opts) in zip(axs, cs):
-            ax.plot(t, th, "k", lw=0.9)
-            ax.axhline(0, color="0.6", lw=0.5)
-            ax.set_ylabel(f"Case {c}\nroll [deg]")
-        axs[-1].set_xlabel("t [s]")
-        fig.suptitle("Roll of the hull in regular waves (cf. Naito & Sueyoshi Fig. 3)", fontsize=10)
-        fig.tight_layout()
-        fig.savefig(img("naito_fig3"), dpi=110)
-        plt.close(fig)
-        A("![Fig. 3](img/bodies_naito_fig3.png)\n")
-    b = [x for x in fine if x[0] == "B"] + [x for x in cs if x[0] == "B"]   # the finest Case B run
-    if b:
-        c, t, th, out, opts = b[0]
-        snaps = M.snapshots(out)
-        times = np.arange(0.0, t[-1] + 1e-9, 1.0)
-        pick = []
-        for tt in times:
-            best = None
-            for p in snaps:
-                d = M.read_snapshot(p, ("position", "pressure", "kind"))
-                if abs(d["time"] - tt) < 1e-6:
-                    best = d
-                    break
-            if best is not None:
-                pick.append(best)
-        if pick:
-            n = len(pick)
-            cols = 2
-            rows_ = (n + cols - 1) // cols
-            fig, axs = plt.subplots(rows_, cols, figsize=(11, 1.9 * rows_ + 0.6), squeeze=False)
-            pmax = max(float(np.percentile(d["pressure"][d["kind"] == 0], 99.5)) for d in pick)
-            for i, d in enumerate(pick):
-                ax = axs[i // cols][i % cols]
-                x = d["position"]
-                sp = float(opts["spacing"])
-                sz = (sp / 0.005) ** 2 * 1.2
-                fl = d["kind"] == 0
-                sc = ax.scatter(x[fl, 0], x[fl, 1], c=d["pressure"][fl], s=sz, cmap="jet", vmin=0, vmax=pmax,
-                                linewidths=0)
-                ax.scatter(x[~fl, 0], x[~fl, 1], c="0.35", s=sz, linewidths=0)
-                ax.set_aspect("equal")
-                ax.set_xlim(-0.04, 1.1)
-                ax.set_ylim(-0.04, 0.36)
-                ax.set_title(f"t = {d['time']:.1f} s", fontsize=8)
-                ax.tick_params(labelsize=6)
-            for j in range(n, rows_ * cols):
-                axs[j // cols][j % cols].axis("off")
-            fig.colorbar(sc, ax=axs.ravel().tolist(), shrink=0.6, label="pressure [Pa]")
-            fig.suptitle("Case B (damaged hull), every 1.0 s, fluid coloured by pressure (cf. Fig. 4)", fontsize=10)
-            fig.savefig(img("naito_fig4"), dpi=110)
-            plt.close(fig)
-            A(f"![Fig. 4](img/bodies_naito_fig4.png)\n\nFig. 4-like snapshots from the Case B run at l0 = "
-              f"{float(opts['spacing']):g} m.\n")
+    M.write_doc(os.path.join(DOCS, "bodies.md"), L)
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--workdir", default=os.path.join(M.ROOT, "out", "validate_bodies"))
-    ap.add_argument("--ranks", type=int, default=1, help="MPI ranks per run (default 1)")
-    ap.add_argument("--jobs", type=int, default=2, help="runs at a time (default 2)")
-    ap.add_argument("--quick", action="store_true", help="tiny runs to test the script (not a validation)")
-    ap.add_argument("--only", default="", help="comma list of run-name prefixes to run (held,free,roll,wave,naito)")
-    ap.add_argument("--report-only", action="store_true", help="only analyse the runs already in the work directory")
-    ap.add_argument("--naito-spacing", type=float, default=0.01)
-    ap.add_argument("--naito-end", type=float, default=6.0)
-    ap.add_argument("--fine", action="store_true", help="also Cases C, E and B at l0 = 0.005 and the free box at 0.0025")
+    M.add_study_options(ap, os.path.join(M.ROOT, "out", "validate_bodies"))
+    ap.add_argument("--only", default="", help="comma list of run-name prefixes to run (held,free,roll,wave)")
+    ap.add_argument("--fine", action="store_true", help="also the free box at l0 = 0.0025")
     args = ap.parse_args()
     if args.quick and args.workdir == os.path.join(M.ROOT, "out", "validate_bodies"):
         args.workdir += "_quick"
@@ -839,13 +672,7 @@ def main():
     res = {}
     if not args.report_only:
         res.update(execute(args, todo))
-    for key, scene, out, opts in runs:   # every finished run in the work directory goes into the report
-        if key not in res and os.path.exists(os.path.join(out, "summary.json")):
-            stamp = os.path.join(out, "command.txt")
-            lines = open(stamp).read().strip().split("\n") if os.path.exists(stamp) else [""]
-            if M.same_run(lines[0], command_text(args, key, scene, out, opts)) and \
-                    lines[1:2] in ([], [f"# scene sha1 {M.scene_digest(scene)}"]):
-                res[key] = M.read_summary(out)
+    M.add_finished_runs(runs, res, lambda *r: command_text(args, *r))   # every finished run goes into the report
     report(args, runs, res)
 
 

@@ -1,0 +1,34 @@
+# Free roll decay of the intact hull of Naito & Sueyoshi Cases A, C, D
+# (docs/naito2002_reconstruction.md): B = 0.15 m, D = 0.1 m, box shell of
+# 4 layers (1 cm at l0 = 2.5 mm), mass 7.5 kg/m (draft 0.05 m), KG = 0.05 m
+# (the centroid), I_G = 0.020672 kg m^2/m, released at 10 degrees of heel in
+# water 0.2 m deep (the Naito tank's depth) with damping zones at both ends,
+# so that no reflected wave comes back: it measures the natural roll period
+# that Case C's wave period is meant to match. Linear theory: GM = 0.0125 m;
+# with the flat-plate added inertia pi rho (B/2)^4/16 = 0.00621 kg m^2/m the
+# period is 1.074 s (0.942 s without). Standard MPS pressure, as the cases.
+name: naito2002_roll_decay
+dimension: 2
+spacing: 0.0025
+viscosity: 1.0e-6
+end_time: 4.0
+output_interval: 0.1
+dt_max: 1.0e-3
+signal_speed: 4.0
+gradient: standard
+walls:
+  - {type: tank, min: [0, 0], max: [1.6, 0.45]}
+fluid:
+  - {min: [0, 0], max: [1.6, 0.2]}
+bodies:
+  - name: hull
+    type: box
+    min: [0.725, 0.15]
+    max: [0.875, 0.25]
+    shell: 4
+    mass: 7.5
+    inertia: 0.020672
+    heel: 10
+damping:
+  - {from: 0.4, to: 0.0, rate: 10}
+  - {from: 1.2, to: 1.6, rate: 10}

@@ -1,0 +1,354 @@
+#!/usr/bin/env python3
+"""Naito & Sueyoshi (2002), Cases A-E (input/naito2002_case?.yaml, the
+reconstruction of docs/naito2002_reconstruction.md). Writes docs/naito2002.md
+and docs/img/naito_*.png; every number in the report comes from the runs made
+(or reused, when the same command line and scene already ran to the end) by
+this script, and from scripts/naito_hydrostatics.py.
+
+  - initial particle counts of the scenes at the paper's l0 = 2.5 mm;
+  - the intact hull's natural roll period: free decay from 10 degrees in open
+    water (input/naito2002_roll_decay.yaml) against the linear estimate and
+    Case C's wave period;
+  - roll against time for all cases (cf. the paper's Fig. 3);
+  - the damaged hulls (B, E): the water in the compartment against time and
+    the heel they settle at against the flooded hydrostatics;
+  - snapshots of Case B every 1.0 s coloured by pressure (cf. Fig. 4).
+
+The damaged hull's walls between sea and compartment are 1.5 cm, three
+particles at l0 = 5 mm: Cases B and E run at 5 mm only.
+"""
+import argparse
+import math
+import os
+import sys
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mpslib as M  # noqa: E402
+import naito_hydrostatics as NH  # noqa: E402
+import validate_bodies as V  # noqa: E402  (roll analysis, run execution)
+
+import matplotlib  # noqa: E402
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+RHO = 1000.0
+NAITO = "input/naito2002_case{}.yaml"
+DECAY = "input/naito2002_roll_decay.yaml"
+CASES = "ABCDE"
+DAMAGED = "BE"
+PAPER = {"A": 29655, "B": 29886, "C": 29655, "D": 29655, "E": 29886}
+INERTIA, MASS, GM, BREADTH = 0.020672, 7.5, 0.0125, 0.15   # the intact hull (scene headers)
+DOCS = os.path.join(M.ROOT, "docs")
+
+
+def plan(args):
+    """(key, scene, outdir, options) of every run, longest first (two run at a time)."""
+    q = args.quick
+
+    def shell(sp):   # intact box shells: the 1 cm shell where the lattice allows, at least 2 layers
+        return {"bodies_0_shell": max(2, int(round(0.01 / sp)))} if sp > 0.0025 else {}
+
+    def decay(sp):
+        return (f"decay_{sp:g}", DECAY, {"spacing": sp, "end_time": 0.2 if q else 3.0, "output_interval": 0.5, **shell(sp)})
+
+    def case(c, sp):
+        o = {"spacing": sp, "end_time": 0.2 if q else args.end, "output_interval": 0.1}
+        if c not in DAMAGED:
+            o.update(shell(sp))
+        return (f"case{c}_{sp:g}", NAITO.format(c), o)
+
+    counts = [(f"count_{c}", NAITO.format(c), {"end_time": 0.001, "output_interval": 0.001}) for c in CASES]
+    if q:
+        runs = [case("E", 0.01), decay(0.02)] + counts[:2]
+    else:
+        runs = [decay(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [decay(0.01)] + [case(c, 0.01) for c in "ACD"]
+        if args.all_fine:
+            runs += [case(c, 0.005) for c in "AD"]
+    return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
+
+
+def img(name):
+    return os.path.join(DOCS, "img", f"naito_{name}.png")
+
+
+def added_inertia():
+    """Flat plate of breadth B rolling on the free surface, pi rho (B/2)^4 / 16."""
+    return math.pi * RHO * (BREADTH / 2) ** 4 / 16
+
+
+def scene_period(path):
+    """The wave maker's period in a Naito scene (the first `period:` key)."""
+    import re
+    with open(os.path.join(M.ROOT, path)) as f:
+        return float(re.search(r"^\s*period:\s*([0-9.eE+-]+)", f.read(), re.M).group(1))
+
+
+def flood_water(out, case, sp):
+    """Mass of fluid inside the damaged hull's compartment [kg/m] at each
+    snapshot: particles mapped to the body frame with the hull's x, z, roll
+    of series.csv, tested against scripts/naito_hydrostatics.py's compartment."""
+    from matplotlib.path import Path
+    ser = M.read_series(out)
+    comp = Path(NH.shape(NH.COMPARTMENT))
+    g0 = NH.COG[case]
+    ts, ms = [], []
+    for p in M.snapshots(out):
+        d = M.read_snapshot(p, ("position", "kind"))
+        i = int(np.argmin(np.abs(ser["t"] - d["time"])))
+        th = math.radians(ser["hull_roll"][i])
+        r = d["position"][d["kind"] == 0, :2] - [ser["hull_x"][i], ser["hull_z"][i]]
+        c, sn = math.cos(th), math.sin(th)
+        xb = np.column_stack([c * r[:, 0] + sn * r[:, 1], -sn * r[:, 0] + c * r[:, 1]]) + g0
+        ts.append(d["time"])
+        ms.append(RHO * sp * sp * np.count_nonzero(comp.contains_points(xb)))
+    o = np.argsort(ts)
+    return np.array(ts)[o], np.array(ms)[o]
+
+
+def line_figure(name, curves, ylabel, hline=None):
+    """A figure of [(label, x, y)] against t, saved as docs/img/naito_<name>.png."""
+    fig, ax = plt.subplots(figsize=(8, 2.6))
+    for label, x, y in curves:
+        ax.plot(x, y, label=label)
+    if hline:
+        ax.axhline(hline[0], color="0.5", ls="--", lw=0.8, label=hline[1])
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(img(name), dpi=110)
+    plt.close(fig)
+
+
+def counts_section(runs, res, A):
+    tab = []
+    for key, scene, out, opts in runs:
+        if key.startswith("count_") and res.get(key):
+            c = key[-1]
+            n = res[key]["particles"]
+            tab.append([c, "damaged" if c in DAMAGED else "intact", n, PAPER[c], f"{100 * (n / PAPER[c] - 1):+.2f} %"])
+    if tab:
+        A("## Particle counts\n")
+        A("Initial particle counts of the scenes as written (l0 = 2.5 mm, `summary.json` \"particles\" of a "
+          "one-step run) against the paper's:\n")
+        A(M.md_table(["case", "hull", "particles (this scene)", "paper", "difference"], tab) + "\n")
+
+
+def decay_section(runs, res, A, S):
+    t_est = NH.roll_period(INERTIA, added_inertia(), MASS, GM)
+    t_c = scene_period(NAITO.format("C"))
+    tab, curves = [], []
+    for key, scene, out, opts in runs:
+        if key.startswith("decay_") and res.get(key):
+            a = V.roll_analysis(out, "hull")
+            sp = float(opts["spacing"])
+            curves.append((sp, a["t"], a["th"]))
+            tab.append([f"{sp:g}", res[key]["particles"], f"{a['T']:.3f}", f"{a['T_all']:.3f}",
+                        f"{100 * (a['T'] / t_est - 1):+.1f} %", f"{100 * (t_c / a['T'] - 1):+.1f} %", f"{a['zeta']:.3f}",
+                        f"{res[key]['wall_time_s']:.0f}"])
+            S.append(f"Intact hull, free roll decay at l0 = {sp:g} m: period {a['T']:.3f} s (linear estimate "
+                     f"{t_est:.3f} s, Case C's waves {t_c:g} s), ζ = {a['zeta']:.3f}.")
+    if not tab:
+        return
+    A("## The intact hull's natural roll period\n")
+    A(f"Free decay of the intact hull of Cases A, C and D from 10° of heel in water 0.2 m deep, the Naito tank's "
+      f"depth, with damping zones at both ends so that no reflected wave returns (`{DECAY}`, standard MPS as the "
+      "cases; the shell 2 layers: 1 cm at l0 = 5 mm, 2 cm at 1 cm). Period from the zero crossings of the first two cycles "
+      "(and of all), damping ratio ζ from the mean decrement of the first four half cycles, as in bodies.md (b). "
+      f"Linear estimate with the flat-plate added inertia π ρ (B/2)⁴/16 = {added_inertia():.5f} kg m²/m: "
+      f"**{t_est:.3f} s**; Case C's wave period: **{t_c:g} s** (chosen from a first decay run at 5 mm, 0.967 s).\n")
+    A(M.md_table(["l0 [m]", "particles", "T (2 cycles) [s]", "T (all) [s]", "T vs estimate",
+                  "Case C period vs T", "ζ", "wall [s]"], tab) + "\n")
+    A("At l0 = 1 cm the hull's metacentric height (12.5 mm) is about one spacing, and the restoring moment is "
+      "too noisy for a clean decay; the 5 mm value is the one Case C is tuned to.\n")
+    line_figure("decay", [(f"l0 = {sp:g} m", t, th) for sp, t, th in sorted(curves)], "roll [deg]", (0, None))
+    A("![roll decay](img/naito_decay.png)\n")
+
+
+def case_runs(runs, res):
+    """{case: [(spacing, t, roll, out, opts, summary)]}, finest first."""
+    got = {}
+    for key, scene, out, opts in runs:
+        if key.startswith("case") and res.get(key):
+            ser = M.read_series(out)
+            got.setdefault(key[4], []).append((float(opts["spacing"]), ser["t"], ser["hull_roll"], out, opts, res[key]))
+    for c in got:
+        got[c].sort(key=lambda r: r[0])
+    return got
+
+
+def cases_section(runs, res, A, S):
+    got = case_runs(runs, res)
+    if not got:
+        return
+    A("## Roll in regular waves (cf. the paper's Fig. 3)\n")
+    A("The scenes are written for l0 = 2.5 mm (the paper's resolution; about 30k particles, hours for a few "
+      "seconds on this machine's 2 cores); the runs here are at 5 mm (B, C, E; the damaged hull's 1.5 cm walls "
+      "are 3 particles) and 1 cm (A, C, D; the intact box shell 2 layers, 2 cm). At 1 cm the waves (H = 0.02 m) "
+      "are 2 l0 high, at 5 mm 4 l0.\n")
+    tab = []
+    for c in CASES:
+        for sp, t, th, out, opts, s in got.get(c, []):
+            late = t > 0.5 * t[-1]
+            tab.append([c, f"{sp:g}", "damaged" if c in DAMAGED else f"intact, shell {opts.get('bodies_0_shell', 4)}",
+                        f"{scene_period(NAITO.format(c)):g}", s["particles"], f"{t[-1]:g}", f"{np.max(np.abs(th)):.1f}",
+                        f"{np.mean(th[late]):+.1f}", f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}",
+                        f"{s['wall_time_s']:.0f}", s["status"]])
+    A(M.md_table(["case", "l0 [m]", "hull", "wave period [s]", "particles", "t_end [s]", "max |roll| [deg]",
+                  "mean roll, 2nd half [deg]", "half range, 2nd half [deg]", "wall [s]", "status"], tab) + "\n")
+    A("Against the behaviour the paper describes (computed from the runs above; 'second half' = the second half "
+      "of each run):\n")
+    for sp, t, th, out, opts, s in got.get("C", []):
+        late = t > 0.5 * t[-1]
+        others = [(o, float(np.max(np.abs(r[2])))) for o in "AD" for r in got.get(o, []) if r[0] == sp]
+        mx = float(np.max(np.abs(th)))
+        A(f"- **Case C** (wave period {scene_period(NAITO.format('C')):g} s at the hull's natural roll period; paper: "
+          f"roll over 30°), l0 = {sp:g} m: max |roll| {mx:.1f}°, half range in the second half "
+          f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}°"
+          + (" (" + ", ".join(f"Case {o} {v:.1f}°" for o, v in others) + " at the same spacing, off resonance)" if others else "")
+          + (". Over 30°: **reproduced**." if mx > 30 else ". **Not** over 30°."))
+        S.append(f"Case C at l0 = {sp:g} m: max |roll| {mx:.1f}° (paper: over 30°).")
+    flood = damaged_section(got, A, S)
+    fig, axs = plt.subplots(len(CASES), 1, figsize=(8, 1.7 * len(CASES)), sharex=True)
+    for ax, c in zip(axs, CASES):
+        for sp, t, th, out, opts, s in got.get(c, []):
+            ax.plot(t, th, lw=0.9, label=f"l0 = {sp:g} m")
+        ax.axhline(0, color="0.6", lw=0.5)
+        ax.set_ylabel(f"Case {c}\nroll [deg]")
+        if got.get(c):
+            ax.legend(fontsize=6, loc="upper left")
+    axs[-1].set_xlabel("t [s]")
+    fig.suptitle("Roll of the hull in regular waves (cf. Naito & Sueyoshi Fig. 3)", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(img("fig3"), dpi=110)
+    plt.close(fig)
+    A("![Fig. 3](img/naito_fig3.png)\n")
+    if flood:
+        line_figure("flooding", [(f"Case {c}, l0 = {sp:g} m", fw["t"], fw["m"]) for (c, sp), fw in sorted(flood.items())],
+                    "water in the\ncompartment [kg/m]", (next(iter(flood.values()))["cap"], "compartment full"))
+        A("![flooding](img/naito_flooding.png)\n")
+    fig4(got, A)
+
+
+def damaged_section(got, A, S):
+    cap = NH.area_centroid(NH.shape(NH.COMPARTMENT))[0] * RHO
+    pred = {c: min(NH.flooded(c), key=lambda e: abs(e[0])) for c in DAMAGED}   # (heel [deg], slope [m], level)
+    flood = {}
+    for c, desc in (("E", "damaged, normal KG; paper: heels over as water floods in, settles at a new equilibrium soon"),
+                    ("B", "damaged, low KG; paper: the equilibrium hardly moves")):
+        for sp, t, th, out, opts, s in got.get(c, []):
+            tf, mf = flood_water(out, c, sp)
+            last = t > t[-1] - 1.5
+            fw = dict(t=tf, m=mf, cap=cap, end=float(np.mean(mf[tf > tf[-1] - 1.0])), settled=float(np.mean(th[last])),
+                      spread=float(np.std(th[last])), maxabs=float(np.max(np.abs(th))))
+            first = tf[np.argmax(mf > 0.05 * cap)] if np.any(mf > 0.05 * cap) else float("nan")
+            flood[(c, sp)] = fw
+            verdict = ("the hull **capsized** (past 90°)" if fw["maxabs"] > 90 else
+                       "it heeled to a new equilibrium" if abs(fw["settled"]) > 3 else
+                       "the equilibrium hardly moved (|mean heel| ≤ 3°)")
+            ok = (c == "E" and abs(fw["settled"]) > 3 and fw["maxabs"] <= 90) or (c == "B" and abs(fw["settled"]) <= 3)
+            A(f"- **Case {c}** ({desc}), l0 = {sp:g} m, {t[-1]:g} s: water in the compartment "
+              + (f"passes 5 % of full at t = {first:.1f} s, " if np.isfinite(first) else "stays below 5 % of full, ")
+              + f"{fw['end']:.2f} kg/m over the last second ({cap:.2f} when full); mean roll over the last 1.5 s "
+              f"{fw['settled']:+.1f}° (± {fw['spread']:.1f}° rms), max |roll| {fw['maxabs']:.1f}°; the flooded "
+              f"hydrostatics (compartment open to the sea, scripts/naito_hydrostatics.py) settle at {pred[c][0]:+.1f}°. "
+              f"{verdict[0].upper() + verdict[1:]}: " + ("**consistent** with the paper." if ok else "**not** what the paper describes."))
+            S.append(f"Case {c} at l0 = {sp:g} m: mean roll over the last 1.5 s {fw['settled']:+.1f}°, "
+                     f"max |roll| {fw['maxabs']:.1f}°, compartment water {fw['end']:.2f} of {cap:.2f} kg/m "
+                     f"(flooded hydrostatics: {pred[c][0]:+.1f}°).")
+    jw = RHO * NH.polar_moment(NH.shape(NH.COMPARTMENT), NH.COG["E"])
+    t_int = NH.roll_period(INERTIA, added_inertia(), MASS, GM)
+    t_fl = NH.roll_period(INERTIA, added_inertia(), MASS, pred["E"][1], jw)
+    A(f"- Case E's resonance after flooding: the flooded hydrostatics give a restoring slope of {pred['E'][1]:.4f} m "
+      f"per unit hull weight at {pred['E'][0]:+.1f}° (intact GM {GM} m) and, with the compartment's water as a rigid "
+      f"mass ({jw:.4f} kg m²/m about G, an upper bound of its inertia), a linear roll period of {t_fl:.2f} s against "
+      f"{t_int:.3f} s intact (same flat-plate added inertia): a shift to a higher frequency, as the paper says. "
+      "A prediction, not measured here (the runs are forced at the wave period).\n")
+    return flood
+
+
+def fig4(got, A):
+    b = got.get("B", [])
+    if not b:
+        return
+    sp, t, th, out, opts, s = b[0]
+    pick = []
+    for tt in np.arange(0.0, t[-1] + 1e-9, 1.0):
+        for p in M.snapshots(out):
+            d = M.read_snapshot(p, ("position", "pressure", "kind"))
+            if abs(d["time"] - tt) < 1e-6:
+                pick.append(d)
+                break
+    if not pick:
+        return
+    cols, n = 2, len(pick)
+    rows = (n + cols - 1) // cols
+    fig, axs = plt.subplots(rows, cols, figsize=(11, 1.9 * rows + 0.6), squeeze=False)
+    pmax = max(float(np.percentile(d["pressure"][d["kind"] == 0], 99.5)) for d in pick)
+    sz = (sp / 0.005) ** 2 * 1.2
+    for i, d in enumerate(pick):
+        ax = axs[i // cols][i % cols]
+        x, fl = d["position"], d["kind"] == 0
+        sc = ax.scatter(x[fl, 0], x[fl, 1], c=d["pressure"][fl], s=sz, cmap="jet", vmin=0, vmax=pmax, linewidths=0)
+        ax.scatter(x[~fl, 0], x[~fl, 1], c="0.35", s=sz, linewidths=0)
+        ax.set_aspect("equal")
+        ax.set_xlim(-0.04, 1.1)
+        ax.set_ylim(-0.04, 0.36)
+        ax.set_title(f"t = {d['time']:.1f} s", fontsize=8)
+        ax.tick_params(labelsize=6)
+    for j in range(n, rows * cols):
+        axs[j // cols][j % cols].axis("off")
+    fig.colorbar(sc, ax=axs.ravel().tolist(), shrink=0.6, label="pressure [Pa]")
+    fig.suptitle("Case B (damaged hull), every 1.0 s, fluid coloured by pressure (cf. Fig. 4)", fontsize=10)
+    fig.savefig(img("fig4"), dpi=110)
+    plt.close(fig)
+    A(f"![Fig. 4](img/naito_fig4.png)\n\nFig. 4-like snapshots from the Case B run at l0 = {sp:g} m.\n")
+
+
+def report(args, runs, res):
+    mach = M.machine()
+    L = []
+    A = L.append
+    summaries = [s for s in res.values() if s]
+    A("# Naito & Sueyoshi (2002), Cases A–E\n")
+    A("Written by `scripts/naito_cases` (`scripts/naito_cases.py`); every number below comes from the runs listed "
+      "in the last section, made by that script, and from `scripts/naito_hydrostatics.py`. What the paper gives and "
+      "what was reconstructed: [naito2002_reconstruction.md](naito2002_reconstruction.md).\n")
+    A(f"Machine: {mach['cpu']}, {mach['nproc']} cores; {mach['mpi']}; date {mach['date']}; repository revision "
+      f"`{mach['git']}`. {M.revisions_note(summaries)} Runs: {args.jobs} at a time, {args.ranks} MPI rank(s) each; "
+      "wall times include the slowdown of sharing the machine.\n")
+    S = []
+    at_summary = len(L)
+    counts_section(runs, res, A)
+    decay_section(runs, res, A, S)
+    cases_section(runs, res, A, S)
+    L[at_summary:at_summary] = ["## Summary\n", "\n".join(f"- {x}" for x in S) + "\n"]
+    A("## Runs\n")
+    A(M.plan_runs_table(runs, res) + "\n")
+    A("Command lines: `command.txt` in each run directory under `" + os.path.relpath(args.workdir, M.ROOT) +
+      "/` (the options are those of the plan in `scripts/naito_cases.py`).\n")
+    M.write_doc(os.path.join(DOCS, "naito2002.md"), L)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    M.add_study_options(ap, os.path.join(M.ROOT, "out", "naito_cases"))
+    ap.add_argument("--end", type=float, default=6.0, help="simulated time of the cases [s] (default 6)")
+    ap.add_argument("--all-fine", action="store_true", help="also the intact Cases A and D at l0 = 5 mm")
+    args = ap.parse_args()
+    global DOCS
+    if args.quick:
+        if args.workdir == os.path.join(M.ROOT, "out", "naito_cases"):
+            args.workdir += "_quick"
+        DOCS = os.path.join(args.workdir, "docs")
+    os.makedirs(os.path.join(DOCS, "img"), exist_ok=True)
+    runs = plan(args)
+    res = {} if args.report_only else V.execute(args, runs)
+    M.add_finished_runs(runs, res, lambda *r: V.command_text(args, *r))
+    report(args, runs, res)
+
+
+if __name__ == "__main__":
+    main()

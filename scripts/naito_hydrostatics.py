@@ -1,0 +1,169 @@
+#!/usr/bin/env python3
+"""Hydrostatics of the reconstructed Naito & Sueyoshi (2002) hulls: righting
+arm GZ against heel, intact (compartment dry) and with the damaged compartment
+open to the sea (lost buoyancy: the compartment's water level is the sea's),
+and the equilibria they give. Used to choose the damaged hull of Cases B and E
+(docs/naito2002_reconstruction.md); prints a table, writes nothing.
+
+Heel phi > 0 turns the hull counter-clockwise (the solver's roll sign: the
+right side, where the opening is, rises)."""
+import argparse
+import math
+import sys
+
+import numpy as np
+
+RHO = 1000.0
+
+
+def area_centroid(poly):
+    """Signed area and centroid of a simple polygon [(x, z), ...]."""
+    a = cx = cz = 0.0
+    for (x0, z0), (x1, z1) in zip(poly, poly[1:] + poly[:1]):
+        c = x0 * z1 - x1 * z0
+        a += c
+        cx += (x0 + x1) * c
+        cz += (z0 + z1) * c
+    a *= 0.5
+    return (a, cx / (6 * a), cz / (6 * a)) if abs(a) > 1e-15 else (0.0, 0.0, 0.0)
+
+
+def polar_moment(poly, g):
+    """Polar second moment of area of a polygon about the point g [m^4]."""
+    p = [(x - g[0], z - g[1]) for x, z in poly]
+    j = 0.0
+    for (x0, z0), (x1, z1) in zip(p, p[1:] + p[:1]):
+        c = x0 * z1 - x1 * z0
+        j += c * (x0 * x0 + x0 * x1 + x1 * x1 + z0 * z0 + z0 * z1 + z1 * z1)
+    return abs(j) / 12
+
+
+def below(poly, level):
+    """The part of a polygon below z = level (Sutherland-Hodgman, one half-plane)."""
+    out = []
+    for (x0, z0), (x1, z1) in zip(poly, poly[1:] + poly[:1]):
+        in0, in1 = z0 <= level, z1 <= level
+        if in0:
+            out.append((x0, z0))
+        if in0 != in1:
+            s = (level - z0) / (z1 - z0)
+            out.append((x0 + s * (x1 - x0), level))
+    return out
+
+
+def rotate(poly, g, phi):
+    c, s = math.cos(phi), math.sin(phi)
+    return [(g[0] + c * (x - g[0]) - s * (z - g[1]), g[1] + s * (x - g[0]) + c * (z - g[1])) for x, z in poly]
+
+
+def submerged(outline, holes, level):
+    """Area and centroid of the buoyant part below the water: the outline's
+    submerged part less that of each flooded compartment."""
+    a, cx, cz = area_centroid(below(outline, level)) if below(outline, level) else (0, 0, 0)
+    ma, mx, mz = a, a * cx, a * cz
+    for h in holes:
+        p = below(h, level)
+        if p:
+            b, bx, bz = area_centroid(p)
+            ma, mx, mz = ma - b, mx - b * bx, mz - b * bz
+    return ma, (mx / ma if ma > 0 else 0), (mz / ma if ma > 0 else 0)
+
+
+def heeling_arm(outline, holes, mass, g, phi):
+    """Counter-clockwise moment of buoyancy and weight per unit weight at heel
+    phi (-GZ) and the water level; None where the body cannot float."""
+    o, hs = rotate(outline, g, phi), [rotate(h, g, phi) for h in holes]
+    zmin, zmax = min(z for _, z in o), max(z for _, z in o)
+    need = mass / RHO
+    if submerged(o, hs, zmax)[0] < need:
+        return None
+    lo, hi = zmin, zmax
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if submerged(o, hs, mid)[0] < need else (lo, mid)
+    _, bx, _ = submerged(o, hs, hi)
+    # buoyancy at bx, weight at g[0]: the counter-clockwise moment per unit weight
+    return bx - g[0], hi
+
+
+def box(x0, z0, x1, z1):
+    return [(x0, z0), (x1, z0), (x1, z1), (x0, z1)]
+
+
+def shape(text):
+    """A box 'x0,z0,x1,z1' or a polygon 'x,z;x,z;...' (counter-clockwise)."""
+    if ";" in text:
+        return [tuple(map(float, p.split(","))) for p in text.split(";")]
+    return box(*map(float, text.split(",")))
+
+
+# The damaged hull of Cases B and E (input/naito2002_caseB.yaml, caseE.yaml):
+# the box outline and the dry compartment inside it (a double bottom across
+# the hull and a wing trunk at the right side up to the opening).
+HULL = "0.66,0.15,0.81,0.25"
+COMPARTMENT = "0.675,0.165;0.795,0.165;0.795,0.24;0.775,0.24;0.775,0.185;0.675,0.185"
+OPENING = "0.21,0.23"
+MASS = 7.5
+COG = {"B": (0.735, 0.18), "E": (0.735, 0.20)}
+
+
+def equilibria(hull, holes, mass, g, step_deg=0.25):
+    """Stable equilibria over -180..180 degrees of heel: [(heel [deg],
+    restoring slope -dM/dphi [m], water level [m])], or None where the body
+    cannot float at some heel."""
+    phis = np.radians(np.arange(-180, 180 + 1e-9, step_deg))
+    arms = [heeling_arm(hull, holes, mass, g, p) for p in phis]
+    if any(r is None for r in arms):
+        return None
+    m = np.array([r[0] for r in arms])
+    out = []
+    for i in range(4, len(phis) - 5):
+        if m[i] > 0 >= m[i + 1]:   # the moment falls through zero: stable
+            p = phis[i] - m[i] * (phis[i + 1] - phis[i]) / (m[i + 1] - m[i])
+            slope = (m[i - 4] - m[i + 5]) / (phis[i + 5] - phis[i - 4])
+            out.append((math.degrees(p), slope, heeling_arm(hull, holes, mass, g, p)[1]))
+    return out
+
+
+def flooded(case):
+    """Equilibria of Case B or E's hull with the compartment open to the sea."""
+    return equilibria(box(*map(float, HULL.split(","))), [shape(COMPARTMENT)], MASS, COG[case])
+
+
+def roll_period(inertia, added, mass, slope, water_inertia=0.0):
+    """Linear natural roll period 2 pi sqrt(I / (m g slope)) [s]."""
+    return 2 * math.pi * math.sqrt((inertia + added + water_inertia) / (mass * 9.81 * slope))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--hull", default=HULL, help="outline box x0,z0,x1,z1 [m]")
+    ap.add_argument("--compartment", default=COMPARTMENT, help="flooded compartment: box x0,z0,x1,z1 or polygon x,z;x,z;... [m]")
+    ap.add_argument("--opening", default=OPENING, help="opening in the right side, z range [m] (upright hull)")
+    ap.add_argument("--side", type=float, default=0.81, help="x of the hull's right side [m]")
+    ap.add_argument("--mass", type=float, default=MASS)
+    ap.add_argument("--cog", action="append", default=None, help="x,z of G (repeatable; default: Cases E and B)")
+    a = ap.parse_args()
+    hull = box(*map(float, a.hull.split(",")))
+    comp = shape(a.compartment)
+    op = tuple(map(float, a.opening.split(",")))
+    x1 = a.side
+    cogs = [tuple(map(float, c.split(","))) for c in a.cog] if a.cog else [COG["E"], COG["B"]]
+    print(f"hull {a.hull}, compartment {a.compartment} ({area_centroid(comp)[0] * RHO:.2f} kg/m of water when full), "
+          f"opening z {op[0]}-{op[1]} m at x = {x1}, mass {a.mass} kg/m")
+    for g in cogs:
+        for name, holes in (("intact", []), ("flooded", [comp])):
+            eq = equilibria(hull, holes, a.mass, g)
+            if eq is None:
+                print(f"  G {g}: {name}: does not float at some heel")
+                continue
+            desc = []
+            for phi, slope, level in eq:
+                oz = rotate([(x1, op[0])], g, math.radians(phi))[0][1]   # the opening's lower edge
+                desc.append(f"{phi:+.1f}° (restoring slope {slope:+.4f} m, opening's lower edge {1000 * (oz - level):+.1f} mm from the water)")
+            print(f"  G {g}: {name}: stable at " + "; ".join(desc))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
