@@ -1,0 +1,35 @@
+"""scripts/naito_hydrostatics.py, which chose the damaged Naito hull, against
+closed forms: the upright GM of a box, the wall-sided righting arm at 10 deg,
+the polar moment of a square; a flooded compartment on the centreline keeps
+the hull upright, and the reported flooded equilibria have no moment left."""
+import math, os, sys
+from mpsrun import ROOT, check
+
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+import naito_hydrostatics as NH  # noqa: E402
+
+ok = True
+hull = NH.box(0.66, 0.15, 0.81, 0.25)
+B, m, d = 0.15, 7.5, 0.05                              # draft m / (rho B)
+for kg in (0.05, 0.03):
+    g = (0.735, 0.15 + kg)
+    gm = d / 2 + B * B / (12 * d) - kg
+    eq = [e for e in NH.equilibria(hull, [], m, g) if abs(e[0]) < 1]
+    ok &= check(len(eq) == 1 and abs(eq[0][1] / gm - 1) < 0.01, f"KG {kg}: upright GM {eq[0][1]:.5f} m against {gm:.5f} m")
+    phi = math.radians(10)                              # wall-sided: GZ = sin(phi) (GM + BM/2 tan^2 phi)
+    gz = math.sin(phi) * (gm + B * B / (24 * d) * math.tan(phi) ** 2)
+    arm, _ = NH.heeling_arm(hull, [], m, g, phi)
+    ok &= check(abs(-arm / gz - 1) < 0.005, f"KG {kg}: righting arm at 10 deg {-arm:.6f} m against wall-sided {gz:.6f} m")
+
+ok &= check(abs(NH.polar_moment(NH.box(0, 0, 1, 1), (0.5, 0.5)) - 1 / 6) < 1e-12, "polar moment of a unit square")
+
+centred = NH.box(0.70, 0.16, 0.77, 0.18)               # below the water, on the centreline
+eq = NH.equilibria(hull, [centred], m, (0.735, 0.20))
+ok &= check(any(abs(e[0]) < 0.5 for e in eq), "a centred flooded compartment keeps the hull upright")
+
+for case in "BE":
+    comp = NH.shape(NH.COMPARTMENT)
+    for phi, slope, level in NH.flooded(case):
+        arm, _ = NH.heeling_arm(hull, [comp], NH.MASS, NH.COG[case], math.radians(phi))
+        ok &= check(abs(arm) < 1e-4 and slope > 0, f"Case {case}: flooded equilibrium {phi:+.1f} deg, arm {arm:+.1e} m, slope {slope:.4f} m")
+sys.exit(0 if ok else 1)
