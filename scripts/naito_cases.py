@@ -41,6 +41,7 @@ DAMAGED = "BE"
 PAPER = {"A": 29655, "B": 29886, "C": 29655, "D": 29655, "E": 29886}
 INERTIA, MASS, GM, BREADTH = 0.020672, 7.5, 0.0125, 0.15   # the intact hull (scene headers)
 DOCS = os.path.join(M.ROOT, "docs")
+HEEL = 10.0   # deg, the decays' initial heel and the held case's
 
 
 def plan(args):
@@ -50,8 +51,16 @@ def plan(args):
     def shell(sp):   # intact box shells: the 1 cm shell where the lattice allows, at least 2 layers
         return {"bodies_0_shell": max(2, int(round(0.01 / sp)))} if sp > 0.0025 else {}
 
-    def decay(sp):
-        return (f"decay_{sp:g}", DECAY, {"spacing": sp, "end_time": 0.2 if q else 3.0, "output_interval": 0.5, **shell(sp)})
+    def decay(sp, dt_ms=None):   # dt_ms: the step fixed at dt_max instead of the cases' signal-speed bound
+        o = {"spacing": sp, "end_time": 0.2 if q else 3.0, "output_interval": 0.5, **shell(sp)}
+        if dt_ms:
+            o.update({"signal_speed": 0, "dt_max": dt_ms * 1e-3})
+        return (f"decay_{sp:g}" + (f"_dt{dt_ms:g}ms" if dt_ms else ""), DECAY, o)
+
+    def heel(sp):   # Case C's hull held at 10 deg in the still tank (wave maker off)
+        return (f"heel_{sp:g}", NAITO.format("C"), {"spacing": sp, "end_time": 0.2 if q else 1.0, "output_interval": 0.5,
+                                                   "bodies_0_fix": "x,z,roll", "bodies_0_heel": HEEL, "walls_4_motion": "none",
+                                                   **shell(sp)})
 
     def case(c, sp):
         o = {"spacing": sp, "end_time": 0.2 if q else args.end, "output_interval": 0.1}
@@ -63,7 +72,8 @@ def plan(args):
     if q:
         runs = [case("E", 0.01), decay(0.02)] + counts[:2]
     else:
-        runs = [decay(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [decay(0.01)] + [case(c, 0.01) for c in "ACD"]
+        runs = [decay(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [decay(0.01), decay(0.005, 1), heel(0.005)] + \
+            [case(c, 0.01) for c in "ACD"]
         if args.all_fine:
             runs += [case(c, 0.005) for c in "AD"]
     return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
@@ -145,10 +155,12 @@ def decay_section(runs, res, A, S):
             a = V.roll_analysis(out, "hull")
             sp = float(opts["spacing"])
             curves.append((sp, a["t"], a["th"]))
-            tab.append([f"{sp:g}", res[key]["particles"], f"{a['T']:.3f}", f"{a['T_all']:.3f}",
+            step = (f"{1e3 * float(opts['dt_max']):g} ms fixed" if "dt_max" in opts else
+                    f"courant l0 / signal speed: {1e3 * 0.2 * sp / 4:g} ms (the cases')")
+            tab.append([f"{sp:g}", step, res[key]["particles"], f"{a['T']:.3f}", f"{a['T_all']:.3f}",
                         f"{100 * (a['T'] / t_est - 1):+.1f} %", f"{100 * (t_c / a['T'] - 1):+.1f} %", f"{a['zeta']:.3f}",
                         f"{res[key]['wall_time_s']:.0f}"])
-            S.append(f"Intact hull, free roll decay at l0 = {sp:g} m: period {a['T']:.3f} s (linear estimate "
+            S.append(f"Intact hull, free roll decay at l0 = {sp:g} m, dt {step.split(': ')[-1]}: period {a['T']:.3f} s (linear estimate "
                      f"{t_est:.3f} s, Case C's waves {t_c:g} s), ζ = {a['zeta']:.3f}.")
     if not tab:
         return
@@ -158,11 +170,25 @@ def decay_section(runs, res, A, S):
       "cases; the shell 2 layers: 1 cm at l0 = 5 mm, 2 cm at 1 cm). Period from the zero crossings of the first two cycles "
       "(and of all), damping ratio ζ from the mean decrement of the first four half cycles, as in bodies.md (b). "
       f"Linear estimate with the flat-plate added inertia π ρ (B/2)⁴/16 = {added_inertia():.5f} kg m²/m: "
-      f"**{t_est:.3f} s**; Case C's wave period: **{t_c:g} s** (chosen from a first decay run at 5 mm, 0.967 s).\n")
-    A(M.md_table(["l0 [m]", "particles", "T (2 cycles) [s]", "T (all) [s]", "T vs estimate",
+      f"**{t_est:.3f} s**; Case C's wave period: **{t_c:g} s**, chosen from the 5 mm decay with the step fixed at 1 ms "
+      "(an earlier run of the same set-up gave 0.967 s over its first two cycles).\n")
+    A(M.md_table(["l0 [m]", "time step", "particles", "T (2 cycles) [s]", "T (all) [s]", "T vs estimate",
                   "Case C period vs T", "ζ", "wall [s]"], tab) + "\n")
-    A("At l0 = 1 cm the hull's metacentric height (12.5 mm) is about one spacing, and the restoring moment is "
-      "too noisy for a clean decay; the 5 mm value is the one Case C is tuned to.\n")
+    A("The hull's metacentric height (12.5 mm) is a small difference of KB + BM and KG (0.0625 and 0.05 m), "
+      "one spacing at l0 = 1 cm and 2.5 at 5 mm, so the restoring moment, and with it the period, is sensitive to "
+      "the pressure's noise and to the step.\n")
+    for key, scene, out, opts in runs:
+        if key.startswith("heel_") and res.get(key):
+            ser = M.read_series(out)
+            phi = math.radians(HEEL)
+            ref = -MASS * 9.81 * math.sin(phi) * (GM + BREADTH ** 2 / (24 * 0.05) * math.tan(phi) ** 2)
+            win = ser["t"] >= 0.4
+            mom = float(np.mean(ser["hull_m"][win]))
+            se = V.block_se(ser["t"], ser["hull_m"], 0.4)
+            A(f"Held at {HEEL:g}° in the still tank of Case C (l0 = {float(opts['spacing']):g} m, the cases' step, "
+              f"mean over t ≥ 0.4 s): moment {mom:.4f} N m/m against the wall-sided −m g sin θ (GM + BM tan²θ / 2) = "
+              f"{ref:.4f}: {100 * (mom / ref - 1):+.1f} % (± {100 * se / abs(ref):.1f} % block standard error). "
+              "Where Case C's waves stand against the resonance is known only to about the spread of the decays.\n")
     line_figure("decay", [(f"l0 = {sp:g} m", t, th) for sp, t, th in sorted(curves)], "roll [deg]", (0, None))
     A("![roll decay](img/naito_decay.png)\n")
 
