@@ -21,10 +21,10 @@ viscosity: 1.0e-6
 end_time: 10.0
 output_interval: 0.1
 dt_max: 1.0e-3
-# the relaxed source makes the water compressible (sound speed ~ l0/dt):
-# at dt = 1 ms and l0 = 10 mm a wave of T = 1 s came out 17-24 % low; the
-# step is bounded by courant l0 / signal_speed (docs/bodies.md)
-signal_speed: 4.0
+# the step: dt_max and the Courant bound only. A signal-speed bound (signal_speed: 4,
+# dt = courant l0 / 4, 0.25 ms at l0 = 5 mm) made the pressure field oscillate between
+# zero and three times hydrostatic within 0.5 s at 5 mm, the water turned to spray
+# (docs/naito2002.md); at dt = 1 ms the bottom pressure holds within 10 % of hydrostatic
 # standard MPS pressure (the paper's): the corrected gradient gains energy
 # where water falls and splashes (docs/pressure_bias.md), as it does when the
 # damaged hull floods

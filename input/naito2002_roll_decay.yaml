@@ -14,7 +14,10 @@ viscosity: 1.0e-6
 end_time: 4.0
 output_interval: 0.1
 dt_max: 1.0e-3
-signal_speed: 4.0
+# the step: dt_max and the Courant bound only. A signal-speed bound (signal_speed: 4,
+# dt = courant l0 / 4, 0.25 ms at l0 = 5 mm) made the pressure field oscillate between
+# zero and three times hydrostatic within 0.5 s at 5 mm, the water turned to spray
+# (docs/naito2002.md); at dt = 1 ms the bottom pressure holds within 10 % of hydrostatic
 gradient: standard
 walls:
   - {type: tank, min: [0, 0], max: [1.6, 0.45]}

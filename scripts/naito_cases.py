@@ -42,6 +42,7 @@ PAPER = {"A": 29655, "B": 29886, "C": 29655, "D": 29655, "E": 29886}
 INERTIA, MASS, GM, BREADTH = 0.020672, 7.5, 0.0125, 0.15   # the intact hull (scene headers)
 DOCS = os.path.join(M.ROOT, "docs")
 HEEL = 10.0   # deg, the decays' initial heel and the held case's
+WAVE_H, DEPTH = 0.02, 0.2   # the cases' target wave height and water depth [m]
 
 
 def plan(args):
@@ -51,29 +52,30 @@ def plan(args):
     def shell(sp):   # intact box shells: the 1 cm shell where the lattice allows, at least 2 layers
         return {"bodies_0_shell": max(2, int(round(0.01 / sp)))} if sp > 0.0025 else {}
 
-    def decay(sp, dt_ms=None):   # dt_ms: the step fixed at dt_max instead of the cases' signal-speed bound
-        o = {"spacing": sp, "end_time": 0.2 if q else 3.0, "output_interval": 0.5, **shell(sp)}
-        if dt_ms:
-            o.update({"signal_speed": 0, "dt_max": dt_ms * 1e-3})
-        return (f"decay_{sp:g}" + (f"_dt{dt_ms:g}ms" if dt_ms else ""), DECAY, o)
+    def decay(sp):
+        return (f"decay_{sp:g}", DECAY, {"spacing": sp, "end_time": 0.2 if q else 3.0, "output_interval": 0.5, **shell(sp)})
 
     def heel(sp):   # Case C's hull held at 10 deg in the still tank (wave maker off)
         return (f"heel_{sp:g}", NAITO.format("C"), {"spacing": sp, "end_time": 0.2 if q else 1.0, "output_interval": 0.5,
                                                    "bodies_0_fix": "x,z,roll", "bodies_0_heel": HEEL, "walls_4_motion": "none",
                                                    **shell(sp)})
 
-    def case(c, sp):
-        o = {"spacing": sp, "end_time": 0.2 if q else args.end, "output_interval": 0.1}
+    def old_step(sp):   # Case E with the step bound the scenes had until session 9 (signal_speed 4)
+        return (f"caseE_{sp:g}_signal4", NAITO.format("E"), {"spacing": sp, "end_time": 0.2 if q else 1.0,
+                                                              "output_interval": 0.1, "signal_speed": 4})
+
+    def case(c, sp, end=None):   # end: a longer run (the resonant roll of Case C still grows at 6 s)
+        o = {"spacing": sp, "end_time": 0.2 if q else end or args.end, "output_interval": 0.1}
         if c not in DAMAGED:
             o.update(shell(sp))
-        return (f"case{c}_{sp:g}", NAITO.format(c), o)
+        return (f"case{c}_{sp:g}" + (f"_{end:g}s" if end else ""), NAITO.format(c), o)
 
     counts = [(f"count_{c}", NAITO.format(c), {"end_time": 0.001, "output_interval": 0.001}) for c in CASES]
     if q:
         runs = [case("E", 0.01), decay(0.02)] + counts[:2]
     else:
-        runs = [decay(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [decay(0.01), decay(0.005, 1), heel(0.005)] + \
-            [case(c, 0.01) for c in "ACD"]
+        runs = [decay(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [heel(0.005)] + [case(c, 0.01) for c in "ACD"] + \
+            [old_step(0.005), case("C", 0.005, 10.0)]
         if args.all_fine:
             runs += [case(c, 0.005) for c in "AD"]
     return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
@@ -132,6 +134,32 @@ def line_figure(name, curves, ylabel, hline=None):
     plt.close(fig)
 
 
+def bottom_pressure(out):
+    """The pressure field's health: per snapshot from t = 0.2 s, the median over the fluid within 5 cm of
+    the bottom of p / (rho g (h - z)); returns its mean and rms spread over the snapshots (about 1 and
+    small where the pressure holds the water up, far from it where the field oscillates)."""
+    vals = []
+    for p in M.snapshots(out):
+        d = M.read_snapshot(p, ("position", "pressure", "kind"))
+        x = d["position"]
+        sel = (d["kind"] == 0) & (x[:, 1] < 0.05)
+        if d["time"] >= 0.2 and np.any(sel):
+            vals.append(float(np.median(d["pressure"][sel] / (RHO * 9.81 * (DEPTH - x[sel, 1])))))
+    return (float(np.mean(vals)), float(np.std(vals))) if vals else (float("nan"), float("nan"))
+
+
+def health(out):
+    """Table cell and verdict of bottom_pressure."""
+    m, sd = bottom_pressure(out)
+    ok = abs(m - 1) < 0.15 and sd < 0.15
+    return f"{m:.2f} ± {sd:.2f}" + ("" if ok else " **unsteady**"), ok
+
+
+def step_ms(out):
+    """The median time step of a run [ms]."""
+    return 1e3 * float(np.median(M.read_series(out)["dt"][1:]))
+
+
 def counts_section(runs, res, A):
     tab = []
     for key, scene, out, opts in runs:
@@ -154,13 +182,12 @@ def decay_section(runs, res, A, S):
         if key.startswith("decay_") and res.get(key):
             a = V.roll_analysis(out, "hull")
             sp = float(opts["spacing"])
-            curves.append((sp, a["t"], a["th"]))
-            step = (f"{1e3 * float(opts['dt_max']):g} ms fixed" if "dt_max" in opts else
-                    f"courant l0 / signal speed: {1e3 * 0.2 * sp / 4:g} ms (the cases')")
-            tab.append([f"{sp:g}", step, res[key]["particles"], f"{a['T']:.3f}", f"{a['T_all']:.3f}",
+            step = f"{step_ms(out):.2g} ms"
+            curves.append((f"l0 = {sp:g} m", a["t"], a["th"]))
+            tab.append([f"{sp:g}", step, health(out)[0], res[key]["particles"], f"{a['T']:.3f}", f"{a['T_all']:.3f}",
                         f"{100 * (a['T'] / t_est - 1):+.1f} %", f"{100 * (t_c / a['T'] - 1):+.1f} %", f"{a['zeta']:.3f}",
                         f"{res[key]['wall_time_s']:.0f}"])
-            S.append(f"Intact hull, free roll decay at l0 = {sp:g} m, dt {step.split(': ')[-1]}: period {a['T']:.3f} s (linear estimate "
+            S.append(f"Intact hull, free roll decay at l0 = {sp:g} m: period {a['T']:.3f} s (linear estimate "
                      f"{t_est:.3f} s, Case C's waves {t_c:g} s), ζ = {a['zeta']:.3f}.")
     if not tab:
         return
@@ -170,9 +197,11 @@ def decay_section(runs, res, A, S):
       "cases; the shell 2 layers: 1 cm at l0 = 5 mm, 2 cm at 1 cm). Period from the zero crossings of the first two cycles "
       "(and of all), damping ratio ζ from the mean decrement of the first four half cycles, as in bodies.md (b). "
       f"Linear estimate with the flat-plate added inertia π ρ (B/2)⁴/16 = {added_inertia():.5f} kg m²/m: "
-      f"**{t_est:.3f} s**; Case C's wave period: **{t_c:g} s**, chosen from the 5 mm decay with the step fixed at 1 ms "
-      "(an earlier run of the same set-up gave 0.967 s over its first two cycles).\n")
-    A(M.md_table(["l0 [m]", "time step", "particles", "T (2 cycles) [s]", "T (all) [s]", "T vs estimate",
+      f"**{t_est:.3f} s**; Case C's wave period: **{t_c:g} s**, the period of a first run of this decay at 5 mm "
+      "(0.967 s over its first two cycles). *Bottom pressure / hydrostatic*: the pressure field's health, the median "
+      "of p / (ρ g (h − z)) over the fluid within 5 cm of the bottom, mean ± rms spread over the snapshots from "
+      "t = 0.2 s (**unsteady** where it is off by more than 15 %).\n")
+    A(M.md_table(["l0 [m]", "time step", "bottom pressure / hydrostatic", "particles", "T (2 cycles) [s]", "T (all) [s]", "T vs estimate",
                   "Case C period vs T", "ζ", "wall [s]"], tab) + "\n")
     A("The hull's metacentric height (12.5 mm) is a small difference of KB + BM and KG (0.0625 and 0.05 m), "
       "one spacing at l0 = 1 cm and 2.5 at 5 mm, so the restoring moment, and with it the period, is sensitive to "
@@ -187,9 +216,9 @@ def decay_section(runs, res, A, S):
             se = V.block_se(ser["t"], ser["hull_m"], 0.4)
             A(f"Held at {HEEL:g}° in the still tank of Case C (l0 = {float(opts['spacing']):g} m, the cases' step, "
               f"mean over t ≥ 0.4 s): moment {mom:.4f} N m/m against the wall-sided −m g sin θ (GM + BM tan²θ / 2) = "
-              f"{ref:.4f}: {100 * (mom / ref - 1):+.1f} % (± {100 * se / abs(ref):.1f} % block standard error). "
-              "Where Case C's waves stand against the resonance is known only to about the spread of the decays.\n")
-    line_figure("decay", [(f"l0 = {sp:g} m", t, th) for sp, t, th in sorted(curves)], "roll [deg]", (0, None))
+              f"{ref:.4f}: {100 * (mom / ref - 1):+.1f} % (± {100 * se / abs(ref):.1f} % block standard error: the moment "
+              "is noisy, the decays' periods over two cycles are the steadier measure).\n")
+    line_figure("decay", curves, "roll [deg]", (0, None))
     A("![roll decay](img/naito_decay.png)\n")
 
 
@@ -197,12 +226,36 @@ def case_runs(runs, res):
     """{case: [(spacing, t, roll, out, opts, summary)]}, finest first."""
     got = {}
     for key, scene, out, opts in runs:
-        if key.startswith("case") and res.get(key):
+        if key.startswith("case") and not key.endswith("_signal4") and res.get(key):
             ser = M.read_series(out)
             got.setdefault(key[4], []).append((float(opts["spacing"]), ser["t"], ser["hull_roll"], out, opts, res[key]))
     for c in got:
         got[c].sort(key=lambda r: r[0])
     return got
+
+
+def step_section(runs, res, A, S):
+    tab = []
+    for key, scene, out, opts in runs:
+        if key in ("caseE_0.005_signal4", "caseE_0.005") and res.get(key):
+            cell, ok = health(out)
+            tab.append([key, "signal_speed 4 (until session 9)" if "signal_speed" in opts else "dt_max, Courant (now)",
+                        f"{step_ms(out):.2g}", cell])
+            if "signal_speed" in opts:
+                S.append(f"The time-step bound the Naito scenes had until session 9 (signal_speed 4, {step_ms(out):.2g} ms "
+                         f"at l0 = 5 mm): bottom pressure / hydrostatic {cell} in Case E; the scenes now use dt_max.")
+    if not tab:
+        return
+    A("## The time step\n")
+    A("Until session 9 the Naito scenes bounded the step by courant l0 / signal_speed with `signal_speed: 4` "
+      "(added for the waves at 1 cm, where dt = 1 ms had made them 17-24 % low). At l0 = 5 mm that is 0.25 ms, "
+      "and the pressure field does not hold the water up: it swings between zero and several times hydrostatic "
+      "from one snapshot to the next, most fluid particles are flagged free surface, and within a second the water "
+      "turns to spray, with nothing lost and no stop, so the run ends with status ok. The rows below are Case E at "
+      "5 mm with that bound (1 s) and with the scenes' step now (dt_max 1 ms and the Courant bound); the health "
+      "column is as in the tables above. The session-8 runs at 5 mm (Case C 12.5°, Case E capsized; "
+      "bodies.md at 1e01501) were made with the old bound and are void.\n")
+    A(M.md_table(["run", "step bound", "dt [ms]", "bottom pressure / hydrostatic"], tab) + "\n")
 
 
 def cases_section(runs, res, A, S):
@@ -219,10 +272,10 @@ def cases_section(runs, res, A, S):
         for sp, t, th, out, opts, s in got.get(c, []):
             late = t > 0.5 * t[-1]
             tab.append([c, f"{sp:g}", "damaged" if c in DAMAGED else f"intact, shell {opts.get('bodies_0_shell', 4)}",
-                        f"{scene_period(NAITO.format(c)):g}", s["particles"], f"{t[-1]:g}", f"{np.max(np.abs(th)):.1f}",
+                        f"{scene_period(NAITO.format(c)):g}", f"{step_ms(out):.2g}", health(out)[0], s["particles"], f"{t[-1]:g}", f"{np.max(np.abs(th)):.1f}",
                         f"{np.mean(th[late]):+.1f}", f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}",
                         f"{s['wall_time_s']:.0f}", s["status"]])
-    A(M.md_table(["case", "l0 [m]", "hull", "wave period [s]", "particles", "t_end [s]", "max |roll| [deg]",
+    A(M.md_table(["case", "l0 [m]", "hull", "wave period [s]", "dt [ms]", "bottom pressure / hydrostatic", "particles", "t_end [s]", "max |roll| [deg]",
                   "mean roll, 2nd half [deg]", "half range, 2nd half [deg]", "wall [s]", "status"], tab) + "\n")
     A("Against the behaviour the paper describes (computed from the runs above; 'second half' = the second half "
       "of each run):\n")
@@ -235,12 +288,28 @@ def cases_section(runs, res, A, S):
           f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}°"
           + (" (" + ", ".join(f"Case {o} {v:.1f}°" for o, v in others) + " at the same spacing, off resonance)" if others else "")
           + (". Over 30°: **reproduced**." if mx > 30 else ". **Not** over 30°."))
+        dec = [r for r in runs if r[0] == f"decay_{sp:g}" and res.get(r[0])]
+        if dec:
+            zeta = V.roll_analysis(dec[0][2], "hull")["zeta"]
+            tc = scene_period(NAITO.format("C"))
+            k = V.wavenumber(tc, DEPTH)
+            lin = math.degrees(k * WAVE_H / 2 / (2 * zeta))
+            ser = M.read_series(out)
+            win = ser["t"] > 0.5 * ser["t"][-1]
+            per = max(1, int(round(np.count_nonzero(win) * tc / (ser["t"][-1] - ser["t"][win][0]))))
+            up = ser["up_eta"][win]
+            h_up = float(np.mean([np.ptp(up[i:i + per]) for i in range(0, up.size - per + 1, per)]))
+            A(f"  Linear resonance with the wave slope as the excitation, φ = (k H/2) / (2ζ) with ζ = {zeta:.3f} from the "
+              f"decay at the same spacing and H = {WAVE_H} m: {lin:.0f}°; the run reached {mx / lin:.2f} of that "
+              f"(gauge `up`, between hull and paddle, incident and reflected together: crest to trough {h_up:.4f} m per "
+              f"period over the second half). Scaled linearly, 30° would need H ≈ {WAVE_H * 30 / mx:.3f} m (the paper "
+              "gives no height) or less damping.")
         S.append(f"Case C at l0 = {sp:g} m: max |roll| {mx:.1f}° (paper: over 30°).")
     flood = damaged_section(got, A, S)
     fig, axs = plt.subplots(len(CASES), 1, figsize=(8, 1.7 * len(CASES)), sharex=True)
     for ax, c in zip(axs, CASES):
         for sp, t, th, out, opts, s in got.get(c, []):
-            ax.plot(t, th, lw=0.9, label=f"l0 = {sp:g} m")
+            ax.plot(t, th, lw=0.9, label=f"l0 = {sp:g} m, {t[-1]:g} s")
         ax.axhline(0, color="0.6", lw=0.5)
         ax.set_ylabel(f"Case {c}\nroll [deg]")
         if got.get(c):
@@ -252,7 +321,7 @@ def cases_section(runs, res, A, S):
     plt.close(fig)
     A("![Fig. 3](img/naito_fig3.png)\n")
     if flood:
-        line_figure("flooding", [(f"Case {c}, l0 = {sp:g} m", fw["t"], fw["m"]) for (c, sp), fw in sorted(flood.items())],
+        line_figure("flooding", [(f"Case {c}, l0 = {sp:g} m", fw["t"], fw["m"]) for (c, sp), fw in flood.items()],
                     "water in the\ncompartment [kg/m]", (next(iter(flood.values()))["cap"], "compartment full"))
         A("![flooding](img/naito_flooding.png)\n")
     fig4(got, A)
@@ -350,6 +419,7 @@ def report(args, runs, res):
     counts_section(runs, res, A)
     decay_section(runs, res, A, S)
     cases_section(runs, res, A, S)
+    step_section(runs, res, A, S)
     L[at_summary:at_summary] = ["## Summary\n", "\n".join(f"- {x}" for x in S) + "\n"]
     A("## Runs\n")
     A(M.plan_runs_table(runs, res) + "\n")
