@@ -284,7 +284,7 @@ def cases_section(runs, res, A, S):
         others = [(o, float(np.max(np.abs(r[2])))) for o in "AD" for r in got.get(o, []) if r[0] == sp]
         mx = float(np.max(np.abs(th)))
         A(f"- **Case C** (wave period {scene_period(NAITO.format('C')):g} s at the hull's natural roll period; paper: "
-          f"roll over 30°), l0 = {sp:g} m: max |roll| {mx:.1f}°, half range in the second half "
+          f"roll over 30°), l0 = {sp:g} m, {t[-1]:g} s: max |roll| {mx:.1f}°, half range in the second half "
           f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}°"
           + (" (" + ", ".join(f"Case {o} {v:.1f}°" for o, v in others) + " at the same spacing, off resonance)" if others else "")
           + (". Over 30°: **reproduced**." if mx > 30 else ". **Not** over 30°."))
@@ -304,7 +304,7 @@ def cases_section(runs, res, A, S):
               f"(gauge `up`, between hull and paddle, incident and reflected together: crest to trough {h_up:.4f} m per "
               f"period over the second half). Scaled linearly, 30° would need H ≈ {WAVE_H * 30 / mx:.3f} m (the paper "
               "gives no height) or less damping.")
-        S.append(f"Case C at l0 = {sp:g} m: max |roll| {mx:.1f}° (paper: over 30°).")
+        S.append(f"Case C at l0 = {sp:g} m, {t[-1]:g} s: max |roll| {mx:.1f}° (paper: over 30°).")
     flood = damaged_section(got, A, S)
     fig, axs = plt.subplots(len(CASES), 1, figsize=(8, 1.7 * len(CASES)), sharex=True)
     for ax, c in zip(axs, CASES):
