@@ -18,6 +18,7 @@ The damaged hull's walls between sea and compartment are 1.5 cm, three
 particles at l0 = 5 mm: Cases B and E run at 5 mm only.
 """
 import argparse
+import functools
 import math
 import os
 import sys
@@ -134,6 +135,7 @@ def line_figure(name, curves, ylabel, hline=None):
     plt.close(fig)
 
 
+@functools.lru_cache(maxsize=None)   # read once per run: the cases' table and the time-step section share it
 def bottom_pressure(out):
     """The pressure field's health: per snapshot from t = 0.2 s, the median over the fluid within 5 cm of
     the bottom of p / (rho g (h - z)); returns its mean and rms spread over the snapshots (about 1 and
@@ -296,7 +298,7 @@ def cases_section(runs, res, A, S):
             lin = math.degrees(k * WAVE_H / 2 / (2 * zeta))
             ser = M.read_series(out)
             win = ser["t"] > 0.5 * ser["t"][-1]
-            per = max(1, int(round(np.count_nonzero(win) * tc / (ser["t"][-1] - ser["t"][win][0]))))
+            per = max(1, int(round(tc / np.median(np.diff(ser["t"][win])))))   # samples per wave period
             up = ser["up_eta"][win]
             h_up = float(np.mean([np.ptp(up[i:i + per]) for i in range(0, up.size - per + 1, per)]))
             A(f"  Linear resonance with the wave slope as the excitation, φ = (k H/2) / (2ζ) with ζ = {zeta:.3f} from the "

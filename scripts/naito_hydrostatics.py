@@ -59,7 +59,8 @@ def rotate(poly, g, phi):
 def submerged(outline, holes, level):
     """Area and centroid of the buoyant part below the water: the outline's
     submerged part less that of each flooded compartment."""
-    a, cx, cz = area_centroid(below(outline, level)) if below(outline, level) else (0, 0, 0)
+    part = below(outline, level)
+    a, cx, cz = area_centroid(part) if part else (0, 0, 0)
     ma, mx, mz = a, a * cx, a * cz
     for h in holes:
         p = below(h, level)

@@ -1,7 +1,6 @@
 #!/usr/bin/env python3
 """Validation of mpsfloat's floating bodies, wave maker and absorbers. Writes
-docs/bodies.md and
-docs/img/bodies_*.png. Every number in the report comes from the runs made
+docs/bodies.md and docs/img/bodies_*.png. Every number in the report comes from the runs made
 (or reused, when the same command line already ran to the end) by this
 script; nothing is typed in by hand.
 
@@ -636,8 +635,6 @@ def report(args, runs, res):
         fig.savefig(img("waves"), dpi=110)
         plt.close(fig)
         A("![waves](img/bodies_waves.png)\n")
-
-    # (d)
 
     L[at_summary:at_summary] = ["## Summary\n", "\n".join(f"- {x}" for x in S) + "\n"]
     A("## Runs\n")
