@@ -43,6 +43,12 @@ PetscReal MpsDivergence(const MpsOperatorConstants *, const MpsNeighbours *, con
  * neighbour inside re_n (Khayyer & Gotoh 2009). */
 PetscReal MpsNumberDensityRate(const MpsOperatorConstants *, const MpsNeighbours *, const MpsParticles *, PetscInt i);
 
+/* Pressure roughness over owned inner fluid (flag MPS_INNER): sums of
+ * (P_i - Pbar_i)^2 and their count, Pbar_i the w-weighted mean of the
+ * neighbours with a pressure inside re_n. A smooth field makes P_i - Pbar_i
+ * small against rho g l0 (zero for a linear field on a full stencil); the
+ * relaxed source's noise, which grows like (l0/dt)^2, makes it large. */
+void MpsPressureRoughness(const MpsOperatorConstants *, const MpsNeighbours *, const MpsParticles *, PetscReal *sum2, PetscInt *count);
 /* Explicit step of owned fluid: u* = u + dt (nu lap u + g); x* = x + dt u*. */
 PetscErrorCode MpsExplicitStep(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, PetscReal nu, const PetscReal g[3], PetscReal dt);
 /* Damping zones: u <- u / (1 + dt rate s^2), s rising 0 -> 1 from 'from' to 'to' along x. */

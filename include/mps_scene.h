@@ -92,6 +92,7 @@ typedef struct {
   PetscReal     min_distance;      /* l0, */
   PetscReal     headroom;          /* above the scene, in scene heights */
   PetscReal     max_density_ratio; /* n / n0 */
+  PetscReal     noise_limit;  /* pressure_noise_limit [rho g l0]; 0 = off */
   PetscBool     leak_check;        /* stop when fluid has gone through a wall */
   PetscBool     contact;           /* body contact on */
   PetscReal     contact_stiffness, contact_damping, contact_friction, contact_gap;

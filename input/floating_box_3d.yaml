@@ -9,6 +9,9 @@ viscosity: 1.0e-6
 end_time: 1.0
 output_interval: 0.1
 dt_max: 2.0e-3
+# stop when the pressure field oscillates from particle to particle (series p_noise,
+# docs/numerics.md): calm water like this keeps it near 1 rho g l0 when healthy
+pressure_noise_limit: 3
 walls:
   - {type: tank, min: [0, 0, 0], max: [0.6, 0.6, 0.35]}
 fluid:

@@ -1,6 +1,7 @@
 # Naito & Sueyoshi (2002), Case D: reconstruction (docs/naito2002_reconstruction.md).
 # 2D tank, l0 = 2.5 mm, water depth h = 0.2 m; piston wave maker at the RIGHT wall
-# (Biesel stroke for H = 0.02 m, T = 0.8 s: kh = 1.415, wavelength 0.888 m);
+# (Biesel stroke 0.045 m for H = 0.06 m, T = 0.8 s: kh = 1.415, wavelength 0.888 m;
+# H chosen so that Case C can roll past 30 deg: docs/naito2002_reconstruction.md);
 # stair-like beach + two blocks (plain walls) at the LEFT as the absorber, no damping zone.
 # Hull: B = 0.15 m (60 l0), D = 0.1 m, box shell of 4 layers (1 cm), mass 7.50 kg/m (draft 0.05 m),
 # intact;
@@ -19,6 +20,9 @@ dt_max: 1.0e-3
 # dt = courant l0 / 4, 0.25 ms at l0 = 5 mm) made the pressure field oscillate between
 # zero and three times hydrostatic within 0.5 s at 5 mm, the water turned to spray
 # (docs/naito2002.md); at dt = 1 ms the bottom pressure holds within 10 % of hydrostatic
+# stop when the pressure field oscillates from particle to particle (series p_noise,
+# docs/numerics.md): calm water like this keeps it near 1 rho g l0 when healthy
+pressure_noise_limit: 3
 # standard MPS pressure (the paper's): the corrected gradient gains energy
 # where water falls and splashes (docs/pressure_bias.md), as it does when the
 # damaged hull floods
@@ -33,7 +37,7 @@ walls:
     min: [0.9800, 0.0]
     max: [1.0000, 0.34]
     motion: piston
-    wave_height: 0.02
+    wave_height: 0.06
     period: 0.8
     depth: 0.2
 fluid:

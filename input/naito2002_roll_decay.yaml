@@ -18,6 +18,9 @@ dt_max: 1.0e-3
 # dt = courant l0 / 4, 0.25 ms at l0 = 5 mm) made the pressure field oscillate between
 # zero and three times hydrostatic within 0.5 s at 5 mm, the water turned to spray
 # (docs/naito2002.md); at dt = 1 ms the bottom pressure holds within 10 % of hydrostatic
+# stop when the pressure field oscillates from particle to particle (series p_noise,
+# docs/numerics.md): calm water like this keeps it near 1 rho g l0 when healthy
+pressure_noise_limit: 3
 gradient: standard
 walls:
   - {type: tank, min: [0, 0], max: [1.6, 0.45]}

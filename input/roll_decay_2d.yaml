@@ -11,6 +11,9 @@ viscosity: 1.0e-6
 end_time: 4.0
 output_interval: 0.05
 dt_max: 1.0e-3
+# stop when the pressure field oscillates from particle to particle (series p_noise,
+# docs/numerics.md): calm water like this keeps it near 1 rho g l0 when healthy
+pressure_noise_limit: 3
 # Pressure numerics for water near rest (docs/pressure_bias.md): the
 # corrected gradient and the hydrostatic free-surface value read the
 # pressure at rest to 0.3 % where standard MPS reads 2-4 % high.

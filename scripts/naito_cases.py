@@ -43,7 +43,7 @@ PAPER = {"A": 29655, "B": 29886, "C": 29655, "D": 29655, "E": 29886}
 INERTIA, MASS, GM, BREADTH = 0.020672, 7.5, 0.0125, 0.15   # the intact hull (scene headers)
 DOCS = os.path.join(M.ROOT, "docs")
 HEEL = 10.0   # deg, the decays' initial heel and the held case's
-WAVE_H, DEPTH = 0.02, 0.2   # the cases' target wave height and water depth [m]
+WAVE_H, DEPTH = 0.06, 0.2   # the cases' target wave height and water depth [m]
 
 
 def plan(args):
@@ -150,11 +150,19 @@ def bottom_pressure(out):
     return (float(np.mean(vals)), float(np.std(vals))) if vals else (float("nan"), float("nan"))
 
 
+def pressure_noise(out):
+    """The solver's pressure noise (series p_noise, rho g l0): mean over t >= 0.2 s and the largest value."""
+    ser = M.read_series(out)
+    sel = ser["t"] >= 0.2
+    return (float(np.mean(ser["p_noise"][sel])), float(np.max(ser["p_noise"][sel]))) if np.any(sel) else (float("nan"),) * 2
+
+
 def health(out):
-    """Table cell and verdict of bottom_pressure."""
+    """Table cell and verdict of bottom_pressure, with the solver's pressure noise."""
     m, sd = bottom_pressure(out)
     ok = abs(m - 1) < 0.15 and sd < 0.15
-    return f"{m:.2f} ± {sd:.2f}" + ("" if ok else " **unsteady**"), ok
+    pn = pressure_noise(out)[0]
+    return f"{m:.2f} ± {sd:.2f}" + ("" if ok else " **unsteady**") + f"; noise {pn:.2f}", ok
 
 
 def step_ms(out):
@@ -202,7 +210,9 @@ def decay_section(runs, res, A, S):
       f"**{t_est:.3f} s**; Case C's wave period: **{t_c:g} s**, the period of a first run of this decay at 5 mm "
       "(0.967 s over its first two cycles). *Bottom pressure / hydrostatic*: the pressure field's health, the median "
       "of p / (ρ g (h − z)) over the fluid within 5 cm of the bottom, mean ± rms spread over the snapshots from "
-      "t = 0.2 s (**unsteady** where it is off by more than 15 %).\n")
+      "t = 0.2 s (**unsteady** where it is off by more than 15 %), and the solver's pressure noise (series `p_noise`: "
+      "the rms over inner fluid of P_i less its neighbours' weighted mean, in ρ g l0; mean over t ≥ 0.2 s; the scenes "
+      "stop at 3, docs/numerics.md).\n")
     A(M.md_table(["l0 [m]", "time step", "bottom pressure / hydrostatic", "particles", "T (2 cycles) [s]", "T (all) [s]", "T vs estimate",
                   "Case C period vs T", "ζ", "wall [s]"], tab) + "\n")
     A("The hull's metacentric height (12.5 mm) is a small difference of KB + BM and KG (0.0625 and 0.05 m), "
@@ -240,12 +250,16 @@ def step_section(runs, res, A, S):
     tab = []
     for key, scene, out, opts in runs:
         if key in ("caseE_0.005_signal4", "caseE_0.005") and res.get(key):
-            cell, ok = health(out)
-            tab.append([key, "signal_speed 4 (until session 9)" if "signal_speed" in opts else "dt_max, Courant (now)",
-                        f"{step_ms(out):.2g}", cell])
-            if "signal_speed" in opts:
+            s = res[key]
+            old = "signal_speed" in opts
+            pn = s["pressure_noise"]
+            tab.append([key, "signal_speed 4 (until session 9)" if old else "dt_max, Courant (now)", f"{step_ms(out):.2g}",
+                        health(out)[0], f"{pn['max_mean']:.2f} at t = {pn['t_max_mean']:.3g} s", s["status"],
+                        s["message"] or "ran to the end"])
+            if old:
                 S.append(f"The time-step bound the Naito scenes had until session 9 (signal_speed 4, {step_ms(out):.2g} ms "
-                         f"at l0 = 5 mm): bottom pressure / hydrostatic {cell} in Case E; the scenes now use dt_max.")
+                         f"at l0 = 5 mm) in Case E: status {s['status']} at t = {s['sim_time']:.3g} s, pressure noise "
+                         f"{pn['max_mean']:.2f} ρ g l0 (limit {pn['limit']:g}); the scenes now use dt_max.")
     if not tab:
         return
     A("## The time step\n")
@@ -253,11 +267,14 @@ def step_section(runs, res, A, S):
       "(added for the waves at 1 cm, where dt = 1 ms had made them 17-24 % low). At l0 = 5 mm that is 0.25 ms, "
       "and the pressure field does not hold the water up: it swings between zero and several times hydrostatic "
       "from one snapshot to the next, most fluid particles are flagged free surface, and within a second the water "
-      "turns to spray, with nothing lost and no stop, so the run ends with status ok. The rows below are Case E at "
-      "5 mm with that bound (1 s) and with the scenes' step now (dt_max 1 ms and the Courant bound); the health "
-      "column is as in the tables above. The session-8 runs at 5 mm (Case C 12.5°, Case E capsized; "
-      "bodies.md at 1e01501) were made with the old bound and are void.\n")
-    A(M.md_table(["run", "step bound", "dt [ms]", "bottom pressure / hydrostatic"], tab) + "\n")
+      "turns to spray, with nothing lost; until this session the run then ended with status ok. The solver now "
+      "measures the noise (series `p_noise`, docs/numerics.md) and the Naito scenes set `pressure_noise_limit: 3`, "
+      "so the same run now stops itself with a diagnosis. The rows below are Case E at 5 mm with that bound "
+      "(asked for 1 s) and with the scenes' step now (dt_max 1 ms and the Courant bound); the health column is as "
+      "in the tables above (for a stopped run over the snapshots it wrote). The session-8 runs at 5 mm (Case C "
+      "12.5°, Case E capsized; bodies.md at 1e01501) were made with the old bound and are void.\n")
+    A(M.md_table(["run", "step bound", "dt [ms]", "bottom pressure / hydrostatic; noise", "largest noise (0.02 s mean) [ρ g l0]",
+                  "status", "message"], tab) + "\n")
 
 
 def cases_section(runs, res, A, S):
@@ -267,8 +284,8 @@ def cases_section(runs, res, A, S):
     A("## Roll in regular waves (cf. the paper's Fig. 3)\n")
     A("The scenes are written for l0 = 2.5 mm (the paper's resolution; about 30k particles, hours for a few "
       "seconds on this machine's 2 cores); the runs here are at 5 mm (B, C, E; the damaged hull's 1.5 cm walls "
-      "are 3 particles) and 1 cm (A, C, D; the intact box shell 2 layers, 2 cm). At 1 cm the waves (H = 0.02 m) "
-      "are 2 l0 high, at 5 mm 4 l0.\n")
+      f"are 3 particles) and 1 cm (A, C, D; the intact box shell 2 layers, 2 cm). At 1 cm the waves (H = {WAVE_H:g} m) "
+      f"are {WAVE_H / 0.01:g} l0 high, at 5 mm {WAVE_H / 0.005:g} l0.\n")
     tab = []
     for c in CASES:
         for sp, t, th, out, opts, s in got.get(c, []):

@@ -149,7 +149,7 @@ def main():
                 r["series"] = M.read_series(out)
             elif base and kind == "strong":
                 a, b = base["series"], M.read_series(out)
-                keys = [k for k in b if k not in ("t", "dt", "ksp_its", "ksp_rnorm", "n_particles") and k in a
+                keys = [k for k in b if k not in ("t", "dt", "ksp_its", "ksp_rnorm", "p_noise", "n_particles") and k in a
                         and np.all(np.isfinite(a[k])) and np.all(np.isfinite(b[k])) and len(a[k]) == len(b[k])]
                 # each column against the scale of its vector over the run (a force's components, a body's
                 # angles): a component that should be zero by symmetry has no scale of its own

@@ -132,6 +132,29 @@ PetscReal MpsDivergence(const MpsOperatorConstants *k, const MpsNeighbours *nb, 
   return div * k->dim / k->n0;
 }
 
+void MpsPressureRoughness(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, PetscReal *sum2, PetscInt *count)
+{
+  PetscReal s = 0;
+  PetscInt  c = 0;
+  for (PetscInt i = 0; i < P->nown; i++) {
+    if (P->kind[i] != MPS_FLUID || P->flag[i] != MPS_INNER) continue;
+    PetscReal sw = 0, swp = 0;
+    for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
+      const PetscInt j = nb->idx[q];
+      if (!HasPressure(P->kind[j])) continue;
+      const PetscReal w = MpsKernelW(PetscSqrtReal(MpsDist2(&P->x[3 * i], &P->x[3 * j])), k->re_n);
+      sw += w;
+      swp += w * P->p[j];
+    }
+    if (!(sw > 0)) continue;
+    const PetscReal d = P->p[i] - swp / sw;
+    s += d * d;
+    c++;
+  }
+  *sum2  = s;
+  *count = c;
+}
+
 PetscReal MpsNumberDensityRate(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, PetscInt i)
 {
   const PetscReal *xi = &P->x[3 * i], *ui = &P->v[3 * i];

@@ -3,7 +3,8 @@ converge, or a blow-up (speed above max_speed, particles collapsing onto each
 other, a number-density spike), ends with a non-zero exit, status and cause
 in summary.json, and the last state on disk; so does a particle leaving the
 domain (no headroom above a tank whose walls the run-up overtops). The guards are set tight here so
-that they trip on an ordinary dam break."""
+that they trip on an ordinary dam break. A pressure field that oscillates from
+particle to particle (pressure_noise_limit) stops a still tank."""
 import json, os, shutil, subprocess, sys
 from mpsrun import EXE, MPIEXEC, ROOT, snapshots, check
 
@@ -25,4 +26,26 @@ for k, (status, opts, why) in enumerate(cases):
     last = list(snapshots(out))[-1]
     ok &= check(abs(last[0] - s["sim_time"]) < 1e-12 and len(last[1]["id"]) == s["particles_final"],
                 f"{status}: last state written at t = {last[0]:.4g}")
+
+# A still tank stepped far below what its spacing needs (dt 0.2 ms at l0 = 1 cm):
+# the relaxed source's noise (~ (l0/dt)^2) makes the pressure oscillate from
+# particle to particle; with a limit set the run stops as noisy. The same tank
+# at its own step, or with the mixed source the diagnosis suggests, runs on.
+for name, opts, status in (("small step", ["-dt_max", "2e-4"], "noisy"), ("own step", [], "ok"),
+                           ("small step, mixed source", ["-dt_max", "2e-4", "-source", "mixed"], "ok")):
+    out = os.path.abspath("phys_stop_noisy_" + name.replace(" ", "_").replace(",", ""))
+    shutil.rmtree(out, ignore_errors=True)
+    cmd = [MPIEXEC, "-n", "2", EXE, "-scene", os.path.join(ROOT, "input/hydrostatic_2d.yaml"),
+           "-output_dir", out, "-quiet", "-end_time", "0.5", "-pressure_noise_limit", "3"] + opts
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    s = json.load(open(os.path.join(out, "summary.json")))
+    pn = s["pressure_noise"]
+    print(f"hydrostatic, {name}: exit {r.returncode}, status {s['status']}, noise {pn['max_mean']:.3g} at t = {pn['t_max_mean']:.3g} s; {s['message']}")
+    ok &= check(r.returncode == (2 if status == "noisy" else 0) and s["status"] == status, f"hydrostatic, {name}: status {status}")
+    if status == "noisy":
+        ok &= check("pressure noise" in s["message"] and "pressure_noise_limit" in s["message"] and pn["max_mean"] > 3, f"{name}: cause in summary.json")
+        last = list(snapshots(out))[-1]
+        ok &= check(abs(last[0] - s["sim_time"]) < 1e-12 and s["sim_time"] < 0.5, f"{name}: stopped early, last state written at t = {last[0]:.4g}")
+    else:
+        ok &= check(pn["max_mean"] < 1.5 and s["sim_time"] == 0.5, f"hydrostatic, {name}: noise {pn['max_mean']:.3g} well below the limit to the end")
 sys.exit(0 if ok else 1)

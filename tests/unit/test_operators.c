@@ -156,6 +156,71 @@ static void test_operators_3d(void **state)
   CheckOperators(3);
 }
 
+/* Pressure roughness: zero for a linear field away from the lattice's
+ * edges (flagged surface, so not counted); a checkerboard of amplitude A
+ * gives A (1 + s) at every counted particle, s = the w-weighted mean of
+ * the neighbours' signs -(-1)^(i+j), summed here over the lattice offsets;
+ * dummy neighbours carry no pressure and do not count. */
+static void CheckRoughness(PetscInt dim)
+{
+  const PetscReal      l0 = 0.01, A = 3.0, re = 2.1 * l0;
+  MpsParticles         P;
+  MpsNeighbours        nb = {0};
+  MpsOperatorConstants k;
+  PetscInt             c = -1, cnt, inner = 0;
+  const PetscInt       m = dim == 2 ? 13 : 9;
+  PetscReal            sum2;
+
+  Lattice(dim, m, l0, &P, &c);
+  T(MpsOperatorConstantsSetUp(&k, dim, l0, re, 3.1 * l0, PETSC_FALSE));
+  T(MpsNeighboursBuild(&nb, dim, &P, 3.1 * l0));
+  for (PetscInt i = 0; i < P.nown; i++) {
+    PetscBool edge = PETSC_FALSE;
+    for (int d = 0; d < dim; d++) {
+      const PetscReal x = P.x[3 * i + d] / l0;
+      if (x < 2.5 || x > m - 3.5) edge = PETSC_TRUE;
+    }
+    P.flag[i] = edge ? MPS_SURFACE : MPS_INNER;
+    inner += !edge;
+    P.p[i] = 100.0 + 2e4 * P.x[3 * i] - 5e3 * P.x[3 * i + 1] + 7e3 * P.x[3 * i + 2];
+  }
+  MpsPressureRoughness(&k, &nb, &P, &sum2, &cnt);
+  assert_int_equal(cnt, inner);
+  assert_float_equal(sum2, 0.0, 1e-16 * inner);
+  PetscReal sw = 0, sws = 0;
+  for (PetscInt kz = dim > 2 ? -2 : 0; kz <= (dim > 2 ? 2 : 0); kz++)
+    for (PetscInt j = -2; j <= 2; j++)
+      for (PetscInt i = -2; i <= 2; i++) {
+        const PetscReal w = MpsKernelW(l0 * PetscSqrtReal((PetscReal)(i * i + j * j + kz * kz)), re);
+        if (!(w > 0) || (i == 0 && j == 0 && kz == 0)) continue;
+        sw += w;
+        sws += w * (((i + j + kz) % 2) ? -1 : 1);
+      }
+  for (PetscInt i = 0; i < P.nown; i++) {
+    const PetscInt s = (PetscInt)PetscFloorReal((P.x[3 * i] + P.x[3 * i + 1] + P.x[3 * i + 2]) / l0 + 0.5);
+    P.p[i] = s % 2 ? -A : A;
+  }
+  MpsPressureRoughness(&k, &nb, &P, &sum2, &cnt);
+  assert_float_equal(PetscSqrtReal(sum2 / cnt), A * (1 - sws / sw), 1e-12);
+  /* the centre's neighbours made dummies (no pressure): the centre has none left, and is not counted */
+  PetscInt gone = 1;
+  for (PetscInt q = nb.off[c]; q < nb.off[c + 1]; q++) {
+    P.kind[nb.idx[q]] = MPS_DUMMY;
+    gone += P.flag[nb.idx[q]] == MPS_INNER;
+  }
+  MpsPressureRoughness(&k, &nb, &P, &sum2, &cnt);
+  assert_int_equal(cnt, inner - gone);
+  T(MpsNeighboursDestroy(&nb));
+  T(MpsParticlesDestroy(&P));
+}
+
+static void test_roughness(void **state)
+{
+  (void)state;
+  CheckRoughness(2);
+  CheckRoughness(3);
+}
+
 static void test_collision_pair(void **state)
 {
   const PetscReal xi[3] = {0, 0, 0}, xj[3] = {0.5, 0, 0}, ui[3] = {1, 0, 0}, uj[3] = {-1, 0, 0};
@@ -389,7 +454,7 @@ static void test_improved_3d(void **state)
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
-    cmocka_unit_test(test_kernel), cmocka_unit_test(test_lattice_constants), cmocka_unit_test(test_operators_2d), cmocka_unit_test(test_operators_3d), cmocka_unit_test(test_collision_pair), cmocka_unit_test(test_damping_zone), cmocka_unit_test(test_improved_2d), cmocka_unit_test(test_improved_3d), cmocka_unit_test(test_wall_pressure), cmocka_unit_test(test_corrected_2d), cmocka_unit_test(test_corrected_3d),
+    cmocka_unit_test(test_kernel), cmocka_unit_test(test_lattice_constants), cmocka_unit_test(test_operators_2d), cmocka_unit_test(test_operators_3d), cmocka_unit_test(test_collision_pair), cmocka_unit_test(test_damping_zone), cmocka_unit_test(test_improved_2d), cmocka_unit_test(test_improved_3d), cmocka_unit_test(test_wall_pressure), cmocka_unit_test(test_corrected_2d), cmocka_unit_test(test_corrected_3d), cmocka_unit_test(test_roughness),
   };
   int failed;
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
