@@ -10,7 +10,7 @@ typedef enum {
   MPS_PH_HALO,      /* ghost exchange, migration, repartitioning */
   MPS_PH_ASSEMBLY,  /* PPE matrix and right-hand side */
   MPS_PH_SOLVE,     /* KSP solve, preconditioner set-up included */
-  MPS_PH_OUTPUT,    /* snapshots, series, probes */
+  MPS_PH_OUTPUT,    /* snapshots, series, probes, pressure noise */
   MPS_PH_EXPLICIT,  /* viscosity, gravity, collision */
   MPS_PH_DENSITY,   /* number density and free surface */
   MPS_PH_GRADIENT,  /* pressure gradient and correction */

@@ -22,7 +22,6 @@ PetscErrorCode MpsOutputCreate(MPI_Comm, const char dir[], PetscBool overwrite, 
 /* Restart: keeps the rows of series.csv up to time t, then appends. */
 PetscErrorCode MpsOutputSeriesResume(MpsOutput *, PetscReal t);
 PetscErrorCode MpsOutputSeriesHeader(MpsOutput *, const MpsScene *);
-/* noise: the step's pressure noise [rho g l0] (column p_noise) */
-PetscErrorCode MpsOutputSeriesRow(MpsOutput *, PetscReal t, PetscReal dt, PetscInt its, PetscReal rnorm, PetscReal noise, PetscInt64 np, PetscInt nvalue, const PetscReal value[]);
+PetscErrorCode MpsOutputSeriesRow(MpsOutput *, PetscReal t, PetscReal dt, PetscInt its, PetscReal rnorm, PetscInt64 np, PetscInt nvalue, const PetscReal value[]);
 PetscErrorCode MpsOutputSnapshot(MpsOutput *, const MpsScene *, const MpsParticles *, PetscReal t);
 PetscErrorCode MpsOutputDestroy(MpsOutput *);

@@ -134,15 +134,17 @@ PetscReal MpsDivergence(const MpsOperatorConstants *k, const MpsNeighbours *nb, 
 
 void MpsPressureRoughness(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, PetscReal *sum2, PetscInt *count)
 {
-  PetscReal s = 0;
-  PetscInt  c = 0;
+  const PetscReal re2 = k->re_n * k->re_n;
+  PetscReal       s   = 0;
+  PetscInt        c   = 0;
   for (PetscInt i = 0; i < P->nown; i++) {
     if (P->kind[i] != MPS_FLUID || P->flag[i] != MPS_INNER) continue;
     PetscReal sw = 0, swp = 0;
     for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
-      const PetscInt j = nb->idx[q];
-      if (!HasPressure(P->kind[j])) continue;
-      const PetscReal w = MpsKernelW(PetscSqrtReal(MpsDist2(&P->x[3 * i], &P->x[3 * j])), k->re_n);
+      const PetscInt  j  = nb->idx[q];
+      const PetscReal r2 = MpsDist2(&P->x[3 * i], &P->x[3 * j]);
+      if (r2 >= re2 || !HasPressure(P->kind[j])) continue; /* the list reaches re_lap: most pairs lie beyond re_n */
+      const PetscReal w = MpsKernelW(PetscSqrtReal(r2), k->re_n);
       sw += w;
       swp += w * P->p[j];
     }

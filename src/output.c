@@ -97,7 +97,7 @@ PetscErrorCode MpsOutputSeriesHeader(MpsOutput *o, const MpsScene *sc)
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/series.csv", o->dir));
   o->series = fopen(path, "w");
   PetscCheck(o->series, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write '%s': %s", path, strerror(errno));
-  fprintf(o->series, "t,dt,ksp_its,ksp_rnorm,p_noise,n_particles");
+  fprintf(o->series, "t,dt,ksp_its,ksp_rnorm,n_particles%s", sc->noise_limit > 0 ? ",p_noise" : "");
   for (PetscInt q = 0; q < sc->nprobe; q++) {
     const char *suffix[] = {"_p", "_eta", "_x", "_energy", "_kinetic"};
     fprintf(o->series, ",%s%s", sc->probe[q].name, suffix[sc->probe[q].type]);
@@ -138,11 +138,11 @@ PetscErrorCode MpsOutputSeriesResume(MpsOutput *o, PetscReal t)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode MpsOutputSeriesRow(MpsOutput *o, PetscReal t, PetscReal dt, PetscInt its, PetscReal rnorm, PetscReal noise, PetscInt64 np, PetscInt nv, const PetscReal v[])
+PetscErrorCode MpsOutputSeriesRow(MpsOutput *o, PetscReal t, PetscReal dt, PetscInt its, PetscReal rnorm, PetscInt64 np, PetscInt nv, const PetscReal v[])
 {
   PetscFunctionBegin;
   if (!o->series) PetscFunctionReturn(PETSC_SUCCESS);
-  fprintf(o->series, "%.10g,%.6g,%" PetscInt_FMT ",%.6g,%.4g,%" PetscInt64_FMT, (double)t, (double)dt, its, (double)rnorm, (double)noise, np);
+  fprintf(o->series, "%.10g,%.6g,%" PetscInt_FMT ",%.6g,%" PetscInt64_FMT, (double)t, (double)dt, its, (double)rnorm, np);
   for (PetscInt q = 0; q < nv; q++) fprintf(o->series, ",%.8g", (double)v[q]);
   fprintf(o->series, "\n");
   PetscFunctionReturn(PETSC_SUCCESS);

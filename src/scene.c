@@ -54,7 +54,7 @@ static const KeySpec schema[] = {
   {"headroom", T_REAL, "3", NULL, "room above the scene for splashes, in heights of the scene; a particle beyond it stops the run"},
   {"min_distance", T_REAL, "0.05", NULL, "stop with a diagnosis when two particles come closer than this [l0]"},
   {"max_density_ratio", T_REAL, "3", NULL, "stop with a diagnosis when a number density exceeds this times n0"},
-  {"pressure_noise_limit", T_REAL, "0", NULL, "stop with a diagnosis when the pressure noise (series column p_noise: rms of P_i less its neighbours' mean over inner fluid, in rho g l0), averaged over 0.02 s, exceeds this; 0 = off"},
+  {"pressure_noise_limit", T_REAL, "0", NULL, "stop with a diagnosis when the pressure noise (series column p_noise: rms of P_i less its neighbours' mean over inner fluid, in rho g l0), averaged over 0.02 s, exceeds this; 0 = off: neither measured nor written"},
   {"wall_clamp", T_CHOICE, "auto", "auto|on|off", "put fluid that crossed a wall's surface back on it (auto: in 3D only, where particles slip between the wall's particles at the waterline)"},
   {"leak_check", T_BOOL, "true", NULL, "stop with a diagnosis when fluid has gone through a wall"},
   {"contact", T_BOOL, "true", NULL, "contact of bodies with walls and each other (only scenes with bodies pay for it)"},

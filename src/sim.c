@@ -356,7 +356,7 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   fprintf(fp, "  \"wall_time_s\": %.6g,\n  \"setup_time_s\": %.6g,\n  \"particle_steps_per_s\": %.6g,\n", wall, setup, wall > 0 ? (double)s->pstep / wall : 0.0);
   fprintf(fp, "  \"us_per_particle_step\": %.6g,\n  \"mean_ksp_its\": %.4g,\n  \"ppe_setups\": %d,\n  \"rebalances\": %d,\n", s->pstep ? 1e6 * wall / (double)s->pstep : 0.0, s->step ? (double)s->total_its / s->step : 0.0, (int)s->ppe.nsetup, (int)s->nrebalance);
   fprintf(fp, "  \"wall_clamps\": %lld,\n", (long long)nclamp);
-  fprintf(fp, "  \"pressure_noise\": {\"last\": %.4g, \"max_mean\": %.4g, \"t_max_mean\": %.6g, \"limit\": %g},\n", (double)s->noise, (double)s->noise_max, (double)s->noise_tmax, (double)s->scene.noise_limit);
+  if (s->scene.noise_limit > 0) fprintf(fp, "  \"pressure_noise\": {\"last\": %.4g, \"max_mean\": %.4g, \"t_max_mean\": %.6g, \"limit\": %g},\n", (double)s->noise, (double)s->noise_max, (double)s->noise_tmax, (double)s->scene.noise_limit);
   fprintf(fp, "  \"parallel\": {\"ghosts_per_rank_mean\": %.6g, \"ghosts_per_rank_max\": %.6g, \"owned_per_rank_mean\": %.6g, \"owned_per_rank_max\": %.6g, \"imbalance_initial\": %.4g, \"imbalance_mean\": %.4g, \"imbalance_max\": %.4g, \"imbalance_trigger_max\": %.4g, \"imbalance_after_repartition\": %.4g, \"imbalance_checks\": %d},\n", psum[0] / s->size, pmax[0], psum[1] / s->size, pmax[1], (double)s->imb_first, s->imb_n ? (double)(s->imb_sum / s->imb_n) : 1.0, (double)s->imb_max, (double)s->imb_trigger, s->imb_after_n ? (double)(s->imb_after_sum / s->imb_after_n) : 0.0, (int)s->imb_n);
   fprintf(fp, "  \"peak_rss_bytes\": %.0f,\n  \"baseline_rss_bytes\": %.0f,\n", rss_sum, rss0_sum);
   fprintf(fp, "  \"phases_s\": {\"neighbour_search\": %.6g, \"halo_migration\": %.6g, \"ppe_assembly\": %.6g, \"ppe_solve\": %.6g, \"output\": %.6g, \"other\": %.6g},\n", ph[MPS_PH_NEIGHBOUR], ph[MPS_PH_HALO], ph[MPS_PH_ASSEMBLY], ph[MPS_PH_SOLVE], ph[MPS_PH_OUTPUT], PetscMax(0.0, wall - named));
@@ -478,15 +478,16 @@ PetscErrorCode MpsSimRun(MpsSim *s)
   const PetscBool tty = (PetscBool)isatty(2);
 
   PetscFunctionBegin;
-  const PetscInt nval = sc->nprobe + (sc->dim == 3 ? MPS_BODY_COLUMNS_3D : MPS_BODY_COLUMNS) * sc->nbody;
+  const PetscInt nn   = sc->noise_limit > 0; /* the pressure noise column, where the scene checks it */
+  const PetscInt nval = nn + sc->nprobe + (sc->dim == 3 ? MPS_BODY_COLUMNS_3D : MPS_BODY_COLUMNS) * sc->nbody;
   PetscCall(PetscCalloc1(nval + 1, &val));
   PetscCall(MpsPhaseBegin(MPS_PH_OUTPUT));
   if (s->restarted) PetscCall(MpsOutputSeriesResume(&s->out, s->t));
   else {
     PetscCall(MpsOutputSeriesHeader(&s->out, sc));
-    PetscCall(MpsProbesEvaluate(s->comm, sc, &s->k, &s->P, val));
-    BodyValues(s, val + sc->nprobe);
-    PetscCall(MpsOutputSeriesRow(&s->out, s->t, 0, 0, 0, 0, ncur, nval, val));
+    PetscCall(MpsProbesEvaluate(s->comm, sc, &s->k, &s->P, val + nn));
+    BodyValues(s, val + nn + sc->nprobe);
+    PetscCall(MpsOutputSeriesRow(&s->out, s->t, 0, 0, 0, ncur, nval, val));
     PetscCall(MpsOutputSnapshot(&s->out, sc, &s->P, s->t));
   }
   PetscCall(MpsPhaseEnd(MPS_PH_OUTPUT));
@@ -543,8 +544,12 @@ PetscErrorCode MpsSimRun(MpsSim *s)
       PetscCall(Stop(s, "ksp_diverged", msg));
       break;
     }
-    PetscCall(PressureNoise(s, dt));
-    if (sc->noise_limit > 0 && s->noise_avg > sc->noise_limit) {
+    if (nn) { /* a diagnostic, like the probes; scenes without the check pay nothing for it */
+      PetscCall(MpsPhaseBegin(MPS_PH_OUTPUT));
+      PetscCall(PressureNoise(s, dt));
+      PetscCall(MpsPhaseEnd(MPS_PH_OUTPUT));
+    }
+    if (nn && s->noise_avg > sc->noise_limit) {
       PetscCall(PetscSNPrintf(msg, sizeof(msg), "step %" PetscInt_FMT ", t = %.6g s: pressure noise %.3g rho g l0 (mean over %g s) exceeds pressure_noise_limit = %g: the pressure oscillates from particle to particle. The relaxed source's noise grows like (l0/dt)^2 (dt = %.3g s): a larger dt_max or smaller signal_speed, or source: mixed or hs; a violent flow, with pressures far above hydrostatic, may need a higher limit", s->step, (double)s->t, (double)s->noise_avg, NOISE_TIME, (double)sc->noise_limit, (double)dt));
       PetscCall(Stop(s, "noisy", msg));
       break;
@@ -607,9 +612,10 @@ PetscErrorCode MpsSimRun(MpsSim *s)
       PetscInt64 n = s->P.nown;
       PetscCall(MPIU_Allreduce(&n, &ncur, 1, MPIU_INT64, MPI_SUM, s->comm));
     }
-    PetscCall(MpsProbesEvaluate(s->comm, sc, &s->k, &s->P, val));
-    BodyValues(s, val + sc->nprobe);
-    PetscCall(MpsOutputSeriesRow(&s->out, s->t, dt, s->ppe.its, s->ppe.rnorm, s->noise, ncur, nval, val));
+    if (nn) val[0] = s->noise;
+    PetscCall(MpsProbesEvaluate(s->comm, sc, &s->k, &s->P, val + nn));
+    BodyValues(s, val + nn + sc->nprobe);
+    PetscCall(MpsOutputSeriesRow(&s->out, s->t, dt, s->ppe.its, s->ppe.rnorm, ncur, nval, val));
     if (s->t >= s->t_out * (1 - 1e-9)) {
       PetscCall(MpsOutputSnapshot(&s->out, sc, &s->P, s->t));
       s->t_out += sc->output_interval;
