@@ -138,16 +138,22 @@ def line_figure(name, curves, ylabel, hline=None):
 @functools.lru_cache(maxsize=None)   # read once per run: the cases' table and the time-step section share it
 def bottom_pressure(out):
     """The pressure field's health: per snapshot from t = 0.2 s, the median over the fluid within 5 cm of
-    the bottom of p / (rho g (h - z)); returns its mean and rms spread over the snapshots (about 1 and
-    small where the pressure holds the water up, far from it where the field oscillates)."""
-    vals = []
+    the bottom of p / (rho g (h - z)), and the fraction of all fluid at zero pressure (negative pressures
+    are clamped to zero); returns the median's mean, rms spread over the snapshots and lowest value, and
+    the largest zero-pressure fraction (the median is about 1 and steady, and the fraction a few per cent,
+    where the pressure holds the water up)."""
+    vals, zero = [], []
     for p in M.snapshots(out):
         d = M.read_snapshot(p, ("position", "pressure", "kind"))
         x = d["position"]
-        sel = (d["kind"] == 0) & (x[:, 1] < 0.05)
+        fl = d["kind"] == 0
+        sel = fl & (x[:, 1] < 0.05)
         if d["time"] >= 0.2 and np.any(sel):
             vals.append(float(np.median(d["pressure"][sel] / (RHO * 9.81 * (DEPTH - x[sel, 1])))))
-    return (float(np.mean(vals)), float(np.std(vals))) if vals else (float("nan"), float("nan"))
+            zero.append(float(np.mean(d["pressure"][fl] <= 0)))
+    if not vals:
+        return (float("nan"),) * 4
+    return float(np.mean(vals)), float(np.std(vals)), float(np.min(vals)), float(np.max(zero))
 
 
 def pressure_noise(out):
@@ -159,10 +165,10 @@ def pressure_noise(out):
 
 def health(out):
     """Table cell and verdict of bottom_pressure, with the solver's pressure noise."""
-    m, sd = bottom_pressure(out)
+    m, sd, _, z = bottom_pressure(out)
     ok = abs(m - 1) < 0.15 and sd < 0.15
     pn = pressure_noise(out)[0]
-    return f"{m:.2f} ± {sd:.2f}" + ("" if ok else " **unsteady**") + f"; noise {pn:.2f}", ok
+    return f"{m:.2f} ± {sd:.2f}" + ("" if ok else " **unsteady**") + f"; zero p ≤ {100 * z:.0f} %; noise {pn:.2f}", ok
 
 
 def step_ms(out):
@@ -253,8 +259,9 @@ def step_section(runs, res, A, S):
             s = res[key]
             old = "signal_speed" in opts
             pn = s["pressure_noise"]
+            cell = health(out)[0] if s["sim_time"] > 0.2 else f"n/a (stopped at {s['sim_time']:.3g} s, before 0.2 s)"
             tab.append([key, "signal_speed 4 (until session 9)" if old else "dt_max, Courant (now)", f"{step_ms(out):.2g}",
-                        health(out)[0], f"{pn['max_mean']:.2f} at t = {pn['t_max_mean']:.3g} s", s["status"],
+                        cell, f"{pn['max_mean']:.2f} at t = {pn['t_max_mean']:.3g} s", s["status"],
                         s["message"] or "ran to the end"])
             if old:
                 S.append(f"The time-step bound the Naito scenes had until session 9 (signal_speed 4, {step_ms(out):.2g} ms "
@@ -296,6 +303,21 @@ def cases_section(runs, res, A, S):
                         f"{s['wall_time_s']:.0f}", s["status"]])
     A(M.md_table(["case", "l0 [m]", "hull", "wave period [s]", "dt [ms]", "bottom pressure / hydrostatic", "particles", "t_end [s]", "max |roll| [deg]",
                   "mean roll, 2nd half [deg]", "half range, 2nd half [deg]", "wall [s]", "status"], tab) + "\n")
+    swing = [f"{r[0]} at {r[1]}" for r in tab if "unsteady" in r[5]]
+    bad = [bottom_pressure(out) for c in CASES for *_, out, _o, _s in got.get(c, []) if not health(out)[1]]
+    if swing:
+        A(f"Bottom pressure off hydrostatic by more than 15 % over the snapshots ({', '.join(swing)}), while the "
+          "particle-scale noise stays near 1 ρ g l0 in the same runs. Under the waves' own pressure (H = "
+          f"{WAVE_H:g} m: ± {100 * 0.5 * WAVE_H / DEPTH / math.cosh(V.wavenumber(0.8, DEPTH) * DEPTH):.0f} % of the "
+          "bed's hydrostatic at T = 0.8 s) the median should stay within a few per cent. At the low snapshots "
+          f"(medians down to {min(b[2] for b in bad):.2f}) a large part of the water sits at zero pressure (up to "
+          f"{100 * max(b[3] for b in bad):.0f} % of the fluid against a few per cent in a calm tank). Likely, not "
+          "verified: the relaxed source's water is soft (sound speed ~ l0/dt: 5 m/s at 5 mm and 1 ms, 10 m/s at 1 cm, "
+          "where the runs above stay healthy), rebounds after the waves' impacts on the hull and the beach, and its "
+          "pressure goes negative and is clamped; a smaller step would stiffen it but raise the particle-scale "
+          "noise (the time step section). A field that is smooth but zero is not what the noise limit "
+          "measures, so these runs went on; their forces on the hull carry it. **Open**: not diagnosed by the "
+          "solver, and not removed (at H = 0.02 m the same scenes held 1.03 ± 0.08, docs/naito2002.md at 8d5d2f6).\n")
     A("Against the behaviour the paper describes (computed from the runs above; 'second half' = the second half "
       "of each run):\n")
     for sp, t, th, out, opts, s in got.get("C", []):
