@@ -47,8 +47,10 @@ PetscReal MpsNumberDensityRate(const MpsOperatorConstants *, const MpsNeighbours
  * (P_i - Pbar_i)^2 and their count, Pbar_i the w-weighted mean of the
  * neighbours with a pressure inside re_n. A smooth field makes P_i - Pbar_i
  * small against rho g l0 (zero for a linear field on a full stencil); the
- * relaxed source's noise, which grows like (l0/dt)^2, makes it large. */
-void MpsPressureRoughness(const MpsOperatorConstants *, const MpsNeighbours *, const MpsParticles *, PetscReal *sum2, PetscInt *count);
+ * relaxed source's noise, which grows like (l0/dt)^2, makes it large.
+ * nzero: how many of them have P <= 0, which a smooth field that has lost
+ * its pressure (negative, clamped) shows instead. */
+void MpsPressureRoughness(const MpsOperatorConstants *, const MpsNeighbours *, const MpsParticles *, PetscReal *sum2, PetscInt *count, PetscInt *nzero);
 /* Explicit step of owned fluid: u* = u + dt (nu lap u + g); x* = x + dt u*. */
 PetscErrorCode MpsExplicitStep(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, PetscReal nu, const PetscReal g[3], PetscReal dt);
 /* Damping zones: u <- u / (1 + dt rate s^2), s rising 0 -> 1 from 'from' to 'to' along x. */

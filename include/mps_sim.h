@@ -34,8 +34,10 @@ typedef struct {
   PetscInt             step, nrebalance;
   PetscInt64           nclamp; /* fluid particles put back on a wall's surface (wall_clamp), this rank */
   /* pressure noise in rho g l0 (MpsPressureRoughness): this step's, its
-   * average over NOISE_TIME and that average's largest value and time */
-  PetscReal            noise, noise_avg, noise_max, noise_tmax;
+   * average over NOISE_TIME and that average's largest value and time; the
+   * fraction of inner fluid at zero pressure, this step's, its average and
+   * that average's largest value */
+  PetscReal            noise, noise_avg, noise_max, noise_tmax, zero, zero_avg, zero_max;
   /* parallel statistics for summary.json: this rank's ghosts summed over
    * steps (the halo volume), and the load imbalance max/mean at the checks */
   PetscReal            ghost_sum, imb_first, imb_max, imb_sum, imb_trigger, imb_after_sum;

@@ -132,11 +132,11 @@ PetscReal MpsDivergence(const MpsOperatorConstants *k, const MpsNeighbours *nb, 
   return div * k->dim / k->n0;
 }
 
-void MpsPressureRoughness(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, PetscReal *sum2, PetscInt *count)
+void MpsPressureRoughness(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, PetscReal *sum2, PetscInt *count, PetscInt *nzero)
 {
   const PetscReal re2 = k->re_n * k->re_n;
   PetscReal       s   = 0;
-  PetscInt        c   = 0;
+  PetscInt        c = 0, z = 0;
   for (PetscInt i = 0; i < P->nown; i++) {
     if (P->kind[i] != MPS_FLUID || P->flag[i] != MPS_INNER) continue;
     PetscReal sw = 0, swp = 0;
@@ -152,9 +152,11 @@ void MpsPressureRoughness(const MpsOperatorConstants *k, const MpsNeighbours *nb
     const PetscReal d = P->p[i] - swp / sw;
     s += d * d;
     c++;
+    z += P->p[i] <= 0;
   }
   *sum2  = s;
   *count = c;
+  *nzero = z;
 }
 
 PetscReal MpsNumberDensityRate(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, PetscInt i)

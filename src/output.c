@@ -97,7 +97,7 @@ PetscErrorCode MpsOutputSeriesHeader(MpsOutput *o, const MpsScene *sc)
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/series.csv", o->dir));
   o->series = fopen(path, "w");
   PetscCheck(o->series, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write '%s': %s", path, strerror(errno));
-  fprintf(o->series, "t,dt,ksp_its,ksp_rnorm,n_particles%s", sc->noise_limit > 0 ? ",p_noise" : "");
+  fprintf(o->series, "t,dt,ksp_its,ksp_rnorm,n_particles%s", sc->noise_limit > 0 ? ",p_noise,p_zero" : "");
   for (PetscInt q = 0; q < sc->nprobe; q++) {
     const char *suffix[] = {"_p", "_eta", "_x", "_energy", "_kinetic"};
     fprintf(o->series, ",%s%s", sc->probe[q].name, suffix[sc->probe[q].type]);

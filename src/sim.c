@@ -356,7 +356,7 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   fprintf(fp, "  \"wall_time_s\": %.6g,\n  \"setup_time_s\": %.6g,\n  \"particle_steps_per_s\": %.6g,\n", wall, setup, wall > 0 ? (double)s->pstep / wall : 0.0);
   fprintf(fp, "  \"us_per_particle_step\": %.6g,\n  \"mean_ksp_its\": %.4g,\n  \"ppe_setups\": %d,\n  \"rebalances\": %d,\n", s->pstep ? 1e6 * wall / (double)s->pstep : 0.0, s->step ? (double)s->total_its / s->step : 0.0, (int)s->ppe.nsetup, (int)s->nrebalance);
   fprintf(fp, "  \"wall_clamps\": %lld,\n", (long long)nclamp);
-  if (s->scene.noise_limit > 0) fprintf(fp, "  \"pressure_noise\": {\"last\": %.4g, \"max_mean\": %.4g, \"t_max_mean\": %.6g, \"limit\": %g},\n", (double)s->noise, (double)s->noise_max, (double)s->noise_tmax, (double)s->scene.noise_limit);
+  if (s->scene.noise_limit > 0) fprintf(fp, "  \"pressure_noise\": {\"last\": %.4g, \"max_mean\": %.4g, \"t_max_mean\": %.6g, \"limit\": %g, \"zero_fraction_max_mean\": %.4g},\n", (double)s->noise, (double)s->noise_max, (double)s->noise_tmax, (double)s->scene.noise_limit, (double)s->zero_max);
   fprintf(fp, "  \"parallel\": {\"ghosts_per_rank_mean\": %.6g, \"ghosts_per_rank_max\": %.6g, \"owned_per_rank_mean\": %.6g, \"owned_per_rank_max\": %.6g, \"imbalance_initial\": %.4g, \"imbalance_mean\": %.4g, \"imbalance_max\": %.4g, \"imbalance_trigger_max\": %.4g, \"imbalance_after_repartition\": %.4g, \"imbalance_checks\": %d},\n", psum[0] / s->size, pmax[0], psum[1] / s->size, pmax[1], (double)s->imb_first, s->imb_n ? (double)(s->imb_sum / s->imb_n) : 1.0, (double)s->imb_max, (double)s->imb_trigger, s->imb_after_n ? (double)(s->imb_after_sum / s->imb_after_n) : 0.0, (int)s->imb_n);
   fprintf(fp, "  \"peak_rss_bytes\": %.0f,\n  \"baseline_rss_bytes\": %.0f,\n", rss_sum, rss0_sum);
   fprintf(fp, "  \"phases_s\": {\"neighbour_search\": %.6g, \"halo_migration\": %.6g, \"ppe_assembly\": %.6g, \"ppe_solve\": %.6g, \"output\": %.6g, \"other\": %.6g},\n", ph[MPS_PH_NEIGHBOUR], ph[MPS_PH_HALO], ph[MPS_PH_ASSEMBLY], ph[MPS_PH_SOLVE], ph[MPS_PH_OUTPUT], PetscMax(0.0, wall - named));
@@ -445,15 +445,19 @@ static PetscErrorCode PressureNoise(MpsSim *s, PetscReal dt)
 {
   const MpsScene *sc = &s->scene;
   const PetscReal g  = PetscSqrtReal(sc->g[0] * sc->g[0] + sc->g[1] * sc->g[1] + sc->g[2] * sc->g[2]);
-  PetscReal       loc[2], all[2];
-  PetscInt        c;
+  PetscReal       loc[3], all[3];
+  PetscInt        c, z;
 
   PetscFunctionBegin;
-  MpsPressureRoughness(&s->k, &s->nb, &s->P, &loc[0], &c);
+  MpsPressureRoughness(&s->k, &s->nb, &s->P, &loc[0], &c, &z);
   loc[1] = (PetscReal)c;
-  PetscCall(MPIU_Allreduce(loc, all, 2, MPIU_REAL, MPI_SUM, s->comm));
+  loc[2] = (PetscReal)z;
+  PetscCall(MPIU_Allreduce(loc, all, 3, MPIU_REAL, MPI_SUM, s->comm));
   s->noise = (g > 0 && all[1] > 0) ? PetscSqrtReal(all[0] / all[1]) / (sc->rho * g * sc->l0) : 0;
+  s->zero  = all[1] > 0 ? all[2] / all[1] : 0;
   s->noise_avg += (s->noise - s->noise_avg) * PetscMin(1.0, dt / NOISE_TIME);
+  s->zero_avg += (s->zero - s->zero_avg) * PetscMin(1.0, dt / NOISE_TIME);
+  s->zero_max = PetscMax(s->zero_max, s->zero_avg);
   if (s->noise_avg > s->noise_max) s->noise_max = s->noise_avg, s->noise_tmax = s->t + dt;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -478,7 +482,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
   const PetscBool tty = (PetscBool)isatty(2);
 
   PetscFunctionBegin;
-  const PetscInt nn   = sc->noise_limit > 0; /* the pressure noise column, where the scene checks it */
+  const PetscInt nn   = sc->noise_limit > 0 ? 2 : 0; /* the pressure noise columns, where the scene checks it */
   const PetscInt nval = nn + sc->nprobe + (sc->dim == 3 ? MPS_BODY_COLUMNS_3D : MPS_BODY_COLUMNS) * sc->nbody;
   PetscCall(PetscCalloc1(nval + 1, &val));
   PetscCall(MpsPhaseBegin(MPS_PH_OUTPUT));
@@ -612,7 +616,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
       PetscInt64 n = s->P.nown;
       PetscCall(MPIU_Allreduce(&n, &ncur, 1, MPIU_INT64, MPI_SUM, s->comm));
     }
-    if (nn) val[0] = s->noise;
+    if (nn) val[0] = s->noise, val[1] = s->zero;
     PetscCall(MpsProbesEvaluate(s->comm, sc, &s->k, &s->P, val + nn));
     BodyValues(s, val + nn + sc->nprobe);
     PetscCall(MpsOutputSeriesRow(&s->out, s->t, dt, s->ppe.its, s->ppe.rnorm, ncur, nval, val));

@@ -6,7 +6,8 @@ domain (no headroom above a tank whose walls the run-up overtops). The guards ar
 that they trip on an ordinary dam break. A pressure field that oscillates from
 particle to particle (pressure_noise_limit) stops a still tank."""
 import json, os, shutil, subprocess, sys
-from mpsrun import EXE, MPIEXEC, ROOT, snapshots, check
+from mpsrun import EXE, MPIEXEC, ROOT, check, series, snapshots
+import numpy as np
 
 ok = True
 cases = (("ksp_diverged", ["-ppe_ksp_max_it", "1"], "did not converge"), ("blowup", ["-max_speed", "0.3"], "maximum speed"),
@@ -48,4 +49,10 @@ for name, opts, status in (("small step", ["-dt_max", "2e-4"], "noisy"), ("own s
         ok &= check(abs(last[0] - s["sim_time"]) < 1e-12 and s["sim_time"] < 0.5, f"{name}: stopped early, last state written at t = {last[0]:.4g}")
     else:
         ok &= check(pn["max_mean"] < 1.5 and s["sim_time"] == 0.5, f"hydrostatic, {name}: noise {pn['max_mean']:.3g} well below the limit to the end")
+        # the tank holds its water up: after the first steps from rest little of the inner fluid is at zero pressure
+        ser = series(out)
+        late = ser["t"] > 0.1
+        ok &= check(pn["zero_fraction_max_mean"] < 0.1 and np.all(ser["p_zero"][late] < 0.1) and np.all(ser["p_noise"][late] > 0),
+                    f"hydrostatic, {name}: zero-pressure fraction {pn['zero_fraction_max_mean']:.3g} at most (0.02 s mean), "
+                    f"{np.max(ser['p_zero'][late]):.3g} after 0.1 s")
 sys.exit(0 if ok else 1)

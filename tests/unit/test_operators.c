@@ -167,7 +167,7 @@ static void CheckRoughness(PetscInt dim)
   MpsParticles         P;
   MpsNeighbours        nb = {0};
   MpsOperatorConstants k;
-  PetscInt             c = -1, cnt, inner = 0;
+  PetscInt             c = -1, cnt, nz, inner = 0;
   const PetscInt       m = dim == 2 ? 13 : 9;
   PetscReal            sum2;
 
@@ -184,9 +184,10 @@ static void CheckRoughness(PetscInt dim)
     inner += !edge;
     P.p[i] = 100.0 + 2e4 * P.x[3 * i] - 5e3 * P.x[3 * i + 1] + 7e3 * P.x[3 * i + 2];
   }
-  MpsPressureRoughness(&k, &nb, &P, &sum2, &cnt);
+  MpsPressureRoughness(&k, &nb, &P, &sum2, &cnt, &nz);
   assert_int_equal(cnt, inner);
   assert_float_equal(sum2, 0.0, 1e-16 * inner);
+  assert_int_equal(nz, 0); /* the linear field is positive there */
   PetscReal sw = 0, sws = 0;
   for (PetscInt kz = dim > 2 ? -2 : 0; kz <= (dim > 2 ? 2 : 0); kz++)
     for (PetscInt j = -2; j <= 2; j++)
@@ -200,15 +201,18 @@ static void CheckRoughness(PetscInt dim)
     const PetscInt s = (PetscInt)PetscFloorReal((P.x[3 * i] + P.x[3 * i + 1] + P.x[3 * i + 2]) / l0 + 0.5);
     P.p[i] = s % 2 ? -A : A;
   }
-  MpsPressureRoughness(&k, &nb, &P, &sum2, &cnt);
+  MpsPressureRoughness(&k, &nb, &P, &sum2, &cnt, &nz);
   assert_float_equal(PetscSqrtReal(sum2 / cnt), A * (1 - sws / sw), 1e-12);
+  PetscInt neg = 0; /* the checkerboard's negative half of the counted particles */
+  for (PetscInt i = 0; i < P.nown; i++) neg += P.flag[i] == MPS_INNER && P.p[i] < 0;
+  assert_int_equal(nz, neg);
   /* the centre's neighbours made dummies (no pressure): the centre has none left, and is not counted */
   PetscInt gone = 1;
   for (PetscInt q = nb.off[c]; q < nb.off[c + 1]; q++) {
     P.kind[nb.idx[q]] = MPS_DUMMY;
     gone += P.flag[nb.idx[q]] == MPS_INNER;
   }
-  MpsPressureRoughness(&k, &nb, &P, &sum2, &cnt);
+  MpsPressureRoughness(&k, &nb, &P, &sum2, &cnt, &nz);
   assert_int_equal(cnt, inner - gone);
   T(MpsNeighboursDestroy(&nb));
   T(MpsParticlesDestroy(&P));
