@@ -64,7 +64,7 @@ def hydro(args, variant, spacing):
 def dam(args, variant, spacing):
     out, s = run(args, DAM_SCENE, f"dam_{spacing:g}", variant,
                  {"spacing": spacing, "end_time": args.dam_end, "output_interval": 0.05})
-    ser, opts = M.read_series(out), M.read_options(out)
+    ser = M.read_series(out)
     L, g, H = 0.146, 9.81, 0.292
     t, x = ser["t"], ser["front_x"]
     ok = np.isfinite(x)

@@ -2,7 +2,7 @@
 its particles and takes its first steps on 2 ranks with status ok, nothing
 lost: no scene rots unnoticed (the 3D ones coarsened), and summary.json
 records the snapshot bytes written and the time the writes took."""
-import glob, json, os, sys
+import glob, os, sys
 from mpsrun import ROOT, run, check
 
 ok = True
