@@ -311,13 +311,13 @@ def cases_section(runs, res, A, S):
           f"{WAVE_H:g} m: ± {100 * 0.5 * WAVE_H / DEPTH / math.cosh(V.wavenumber(0.8, DEPTH) * DEPTH):.0f} % of the "
           "bed's hydrostatic at T = 0.8 s) the median should stay within a few per cent. At the low snapshots "
           f"(medians down to {min(b[2] for b in bad):.2f}) a large part of the water sits at zero pressure (up to "
-          f"{100 * max(b[3] for b in bad):.0f} % of the fluid against a few per cent in a calm tank). Likely, not "
-          "verified: the relaxed source's water is soft (sound speed ~ l0/dt: 5 m/s at 5 mm and 1 ms, 10 m/s at 1 cm, "
-          "where the runs above stay healthy), rebounds after the waves' impacts on the hull and the beach, and its "
-          "pressure goes negative and is clamped; a smaller step would stiffen it but raise the particle-scale "
-          "noise (the time step section). A field that is smooth but zero is not what the noise limit "
-          "measures, so these runs went on; their forces on the hull carry it. **Open**: not diagnosed by the "
-          "solver, and not removed (at H = 0.02 m the same scenes held 1.03 ± 0.08, docs/naito2002.md at 8d5d2f6).\n")
+          f"{100 * max(b[3] for b in bad):.0f} % of the fluid against a few per cent in a calm tank): a smooth field "
+          "that has lost its pressure (negative, clamped). The cause was not found; it is not the water's softness "
+          "alone: halving the step (manual runs of C and E to 4 s at dt = 0.5 ms, naito2002_reconstruction.md) "
+          "raised the particle-scale noise to 2.4 and left the swing. A smooth but zero field is not what the noise limit "
+          "measures, so these runs went on; their forces on the hull carry it. **Open**: the solver now writes the "
+          "fraction (series `p_zero`, added after these runs) but does not stop on it, and the swing is not removed "
+          "(at H = 0.02 m the same scenes held 1.03 ± 0.08, docs/naito2002.md at 8d5d2f6).\n")
     A("Against the behaviour the paper describes (computed from the runs above; 'second half' = the second half "
       "of each run):\n")
     for sp, t, th, out, opts, s in got.get("C", []):
