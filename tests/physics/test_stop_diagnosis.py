@@ -27,6 +27,8 @@ for k, (status, opts, why) in enumerate(cases):
     last = list(snapshots(out))[-1]
     ok &= check(abs(last[0] - s["sim_time"]) < 1e-12 and len(last[1]["id"]) == s["particles_final"],
                 f"{status}: last state written at t = {last[0]:.4g}")
+    if k == 0:  # the dam break sets no pressure_noise_limit: the noise is neither measured nor written
+        ok &= check("pressure_noise" not in s and "p_noise" not in series(out).dtype.names, "no limit: no noise column or summary entry")
 
 # A still tank stepped far below what its spacing needs (dt 0.2 ms at l0 = 1 cm):
 # the relaxed source's noise (~ (l0/dt)^2) makes the pressure oscillate from
