@@ -284,6 +284,39 @@ def step_section(runs, res, A, S):
                   "status", "message"], tab) + "\n")
 
 
+def harmonics_section(got, A, t0=2.5):
+    """First harmonics at the wave period over whole periods from t0 (after the paddle's ramp) to the
+    end: the gauges' elevation and the roll of the intact cases, and the roll per unit wave slope."""
+    tab = []
+    for c in CASES:
+        if c in DAMAGED:
+            continue
+        T = scene_period(NAITO.format(c))
+        k = V.wavenumber(T, DEPTH)
+        for sp, t, th, out, opts, s in got.get(c, []):
+            ser = M.read_series(out)
+            up, down, roll = (abs(V.first_harmonic(ser["t"], ser[g] - (DEPTH if g != "hull_roll" else 0), T, t0, ser["t"][-1])[0])
+                              for g in ("up_eta", "down_eta", "hull_roll"))
+            tab.append([c, f"{sp:g}", f"{t[-1]:g}", f"{T:g}", f"{k * WAVE_H / 2:.3f}", f"{up:.4f}", f"{down:.4f}", f"{roll:.1f}",
+                        f"{math.radians(roll) / (k * up):.2f}"])
+    if not tab:
+        return
+    A(f"First harmonics at the wave period from t = {t0:g} s to each run's end (the intact cases): the wave "
+      f"asked for has amplitude H/2 = {WAVE_H / 2:g} m; the gauges see incident and reflected waves together "
+      "(`up` between hull and paddle, `down` between blocks and hull); the roll per unit wave slope at `up`, "
+      "roll / (k a_up), is 1/(2ζ) at a linear resonance, "
+      "and about 1 well below it.\n")
+    A(M.md_table(["case", "l0 [m]", "t_end [s]", "period [s]", "k H/2", "a_up [m]", "a_down [m]", "roll, 1st harmonic [deg]",
+                  "roll / (k a_up)"], tab) + "\n")
+    up = {(r[0], r[1]): float(r[5]) for r in tab}
+    if ("A", "0.005") in up and ("C", "0.005") in up:
+        A(f"At l0 = 5 mm the wave at `up` is {up[('C', '0.005')] / up[('A', '0.005')]:.2f} of Case A's in Case C: in this "
+          "short tank (the paddle 0.17 m from the hull, the beach's reflection coming back) the wave the hull meets "
+          "depends on the period, and at C's period it is smaller; with it the roll per unit slope stays far below "
+          "a linear resonance's. Why the wave is smaller there (the paddle's near field, a partly standing wave) "
+          "was not measured.\n")
+
+
 def cases_section(runs, res, A, S):
     got = case_runs(runs, res)
     if not got:
@@ -346,6 +379,7 @@ def cases_section(runs, res, A, S):
               f"period over the second half). Scaled linearly, 30° would need H ≈ {WAVE_H * 30 / mx:.3f} m (the paper "
               "gives no height) or less damping.")
         S.append(f"Case C at l0 = {sp:g} m, {t[-1]:g} s: max |roll| {mx:.1f}° (paper: over 30°).")
+    harmonics_section(got, A)
     flood = damaged_section(got, A, S)
     fig, axs = plt.subplots(len(CASES), 1, figsize=(8, 1.7 * len(CASES)), sharex=True)
     for ax, c in zip(axs, CASES):
