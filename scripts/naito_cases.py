@@ -156,6 +156,7 @@ def bottom_pressure(out):
     return float(np.mean(vals)), float(np.std(vals)), float(np.min(vals)), float(np.max(zero))
 
 
+@functools.lru_cache(maxsize=None)   # health() asks for it in every table a run appears in
 def pressure_noise(out):
     """The solver's pressure noise (series p_noise, rho g l0): mean over t >= 0.2 s and the largest value."""
     ser = M.read_series(out)

@@ -26,12 +26,9 @@ SOURCES = ("standard", "mixed")
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__)
+    M.add_study_options(ap, os.path.join(M.ROOT, "out", "wave_noise"))
     ap.add_argument("--spacing", type=float, default=0.014, help="l0 [m] (default 0.014)")
-    ap.add_argument("--jobs", type=int, default=2, help="runs at a time (default 2, 1 rank each)")
-    ap.add_argument("--workdir", default=os.path.join(M.ROOT, "out", "wave_noise"))
     ap.add_argument("--docs", default=os.path.join(M.ROOT, "docs"))
-    ap.add_argument("--quick", action="store_true", help="0.3 s runs to test the script (not a measurement)")
-    ap.add_argument("--report-only", action="store_true", help="only analyse the runs already in the work directory")
     args = ap.parse_args()
     t0, t1, end = W.window(W.T)
     if args.quick:
@@ -46,7 +43,7 @@ def main():
         out = os.path.join(args.workdir, f"l{1e3 * args.spacing:g}mm_{src}")
         if args.report_only:
             return src, out, M.read_summary(out)
-        return src, out, M.run_mps(V.WAVE, out, 1, o, reuse=True, logfile=out + ".log")
+        return src, out, M.run_mps(V.WAVE, out, args.ranks, o, reuse=True, logfile=out + ".log")
 
     with cf.ThreadPoolExecutor(max_workers=args.jobs) as ex:
         done = list(ex.map(one, SOURCES))
@@ -59,8 +56,7 @@ def main():
         t = ser["t"]
         win = (t >= t0) & (t <= t1)
         early = (t >= 0.2) & (t < 1.0)
-        Z = [V.first_harmonic(t, ser[f"v{i + 1}_eta"] - V.WAVE_DEPTH, W.T, t0, t[-1])[0] / W.window_gain(k)
-             for i in range(len(V.GAUGES))]
+        Z = W.station_amplitudes(ser, "v", W.T, t0)
         hI = 2 * W.mansard_funke(Z, V.GAUGES, k)[0]
         dH, _, delta = W.decaying_fit(Z, V.GAUGES, k)
         rows.append([src, f"{1e3 * args.spacing:g}", f"{1e3 * float(np.median(ser['dt'][1:])):.2g}",
@@ -73,7 +69,7 @@ def main():
     L = ["# The wave tank's pressure noise: standard against mixed source\n",
          "Written by `scripts/wave_noise.py`; every number comes from the runs it made. "
          f"Machine: {mach['cpu']}, {mach['nproc']} cores; date {mach['date']}; revision `{mach['git']}`. "
-         f"{M.revisions_note([s for _, _, s in done])} Runs: {args.jobs} at a time, 1 rank each.\n",
+         f"{M.revisions_note([s for _, _, s in done])} Runs: {args.jobs} at a time, {args.ranks} rank(s) each.\n",
          f"Set-up: docs/wave_study.md's tank and wave (T = {W.T:g} s, H = {W.H_TARGET:g} m, damping zone, volume "
          f"gauges v1-v4 at x = " + ", ".join(f"{x:g}" for x in V.GAUGES) + f" m), l0 = {1e3 * args.spacing:g} mm, "
          f"standard gradient and zero surface pressure, dt bounded by courant l0 / signal_speed ({W.SS:g} m/s) and "

@@ -46,6 +46,14 @@ def window_gain(k):
     return (math.sin(a) / a) ** 2
 
 
+def station_amplitudes(ser, kind, period, t0):
+    """First-harmonic complex amplitudes at the stations from t0 to the run's end: highest-particle
+    gauges (kind "g") or volume gauges ("v", divided by the window's gain)."""
+    gain = window_gain(V.wavenumber(period, V.WAVE_DEPTH)) if kind == "v" else 1.0
+    return [V.first_harmonic(ser["t"], ser[f"{kind}{i + 1}_eta"] - V.WAVE_DEPTH, period, t0, ser["t"][-1])[0] / gain
+            for i in range(len(V.GAUGES))]
+
+
 def attenuation(H):
     """Spatial decay rate [1/m] of the first-harmonic heights along the stations (away from the paddle)."""
     d = np.array([V.X_PADDLE - x for x in V.GAUGES])
@@ -114,14 +122,12 @@ def main():
     rows, res, steps, steps_g = [], {}, {}, {}
     for (period, sp, num), out, s in done:
         ser = M.read_series(out)
-        t = ser["t"]
         t0 = window(period)[0]
         k = V.wavenumber(period, V.WAVE_DEPTH)
         if num == "standard":
             steps[sp], steps_g[sp] = step_rms(ser, "v2_eta", t0), step_rms(ser, "g2_eta", t0)
-        for kind, gain in (("g", 1.0), ("v", window_gain(k))):
-            Z = [V.first_harmonic(t, ser[f"{kind}{i + 1}_eta"] - V.WAVE_DEPTH, period, t0, t[-1])[0] / gain
-                 for i in range(len(V.GAUGES))]
+        for kind in ("g", "v"):
+            Z = station_amplitudes(ser, kind, period, t0)
             pI, pR = V.goda_suzuki(Z[i1], Z[i2], V.GAUGES[i1], V.GAUGES[i2], k)
             mI, mR = mansard_funke(Z, V.GAUGES, k)
             Hg = [2 * abs(z) for z in Z]
