@@ -127,25 +127,6 @@ def hydro_case(args, spacing):
     bias = float(np.mean(da) / pH)
     sel_ids = np.nonzero(full)[0][interior]
 
-    # the step that wrote each snapshot: the solver shortens the step that lands on an output
-    # time, and the standard-source PPE pressure scales like 1/dt^2, so flag snapshots written
-    # at a step shorter than half dt_max and give, separately, (a) without them
-    dt_max = float(opts.get("dt_max", 1e-3))
-    st, sdt = ser["t"], ser["dt"]
-    snap_row = np.array([int(np.argmin(np.abs(st - d["time"]))) for d in snaps])
-    snap_dt = sdt[snap_row]
-    short = snap_dt < 0.5 * dt_max
-    if (~short).any():
-        keep = [d for d, sh in zip(snaps, short) if not sh]
-        spk = np.zeros(nid)
-        for d in keep:
-            f = d["kind"] == 0
-            spk[d["id"][f].astype(int)] += d["pressure"][f]
-        pk = spk[sel_ids] / len(keep)
-        e_avg_full = float(np.sqrt(np.mean((pk - ref[interior]) ** 2)) / pH)
-    else:
-        e_avg_full = np.nan
-
     # instantaneous: each snapshot, the same particles at their positions then
     inst = []
     for d in snaps:
@@ -171,8 +152,6 @@ def hydro_case(args, spacing):
     level_mean = float(np.sum(level[w] * dt[w]) / np.sum(dt[w])) if level is not None else np.nan
     return {"spacing": spacing, "summary": s, "H": H, "pH": pH, "rho": rho, "g": g,
             "nsnap": len(snaps), "ninterior": int(interior.sum()), "e_avg": e_avg, "bias": bias,
-            "nshort": int(short.sum()), "short_dt": snap_dt[short].tolist(), "e_avg_full": e_avg_full,
-            "short_t": st[snap_row[short]].tolist(), "pb_short": ser["bottom_p"][snap_row[short]].tolist(),
             "e_inst_last": inst[-1], "e_inst_mean": float(np.mean(inst)), "t_last": snaps[-1]["time"],
             "pb_mean": pb_mean, "pb_std": pb_std, "pb_std_early": pb_std_early, "pb_ref": pb_ref, "y_probe": y_probe,
             "e_probe": (pb_mean - pb_ref) / pb_ref, "level_mean": level_mean, "vmax": vmax, "vrms": float(np.sqrt(np.mean(v2))),
@@ -223,7 +202,6 @@ def plot_error_walltime(dam, hyd, path):
     w = [c["summary"]["wall_time_s"] for c in hyd]
     a2.loglog(w, [c["e_avg"] for c in hyd], "bo-", label="(a) interior, time-averaged p: RMS/(ρgH)")
     a2.loglog(w, [c["e_inst_last"] for c in hyd], "bs:", mfc="none", label="(a) same, one snapshot")
-    a2.loglog(w, [c["e_avg_full"] for c in hyd], "c.--", label="(a) time-averaged, short-step snapshots left out")
     a2.loglog(w, [abs(c["e_probe"]) for c in hyd], "g^-", label="(b) |bottom probe mean error| / ρg(H-y)")
     for c, x in zip(hyd, w):
         a2.annotate(f"{c['spacing'] * 1000:g} mm", (x, c["e_avg"]), fontsize=8,
@@ -379,11 +357,11 @@ def report(args, dam, hyd, mach, path, imgrel):
         rows.append([f"{c['spacing']:g}", s["particles"], s["steps"], F(s["wall_time_s"]), c["nsnap"],
                      c["ninterior"], F(100 * c["e_avg"], ".2f") + " %", F(100 * c["bias"], "+.2f") + " %",
                      F(100 * c["e_inst_last"], ".1f") + " %", F(100 * c["e_inst_mean"], ".1f") + " %",
-                     c["nshort"], F(100 * c["e_avg_full"], ".2f") + " %", s["status"]])
+                     s["status"]])
     P(M.md_table(["spacing [m]", "particles", "steps", "wall time [s]", "snapshots in window",
                   "interior particles", "(a) RMS, time-averaged", "(a) bias, time-averaged",
                   "(a) RMS one snapshot (last)", "(a) RMS one snapshot (mean over window)",
-                  "snapshots written at a short step", "(a) RMS time-averaged without those", "status"], rows))
+                  "status"], rows))
     P("\n(b), bottom probe, and how settled the tank is:\n")
     rows = []
     for c in hyd:
@@ -400,18 +378,6 @@ def report(args, dam, hyd, mach, path, imgrel):
       + ", ".join(f"{100 * c['pb_std'] / c['pb_ref']:.1f} %" for c in hyd)
       + f" in the averaging window (l0 = {spacings(hyd)} m): the tank does not stay quiet; the right panel of the "
       "figure shows when the noise sets in.\n")
-    P("*Short steps.* The solver shortens the step that lands on an output time, and a step is also shortened "
-      "by the Courant limit when a particle moves fast. The standard MPS source, ρ/dt² (n* − n0)/n0, makes the "
-      "pressure of a step scale like 1/dt² for a given density error, so a snapshot written at a step much "
-      "shorter than dt_max carries a pressure far from the mean. Such snapshots (dt < dt_max/2) are counted "
-      "above; the column *without those* repeats (a) over the remaining snapshots (same particles), as a "
-      "separate diagnosis. The main (a) column uses every snapshot.\n")
-    for c in hyd:
-        if c["nshort"]:
-            ev = ", ".join(f"t = {t:.4f} s: dt = {d:.2e} s, bottom_p = {p:.0f} Pa"
-                           for t, d, p in zip(c["short_t"], c["short_dt"], c["pb_short"]))
-            P(f"* l0 = {c['spacing']:g} m: {ev} (ρg(H − y_probe) = {c['pb_ref']:.0f} Pa).")
-    P("")
     if len(hyd) > 1:
         o = [f"{hyd[i]['spacing']:g} → {hyd[i + 1]['spacing']:g} m: "
              f"{order(hyd[i]['e_avg'], hyd[i + 1]['e_avg'], hyd[i]['spacing'], hyd[i + 1]['spacing'])} (a), "

@@ -294,7 +294,10 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode TimeStep(MpsSim *s, PetscReal t_next, PetscReal *dt, PetscReal *umax)
+/* The step follows the flow only: output, checkpoints and end_time never shorten it (the standard
+ * source scales like 1/dt^2, so a step cut to land on an output time spikes the pressure and the
+ * body forces); they happen at the first step at or past their time. */
+static PetscErrorCode TimeStep(MpsSim *s, PetscReal *dt, PetscReal *umax)
 {
   const MpsScene *sc = &s->scene;
   PetscReal       u2 = 0;
@@ -314,11 +317,6 @@ static PetscErrorCode TimeStep(MpsSim *s, PetscReal t_next, PetscReal *dt, Petsc
     if (g > 0) *dt = PetscMin(*dt, sc->courant * PetscSqrtReal(sc->l0 / g));
   }
   if (sc->nu > 0) *dt = PetscMin(*dt, 0.2 * sc->l0 * sc->l0 / sc->nu);
-  { /* land on output times in equal steps: a sliver of a step would make a
-     * pressure spike (the source scales like 1/dt^2) */
-    const PetscReal r = t_next - s->t, n = PetscCeilReal(r / *dt - 1e-9);
-    if (n <= 2) *dt = r / PetscMax(n, 1);
-  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -501,7 +499,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
   MpsPhaseReset();
   t0 = MPI_Wtime();
   while (s->t < sc->end_time * (1 - 1e-12)) {
-    PetscCall(TimeStep(s, PetscMin(s->t_out, sc->end_time), &s->dt, &umax));
+    PetscCall(TimeStep(s, &s->dt, &umax));
     if (!(umax <= sc->max_speed)) {
       PetscCall(PetscSNPrintf(msg, sizeof(msg), "step %" PetscInt_FMT ", t = %.6g s: maximum speed %g m/s exceeds max_speed = %g m/s (blow-up)", s->step, (double)s->t, (double)umax, (double)sc->max_speed));
       PetscCall(Stop(s, "blowup", msg));
@@ -620,15 +618,15 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     PetscCall(MpsProbesEvaluate(s->comm, sc, &s->k, &s->P, val + nn));
     BodyValues(s, val + nn + sc->nprobe);
     PetscCall(MpsOutputSeriesRow(&s->out, s->t, dt, s->ppe.its, s->ppe.rnorm, ncur, nval, val));
-    if (s->t >= s->t_out * (1 - 1e-9)) {
+    if (s->t >= s->t_out * (1 - 1e-9) || s->t >= sc->end_time * (1 - 1e-12)) { /* the last state too */
       PetscCall(MpsOutputSnapshot(&s->out, sc, &s->P, s->t));
-      s->t_out += sc->output_interval;
+      while (s->t_out <= s->t * (1 + 1e-9)) s->t_out += sc->output_interval; /* one snapshot when a step spans several */
     }
     {
       int sig = (int)mps_signal, any;
       PetscCall(MPIU_Allreduce(&sig, &any, 1, MPI_INT, MPI_MAX, s->comm));
       if (s->ckpt_every > 0 && s->t >= s->t_ckpt * (1 - 1e-9)) {
-        s->t_ckpt += s->ckpt_every;
+        while (s->t_ckpt <= s->t * (1 + 1e-9)) s->t_ckpt += s->ckpt_every;
         PetscCall(MpsCheckpointWrite(s));
         PetscCall(MpsPPEReset(&s->ppe)); /* a run restarted from here starts with a new preconditioner: so does this one, and both continue bit for bit */
       } else if (any) PetscCall(MpsCheckpointWrite(s));
