@@ -127,8 +127,13 @@ PetscErrorCode MpsOutputSeriesResume(MpsOutput *o, PetscReal t)
   PetscCheck(in, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot read '%s': %s", path, strerror(errno));
   out = fopen(tmp, "w");
   PetscCheck(out, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write '%s': %s", tmp, strerror(errno));
-  for (int first = 1; getline(&line, &cap, in) > 0; first = 0) /* rows written after the checkpoint go */
-    if (first || strtod(line, NULL) <= t * (1 + 1e-12)) fputs(line, out);
+  {
+    char tstr[32]; /* the checkpoint's time as its row printed it: rows written after it go */
+    PetscCall(PetscSNPrintf(tstr, sizeof(tstr), "%.10g", (double)t));
+    const double tlast = strtod(tstr, NULL);
+    for (int first = 1; getline(&line, &cap, in) > 0; first = 0)
+      if (first || strtod(line, NULL) <= tlast) fputs(line, out);
+  }
   free(line);
   fclose(in);
   fclose(out);

@@ -11,16 +11,13 @@ for n in (1, 2):
     res[n] = (run("input/dam_break_2d.yaml", out, n, "-spacing", 0.008, "-end_time", 0.3,
                   "-output_interval", 0.02), series(out))
 ok = True
-dt = 0.02
-fronts = []
-for n in (1, 2):
-    ser = res[n][1]
-    k = np.abs(ser["t"] / dt - np.round(ser["t"] / dt)) < 1e-6
-    fronts.append(dict(zip(np.round(ser["t"][k] / dt).astype(int), ser["front_x"][k])))
-common = sorted(set(fronts[0]) & set(fronts[1]))
-diff = np.array([abs(fronts[0][c] - fronts[1][c]) for c in common])
-print(f"{len(common)} output times; max front difference {diff.max()/L*100:.3f}% of L")
-ok &= check(len(common) >= 15, "both runs reach every output time")
+# the steps differ between rank counts (within solver tolerance), so compare at the output times,
+# each series read at the last step before them
+due = 0.02 * np.arange(1, 16)
+fronts = [ser["front_x"][np.searchsorted(ser["t"], due * (1 + 1e-9)) - 1] for ser in (res[1][1], res[2][1])]
+diff = np.abs(fronts[0] - fronts[1])
+print(f"{len(due)} output times; max front difference {diff.max()/L*100:.3f}% of L")
+ok &= check(min(res[n][1]["t"][-1] for n in (1, 2)) >= 0.3, "both runs reach the end")
 ok &= check(diff.max() <= 0.01 * L, "front within 1% of the column width at every output time")
 ok &= check(res[1][0]["particles_final"] == res[2][0]["particles_final"], "same particle count")
 sys.exit(0 if ok else 1)

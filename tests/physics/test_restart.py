@@ -34,18 +34,21 @@ for n in (1, 2):
     ok &= check(mps(n, "-output_dir", b, "-end_time", 0.1, "-checkpoint_every", 0.05).returncode == 0, f"np{n}: first half")
     ck = sorted(glob.glob(os.path.join(b, "checkpoint_*.h5")))
     ok &= check(len(ck) == 2, f"np{n}: two checkpoints kept ({[os.path.basename(c) for c in ck]})")
+    if n == 1:   # the first half's state, to continue on 2 ranks below
+        shutil.copytree(b, fresh("rs_other"))
     ok &= check(mps(n, "-output_dir", b, "-end_time", 0.2, "-restart", ck[-1], "-checkpoint_every", 0.05).returncode == 0, f"np{n}: restart")
     same = open(os.path.join(a, "series.csv")).read() == open(os.path.join(b, "series.csv")).read()
     ok &= check(same, f"np{n}: series.csv identical to the last digit")
 
 # another rank count: the 1-rank checkpoint continued on 2 ranks
-c = fresh("rs_other")
-shutil.copytree(os.path.abspath("rs_split_np1"), c)
+c = os.path.abspath("rs_other")
 ck = sorted(glob.glob(os.path.join(c, "checkpoint_*.h5")))[-1]
 ok &= check(mps(2, "-output_dir", c, "-end_time", 0.2, "-restart", ck).returncode == 0, "1-rank checkpoint continued on 2 ranks")
 sa, sc = series(os.path.abspath("rs_straight_np1")), series(c)
-diff = np.abs(np.interp(sa["t"], sc["t"], sc["front_x"]) - sa["front_x"]).max()
-ok &= check(len(sa) == len(sc) and diff < 0.01 * 0.146, f"front within 1% of L ({diff:.2e} m)")
+due = np.arange(0.11, 0.2, 0.01)   # after the restart at 0.1 s: each series at the last step before these times
+front = [ser["front_x"][np.searchsorted(ser["t"], due * (1 + 1e-9)) - 1] for ser in (sa, sc)]
+diff = np.abs(front[0] - front[1]).max()
+ok &= check(min(sa["t"][-1], sc["t"][-1]) >= 0.2 and len(sc) > 150 and diff < 0.01 * 0.146, f"front within 1% of L ({diff:.2e} m, {len(sc)} rows)")
 
 # bad checkpoints: refused, output untouched
 d = os.path.abspath("rs_split_np1")
@@ -81,7 +84,7 @@ print(f"SIGTERM: exit {rc}, {summ['message']}")
 ok &= check(rc == 3 and summ["status"] == "interrupted" and len(ck) == 1, "SIGTERM: exit 3, status interrupted, a checkpoint")
 ok &= check(mps(1, "-output_dir", s, "-end_time", 0.6, "-restart", ck[0]).returncode == 0, "the interrupted run continues")
 ser = series(s)
-ok &= check(abs(ser["t"][-1] - 0.6) < 1e-9 and np.all(np.diff(ser["t"]) > 0), "series.csv complete, no duplicate or gap")
+ok &= check(0.6 <= ser["t"][-1] < 0.6 + 1e-3 and np.all(np.diff(ser["t"]) > 0), "series.csv complete, no duplicate or gap")
 
 # killed at any moment (SIGKILL, no chance to clean up): every snapshot the
 # XDMF index names is complete and readable

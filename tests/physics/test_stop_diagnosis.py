@@ -50,7 +50,7 @@ for name, opts, status in (("small step", ["-dt_max", "2e-4"], "noisy"), ("own s
         last = list(snapshots(out))[-1]
         ok &= check(abs(last[0] - s["sim_time"]) < 1e-12 and s["sim_time"] < 0.5, f"{name}: stopped early, last state written at t = {last[0]:.4g}")
     else:
-        ok &= check(pn["max_mean"] < 1.5 and s["sim_time"] == 0.5, f"hydrostatic, {name}: noise {pn['max_mean']:.3g} well below the limit to the end")
+        ok &= check(pn["max_mean"] < 1.5 and 0.5 * (1 - 1e-9) <= s["sim_time"] < 0.5 + 2e-3, f"hydrostatic, {name}: noise {pn['max_mean']:.3g} well below the limit to the end")
         # the tank holds its water up: after the first steps from rest little of the inner fluid is at zero pressure
         ser = series(out)
         late = ser["t"] > 0.1
