@@ -44,6 +44,7 @@ INERTIA, MASS, GM, BREADTH = 0.020672, 7.5, 0.0125, 0.15   # the intact hull (sc
 DOCS = os.path.join(M.ROOT, "docs")
 HEEL = 10.0   # deg, the decays' initial heel and the held case's
 WAVE_H, DEPTH = 0.06, 0.2   # the cases' target wave height and water depth [m]
+FLOOD_HEEL = -20.0   # deg, initial heel of the flooded decay: the opening (right side) under water
 
 
 def plan(args):
@@ -71,12 +72,21 @@ def plan(args):
             o.update(shell(sp))
         return (f"case{c}_{sp:g}" + (f"_{end:g}s" if end else ""), NAITO.format(c), o)
 
+    def flooded(sp):   # Case E's damaged hull let go at a heel in still water: it floods, then rolls freely
+        return (f"flooded_E_{sp:g}", NAITO.format("E"), {"spacing": sp, "end_time": 0.2 if q else 8.0, "output_interval": 0.25,
+                                                          "walls_4_motion": "none", "bodies_0_heel": FLOOD_HEEL})
+
+    def sway_held(c, sp):   # the intact hull with its sway held (heave and roll free): no drift, no sway
+        return (f"swayheld_{c}_{sp:g}", NAITO.format(c), {"spacing": sp, "end_time": 0.2 if q else args.end, "output_interval": 0.5,
+                                                          "bodies_0_fix": "x", **shell(sp)})
+
     counts = [(f"count_{c}", NAITO.format(c), {"end_time": 0.001, "output_interval": 0.001}) for c in CASES]
     if q:
         runs = [case("E", 0.01), decay(0.02)] + counts[:2]
     else:
         runs = [decay(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [heel(0.005)] + [case(c, 0.01) for c in "ACD"] + \
-            [old_step(0.005), case("C", 0.005, 10.0)]
+            [old_step(0.005), case("C", 0.005, 10.0), flooded(0.005)] + \
+            [sway_held(c, 0.005) for c in "CA"]
         if args.all_fine:
             runs += [case(c, 0.005) for c in "AD"]
     return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
@@ -298,7 +308,7 @@ def harmonics_section(got, A, t0=2.5):
             ser = M.read_series(out)
             up, down, roll = (abs(V.first_harmonic(ser["t"], ser[g] - (DEPTH if g != "hull_roll" else 0), T, t0, ser["t"][-1])[0])
                               for g in ("up_eta", "down_eta", "hull_roll"))
-            tab.append([c, f"{sp:g}", f"{t[-1]:g}", f"{T:g}", f"{k * WAVE_H / 2:.3f}", f"{up:.4f}", f"{down:.4f}", f"{roll:.1f}",
+            tab.append([c, f"{sp:g}", f"{t[-1]:.3g}", f"{T:g}", f"{k * WAVE_H / 2:.3f}", f"{up:.4f}", f"{down:.4f}", f"{roll:.1f}",
                         f"{math.radians(roll) / (k * up):.2f}"])
     if not tab:
         return
@@ -332,26 +342,29 @@ def cases_section(runs, res, A, S):
         for sp, t, th, out, opts, s in got.get(c, []):
             late = t > 0.5 * t[-1]
             tab.append([c, f"{sp:g}", "damaged" if c in DAMAGED else f"intact, shell {opts.get('bodies_0_shell', 4)}",
-                        f"{scene_period(NAITO.format(c)):g}", f"{step_ms(out):.2g}", health(out)[0], s["particles"], f"{t[-1]:g}", f"{np.max(np.abs(th)):.1f}",
+                        f"{scene_period(NAITO.format(c)):g}", f"{step_ms(out):.2g}", health(out)[0], s["particles"], f"{t[-1]:.3g}", f"{np.max(np.abs(th)):.1f}",
                         f"{np.mean(th[late]):+.1f}", f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}",
                         f"{s['wall_time_s']:.0f}", s["status"]])
     A(M.md_table(["case", "l0 [m]", "hull", "wave period [s]", "dt [ms]", "bottom pressure / hydrostatic", "particles", "t_end [s]", "max |roll| [deg]",
                   "mean roll, 2nd half [deg]", "half range, 2nd half [deg]", "wall [s]", "status"], tab) + "\n")
     swing = [f"{r[0]} at {r[1]}" for r in tab if "unsteady" in r[5]]
     bad = [bottom_pressure(out) for c in CASES for *_, out, _o, _s in got.get(c, []) if not health(out)[1]]
+    allp = [bottom_pressure(out) for c in CASES for *_, out, _o, _s in got.get(c, [])]
     if swing:
         A(f"Bottom pressure off hydrostatic by more than 15 % over the snapshots ({', '.join(swing)}), while the "
           "particle-scale noise stays near 1 ρ g l0 in the same runs. Under the waves' own pressure (H = "
           f"{WAVE_H:g} m: ± {100 * 0.5 * WAVE_H / DEPTH / math.cosh(V.wavenumber(0.8, DEPTH) * DEPTH):.0f} % of the "
           "bed's hydrostatic at T = 0.8 s) the median should stay within a few per cent. At the low snapshots "
-          f"(medians down to {min(b[2] for b in bad):.2f}) a large part of the water sits at zero pressure (up to "
-          f"{100 * max(b[3] for b in bad):.0f} % of the fluid against a few per cent in a calm tank): a smooth field "
-          "that has lost its pressure (negative, clamped). The cause was not found; it is not the water's softness "
-          "alone: halving the step (manual runs of C and E to 4 s at dt = 0.5 ms, naito2002_reconstruction.md) "
-          "raised the particle-scale noise to 2.4 and left the swing. A smooth but zero field is not what the noise limit "
-          "measures, so these runs went on; their forces on the hull carry it. **Open**: the solver now writes the "
-          "fraction (series `p_zero`, added after these runs) but does not stop on it, and the swing is not removed "
-          "(at H = 0.02 m the same scenes held 1.03 ± 0.08, docs/naito2002.md at 8d5d2f6).\n")
+          f"(medians down to {min(b[2] for b in bad):.2f}) up to {100 * max(b[3] for b in bad):.0f} % of the fluid "
+          "sits at zero pressure (negative, clamped), against a few per cent in a calm tank. **Open.**\n")
+    elif allp:
+        A(f"Every run's bottom pressure holds within 15 % of hydrostatic over its snapshots (medians "
+          f"{min(b[0] for b in allp):.2f}-{max(b[0] for b in allp):.2f}, spread at most ± {max(b[1] for b in allp):.2f}, "
+          f"lowest single snapshot {min(b[2] for b in allp):.2f}), and at most {100 * max(b[3] for b in allp):.0f} % of "
+          "the fluid is at zero pressure at any snapshot. Until session 11 the same scenes' snapshots at 5 mm caught "
+          "up to 80 % of the water at zero pressure: the solver halved the step that landed on each output time, and "
+          "the standard source (∝ 1/dt²) overshot at that very step, which the hull felt as a force spike "
+          "(naito2002_reconstruction.md, 'Manual runs, session 11'). The step no longer shortens for output.\n")
     A("Against the behaviour the paper describes (computed from the runs above; 'second half' = the second half "
       "of each run):\n")
     for sp, t, th, out, opts, s in got.get("C", []):
@@ -359,7 +372,7 @@ def cases_section(runs, res, A, S):
         others = [(o, float(np.max(np.abs(r[2])))) for o in "AD" for r in got.get(o, []) if r[0] == sp]
         mx = float(np.max(np.abs(th)))
         A(f"- **Case C** (wave period {scene_period(NAITO.format('C')):g} s at the hull's natural roll period; paper: "
-          f"roll over 30°), l0 = {sp:g} m, {t[-1]:g} s: max |roll| {mx:.1f}°, half range in the second half "
+          f"roll over 30°), l0 = {sp:g} m, {t[-1]:.3g} s: max |roll| {mx:.1f}°, half range in the second half "
           f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}°"
           + (" (" + ", ".join(f"Case {o} {v:.1f}°" for o, v in others) + " at the same spacing, off resonance)" if others else "")
           + (". Over 30°: **reproduced**." if mx > 30 else ". **Not** over 30°."))
@@ -379,13 +392,13 @@ def cases_section(runs, res, A, S):
               f"(gauge `up`, between hull and paddle, incident and reflected together: crest to trough {h_up:.4f} m per "
               f"period over the second half). Scaled linearly, 30° would need H ≈ {WAVE_H * 30 / mx:.3f} m (the paper "
               "gives no height) or less damping.")
-        S.append(f"Case C at l0 = {sp:g} m, {t[-1]:g} s: max |roll| {mx:.1f}° (paper: over 30°).")
+        S.append(f"Case C at l0 = {sp:g} m, {t[-1]:.3g} s: max |roll| {mx:.1f}° (paper: over 30°).")
     harmonics_section(got, A)
     flood = damaged_section(got, A, S)
     fig, axs = plt.subplots(len(CASES), 1, figsize=(8, 1.7 * len(CASES)), sharex=True)
     for ax, c in zip(axs, CASES):
         for sp, t, th, out, opts, s in got.get(c, []):
-            ax.plot(t, th, lw=0.9, label=f"l0 = {sp:g} m, {t[-1]:g} s")
+            ax.plot(t, th, lw=0.9, label=f"l0 = {sp:g} m, {t[-1]:.3g} s")
         ax.axhline(0, color="0.6", lw=0.5)
         ax.set_ylabel(f"Case {c}\nroll [deg]")
         if got.get(c):
@@ -420,7 +433,7 @@ def damaged_section(got, A, S):
                        "it heeled to a new equilibrium" if abs(fw["settled"]) > 3 else
                        "the equilibrium hardly moved (|mean heel| ≤ 3°)")
             ok = (c == "E" and abs(fw["settled"]) > 3 and fw["maxabs"] <= 90) or (c == "B" and abs(fw["settled"]) <= 3)
-            A(f"- **Case {c}** ({desc}), l0 = {sp:g} m, {t[-1]:g} s: water in the compartment "
+            A(f"- **Case {c}** ({desc}), l0 = {sp:g} m, {t[-1]:.3g} s: water in the compartment "
               + (f"passes 5 % of full at t = {first:.1f} s, " if np.isfinite(first) else "stays below 5 % of full, ")
               + f"{fw['end']:.2f} kg/m over the last second ({cap:.2f} when full); mean roll over the last 1.5 s "
               f"{fw['settled']:+.1f}° (± {fw['spread']:.1f}° rms), max |roll| {fw['maxabs']:.1f}°; the flooded "
@@ -436,8 +449,97 @@ def damaged_section(got, A, S):
       f"per unit hull weight at {pred['E'][0]:+.1f}° (intact GM {GM} m) and, with the compartment's water as a rigid "
       f"mass ({jw:.4f} kg m²/m about G, an upper bound of its inertia), a linear roll period of {t_fl:.2f} s against "
       f"{t_int:.3f} s intact (same flat-plate added inertia): a shift to a higher frequency, as the paper says. "
-      "A prediction, not measured here (the runs are forced at the wave period).\n")
+      "Measured below (Flooded hull in still water).\n")
     return flood
+
+
+def sway_section(runs, res, A, S):
+    """The intact hull with its sway held against the free hull of the same case and spacing."""
+    held = [(k, out, o) for k, _s, out, o in runs if k.startswith("swayheld_") and res.get(k)]
+    if not held:
+        return
+    got = case_runs(runs, res)
+    A("## Sway held\n")
+    A("The free intact hull drifts towards the beach with the waves (the mean drift force) and sways with the water. "
+      "The same cases with the hull's sway held (`bodies_0_fix: x`; heave and roll free), against the free runs at "
+      "the same spacing; the paper says its bodies move freely, so the scenes keep sway free and these runs are a "
+      "diagnosis, not the reconstruction:\n")
+    tab = []
+    for key, out, o in held:
+        c, sp = key.split("_")[1], float(o["spacing"])
+        ser = M.read_series(out)
+        t, th = ser["t"], ser["hull_roll"]
+        late = t > 0.5 * t[-1]
+        tab.append([c, f"{sp:g}", "held", f"{t[-1]:.3g}", f"{np.max(np.abs(th)):.1f}", f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}",
+                    "–", f"{np.mean(ser['hull_fx'][late]):+.2f}", f"{res[key]['wall_time_s']:.0f}", res[key]["status"]])
+        S.append(f"Case {c} with sway held at l0 = {sp:g} m: max |roll| {np.max(np.abs(th)):.1f}°" +
+                 (" (paper, Case C: over 30°)." if c == "C" else "."))
+        for fsp, ft, fth, fout, fo, fs in got.get(c, []):
+            if fsp == sp and fo["end_time"] == o["end_time"]:
+                fser = M.read_series(fout)
+                fl = ft > 0.5 * ft[-1]
+                tab.append([c, f"{sp:g}", "free", f"{ft[-1]:.3g}", f"{np.max(np.abs(fth)):.1f}", f"{0.5 * (np.max(fth[fl]) - np.min(fth[fl])):.1f}",
+                            f"{fser['hull_x'][-1] - fser['hull_x'][0]:+.3f}", "–", f"{fs['wall_time_s']:.0f}", fs["status"]])
+    A(M.md_table(["case", "l0 [m]", "sway", "t_end [s]", "max |roll| [deg]", "half range, 2nd half [deg]", "drift of the hull by the end [m]",
+                  "mean horizontal fluid force, 2nd half [N/m]", "wall [s]", "status"], tab) + "\n")
+    roll = {(r[0], r[2]): float(r[4]) for r in tab}
+    if ("C", "held") in roll and ("A", "held") in roll:
+        free = roll.get(("C", "free"), float("nan")) / roll.get(("A", "free"), float("nan"))
+        A(f"Held in sway, the hull rolls {roll[('C', 'held')] / roll[('A', 'held')]:.1f} times as much at C's period "
+          f"(the roll resonance) as in Case A's 0.8 s waves; free, {free:.1f} times"
+          + (": the drift and the sway, not the resonance, set the free hull's roll in this short tank.\n" if free < 1 else ".\n"))
+
+
+def flooded_period(t, th, t0):
+    """Free roll of the flooded hull from t0: the mean heel, and the period from the zero crossings of the roll
+    less a quadratic trend and from its spectrum's peak (zero-padded, 0.5-1.5 s)."""
+    sel = t >= t0
+    tt = np.linspace(t0, t[-1], 4096)
+    r = np.interp(tt, t[sel], th[sel])
+    r = r - np.polyval(np.polyfit(tt, r, 2), tt)
+    zc = V.zero_crossings(tt, r)
+    f = np.fft.rfftfreq(16 * tt.size, tt[1] - tt[0])
+    amp = np.abs(np.fft.rfft(r * np.hanning(r.size), 16 * tt.size))
+    band = (f > 1 / 1.5) & (f < 1 / 0.5)
+    return dict(mean=float(np.mean(th[sel])), rms=float(np.std(r)), n=int(zc.size),
+                T_zc=float(2 * np.mean(np.diff(zc))) if zc.size > 2 else float("nan"),
+                T_peak=float(1 / f[band][np.argmax(amp[band])]), df=1 / (t[-1] - t0))
+
+
+def flooded_section(runs, res, A, S):
+    """Case E's hull flooded in still water: the roll period about its new equilibrium against the intact decay."""
+    fl = [(k, out, o) for k, _s, out, o in runs if k.startswith("flooded_") and res.get(k)]
+    dec = [out for k, _s, out, o in runs if k == "decay_0.005" and res.get(k)]
+    if not fl:
+        return
+    A("## Flooded hull in still water\n")
+    A(f"The paper says Case E's resonance shifts to a higher frequency as water floods in. Case E's damaged hull is "
+      f"let go at {FLOOD_HEEL:g}° in the still tank (wave maker off), the opening under water: it floods, then rolls "
+      "about its new equilibrium. From the time the compartment holds 90 % of its water of the last second on, the "
+      "roll less a quadratic trend gives the period twice over, from its zero crossings and from its spectrum's "
+      "peak (the record's length sets the spectrum's resolution, Δf below); the intact hull's decay (above) is the "
+      "reference.\n")
+    t_dec = V.roll_analysis(dec[0], "hull")["T"] if dec else float("nan")
+    heel = min(NH.flooded("E"), key=lambda e: abs(e[0]))[0]
+    tab = []
+    for key, out, o in fl:
+        sp = float(o["spacing"])
+        ser = M.read_series(out)
+        tf, mf = flood_water(out, "E", sp)
+        full = float(np.mean(mf[tf > tf[-1] - 1.0]))
+        t0 = float(tf[np.argmax(mf >= 0.9 * full)])
+        fp = flooded_period(ser["t"], ser["hull_roll"], t0)
+        Tm = min(fp["T_zc"], fp["T_peak"]), max(fp["T_zc"], fp["T_peak"])
+        tab.append([f"{sp:g}", f"{full:.2f}", f"{t0:.2f}", f"{fp['mean']:+.1f} ({heel:+.1f})", f"{fp['rms']:.1f}", fp["n"],
+                    f"{fp['T_zc']:.3f}", f"{fp['T_peak']:.3f} (Δf = {fp['df']:.2f} Hz)", f"{t_dec:.3f}",
+                    f"{100 * (Tm[0] / t_dec - 1):+.0f} to {100 * (Tm[1] / t_dec - 1):+.0f} %", f"{res[key]['wall_time_s']:.0f}"])
+        S.append(f"Case E's hull flooded in still water ({full:.2f} kg/m inside) rolls about {fp['mean']:+.1f}° with a "
+                 f"period of {fp['T_zc']:.3f} s (zero crossings; spectrum peak {fp['T_peak']:.3f} s) against the intact "
+                 f"decay's {t_dec:.3f} s: " + ("a higher frequency, as the paper says." if Tm[1] < t_dec else
+                                                "**not** clearly a higher frequency."))
+    A(M.md_table(["l0 [m]", "water inside [kg/m]", "from t [s]", "mean heel (flooded hydrostatics) [deg]", "roll rms about the trend [deg]",
+                  "zero crossings", "T, zero crossings [s]", "T, spectrum peak [s]", "intact decay T [s]",
+                  "shift of T", "wall [s]"], tab) + "\n")
 
 
 def fig4(got, A):
@@ -496,6 +598,8 @@ def report(args, runs, res):
     decay_section(runs, res, A, S)
     cases_section(runs, res, A, S)
     step_section(runs, res, A, S)
+    sway_section(runs, res, A, S)
+    flooded_section(runs, res, A, S)
     L[at_summary:at_summary] = ["## Summary\n", "\n".join(f"- {x}" for x in S) + "\n"]
     A("## Runs\n")
     A(M.plan_runs_table(runs, res) + "\n")
