@@ -2,7 +2,7 @@
 #include "mps_checkpoint.h"
 #include "mps_h5.h"
 
-enum { NSTATE = 11, NRIGID = MPS_RIGID_NSTATE };
+enum { NSTATE = 18, NRIGID = MPS_RIGID_NSTATE };
 
 static PetscErrorCode StringType(hid_t *t, size_t n)
 {
@@ -14,7 +14,8 @@ static PetscErrorCode StringType(hid_t *t, size_t n)
 
 static void PackState(const MpsSim *s, double *st)
 {
-  const double v[NSTATE] = {(double)s->t, (double)s->dt, (double)s->t_out, (double)s->t_ckpt, (double)s->pstep, (double)s->total_its, (double)s->step, (double)s->out.nsnap, (double)s->nrebalance, (double)s->halo.lost, (double)s->nglobal0};
+  const double v[NSTATE] = {(double)s->t, (double)s->dt, (double)s->t_out, (double)s->t_ckpt, (double)s->pstep, (double)s->total_its, (double)s->step, (double)s->out.nsnap, (double)s->nrebalance, (double)s->halo.lost, (double)s->nglobal0,
+                                (double)s->noise, (double)s->noise_avg, (double)s->noise_max, (double)s->noise_tmax, (double)s->zero, (double)s->zero_avg, (double)s->zero_max};
   for (int i = 0; i < NSTATE; i++) st[i] = v[i];
 }
 
@@ -183,6 +184,13 @@ PetscErrorCode MpsCheckpointRead(MpsSim *s, const char path[])
   s->step       = (PetscInt)state[6];
   s->nrebalance = (PetscInt)state[8];
   s->halo.lost  = (PetscInt)state[9];
+  s->noise      = state[11]; /* the noise's running mean goes on where it was: a restarted run stops when the straight one would */
+  s->noise_avg  = state[12];
+  s->noise_max  = state[13];
+  s->noise_tmax = state[14];
+  s->zero       = state[15];
+  s->zero_avg   = state[16];
+  s->zero_max   = state[17];
   s->restarted  = PETSC_TRUE;
   PetscFunctionReturn(PETSC_SUCCESS);
 }

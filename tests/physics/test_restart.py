@@ -4,12 +4,13 @@ restart at another rank count agrees within solver tolerance; SIGTERM
 finishes the step, writes a checkpoint and stops (exit 3), and the run
 continues from it; damaged, truncated, foreign or mismatched checkpoints are
 refused with a clear message and leave the output untouched."""
-import glob, os, shutil, signal, subprocess, sys, time
+import glob, json, os, shutil, signal, subprocess, sys, time
 import numpy as np
 from mpsrun import EXE, MPIEXEC, ROOT, series, check
 
 SCENE = os.path.join(ROOT, "input/dam_break_2d.yaml")
-BASE = ["-scene", SCENE, "-spacing", "0.008", "-quiet"]
+# the noise pass on (a limit the dam break never reaches), so its running mean goes through the checkpoint too
+BASE = ["-scene", SCENE, "-spacing", "0.008", "-quiet", "-pressure_noise_limit", "1000"]
 
 
 def mps(n, *opts, expect=0):
@@ -39,6 +40,8 @@ for n in (1, 2):
     ok &= check(mps(n, "-output_dir", b, "-end_time", 0.2, "-restart", ck[-1], "-checkpoint_every", 0.05).returncode == 0, f"np{n}: restart")
     same = open(os.path.join(a, "series.csv")).read() == open(os.path.join(b, "series.csv")).read()
     ok &= check(same, f"np{n}: series.csv identical to the last digit")
+    pa, pb = (json.load(open(os.path.join(d, "summary.json")))["pressure_noise"] for d in (a, b))
+    ok &= check(pa == pb, f"np{n}: the pressure noise's running mean continues through the restart ({pa})")
 
 # another rank count: the 1-rank checkpoint continued on 2 ranks
 c = os.path.abspath("rs_other")
@@ -77,7 +80,6 @@ while time.time() - t0 < 60 and not (os.path.exists(os.path.join(s, "series.csv"
     time.sleep(0.2)
 p.send_signal(signal.SIGTERM)
 rc = p.wait(60)
-import json
 summ = json.load(open(os.path.join(s, "summary.json")))
 ck = sorted(glob.glob(os.path.join(s, "checkpoint_*.h5")))
 print(f"SIGTERM: exit {rc}, {summ['message']}")
