@@ -24,6 +24,7 @@ typedef struct {
   PetscReal    Fc[3], Mc;      /* last contact force and moment about G */
   PetscReal    A[3];           /* last acceleration: x, vertical, roll */
   PetscReal    added_mass;     /* artificial added mass of the stabilised coupling [kg] */
+  PetscReal    mooring;        /* horizontal spring stiffness towards G0 (0 = none) */
   PetscInt     nsurf;          /* surface particles (contact stiffness per particle) */
   /* 3D (dim 3): orientation q (body to world, unit quaternion w, x, y, z),
    * angular momentum L in body axes, principal moments I3 along them,

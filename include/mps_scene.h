@@ -33,6 +33,7 @@ typedef struct {
   PetscInt     wall_layers, dummy_layers;
   PetscReal    mass, inertia, cog[3], heel, velocity[3];
   PetscReal    added_mass; /* stabilised coupling, 0 = off */
+  PetscReal    mooring;    /* horizontal spring towards the initial centre of gravity [N/m per m span in 2D], 0 = off */
   PetscBool    fix[3]; /* 2D: x, z, roll; 3D: x, y, z */
   PetscBool    fix_rotation; /* 3D: all rotation held */
   PetscInt     opening_side; /* 0 none, -1 left, +1 right */

@@ -45,6 +45,7 @@ DOCS = os.path.join(M.ROOT, "docs")
 HEEL = 10.0   # deg, the decays' initial heel and the held case's
 WAVE_H, DEPTH = 0.06, 0.2   # the cases' target wave height and water depth [m]
 FLOOD_HEEL = -20.0   # deg, initial heel of the flooded decay: the opening (right side) under water
+MOORING = 20.0   # N/m per m: sway period 2 pi sqrt(m / k) about 4 s with the added mass, four wave periods
 
 
 def plan(args):
@@ -80,13 +81,17 @@ def plan(args):
         return (f"swayheld_{c}_{sp:g}", NAITO.format(c), {"spacing": sp, "end_time": 0.2 if q else args.end, "output_interval": 0.5,
                                                           "bodies_0_fix": "x", **shell(sp)})
 
+    def moored(sp):   # Case C's free hull on a soft mooring: the drift held back, the sway at the wave period free
+        return (f"moored_C_{sp:g}", NAITO.format("C"), {"spacing": sp, "end_time": 0.2 if q else args.end, "output_interval": 0.5,
+                                                        "bodies_0_mooring": MOORING, **shell(sp)})
+
     counts = [(f"count_{c}", NAITO.format(c), {"end_time": 0.001, "output_interval": 0.001}) for c in CASES]
     if q:
         runs = [case("E", 0.01), decay(0.02)] + counts[:2]
     else:
         runs = [decay(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [heel(0.005)] + [case(c, 0.01) for c in "ACD"] + \
             [old_step(0.005), case("C", 0.005, 10.0), flooded(0.005)] + \
-            [sway_held(c, 0.005) for c in "CA"]
+            [sway_held(c, 0.005) for c in "CA"] + [moored(0.005)]
         if args.all_fine:
             runs += [case(c, 0.005) for c in "AD"]
     return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
@@ -455,25 +460,31 @@ def damaged_section(got, A, S):
 
 def sway_section(runs, res, A, S):
     """The intact hull with its sway held against the free hull of the same case and spacing."""
-    held = [(k, out, o) for k, _s, out, o in runs if k.startswith("swayheld_") and res.get(k)]
+    held = [(k, out, o) for k, _s, out, o in runs if k.startswith(("swayheld_", "moored_")) and res.get(k)]
     if not held:
         return
     got = case_runs(runs, res)
     A("## Sway held\n")
     A("The free intact hull drifts towards the beach with the waves (the mean drift force) and sways with the water. "
-      "The same cases with the hull's sway held (`bodies_0_fix: x`; heave and roll free), against the free runs at "
-      "the same spacing; the paper says its bodies move freely, so the scenes keep sway free and these runs are a "
-      "diagnosis, not the reconstruction:\n")
+      "The same cases with the hull's sway held (`bodies_0_fix: x`; heave and roll free), and Case C on a soft mooring "
+      f"(`bodies_0_mooring: {MOORING:g}`, a horizontal spring to the initial position: the drift held back, the sway at "
+      "the wave period nearly free), against the free runs at the same spacing; the paper says its bodies move "
+      "freely, so the scenes keep sway free and these runs are a diagnosis, not the reconstruction. The fluid force "
+      "column is the fluid's alone (the mooring's pull is not in it):\n")
     tab = []
     for key, out, o in held:
         c, sp = key.split("_")[1], float(o["spacing"])
         ser = M.read_series(out)
         t, th = ser["t"], ser["hull_roll"]
         late = t > 0.5 * t[-1]
-        tab.append([c, f"{sp:g}", "held", f"{t[-1]:.3g}", f"{np.max(np.abs(th)):.1f}", f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}",
-                    "–", f"{np.mean(ser['hull_fx'][late]):+.2f}", f"{res[key]['wall_time_s']:.0f}", res[key]["status"]])
-        S.append(f"Case {c} with sway held at l0 = {sp:g} m: max |roll| {np.max(np.abs(th)):.1f}°" +
+        way = "held" if key.startswith("swayheld_") else f"moored ({MOORING:g} N/m per m)"
+        tab.append([c, f"{sp:g}", way, f"{t[-1]:.3g}", f"{np.max(np.abs(th)):.1f}", f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}",
+                    "–" if way == "held" else f"{ser['hull_x'][-1] - ser['hull_x'][0]:+.3f}",
+                    f"{np.mean(ser['hull_fx'][late]):+.2f}", f"{res[key]['wall_time_s']:.0f}", res[key]["status"]])
+        S.append(f"Case {c} with sway {way} at l0 = {sp:g} m: max |roll| {np.max(np.abs(th)):.1f}°" +
                  (" (paper, Case C: over 30°)." if c == "C" else "."))
+        if way != "held":
+            continue
         for fsp, ft, fth, fout, fo, fs in got.get(c, []):
             if fsp == sp and fo["end_time"] == o["end_time"]:
                 fser = M.read_series(fout)

@@ -189,12 +189,14 @@ void MpsRigidInit3(MpsRigid *r, PetscReal heel)
 }
 
 /* Symplectic Euler of the first n coordinates of the centre of gravity under
- * fluid and contact force and gravity, with the artificial added mass. */
+ * fluid and contact force, gravity and the mooring (horizontal: all but the
+ * last coordinate), with the artificial added mass. */
 static void Translate(MpsRigid *r, int n, const PetscReal g[3], PetscReal dt)
 {
   const PetscReal ma = r->added_mass;
   for (int d = 0; d < n; d++) {
-    const PetscReal a = r->fix[d] ? 0 : (r->F[d] + r->Fc[d] + r->mass * g[d] + ma * r->A[d]) / (r->mass + ma);
+    const PetscReal moor = d < n - 1 ? -r->mooring * (r->G[d] - r->G0[d]) : 0;
+    const PetscReal a    = r->fix[d] ? 0 : (r->F[d] + r->Fc[d] + r->mass * g[d] + moor + ma * r->A[d]) / (r->mass + ma);
     r->A[d] = a;
     r->V[d] += dt * a;
     r->G[d] += dt * r->V[d];

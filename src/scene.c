@@ -95,6 +95,7 @@ static const KeySpec schema[] = {
   {"bodies_#_inertia", T_REAL, "0", NULL, "moment of inertia about the centre of gravity [kg m^2] (0: uniform solid shape)"},
   {"bodies_#_heel", T_REAL, "0", NULL, "initial heel (roll; about x in 3D) [deg], about the centre of gravity"},
   {"bodies_#_velocity", T_REALS, "auto", NULL, "initial velocity [m/s] (auto: at rest)"},
+  {"bodies_#_mooring", T_REAL, "0", NULL, "soft mooring: a linear spring pulling the centre of gravity horizontally towards its initial position [N/m, per metre of span in 2D]; 0 = none. Against the waves' mean drift, with the sway at the wave period nearly free when 2 pi sqrt(m / k) is well above it"},
   {"bodies_#_fix", T_STRING, "", NULL, "degrees of freedom held fixed: a comma list of x, z, roll (2D) or x, y, z, rotation (3D)"},
   {"bodies_#_added_mass", T_REAL, "0", NULL, "artificial added mass of the stabilised coupling [kg] (per metre of span in 2D): (m + m_a) a = F + m g + m_a a_previous; for light bodies; 0 = plain explicit coupling"},
   {"bodies_#_opening_side", T_CHOICE, "none", "none|left|right", "damage opening: a gap in the shell on this side"},
@@ -810,6 +811,8 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscCheck(b->inertia >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'bodies_%" PetscInt_FMT "_inertia' must not be negative", file, i);
     BODY_REAL(b->heel, "heel");
     b->heel *= PETSC_PI / 180;
+    BODY_REAL(b->mooring, "mooring");
+    PetscCheck(b->mooring >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'bodies_%" PetscInt_FMT "_mooring' must not be negative", file, i);
     BODY_REAL(b->opening_bottom, "opening_bottom");
     BODY_REAL(b->opening_size, "opening_size");
 #undef BODY_INT

@@ -172,6 +172,7 @@ static PetscErrorCode SetUpRigid(MpsSim *s)
     }
     r->theta = r->theta0 = bs->heel;
     r->added_mass         = bs->added_mass;
+    r->mooring            = bs->mooring;
     if (sc->dim == 3) {
       PetscReal off;
       r->theta = r->theta0 = 0;

@@ -58,6 +58,24 @@ static void test_restoring_moment(void **state)
   assert_float_equal(b.G[1], 1.0, 0); /* held degrees of freedom stay */
 }
 
+static void test_mooring(void **state)
+{
+  MpsRigid        b = Body();
+  const PetscReal g[3] = {0, -9.81, 0}, k = 50.0, w = PetscSqrtReal(k / 2.0), dt = 1e-3;
+  PetscReal       err = 0;
+  (void)state;
+  b.mooring = k;
+  b.fix[1]  = PETSC_TRUE; /* the mooring is horizontal: gravity alone would move z */
+  b.G[0]    = 0.1;        /* released off its anchor (G0 = 0) with the sway speed of Body() */
+  for (PetscInt j = 0; j < 5000; j++) { /* x'' = -(k/m) x: x = 0.1 cos(wt) + (0.5/w) sin(wt) */
+    const PetscReal t = (j + 1) * dt;
+    T(MpsRigidAdvance(PETSC_COMM_WORLD, 1, &b, g, j * dt, dt));
+    err = PetscMax(err, PetscAbsReal(b.G[0] - (0.1 * PetscCosReal(w * t) + 0.5 / w * PetscSinReal(w * t))));
+  }
+  assert_true(err < 0.01 * 0.14); /* 1 % of the amplitude over 5.6 periods */
+  assert_float_equal(b.G[1], 1.0, 0);
+}
+
 static void test_prescribed(void **state)
 {
   MpsRigid b;
@@ -173,5 +191,6 @@ static void test_roll_continuous_3d(void **state)
   assert_float_equal(b.euler[0], 1.5 * 2 * PETSC_PI, 1e-6);
 }
 
-static const struct CMUnitTest tests[] = {cmocka_unit_test(test_free_fall), cmocka_unit_test(test_torque_free), cmocka_unit_test(test_roll_continuous_3d), cmocka_unit_test(test_restoring_moment), cmocka_unit_test(test_prescribed), cmocka_unit_test(test_biesel)};
+static const struct CMUnitTest tests[] = {cmocka_unit_test(test_free_fall), cmocka_unit_test(test_torque_free), cmocka_unit_test(test_roll_continuous_3d), cmocka_unit_test(test_restoring_moment),
+    cmocka_unit_test(test_mooring), cmocka_unit_test(test_prescribed), cmocka_unit_test(test_biesel)};
 MPS_TEST_MAIN(tests)
