@@ -494,11 +494,14 @@ def sway_section(runs, res, A, S):
     A(M.md_table(["case", "l0 [m]", "sway", "t_end [s]", "max |roll| [deg]", "half range, 2nd half [deg]", "drift of the hull by the end [m]",
                   "mean horizontal fluid force, 2nd half [N/m]", "wall [s]", "status"], tab) + "\n")
     roll = {(r[0], r[2]): float(r[4]) for r in tab}
+    way = f"moored ({MOORING:g} N/m per m)"
     if ("C", "held") in roll and ("A", "held") in roll:
         free = roll.get(("C", "free"), float("nan")) / roll.get(("A", "free"), float("nan"))
         A(f"Held in sway, the hull rolls {roll[('C', 'held')] / roll[('A', 'held')]:.1f} times as much at C's period "
           f"(the roll resonance) as in Case A's 0.8 s waves; free, {free:.1f} times"
-          + (": the drift and the sway, not the resonance, set the free hull's roll in this short tank.\n" if free < 1 else ".\n"))
+          + (": the drift and the sway, not the resonance, set the free hull's roll in this short tank" if free < 1 else "")
+          + (f"; on the mooring, its drift held back, Case C rolls {roll[('C', way)]:.1f}°, no more than free: the sway, "
+             "not the drift.\n" if ("C", way) in roll and roll[("C", way)] <= roll.get(("C", "free"), 0) else ".\n"))
 
 
 def flooded_period(t, th, t0):
