@@ -46,6 +46,7 @@ HEEL = 10.0   # deg, the decays' initial heel and the held case's
 WAVE_H, DEPTH = 0.06, 0.2   # the cases' target wave height and water depth [m]
 FLOOD_HEEL = -20.0   # deg, initial heel of the flooded decay: the opening (right side) under water
 MOORING = 20.0   # N/m per m: sway period 2 pi sqrt(m / k) about 4 s with the added mass, four wave periods
+MOORED = f"moored ({MOORING:g} N/m per m)"   # its label in the sway section
 
 
 def plan(args):
@@ -477,7 +478,7 @@ def sway_section(runs, res, A, S):
         ser = M.read_series(out)
         t, th = ser["t"], ser["hull_roll"]
         late = t > 0.5 * t[-1]
-        way = "held" if key.startswith("swayheld_") else f"moored ({MOORING:g} N/m per m)"
+        way = "held" if key.startswith("swayheld_") else MOORED
         tab.append([c, f"{sp:g}", way, f"{t[-1]:.3g}", f"{np.max(np.abs(th)):.1f}", f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}",
                     "–" if way == "held" else f"{ser['hull_x'][-1] - ser['hull_x'][0]:+.3f}",
                     f"{np.mean(ser['hull_fx'][late]):+.2f}", f"{res[key]['wall_time_s']:.0f}", res[key]["status"]])
@@ -494,14 +495,13 @@ def sway_section(runs, res, A, S):
     A(M.md_table(["case", "l0 [m]", "sway", "t_end [s]", "max |roll| [deg]", "half range, 2nd half [deg]", "drift of the hull by the end [m]",
                   "mean horizontal fluid force, 2nd half [N/m]", "wall [s]", "status"], tab) + "\n")
     roll = {(r[0], r[2]): float(r[4]) for r in tab}
-    way = f"moored ({MOORING:g} N/m per m)"
     if ("C", "held") in roll and ("A", "held") in roll:
         free = roll.get(("C", "free"), float("nan")) / roll.get(("A", "free"), float("nan"))
         A(f"Held in sway, the hull rolls {roll[('C', 'held')] / roll[('A', 'held')]:.1f} times as much at C's period "
           f"(the roll resonance) as in Case A's 0.8 s waves; free, {free:.1f} times"
           + (": the drift and the sway, not the resonance, set the free hull's roll in this short tank" if free < 1 else "")
-          + (f"; on the mooring, its drift held back, Case C rolls {roll[('C', way)]:.1f}°, no more than free: the sway, "
-             "not the drift.\n" if ("C", way) in roll and roll[("C", way)] <= roll.get(("C", "free"), 0) else ".\n"))
+          + (f"; on the mooring, its drift held back, Case C rolls {roll[('C', MOORED)]:.1f}°, no more than free: the sway, "
+             "not the drift.\n" if ("C", MOORED) in roll and roll[("C", MOORED)] <= roll.get(("C", "free"), 0) else ".\n"))
 
 
 def flooded_period(t, th, t0):

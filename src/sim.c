@@ -590,6 +590,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     }
     s->t += dt;
     s->step++;
+    const PetscBool final = (PetscBool)(s->t >= sc->end_time * (1 - 1e-12)); /* this step ends the run */
     s->pstep += ncur;
 
     PetscCall(MpsPhaseBegin(MPS_PH_HALO));
@@ -619,7 +620,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     PetscCall(MpsProbesEvaluate(s->comm, sc, &s->k, &s->P, val + nn));
     BodyValues(s, val + nn + sc->nprobe);
     PetscCall(MpsOutputSeriesRow(&s->out, s->t, dt, s->ppe.its, s->ppe.rnorm, ncur, nval, val));
-    if (s->t >= s->t_out * (1 - 1e-9) || s->t >= sc->end_time * (1 - 1e-12)) { /* the last state too */
+    if (s->t >= s->t_out * (1 - 1e-9) || final) { /* the last state too */
       PetscCall(MpsOutputSnapshot(&s->out, sc, &s->P, s->t));
       while (s->t_out <= s->t * (1 + 1e-9)) s->t_out += sc->output_interval; /* one snapshot when a step spans several */
     }
@@ -640,7 +641,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     }
     PetscCall(MpsPhaseEnd(MPS_PH_OUTPUT));
     const double now = MPI_Wtime() - t0;
-    if (!s->quiet && s->rank == 0 && (now - last > 1.0 || s->t >= sc->end_time * (1 - 1e-12))) {
+    if (!s->quiet && s->rank == 0 && (now - last > 1.0 || final)) {
       char eta[32];
       FormatEta(now * (sc->end_time - s->t) / s->t, eta, sizeof(eta));
       fprintf(stderr, "%sstep %6d  t %.4f / %.4f s  dt %.2e  ksp %3d  ETA %-8s%s", tty ? "\r" : "", (int)s->step, (double)s->t, (double)sc->end_time, (double)dt, (int)s->ppe.its, eta, tty ? "" : "\n");

@@ -30,6 +30,12 @@ def series(outdir):
     return np.genfromtxt(os.path.join(outdir, "series.csv"), delimiter=",", names=True)
 
 
+def at_times(ser, col, times):
+    """Column col of a series at the last step before each of times (steps differ between runs, so
+    compare runs there)."""
+    return ser[col][np.searchsorted(ser["t"], np.asarray(times) * (1 + 1e-9)) - 1]
+
+
 def snapshots(outdir):
     """Yields (time, dict of arrays) for every snapshot."""
     for f in sorted(glob.glob(os.path.join(outdir, "snap_*.h5"))):

@@ -2,7 +2,7 @@
 width at every output time, and the particle counts agree."""
 import os, sys
 import numpy as np
-from mpsrun import run, series, check
+from mpsrun import run, series, at_times, check
 
 L = 0.146
 res = {}
@@ -11,10 +11,8 @@ for n in (1, 2):
     res[n] = (run("input/dam_break_2d.yaml", out, n, "-spacing", 0.008, "-end_time", 0.3,
                   "-output_interval", 0.02), series(out))
 ok = True
-# the steps differ between rank counts (within solver tolerance), so compare at the output times,
-# each series read at the last step before them
-due = 0.02 * np.arange(1, 16)
-fronts = [ser["front_x"][np.searchsorted(ser["t"], due * (1 + 1e-9)) - 1] for ser in (res[1][1], res[2][1])]
+due = 0.02 * np.arange(1, 16)   # the output times: the steps differ between rank counts (within solver tolerance)
+fronts = [at_times(ser, "front_x", due) for ser in (res[1][1], res[2][1])]
 diff = np.abs(fronts[0] - fronts[1])
 print(f"{len(due)} output times; max front difference {diff.max()/L*100:.3f}% of L")
 ok &= check(min(res[n][1]["t"][-1] for n in (1, 2)) >= 0.3, "both runs reach the end")

@@ -6,7 +6,7 @@ continues from it; damaged, truncated, foreign or mismatched checkpoints are
 refused with a clear message and leave the output untouched."""
 import glob, json, os, shutil, signal, subprocess, sys, time
 import numpy as np
-from mpsrun import EXE, MPIEXEC, ROOT, series, check
+from mpsrun import EXE, MPIEXEC, ROOT, series, at_times, check
 
 SCENE = os.path.join(ROOT, "input/dam_break_2d.yaml")
 # the noise pass on (a limit the dam break never reaches), so its running mean goes through the checkpoint too
@@ -48,8 +48,8 @@ c = os.path.abspath("rs_other")
 ck = sorted(glob.glob(os.path.join(c, "checkpoint_*.h5")))[-1]
 ok &= check(mps(2, "-output_dir", c, "-end_time", 0.2, "-restart", ck).returncode == 0, "1-rank checkpoint continued on 2 ranks")
 sa, sc = series(os.path.abspath("rs_straight_np1")), series(c)
-due = np.arange(0.11, 0.2, 0.01)   # after the restart at 0.1 s: each series at the last step before these times
-front = [ser["front_x"][np.searchsorted(ser["t"], due * (1 + 1e-9)) - 1] for ser in (sa, sc)]
+due = np.arange(0.11, 0.2, 0.01)   # after the restart at 0.1 s
+front = [at_times(ser, "front_x", due) for ser in (sa, sc)]
 diff = np.abs(front[0] - front[1]).max()
 ok &= check(min(sa["t"][-1], sc["t"][-1]) >= 0.2 and len(sc) > 150 and diff < 0.01 * 0.146, f"front within 1% of L ({diff:.2e} m, {len(sc)} rows)")
 
