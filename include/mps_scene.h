@@ -80,7 +80,7 @@ typedef struct {
   PetscReal     ppe_reuse_growth; /* ... while its iterations stay below this factor */
   PetscReal     halo_slack;       /* stray distance allowed meanwhile, in cells */
   MpsSourceType source;
-  PetscReal     relaxation, mixed_gamma;
+  PetscReal     relaxation, relaxation_dt, mixed_gamma; /* relaxation_dt: 0 or the step the relaxation applies at */
   MpsGradientType gradient;
   PetscBool     hl;                     /* higher-order Laplacian */
   PetscBool     surface_hydrostatic;    /* free-surface particles at the hydrostatic pressure of their half spacing */

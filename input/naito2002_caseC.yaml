@@ -24,6 +24,11 @@ dt_max: 1.0e-3
 # stop when the pressure field oscillates from particle to particle (series p_noise,
 # docs/numerics.md): calm water like this keeps it near 1 rho g l0 when healthy
 pressure_noise_limit: 3
+# below dt_max (a splash's Courant bound) the source's relaxation shrinks as dt:
+# the density error relaxes at a fixed rate per unit time, and the noise grows as
+# 1/dt, not 1/dt^2 (docs/numerics.md). Case A at 5 mm stopped as noisy at 4.27 s
+# without it (0.37 ms steps in a splash) and runs to the end with it (noise <= 1.1)
+source_relaxation_dt: 1.0e-3
 # standard MPS pressure (the paper's): the corrected gradient gains energy
 # where water falls and splashes (docs/pressure_bias.md), as it does when the
 # damaged hull floods

@@ -36,7 +36,9 @@ def log(msg):
 
 
 def mpiexec(ranks):
-    return ["mpiexec", "-n", str(ranks)]
+    # unbound: Open MPI binds rank 0 of every mpiexec to core 0, so two 1-rank
+    # runs side by side (--jobs 2) shared one core and left the other idle
+    return ["mpiexec", "--bind-to", "none", "-n", str(ranks)]
 
 
 def _cpu_busy():

@@ -105,7 +105,9 @@ static PetscReal Source(const MpsScene *sc, const MpsOperatorConstants *k, const
 {
   const PetscReal rdt2 = sc->rho / (dt * dt), dn = (P->n[i] - k->n0) / k->n0;
   switch (sc->source) {
-  case MPS_SOURCE_STANDARD: return sc->relaxation * rdt2 * (P->n[i] - k->n0) / k->n0; /* this order: results bit for bit as before */
+  case MPS_SOURCE_STANDARD:
+    if (sc->relaxation_dt > 0 && dt < sc->relaxation_dt) return sc->relaxation * (dt / sc->relaxation_dt) * rdt2 * dn; /* a fixed rate per unit time */
+    return sc->relaxation * rdt2 * (P->n[i] - k->n0) / k->n0; /* this order: results bit for bit as before */
   case MPS_SOURCE_MIXED: return sc->mixed_gamma * rdt2 * dn - (1 - sc->mixed_gamma) * sc->rho / dt * MpsDivergence(k, nb, P, i);
   case MPS_SOURCE_HS: return sc->rho / (k->n0 * dt) * MpsNumberDensityRate(k, nb, P, i);
   case MPS_SOURCE_ECS: { /* error compensation with dynamic coefficients, at the predicted state */

@@ -42,6 +42,7 @@ static const KeySpec schema[] = {
   {"clamp_negative_pressure", T_BOOL, "true", NULL, "set negative pressures to zero after the solve"},
   {"source", T_CHOICE, "standard", "standard|mixed|hs|ecs", "PPE source: number density (standard), mixed with velocity divergence (Tanaka & Masunaga 2010), higher-order Dn/Dt (hs, Khayyer & Gotoh 2009) or hs with error compensation (ecs, Khayyer & Gotoh 2011)"},
   {"source_relaxation", T_REAL, "0.2", NULL, "relaxation factor of the number-density source (0.2 as in Koshizuka's MPS codes)"},
+  {"source_relaxation_dt", T_REAL, "0", NULL, "standard source: the step [s] source_relaxation applies at; a shorter step scales the factor by dt/source_relaxation_dt, so that the number-density error relaxes at a fixed rate per unit time, not per step, and a step shortened by a splash raises the pressure noise as 1/dt, not 1/dt^2 (docs/numerics.md); 0 = the factor at every step"},
   {"mixed_gamma", T_REAL, "0.01", NULL, "weight of the number-density term in the mixed source"},
   {"gradient", T_CHOICE, "standard", "standard|symmetric|corrected", "pressure gradient: standard (K&O 1996, P_j - min P), symmetric (P_i + P_j: momentum-conserving, in the spirit of Khayyer & Gotoh's CMPS 2008) or corrected (the standard one times the inverse of the neighbourhood's moment matrix: exact for a linear P on any neighbourhood, Khayyer & Gotoh 2011; docs/pressure_bias.md)"},
   {"surface_pressure", T_CHOICE, "zero", "zero|hydrostatic", "Dirichlet value of free-surface fluid particles: zero (K&O 1996), or the hydrostatic pressure of the half spacing between the particle and the surface, rho g.n l0/2 with n the surface's inward normal (0 where gravity points out of the water; docs/pressure_bias.md)"},
@@ -610,6 +611,9 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
   else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'source' must be one of standard|mixed|hs|ecs, got '%s'", file, buf);
   PetscCall(GetReal(file, "source_relaxation", &s->relaxation));
   PetscCheck(s->relaxation > 0 && s->relaxation <= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'source_relaxation' must lie in (0, 1]", file);
+  PetscCall(GetReal(file, "source_relaxation_dt", &s->relaxation_dt));
+  PetscCheck(s->relaxation_dt >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'source_relaxation_dt' must not be negative", file);
+  PetscCheck(s->relaxation_dt == 0 || s->source == MPS_SOURCE_STANDARD, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'source_relaxation_dt' applies to the standard source only (source is '%s')", file, buf);
   PetscCall(GetReal(file, "mixed_gamma", &s->mixed_gamma));
   PetscCheck(s->mixed_gamma > 0 && s->mixed_gamma <= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'mixed_gamma' must lie in (0, 1]", file);
   PetscCall(GetString(file, "gradient", buf, sizeof(buf)));

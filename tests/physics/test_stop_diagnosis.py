@@ -57,4 +57,31 @@ for name, opts, status in (("small step", ["-dt_max", "2e-4"], "noisy"), ("own s
         ok &= check(pn["zero_fraction_max_mean"] < 0.1 and np.all(ser["p_zero"][late] < 0.1) and np.all(ser["p_noise"][late] > 0),
                     f"hydrostatic, {name}: zero-pressure fraction {pn['zero_fraction_max_mean']:.3g} at most (0.02 s mean), "
                     f"{np.max(ser['p_zero'][late]):.3g} after 0.1 s")
+
+# source_relaxation_dt: below the step it names the source's relaxation shrinks
+# as dt, so the number-density error relaxes at a fixed rate per unit time. The
+# same tank at a quarter of its own step (0.5 ms, measured without a stop):
+# standard MPS's noise grows to 2.0 by t = 0.5 s, with the relaxation per unit
+# time to 0.7 (measured), and the tank still holds its water up. At or above
+# its step nothing changes: the tank's own step gives the series bit for bit.
+noise, bottom = {}, {}
+for name, opts in (("quarter step", []), ("quarter step, relaxation per time", ["-source_relaxation_dt", "2e-3"]),
+                   ("own step, relaxation per time", ["-dt_max", "2e-3", "-source_relaxation_dt", "2e-3"])):
+    out = os.path.abspath("phys_stop_relax_" + name.replace(" ", "_").replace(",", ""))
+    shutil.rmtree(out, ignore_errors=True)
+    cmd = [MPIEXEC, "-n", "2", EXE, "-scene", os.path.join(ROOT, "input/hydrostatic_2d.yaml"),
+           "-output_dir", out, "-quiet", "-end_time", "0.5", "-pressure_noise_limit", "1e6", "-dt_max", "5e-4"] + opts
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    s = json.load(open(os.path.join(out, "summary.json")))
+    ser = series(out)
+    late = ser["t"] > 0.25
+    noise[name] = s["pressure_noise"]["max_mean"]
+    bottom[name] = ser["bottom_p"][late].mean() / (1000 * 9.81 * (0.3 - 0.005)) - 1
+    print(f"hydrostatic, {name}: exit {r.returncode}, status {s['status']}, largest noise {noise[name]:.3g}, bottom pressure {100 * bottom[name]:+.2f} % (t > 0.25 s)")
+    ok &= check(r.returncode == 0 and s["status"] == "ok", f"hydrostatic, {name}: runs to the end")
+q, qr = noise["quarter step"], noise["quarter step, relaxation per time"]
+ok &= check(qr < 0.5 * q, f"quarter step: the relaxation per unit time halves the noise at least ({qr:.3g} against {q:.3g})")
+ok &= check(abs(bottom["quarter step, relaxation per time"]) < 0.05, "quarter step, relaxation per time: bottom pressure within 5 % of hydrostatic")
+with open(os.path.join("phys_stop_noisy_own_step", "series.csv")) as a, open(os.path.join("phys_stop_relax_own_step_relaxation_per_time", "series.csv")) as b:
+    ok &= check(a.read() == b.read(), "own step: source_relaxation_dt at the step changes nothing (series.csv identical)")
 sys.exit(0 if ok else 1)
