@@ -64,9 +64,11 @@ def plan(args):
                                                    "bodies_0_fix": "x,z,roll", "bodies_0_heel": HEEL, "walls_4_motion": "none",
                                                    **shell(sp)})
 
-    def old_step(sp):   # Case E with the step bound the scenes had until session 9 (signal_speed 4)
-        return (f"caseE_{sp:g}_signal4", NAITO.format("E"), {"spacing": sp, "end_time": 0.2 if q else 1.0,
-                                                              "output_interval": 0.1, "signal_speed": 4})
+    def old_step(sp, per_time=False):   # Case E with the step bound the scenes had until session 9 (signal_speed 4),
+        # with the relaxation per step they had then, or per unit time as now (source_relaxation_dt)
+        return (f"caseE_{sp:g}_signal4" + ("_per_time" if per_time else ""), NAITO.format("E"),
+                {"spacing": sp, "end_time": 0.2 if q else 1.0, "output_interval": 0.1, "signal_speed": 4,
+                 **({} if per_time else {"source_relaxation_dt": 0})})
 
     def case(c, sp, end=None):   # end: a longer run (the resonant roll of Case C still grows at 6 s)
         o = {"spacing": sp, "end_time": 0.2 if q else end or args.end, "output_interval": 0.1}
@@ -91,7 +93,7 @@ def plan(args):
         runs = [case("E", 0.01), decay(0.02)] + counts[:2]
     else:
         runs = [decay(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [heel(0.005)] + [case(c, 0.01) for c in "ACD"] + \
-            [old_step(0.005), case("C", 0.005, 10.0), flooded(0.005)] + \
+            [old_step(0.005), old_step(0.005, True), case("C", 0.005, 10.0), flooded(0.005)] + \
             [sway_held(c, 0.005) for c in "CA"] + [moored(0.005)]
         if args.all_fine:
             runs += [case(c, 0.005) for c in "AD"]
@@ -261,7 +263,7 @@ def case_runs(runs, res):
     """{case: [(spacing, t, roll, out, opts, summary)]}, finest first."""
     got = {}
     for key, scene, out, opts in runs:
-        if key.startswith("case") and not key.endswith("_signal4") and res.get(key):
+        if key.startswith("case") and "_signal4" not in key and res.get(key):
             ser = M.read_series(out)
             got.setdefault(key[4], []).append((float(opts["spacing"]), ser["t"], ser["hull_roll"], out, opts, res[key]))
     for c in got:
@@ -272,18 +274,23 @@ def case_runs(runs, res):
 def step_section(runs, res, A, S):
     tab = []
     for key, scene, out, opts in runs:
-        if key in ("caseE_0.005_signal4", "caseE_0.005") and res.get(key):
+        if key in ("caseE_0.005_signal4", "caseE_0.005_signal4_per_time", "caseE_0.005") and res.get(key):
             s = res[key]
-            old = "signal_speed" in opts
+            old = "source_relaxation_dt" in opts
             pn = s["pressure_noise"]
             cell = health(out)[0] if s["sim_time"] > 0.2 else f"n/a (stopped at {s['sim_time']:.3g} s, before 0.2 s)"
-            tab.append([key, "signal_speed 4 (until session 9)" if old else "dt_max, Courant (now)", f"{step_ms(out):.2g}",
+            bound = ("signal_speed 4, relaxation per step (until session 9)" if old else
+                     "signal_speed 4, relaxation per unit time" if "signal_speed" in opts else "dt_max, Courant (now)")
+            tab.append([key, bound, f"{step_ms(out):.2g}",
                         cell, f"{pn['max_mean']:.2f} at t = {pn['t_max_mean']:.3g} s", s["status"],
                         s["message"] or "ran to the end"])
             if old:
                 S.append(f"The time-step bound the Naito scenes had until session 9 (signal_speed 4, {step_ms(out):.2g} ms "
                          f"at l0 = 5 mm) in Case E: status {s['status']} at t = {s['sim_time']:.3g} s, pressure noise "
                          f"{pn['max_mean']:.2f} ρ g l0 (limit {pn['limit']:g}); the scenes now use dt_max.")
+            elif "signal_speed" in opts:
+                S.append(f"The same bound with the source's relaxation per unit time (the scenes' source_relaxation_dt): "
+                         f"status {s['status']} at t = {s['sim_time']:.3g} s, pressure noise {pn['max_mean']:.2f} ρ g l0.")
     if not tab:
         return
     A("## The time step\n")
@@ -294,7 +301,9 @@ def step_section(runs, res, A, S):
       "turns to spray, with nothing lost; until this session the run then ended with status ok. The solver now "
       "measures the noise (series `p_noise`, docs/numerics.md) and the Naito scenes set `pressure_noise_limit: 3`, "
       "so the same run now stops itself with a diagnosis. The rows below are Case E at 5 mm with that bound "
-      "(asked for 1 s) and with the scenes' step now (dt_max 1 ms and the Courant bound); the health column is as "
+      "(asked for 1 s), once with the source's relaxation per step as then and once per unit time as the scenes "
+      "have it now (`source_relaxation_dt: 1.0e-3`: at 0.25 ms the relaxation is a quarter of 0.2), and with the "
+      "scenes' step now (dt_max 1 ms and the Courant bound); the health column is as "
       "in the tables above (for a stopped run over the snapshots it wrote). The session-8 runs at 5 mm (Case C "
       "12.5°, Case E capsized; bodies.md at 1e01501) were made with the old bound and are void.\n")
     A(M.md_table(["run", "step bound", "dt [ms]", "bottom pressure / hydrostatic; noise", "largest noise (0.02 s mean) [ρ g l0]",

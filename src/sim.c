@@ -553,7 +553,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
       PetscCall(MpsPhaseEnd(MPS_PH_OUTPUT));
     }
     if (nn && s->noise_avg > sc->noise_limit) {
-      PetscCall(PetscSNPrintf(msg, sizeof(msg), "step %" PetscInt_FMT ", t = %.6g s: pressure noise %.3g rho g l0 (mean over %g s) exceeds pressure_noise_limit = %g: the pressure oscillates from particle to particle. The relaxed source's noise grows like (l0/dt)^2 (dt = %.3g s): a larger dt_max or smaller signal_speed, or source: mixed or hs; a violent flow, with pressures far above hydrostatic, may need a higher limit", s->step, (double)s->t, (double)s->noise_avg, NOISE_TIME, (double)sc->noise_limit, (double)dt));
+      PetscCall(PetscSNPrintf(msg, sizeof(msg), "step %" PetscInt_FMT ", t = %.6g s: pressure noise %.3g rho g l0 (mean over %g s) exceeds pressure_noise_limit = %g: the pressure oscillates from particle to particle. The relaxed source's noise grows as the step shrinks (dt = %.3g s; like 1/dt^2, or 1/dt with source_relaxation_dt): a larger dt_max or smaller signal_speed, source_relaxation_dt (for a splash's short steps), or source: mixed or hs; a violent flow, with pressures far above hydrostatic, may need a higher limit", s->step, (double)s->t, (double)s->noise_avg, NOISE_TIME, (double)sc->noise_limit, (double)dt));
       PetscCall(Stop(s, "noisy", msg));
       break;
     }
