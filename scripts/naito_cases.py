@@ -515,7 +515,8 @@ def sway_section(runs, res, A, S):
 
 def flooded_period(t, th, t0):
     """Free roll of the flooded hull from t0: the mean heel, and the period from the zero crossings of the roll
-    less a quadratic trend and from its spectrum's peak (zero-padded, 0.5-1.5 s)."""
+    less a quadratic trend (its first two cycles, as the intact decay's, and all of them: the roll decays into
+    the particle noise, whose crossings shorten the latter) and from its spectrum's peak (zero-padded, 0.5-1.5 s)."""
     sel = t >= t0
     tt = np.linspace(t0, t[-1], 4096)
     r = np.interp(tt, t[sel], th[sel])
@@ -525,6 +526,7 @@ def flooded_period(t, th, t0):
     amp = np.abs(np.fft.rfft(r * np.hanning(r.size), 16 * tt.size))
     band = (f > 1 / 1.5) & (f < 1 / 0.5)
     return dict(mean=float(np.mean(th[sel])), rms=float(np.std(r)), n=int(zc.size),
+                T_2c=float(2 * np.mean(np.diff(zc)[:V.NHALF])) if zc.size > V.NHALF else float("nan"),
                 T_zc=float(2 * np.mean(np.diff(zc))) if zc.size > 2 else float("nan"),
                 T_peak=float(1 / f[band][np.argmax(amp[band])]), df=1 / (t[-1] - t0))
 
@@ -539,9 +541,11 @@ def flooded_section(runs, res, A, S):
     A(f"The paper says Case E's resonance shifts to a higher frequency as water floods in. Case E's damaged hull is "
       f"let go at {FLOOD_HEEL:g}° in the still tank (wave maker off), the opening under water: it floods, then rolls "
       "about its new equilibrium. From the time the compartment holds 90 % of its water of the last second on, the "
-      "roll less a quadratic trend gives the period twice over, from its zero crossings and from its spectrum's "
-      "peak (the record's length sets the spectrum's resolution, Δf below); the intact hull's decay (above) is the "
-      "reference.\n")
+      "roll less a quadratic trend gives the period three ways: from the zero crossings of its first two cycles "
+      "(as the intact decay's period above), from all its zero crossings and from its spectrum's peak (the record's "
+      "length sets the spectrum's resolution, Δf below). The roll decays within a few cycles into the particle-scale "
+      "wobble of a degree or less, whose extra crossings shorten the all-crossings estimate, so the first two cycles "
+      "are the measure comparable with the intact decay.\n")
     t_dec = V.roll_analysis(dec[0], "hull")["T"] if dec else float("nan")
     heel = min(NH.flooded("E"), key=lambda e: abs(e[0]))[0]
     tab = []
@@ -552,16 +556,18 @@ def flooded_section(runs, res, A, S):
         full = float(np.mean(mf[tf > tf[-1] - 1.0]))
         t0 = float(tf[np.argmax(mf >= 0.9 * full)])
         fp = flooded_period(ser["t"], ser["hull_roll"], t0)
-        Tm = min(fp["T_zc"], fp["T_peak"]), max(fp["T_zc"], fp["T_peak"])
+        Tm = min(fp["T_2c"], fp["T_zc"], fp["T_peak"]), max(fp["T_2c"], fp["T_zc"], fp["T_peak"])
         tab.append([f"{sp:g}", f"{full:.2f}", f"{t0:.2f}", f"{fp['mean']:+.1f} ({heel:+.1f})", f"{fp['rms']:.1f}", fp["n"],
-                    f"{fp['T_zc']:.3f}", f"{fp['T_peak']:.3f} (Δf = {fp['df']:.2f} Hz)", f"{t_dec:.3f}",
+                    f"{fp['T_2c']:.3f}", f"{fp['T_zc']:.3f}", f"{fp['T_peak']:.3f} (Δf = {fp['df']:.2f} Hz)", f"{t_dec:.3f}",
                     f"{100 * (Tm[0] / t_dec - 1):+.0f} to {100 * (Tm[1] / t_dec - 1):+.0f} %", f"{res[key]['wall_time_s']:.0f}"])
         S.append(f"Case E's hull flooded in still water ({full:.2f} kg/m inside) rolls about {fp['mean']:+.1f}° with a "
-                 f"period of {fp['T_zc']:.3f} s (zero crossings; spectrum peak {fp['T_peak']:.3f} s) against the intact "
-                 f"decay's {t_dec:.3f} s: " + ("a higher frequency, as the paper says." if Tm[1] < t_dec else
-                                                "**not** clearly a higher frequency."))
+                 f"period of {fp['T_2c']:.3f} s (first two cycles; all zero crossings {fp['T_zc']:.3f} s, spectrum peak "
+                 f"{fp['T_peak']:.3f} s) against the intact decay's {t_dec:.3f} s (first two cycles): " +
+                 ("a higher frequency, as the paper says." if Tm[1] < 0.97 * t_dec else
+                  "shorter by every estimate, as the paper says, but by the first two cycles within a few per cent." if Tm[1] < t_dec else
+                  "**not** clearly a higher frequency."))
     A(M.md_table(["l0 [m]", "water inside [kg/m]", "from t [s]", "mean heel (flooded hydrostatics) [deg]", "roll rms about the trend [deg]",
-                  "zero crossings", "T, zero crossings [s]", "T, spectrum peak [s]", "intact decay T [s]",
+                  "zero crossings", "T, first two cycles [s]", "T, all zero crossings [s]", "T, spectrum peak [s]", "intact decay T (two cycles) [s]",
                   "shift of T", "wall [s]"], tab) + "\n")
 
 
