@@ -276,11 +276,11 @@ def step_section(runs, res, A, S):
     for key, scene, out, opts in runs:
         if key in ("caseE_0.005_signal4", "caseE_0.005_signal4_per_time", "caseE_0.005") and res.get(key):
             s = res[key]
-            old = "source_relaxation_dt" in opts
+            old, per_time = key.endswith("_signal4"), key.endswith("_per_time")
             pn = s["pressure_noise"]
             cell = health(out)[0] if s["sim_time"] > 0.2 else f"n/a (stopped at {s['sim_time']:.3g} s, before 0.2 s)"
             bound = ("signal_speed 4, relaxation per step (until session 9)" if old else
-                     "signal_speed 4, relaxation per unit time" if "signal_speed" in opts else "dt_max, Courant (now)")
+                     "signal_speed 4, relaxation per unit time" if per_time else "dt_max, Courant (now)")
             tab.append([key, bound, f"{step_ms(out):.2g}",
                         cell, f"{pn['max_mean']:.2f} at t = {pn['t_max_mean']:.3g} s", s["status"],
                         s["message"] or "ran to the end"])
@@ -288,7 +288,7 @@ def step_section(runs, res, A, S):
                 S.append(f"The time-step bound the Naito scenes had until session 9 (signal_speed 4, {step_ms(out):.2g} ms "
                          f"at l0 = 5 mm) in Case E: status {s['status']} at t = {s['sim_time']:.3g} s, pressure noise "
                          f"{pn['max_mean']:.2f} ρ g l0 (limit {pn['limit']:g}); the scenes now use dt_max.")
-            elif "signal_speed" in opts:
+            elif per_time:
                 S.append(f"The same bound with the source's relaxation per unit time (the scenes' source_relaxation_dt): "
                          f"status {s['status']} at t = {s['sim_time']:.3g} s, pressure noise {pn['max_mean']:.2f} ρ g l0.")
     if not tab:

@@ -6,7 +6,7 @@ domain (no headroom above a tank whose walls the run-up overtops). The guards ar
 that they trip on an ordinary dam break. A pressure field that oscillates from
 particle to particle (pressure_noise_limit) stops a still tank."""
 import json, os, shutil, subprocess, sys
-from mpsrun import EXE, MPIEXEC, ROOT, check, series, snapshots
+from mpsrun import EXE, MPIEXEC, ROOT, check, run, series, snapshots
 import numpy as np
 
 ok = True
@@ -68,17 +68,13 @@ noise, bottom = {}, {}
 for name, opts in (("quarter step", []), ("quarter step, relaxation per time", ["-source_relaxation_dt", "2e-3"]),
                    ("own step, relaxation per time", ["-dt_max", "2e-3", "-source_relaxation_dt", "2e-3"])):
     out = os.path.abspath("phys_stop_relax_" + name.replace(" ", "_").replace(",", ""))
-    shutil.rmtree(out, ignore_errors=True)
-    cmd = [MPIEXEC, "-n", "2", EXE, "-scene", os.path.join(ROOT, "input/hydrostatic_2d.yaml"),
-           "-output_dir", out, "-quiet", "-end_time", "0.5", "-pressure_noise_limit", "1e6", "-dt_max", "5e-4"] + opts
-    r = subprocess.run(cmd, capture_output=True, text=True)
-    s = json.load(open(os.path.join(out, "summary.json")))
+    s = run("input/hydrostatic_2d.yaml", out, 2, "-end_time", 0.5, "-pressure_noise_limit", 1e6, "-dt_max", 5e-4, *opts)  # fails on a non-zero exit
     ser = series(out)
     late = ser["t"] > 0.25
     noise[name] = s["pressure_noise"]["max_mean"]
     bottom[name] = ser["bottom_p"][late].mean() / (1000 * 9.81 * (0.3 - 0.005)) - 1
-    print(f"hydrostatic, {name}: exit {r.returncode}, status {s['status']}, largest noise {noise[name]:.3g}, bottom pressure {100 * bottom[name]:+.2f} % (t > 0.25 s)")
-    ok &= check(r.returncode == 0 and s["status"] == "ok", f"hydrostatic, {name}: runs to the end")
+    print(f"hydrostatic, {name}: status {s['status']}, largest noise {noise[name]:.3g}, bottom pressure {100 * bottom[name]:+.2f} % (t > 0.25 s)")
+    ok &= check(s["status"] == "ok", f"hydrostatic, {name}: runs to the end")
 q, qr = noise["quarter step"], noise["quarter step, relaxation per time"]
 ok &= check(qr < 0.5 * q, f"quarter step: the relaxation per unit time halves the noise at least ({qr:.3g} against {q:.3g})")
 ok &= check(abs(bottom["quarter step, relaxation per time"]) < 0.05, "quarter step, relaxation per time: bottom pressure within 5 % of hydrostatic")
