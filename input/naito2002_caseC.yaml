@@ -1,14 +1,17 @@
 # Naito & Sueyoshi (2002), Case C: reconstruction (docs/naito2002_reconstruction.md).
 # 2D tank, l0 = 2.5 mm, water depth h = 0.2 m; piston wave maker at the RIGHT wall
-# (Biesel stroke 0.057 m for H = 0.06 m, T = 0.97 s: kh = 1.079, wavelength 1.165 m;
+# (Biesel stroke 0.047 m for H = 0.06 m, T = 0.83 s: kh = 1.340, wavelength 0.938 m;
 # H chosen so that Case C can roll past 30 deg: docs/naito2002_reconstruction.md);
 # stair-like beach + two blocks (plain walls) at the LEFT as the absorber, no damping zone.
-# Hull: B = 0.15 m (60 l0), D = 0.1 m, box shell of 4 layers (1 cm), mass 7.50 kg/m (draft 0.05 m),
-# intact;
-# KG = 0.05 m (cog z = 0.200, the centroid: cog auto), I_G = m (0.35 B)^2 = 0.02067 kg m^2/m;
-# GM = d/2 + B^2/(12 d) - KG = 0.0125 m; with the added inertia pi rho (B/2)^4/16 = 0.00621
-# the linear roll period (intact) is 1.074 s; the free decay of this hull at l0 = 5 mm
-# (input/naito2002_roll_decay.yaml, docs/naito2002.md) rolls with 0.97 s: the wave period.
+# Hull: B = 0.15 m (60 l0), D = 0.1 m, a box section with round bilges (radius 0.03 m, six chords
+# each; scripts/naito_hydrostatics.py round_bilge_hull), solid (wall and dummy layers inside the
+# outline), mass 7.0976 kg/m (draft 0.05 m), intact;
+# KG = 0.0512 m (the section's centroid: cog auto), I_G = m (0.35 B)^2 = 0.01956 kg m^2/m;
+# GM = KB + BM - KG = 0.0260 + 0.0396 - KG = 0.0145 m; with the added inertia pi rho (B/2)^4/16 = 0.00621
+# the linear roll period (intact) is 1.005 s; the free decay of this hull at l0 = 5 mm
+# (input/naito2002_roll_decay.yaml, docs/naito2002.md) rolls with 0.83 s: the wave period.
+# (The box hull with square bilges of sessions 2-12 rolled with 0.98 s and, damped by its
+# bilge vortices, never past 27 deg at any period from 0.75 to 1.3 s.)
 name: naito2002_caseC
 description: Naito & Sueyoshi 2002 Case C (reconstruction)
 dimension: 2
@@ -44,7 +47,7 @@ walls:
     max: [1.0000, 0.34]
     motion: piston
     wave_height: 0.06
-    period: 0.97
+    period: 0.83
     depth: 0.2
 fluid:
   - {min: [0.08, 0.15], max: [0.16, 0.2]}
@@ -57,12 +60,10 @@ fluid:
   - {min: [0.50, 0], max: [0.9800, 0.2]}
 bodies:
   - name: hull
-    type: box
-    min: [0.6600, 0.1500]
-    max: [0.8100, 0.2500]
-    shell: 4
-    mass: 7.5000
-    inertia: 0.020672
+    type: polygon              # intact hull: box section 0.15 x 0.1 m with round bilges (radius 0.03 m)
+    vertices: [[0.78000, 0.15000], [0.78776, 0.15102], [0.79500, 0.15402], [0.80121, 0.15879], [0.80598, 0.16500], [0.80898, 0.17224], [0.81000, 0.18000], [0.81000, 0.25000], [0.66000, 0.25000], [0.66000, 0.18000], [0.66102, 0.17224], [0.66402, 0.16500], [0.66879, 0.15879], [0.67500, 0.15402], [0.68224, 0.15102], [0.69000, 0.15000]]
+    mass: 7.0976
+    inertia: 0.019563
 probes:
   - {name: up, type: gauge, at: [0.8950]}     # between hull and wave maker
   - {name: down, type: gauge, at: [0.5800]}   # between blocks and hull

@@ -3,11 +3,12 @@
 # (Biesel stroke 0.045 m for H = 0.06 m, T = 0.8 s: kh = 1.415, wavelength 0.888 m;
 # H chosen so that Case C can roll past 30 deg: docs/naito2002_reconstruction.md);
 # stair-like beach + two blocks (plain walls) at the LEFT as the absorber, no damping zone.
-# Hull: B = 0.15 m (60 l0), D = 0.1 m, box shell of 4 layers (1 cm), mass 7.50 kg/m (draft 0.05 m),
-# intact;
-# KG = 0.03 m (cog z = 0.180), I_G = m (0.35 B)^2 = 0.02067 kg m^2/m;
-# GM = d/2 + B^2/(12 d) - KG = 0.0325 m; with the added inertia pi rho (B/2)^4/16 = 0.00621
-# the linear roll period (intact) is 0.666 s.
+# Hull: B = 0.15 m (60 l0), D = 0.1 m, a box section with round bilges (radius 0.03 m, six chords
+# each; scripts/naito_hydrostatics.py round_bilge_hull), solid (wall and dummy layers inside the
+# outline), mass 7.0976 kg/m (draft 0.05 m), intact;
+# KG = 0.03 m (cog z = 0.180), I_G = m (0.35 B)^2 = 0.01956 kg m^2/m;
+# GM = KB + BM - KG = 0.0260 + 0.0396 - KG = 0.0357 m; with the added inertia pi rho (B/2)^4/16 = 0.00621
+# the linear roll period (intact) is 0.640 s.
 name: naito2002_caseD
 description: Naito & Sueyoshi 2002 Case D (reconstruction)
 dimension: 2
@@ -56,13 +57,11 @@ fluid:
   - {min: [0.50, 0], max: [0.9800, 0.2]}
 bodies:
   - name: hull
-    type: box
-    min: [0.6600, 0.1500]
-    max: [0.8100, 0.2500]
-    shell: 4
-    mass: 7.5000
+    type: polygon              # intact hull: box section 0.15 x 0.1 m with round bilges (radius 0.03 m)
+    vertices: [[0.78000, 0.15000], [0.78776, 0.15102], [0.79500, 0.15402], [0.80121, 0.15879], [0.80598, 0.16500], [0.80898, 0.17224], [0.81000, 0.18000], [0.81000, 0.25000], [0.66000, 0.25000], [0.66000, 0.18000], [0.66102, 0.17224], [0.66402, 0.16500], [0.66879, 0.15879], [0.67500, 0.15402], [0.68224, 0.15102], [0.69000, 0.15000]]
+    mass: 7.0976
     cog: [0.7350, 0.1800]   # explicit (needs the scene.c fix of 2D cog, see docs/naito2002_reconstruction.md)
-    inertia: 0.020672
+    inertia: 0.019563
 probes:
   - {name: up, type: gauge, at: [0.8950]}     # between hull and wave maker
   - {name: down, type: gauge, at: [0.5800]}   # between blocks and hull

@@ -1,12 +1,12 @@
 # Free roll decay of the intact hull of Naito & Sueyoshi Cases A, C, D
-# (docs/naito2002_reconstruction.md): B = 0.15 m, D = 0.1 m, box shell of
-# 4 layers (1 cm at l0 = 2.5 mm), mass 7.5 kg/m (draft 0.05 m), KG = 0.05 m
-# (the centroid), I_G = 0.020672 kg m^2/m, released at 10 degrees of heel in
+# (docs/naito2002_reconstruction.md): B = 0.15 m, D = 0.1 m, a box section with
+# round bilges (radius 0.03 m), solid, mass 7.0976 kg/m (draft 0.05 m), KG = 0.0512 m
+# (the centroid), I_G = 0.019563 kg m^2/m, released at 10 degrees of heel in
 # water 0.2 m deep (the Naito tank's depth) with damping zones at both ends,
 # so that no reflected wave comes back: it measures the natural roll period
-# that Case C's wave period is meant to match. Linear theory: GM = 0.0125 m;
+# that Case C's wave period is meant to match. Linear theory: GM = 0.0145 m;
 # with the flat-plate added inertia pi rho (B/2)^4/16 = 0.00621 kg m^2/m the
-# period is 1.074 s (0.942 s without). Standard MPS pressure, as the cases.
+# period is 1.005 s (0.876 s without). Standard MPS pressure, as the cases.
 name: naito2002_roll_decay
 dimension: 2
 spacing: 0.0025
@@ -33,12 +33,10 @@ fluid:
   - {min: [0, 0], max: [1.6, 0.2]}
 bodies:
   - name: hull
-    type: box
-    min: [0.725, 0.15]
-    max: [0.875, 0.25]
-    shell: 4
-    mass: 7.5
-    inertia: 0.020672
+    type: polygon              # the intact hull of Cases A, C, D (round bilges, radius 0.03 m)
+    vertices: [[0.84500, 0.15000], [0.85276, 0.15102], [0.86000, 0.15402], [0.86621, 0.15879], [0.87098, 0.16500], [0.87398, 0.17224], [0.87500, 0.18000], [0.87500, 0.25000], [0.72500, 0.25000], [0.72500, 0.18000], [0.72602, 0.17224], [0.72902, 0.16500], [0.73379, 0.15879], [0.74000, 0.15402], [0.74724, 0.15102], [0.75500, 0.15000]]
+    mass: 7.0976
+    inertia: 0.019563
     heel: 10
 damping:
   - {from: 0.4, to: 0.0, rate: 10}

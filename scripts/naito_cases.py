@@ -40,7 +40,12 @@ DECAY = "input/naito2002_roll_decay.yaml"
 CASES = "ABCDE"
 DAMAGED = "BE"
 PAPER = {"A": 29655, "B": 29886, "C": 29655, "D": 29655, "E": 29886}
-INERTIA, MASS, GM, BREADTH = 0.020672, 7.5, 0.0125, 0.15   # the intact hull (scene headers)
+_INTACT = NH.intact_hydrostatics()   # the intact round-bilge hull of A, C, D (scene headers), KG its centroid
+INERTIA, MASS, GM, BM, BREADTH = (_INTACT[k] for k in ("inertia", "mass", "gm", "bm", "breadth"))
+# the damaged hull of B and E with its compartment dry: the box outline, KG = 0.05 m (Case E)
+BOX_INERTIA, BOX_MASS, BOX_GM = 0.020672, 7.5, 0.0125
+BOX_DECAY = {"bodies_0_type": "box", "bodies_0_min": "0.725,0.15", "bodies_0_max": "0.875,0.25",
+             "bodies_0_mass": BOX_MASS, "bodies_0_inertia": BOX_INERTIA}
 DOCS = os.path.join(M.ROOT, "docs")
 HEEL = 10.0   # deg, the decays' initial heel and the held case's
 WAVE_H, DEPTH = 0.06, 0.2   # the cases' target wave height and water depth [m]
@@ -53,16 +58,19 @@ def plan(args):
     """(key, scene, outdir, options) of every run, longest first (two run at a time)."""
     q = args.quick
 
-    def shell(sp):   # intact box shells: the 1 cm shell where the lattice allows, at least 2 layers
+    def shell(sp):   # box shells: the 1 cm shell where the lattice allows, at least 2 layers
         return {"bodies_0_shell": max(2, int(round(0.01 / sp)))} if sp > 0.0025 else {}
 
     def decay(sp):
-        return (f"decay_{sp:g}", DECAY, {"spacing": sp, "end_time": 0.2 if q else 3.0, "output_interval": 0.5, **shell(sp)})
+        return (f"decay_{sp:g}", DECAY, {"spacing": sp, "end_time": 0.2 if q else 3.0, "output_interval": 0.5})
+
+    def decay_box(sp):   # Case E's hull dry (its outline, mass, KG and inertia): the period flooding shifts
+        return (f"decaybox_{sp:g}", DECAY, {"spacing": sp, "end_time": 0.2 if q else 3.0, "output_interval": 0.5,
+                                            **BOX_DECAY, **shell(sp)})
 
     def heel(sp):   # Case C's hull held at 10 deg in the still tank (wave maker off)
         return (f"heel_{sp:g}", NAITO.format("C"), {"spacing": sp, "end_time": 0.2 if q else 1.0, "output_interval": 0.5,
-                                                   "bodies_0_fix": "x,z,roll", "bodies_0_heel": HEEL, "walls_4_motion": "none",
-                                                   **shell(sp)})
+                                                   "bodies_0_fix": "x,z,roll", "bodies_0_heel": HEEL, "walls_4_motion": "none"})
 
     def old_step(sp, per_time=False):   # Case E with the step bound the scenes had until session 9 (signal_speed 4),
         # with the relaxation per step they had then, or per unit time as now (source_relaxation_dt)
@@ -72,8 +80,6 @@ def plan(args):
 
     def case(c, sp, end=None):   # end: a longer run (the resonant roll of Case C still grows at 6 s)
         o = {"spacing": sp, "end_time": 0.2 if q else end or args.end, "output_interval": 0.1}
-        if c not in DAMAGED:
-            o.update(shell(sp))
         return (f"case{c}_{sp:g}" + (f"_{end:g}s" if end else ""), NAITO.format(c), o)
 
     def flooded(sp):   # Case E's damaged hull let go at a heel in still water: it floods, then rolls freely
@@ -82,17 +88,17 @@ def plan(args):
 
     def sway_held(c, sp):   # the intact hull with its sway held (heave and roll free): no drift, no sway
         return (f"swayheld_{c}_{sp:g}", NAITO.format(c), {"spacing": sp, "end_time": 0.2 if q else args.end, "output_interval": 0.5,
-                                                          "bodies_0_fix": "x", **shell(sp)})
+                                                          "bodies_0_fix": "x"})
 
     def moored(sp):   # Case C's free hull on a soft mooring: the drift held back, the sway at the wave period free
         return (f"moored_C_{sp:g}", NAITO.format("C"), {"spacing": sp, "end_time": 0.2 if q else args.end, "output_interval": 0.5,
-                                                        "bodies_0_mooring": MOORING, **shell(sp)})
+                                                        "bodies_0_mooring": MOORING})
 
     counts = [(f"count_{c}", NAITO.format(c), {"end_time": 0.001, "output_interval": 0.001}) for c in CASES]
     if q:
         runs = [case("E", 0.01), decay(0.02)] + counts[:2]
     else:
-        runs = [decay(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [heel(0.005)] + [case(c, 0.01) for c in "ACD"] + \
+        runs = [decay(0.005), decay_box(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [heel(0.005)] + [case(c, 0.01) for c in "ACD"] + \
             [old_step(0.005), old_step(0.005, True), case("C", 0.005, 10.0), flooded(0.005)] + \
             [sway_held(c, 0.005) for c in "CA"] + [moored(0.005)]
         if args.all_fine:
@@ -227,27 +233,39 @@ def decay_section(runs, res, A, S):
     if not tab:
         return
     A("## The intact hull's natural roll period\n")
-    A(f"Free decay of the intact hull of Cases A, C and D from 10° of heel in water 0.2 m deep, the Naito tank's "
+    A(f"Free decay of the intact hull of Cases A, C and D (round bilges, KG {_INTACT['kg']:.4f} m, GM {GM:.4f} m) "
+      f"from 10° of heel in water 0.2 m deep, the Naito tank's "
       f"depth, with damping zones at both ends so that no reflected wave returns (`{DECAY}`, standard MPS as the "
-      "cases; the shell 2 layers: 1 cm at l0 = 5 mm, 2 cm at 1 cm). Period from the zero crossings of the first two cycles "
+      "cases). Period from the zero crossings of the first two cycles "
       "(and of all), damping ratio ζ from the mean decrement of the first four half cycles, as in bodies.md (b). "
       f"Linear estimate with the flat-plate added inertia π ρ (B/2)⁴/16 = {added_inertia():.5f} kg m²/m: "
       f"**{t_est:.3f} s**; Case C's wave period: **{t_c:g} s**, the period of a first run of this decay at 5 mm "
-      "(0.967 s over its first two cycles). *Bottom pressure / hydrostatic*: the pressure field's health, the median "
+      "(0.831 s over its first two cycles). *Bottom pressure / hydrostatic*: the pressure field's health, the median "
       "of p / (ρ g (h − z)) over the fluid within 5 cm of the bottom, mean ± rms spread over the snapshots from "
       "t = 0.2 s (**unsteady** where it is off by more than 15 %), and the solver's pressure noise (series `p_noise`: "
       "the rms over inner fluid of P_i less its neighbours' weighted mean, in ρ g l0; mean over t ≥ 0.2 s; the scenes "
       "stop at 3, docs/numerics.md).\n")
     A(M.md_table(["l0 [m]", "time step", "bottom pressure / hydrostatic", "particles", "T (2 cycles) [s]", "T (all) [s]", "T vs estimate",
                   "Case C period vs T", "ζ", "wall [s]"], tab) + "\n")
-    A("The hull's metacentric height (12.5 mm) is a small difference of KB + BM and KG (0.0625 and 0.05 m), "
-      "one spacing at l0 = 1 cm and 2.5 at 5 mm, so the restoring moment, and with it the period, is sensitive to "
+    A(f"The hull's metacentric height ({1000 * GM:.1f} mm) is a small difference of KB + BM and KG "
+      f"({_INTACT['kb'] + BM:.4f} and {_INTACT['kg']:.4f} m), "
+      "1.4 spacings at l0 = 1 cm and 3 at 5 mm, so the restoring moment, and with it the period, is sensitive to "
       "the pressure's noise and to the step.\n")
+    box = [(k, out) for k, _s, out, _o in runs if k.startswith("decaybox_") and res.get(k)]
+    for k, out in box:
+        a = V.roll_analysis(out, "hull")
+        A(f"The damaged hull of Cases B and E with its compartment dry is the box outline without the round bilges "
+          f"(mass {BOX_MASS} kg/m, KG 0.05 m, GM {BOX_GM} m, I_G {BOX_INERTIA} kg m²/m, a 1 cm box shell); the same "
+          f"decay with that hull (`{k}`, {', '.join(f'{o} {v}' for o, v in BOX_DECAY.items())}, a shell of 2 layers): "
+          f"period {a['T']:.3f} s over the first two cycles, ζ = {a['zeta']:.3f} (the round-bilge hull above: less "
+          "damping and a shorter period). The flooded hull's period below is compared with this one.\n")
+        S.append(f"Box hull (Case E's, dry), free roll decay at l0 = {float(k.split('_')[1]):g} m: period {a['T']:.3f} s, "
+                 f"ζ = {a['zeta']:.3f}.")
     for key, scene, out, opts in runs:
         if key.startswith("heel_") and res.get(key):
             ser = M.read_series(out)
             phi = math.radians(HEEL)
-            ref = -MASS * 9.81 * math.sin(phi) * (GM + BREADTH ** 2 / (24 * 0.05) * math.tan(phi) ** 2)
+            ref = -MASS * 9.81 * math.sin(phi) * (GM + BM / 2 * math.tan(phi) ** 2)   # wall-sided at 10 deg
             win = ser["t"] >= 0.4
             mom = float(np.mean(ser["hull_m"][win]))
             se = V.block_se(ser["t"], ser["hull_m"], 0.4)
@@ -338,9 +356,7 @@ def harmonics_section(got, A, t0=2.5):
     if ("A", "0.005") in up and ("C", "0.005") in up:
         A(f"At l0 = 5 mm the wave at `up` is {up[('C', '0.005')] / up[('A', '0.005')]:.2f} of Case A's in Case C: in this "
           "short tank (the paddle 0.17 m from the hull, the beach's reflection coming back) the wave the hull meets "
-          "depends on the period, and at C's period it is smaller; with it the roll per unit slope stays far below "
-          "a linear resonance's. Why the wave is smaller there (the paddle's near field, a partly standing wave) "
-          "was not measured.\n")
+          "depends on the period as well as on the height asked for.\n")
 
 
 def cases_section(runs, res, A, S):
@@ -349,14 +365,14 @@ def cases_section(runs, res, A, S):
         return
     A("## Roll in regular waves (cf. the paper's Fig. 3)\n")
     A("The scenes are written for l0 = 2.5 mm (the paper's resolution; about 30k particles, hours for a few "
-      "seconds on this machine's 2 cores); the runs here are at 5 mm (B, C, E; the damaged hull's 1.5 cm walls "
-      f"are 3 particles) and 1 cm (A, C, D; the intact box shell 2 layers, 2 cm). At 1 cm the waves (H = {WAVE_H:g} m) "
+      "seconds on this machine's 2 cores); the runs here are at 5 mm (all cases; the damaged hull's 1.5 cm walls "
+      f"are 3 particles) and 1 cm (A, C, D; the intact hull's 3 cm bilge radius is then 3 particles). At 1 cm the waves (H = {WAVE_H:g} m) "
       f"are {WAVE_H / 0.01:g} l0 high, at 5 mm {WAVE_H / 0.005:g} l0.\n")
     tab = []
     for c in CASES:
         for sp, t, th, out, opts, s in got.get(c, []):
             late = t > 0.5 * t[-1]
-            tab.append([c, f"{sp:g}", "damaged" if c in DAMAGED else f"intact, shell {opts.get('bodies_0_shell', 4)}",
+            tab.append([c, f"{sp:g}", "damaged" if c in DAMAGED else "intact",
                         f"{scene_period(NAITO.format(c)):g}", f"{step_ms(out):.2g}", health(out)[0], s["particles"], f"{t[-1]:.3g}", f"{np.max(np.abs(th)):.1f}",
                         f"{np.mean(th[late]):+.1f}", f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}",
                         f"{s['wall_time_s']:.0f}", s["status"]])
@@ -458,12 +474,12 @@ def damaged_section(got, A, S):
                      f"max |roll| {fw['maxabs']:.1f}°, compartment water {fw['end']:.2f} of {cap:.2f} kg/m "
                      f"(flooded hydrostatics: {pred[c][0]:+.1f}°).")
     jw = RHO * NH.polar_moment(NH.shape(NH.COMPARTMENT), NH.COG["E"])
-    t_int = NH.roll_period(INERTIA, added_inertia(), MASS, GM)
-    t_fl = NH.roll_period(INERTIA, added_inertia(), MASS, pred["E"][1], jw)
+    t_int = NH.roll_period(BOX_INERTIA, added_inertia(), BOX_MASS, BOX_GM)
+    t_fl = NH.roll_period(BOX_INERTIA, added_inertia(), BOX_MASS, pred["E"][1], jw)
     A(f"- Case E's resonance after flooding: the flooded hydrostatics give a restoring slope of {pred['E'][1]:.4f} m "
-      f"per unit hull weight at {pred['E'][0]:+.1f}° (intact GM {GM} m) and, with the compartment's water as a rigid "
+      f"per unit hull weight at {pred['E'][0]:+.1f}° (dry GM {BOX_GM} m) and, with the compartment's water as a rigid "
       f"mass ({jw:.4f} kg m²/m about G, an upper bound of its inertia), a linear roll period of {t_fl:.2f} s against "
-      f"{t_int:.3f} s intact (same flat-plate added inertia): a shift to a higher frequency, as the paper says. "
+      f"{t_int:.3f} s dry (same flat-plate added inertia): a shift to a higher frequency, as the paper says. "
       "Measured below (Flooded hull in still water).\n")
     return flood
 
@@ -507,7 +523,7 @@ def sway_section(runs, res, A, S):
     if ("C", "held") in roll and ("A", "held") in roll:
         free = roll.get(("C", "free"), float("nan")) / roll.get(("A", "free"), float("nan"))
         A(f"Held in sway, the hull rolls {roll[('C', 'held')] / roll[('A', 'held')]:.1f} times as much at C's period "
-          f"(the roll resonance) as in Case A's 0.8 s waves; free, {free:.1f} times"
+          f"(the roll resonance) as in Case A's {scene_period(NAITO.format('A')):g} s waves; free, {free:.1f} times"
           + (": the drift and the sway, not the resonance, set the free hull's roll in this short tank" if free < 1 else "")
           + (f"; on the mooring, its drift held back, Case C rolls {roll[('C', MOORED)]:.1f}°, no more than free: the sway, "
              "not the drift.\n" if ("C", MOORED) in roll and roll[("C", MOORED)] <= roll.get(("C", "free"), 0) else ".\n"))
@@ -515,7 +531,7 @@ def sway_section(runs, res, A, S):
 
 def flooded_period(t, th, t0):
     """Free roll of the flooded hull from t0: the mean heel, and the period from the zero crossings of the roll
-    less a quadratic trend (its first two cycles, as the intact decay's, and all of them: the roll decays into
+    less a quadratic trend (its first two cycles, as the decays', and all of them: the roll decays into
     the particle noise, whose crossings shorten the latter) and from its spectrum's peak (zero-padded, 0.5-1.5 s)."""
     sel = t >= t0
     tt = np.linspace(t0, t[-1], 4096)
@@ -532,9 +548,9 @@ def flooded_period(t, th, t0):
 
 
 def flooded_section(runs, res, A, S):
-    """Case E's hull flooded in still water: the roll period about its new equilibrium against the intact decay."""
+    """Case E's hull flooded in still water: the roll period about its new equilibrium against its dry decay."""
     fl = [(k, out, o) for k, _s, out, o in runs if k.startswith("flooded_") and res.get(k)]
-    dec = [out for k, _s, out, o in runs if k == "decay_0.005" and res.get(k)]
+    dec = [out for k, _s, out, o in runs if k == "decaybox_0.005" and res.get(k)]
     if not fl:
         return
     A("## Flooded hull in still water\n")
@@ -542,10 +558,10 @@ def flooded_section(runs, res, A, S):
       f"let go at {FLOOD_HEEL:g}° in the still tank (wave maker off), the opening under water: it floods, then rolls "
       "about its new equilibrium. From the time the compartment holds 90 % of its water of the last second on, the "
       "roll less a quadratic trend gives the period three ways: from the zero crossings of its first two cycles "
-      "(as the intact decay's period above), from all its zero crossings and from its spectrum's peak (the record's "
+      "(as the decays' periods above), from all its zero crossings and from its spectrum's peak (the record's "
       "length sets the spectrum's resolution, Δf below). The roll decays within a few cycles into the particle-scale "
       "wobble of a degree or less, whose extra crossings shorten the all-crossings estimate, so the first two cycles "
-      "are the measure comparable with the intact decay.\n")
+      "are the measure comparable with the decay of the same hull dry (decaybox above).\n")
     t_dec = V.roll_analysis(dec[0], "hull")["T"] if dec else float("nan")
     heel = min(NH.flooded("E"), key=lambda e: abs(e[0]))[0]
     tab = []
@@ -562,12 +578,12 @@ def flooded_section(runs, res, A, S):
                     f"{100 * (Tm[0] / t_dec - 1):+.0f} to {100 * (Tm[1] / t_dec - 1):+.0f} %", f"{res[key]['wall_time_s']:.0f}"])
         S.append(f"Case E's hull flooded in still water ({full:.2f} kg/m inside) rolls about {fp['mean']:+.1f}° with a "
                  f"period of {fp['T_2c']:.3f} s (first two cycles; all zero crossings {fp['T_zc']:.3f} s, spectrum peak "
-                 f"{fp['T_peak']:.3f} s) against the intact decay's {t_dec:.3f} s (first two cycles): " +
+                 f"{fp['T_peak']:.3f} s) against the dry hull's decay, {t_dec:.3f} s (first two cycles): " +
                  ("a higher frequency, as the paper says." if Tm[1] < 0.97 * t_dec else
                   "shorter by every estimate, as the paper says, but by the first two cycles within a few per cent." if Tm[1] < t_dec else
                   "**not** clearly a higher frequency."))
     A(M.md_table(["l0 [m]", "water inside [kg/m]", "from t [s]", "mean heel (flooded hydrostatics) [deg]", "roll rms about the trend [deg]",
-                  "zero crossings", "T, first two cycles [s]", "T, all zero crossings [s]", "T, spectrum peak [s]", "intact decay T (two cycles) [s]",
+                  "zero crossings", "T, first two cycles [s]", "T, all zero crossings [s]", "T, spectrum peak [s]", "dry hull's decay T (two cycles) [s]",
                   "shift of T", "wall [s]"], tab) + "\n")
 
 

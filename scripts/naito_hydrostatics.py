@@ -108,6 +108,43 @@ MASS = 7.5
 COG = {"B": (0.735, 0.18), "E": (0.735, 0.20)}
 
 
+# The intact hull of Cases A, C and D (input/naito2002_caseA.yaml, ...; the roll
+# decay's, shifted): the same box outline with its two keel corners rounded,
+# BILGE_R, each arc in BILGE_SEGMENTS chords. Sharp bilges shed vortices that damp
+# the roll strongly at large angles (docs/naito2002_reconstruction.md).
+BILGE_R, BILGE_SEGMENTS = 0.03, 6
+INTACT_DRAFT, WATER_LEVEL = 0.05, 0.20
+RADIUS_OF_GYRATION = 0.35   # of the breadth
+
+
+def round_bilge_hull(x0=0.66, z0=0.15, x1=0.81, z1=0.25, r=BILGE_R, n=BILGE_SEGMENTS):
+    """Counter-clockwise outline of a box section whose keel corners are arcs of radius r."""
+    v = []
+    for k in range(n + 1):   # right bilge, -90 to 0 degrees about (x1 - r, z0 + r)
+        a = -math.pi / 2 + k * math.pi / (2 * n)
+        v.append((x1 - r + r * math.cos(a), z0 + r + r * math.sin(a)))
+    v += [(x1, z1), (x0, z1)]
+    for k in range(n + 1):   # left bilge, 180 to 270 degrees about (x0 + r, z0 + r)
+        a = math.pi + k * math.pi / (2 * n)
+        v.append((x0 + r + r * math.cos(a), z0 + r + r * math.sin(a)))
+    return [(round(x, 5), round(z, 5)) for x, z in v]
+
+
+def intact_hydrostatics(kg=None, hull=None):
+    """Mass for the intact draft, I_G, KG (default: the section's centroid),
+    KB, BM and GM of the intact hull (upright, wall-sided at the waterline)."""
+    hull = hull or round_bilge_hull()
+    keel = min(z for _, z in hull)
+    breadth = max(x for x, _ in hull) - min(x for x, _ in hull)
+    _, _, cz = area_centroid(hull)
+    vol, _, bz = area_centroid(below(hull, keel + INTACT_DRAFT))
+    kg = cz - keel if kg is None else kg
+    bm = breadth ** 3 / 12 / vol
+    mass = RHO * vol
+    return {"mass": mass, "inertia": mass * (RADIUS_OF_GYRATION * breadth) ** 2, "kg": kg, "kb": bz - keel,
+            "bm": bm, "gm": bz - keel + bm - kg, "breadth": breadth}
+
+
 def equilibria(hull, holes, mass, g, step_deg=0.25):
     """Stable equilibria over -180..180 degrees of heel: [(heel [deg],
     restoring slope -dM/dphi [m], water level [m])], or None where the body

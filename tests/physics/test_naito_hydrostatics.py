@@ -1,8 +1,11 @@
 """scripts/naito_hydrostatics.py, which chose the damaged Naito hull, against
 closed forms: the upright GM of a box, the wall-sided righting arm at 10 deg,
 the polar moment of a square; a flooded compartment on the centreline keeps
-the hull upright, and the reported flooded equilibria have no moment left."""
-import math, os, sys
+the hull upright, and the reported flooded equilibria have no moment left.
+The intact round-bilge hull: without bilges it is the box, its area is the
+arcs' within the chords' error, its GM is the upright slope of the righting
+arm, and the scenes of Cases A, C, D and the decay carry its outline and mass."""
+import math, os, re, sys
 from mpsrun import ROOT, check
 
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
@@ -32,4 +35,24 @@ for case in "BE":
     for phi, slope, level in NH.flooded(case):
         arm, _ = NH.heeling_arm(hull, [comp], NH.MASS, NH.COG[case], math.radians(phi))
         ok &= check(abs(arm) < 1e-4 and slope > 0, f"Case {case}: flooded equilibrium {phi:+.1f} deg, arm {arm:+.1e} m, slope {slope:.4f} m")
+
+sq = NH.intact_hydrostatics(hull=NH.round_bilge_hull(r=0))
+ok &= check(abs(sq["mass"] - m) < 1e-9 and abs(sq["gm"] - (d / 2 + B * B / (12 * d) - 0.05)) < 1e-9,
+            f"no bilges: mass {sq['mass']:.4f} kg/m, GM {sq['gm']:.5f} m (the box)")
+rb = NH.round_bilge_hull()
+r, n = NH.BILGE_R, NH.BILGE_SEGMENTS
+chords = 2 * (r * r / 2 * (math.pi / 2 - n * math.sin(math.pi / (2 * n))))   # the two arcs' segments outside the chords
+area = B * 0.1 - (4 - math.pi) / 2 * r * r - chords
+ok &= check(abs(NH.area_centroid(rb)[0] / area - 1) < 1e-5, f"round-bilge section area {NH.area_centroid(rb)[0]:.6e} m^2 against {area:.6e}")
+h = NH.intact_hydrostatics()
+eq = [e for e in NH.equilibria(rb, [], h["mass"], (0.735, 0.15 + h["kg"])) if abs(e[0]) < 1]
+ok &= check(len(eq) == 1 and abs(eq[0][1] / h["gm"] - 1) < 0.01, f"round bilges: upright slope {eq[0][1]:.5f} m against GM {h['gm']:.5f} m")
+for name, x0 in (("caseA", 0.66), ("caseC", 0.66), ("caseD", 0.66), ("roll_decay", 0.725)):
+    text = open(os.path.join(ROOT, "input", f"naito2002_{name}.yaml")).read().split("\nbodies:")[1]
+    v = [float(x) for x in re.findall(r"[-0-9.]+", re.search(r"^    vertices: (.*)$", text, re.M).group(1))]
+    want = [c for p in NH.round_bilge_hull(x0, 0.15, x0 + 0.15, 0.25) for c in p]
+    mass = float(re.search(r"^    mass: (.*)$", text, re.M).group(1))
+    inertia = float(re.search(r"^    inertia: (.*)$", text, re.M).group(1))
+    ok &= check(v == want and abs(mass - h["mass"]) < 1e-4 and abs(inertia - h["inertia"]) < 1e-6,
+                f"input/naito2002_{name}.yaml: the round-bilge hull, mass {mass}, inertia {inertia}")
 sys.exit(0 if ok else 1)
