@@ -256,15 +256,37 @@ static void InnerNormal(const MpsSolid *s, PetscInt dim, const PetscReal *x, Pet
   }
 }
 
+/* Is q (section coordinates) the nearest lattice point inside polygon s to
+ * the outline point p? The lattice is q's, spacing l0; of two at the same
+ * distance the lower (then the more left) wins, so that every outline point
+ * has exactly one. */
+static PetscBool NearestInside(const MpsSolid *s, const PetscReal q[2], const PetscReal p[2], PetscReal l0)
+{
+  const PetscReal dq = (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]), tie = 1e-9 * l0 * l0;
+  for (int j = -2; j <= 2; j++)
+    for (int i = -2; i <= 2; i++) {
+      const PetscReal r[2] = {q[0] + i * l0, q[1] + j * l0}, dr = (p[0] - r[0]) * (p[0] - r[0]) + (p[1] - r[1]) * (p[1] - r[1]);
+      const PetscBool nearer = (PetscBool)(dr < dq - tie || (dr <= dq + tie && (j < 0 || (j == 0 && i < 0))));
+      if ((i || j) && nearer && PolygonDepth(s, r) > 0) return PETSC_FALSE;
+    }
+  return PETSC_TRUE;
+}
+
 /* Body-frame normal into the solid of an outer surface particle, weighted by
- * the area it carries: the sum of the unit normals of every face within one
- * spacing whose foot lies on the face. A lattice particle stands l0/2 from
- * each face it touches, so a box's corner carries l0 of both faces (giving
- * it one face only loses the other face's pressure at the keel, which put
- * the heeling moment of a box 22 % high at l0 = B/20: a wall-sided moment is
- * a small difference of large ones). Of two opposite faces within a spacing
- * (a wall one particle thick) only the nearer counts. Particles deeper than
- * one spacing carry no area. */
+ * the area it carries. A box's particle carries l0 of every face within one
+ * spacing: a lattice particle stands l0/2 from each face it touches, so a
+ * corner carries l0 of both faces (giving it one face only loses the other
+ * face's pressure at the keel, which put the heeling moment of a box 22 %
+ * high at l0 = B/20: a wall-sided moment is a small difference of large
+ * ones). A polygon's particle carries the pieces of its edges (sampled every
+ * l0/16) whose nearest lattice point inside the polygon it is, in each
+ * edge's inward normal: every piece of the outline is carried once, whatever
+ * the edges' angles and the lattice's offset (a rule by distance alone
+ * carried the pieces near the obtuse corners of an arc's chords twice or not
+ * at all: the round-bilge Naito hull's area vectors did not close by 11 % of
+ * its breadth). Of two opposite faces within a spacing (a wall one particle
+ * thick) only the nearer counts. Particles deeper than one spacing carry no
+ * area. */
 static void OuterNormal(const MpsSolid *s, PetscInt dim, const PetscReal *x, PetscReal l0, PetscReal n[3])
 {
   if (s->type == MPS_SOLID_BOX) {
@@ -275,37 +297,37 @@ static void OuterNormal(const MpsSolid *s, PetscInt dim, const PetscReal *x, Pet
     return;
   }
   const PetscReal *q = dim == 3 ? &x[1] : x;
-  const int        u = dim == 3 ? 1 : 0;
+  const int        u = dim == 3 ? 1 : 0, ns = 16;
   const PetscBool  ccw = PolygonCCW(s);
+  const PetscReal  reach = 1.5 * l0;
   if (dim == 3) {
     const PetscReal lo = x[0] - s->min[0], hi = s->max[0] - x[0];
     if (PetscMin(lo, hi) < l0) n[0] = lo <= hi ? 1 : -1;
   }
-  PetscReal usedd = 0;
-  PetscInt  used  = -1;
-  for (;;) { /* the section's edges within a spacing, nearest first (ties by index) */
-    PetscReal best = l0, m[2] = {0, 0};
-    PetscInt  pick = -1;
-    for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) {
-      const PetscReal *a = &s->vert[2 * j], *b = &s->vert[2 * i], ex = b[0] - a[0], ey = b[1] - a[1];
-      PetscReal        e[2];
-      EdgeInwardNormal(a, b, ccw, e);
-      const PetscReal t = ((q[0] - a[0]) * ex + (q[1] - a[1]) * ey) / (ex * ex + ey * ey), dist = (q[0] - a[0]) * e[0] + (q[1] - a[1]) * e[1];
-      if (!(t > 0 && t < 1 && dist > 0 && dist < l0)) continue;
-      if (used >= 0 && (dist < usedd || (dist == usedd && i <= used))) continue;
-      if (dist < best) {
-        best = dist;
-        pick = i;
-        m[0] = e[0];
-        m[1] = e[1];
-      }
+  PetscReal nearest = l0, side[2] = {0, 0};
+  for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) { /* the nearest edge sets the particle's side */
+    const PetscReal dist = SegmentDistance(&s->vert[2 * j], &s->vert[2 * i], q);
+    if (dist < nearest) {
+      nearest = dist;
+      EdgeInwardNormal(&s->vert[2 * j], &s->vert[2 * i], ccw, side);
     }
-    if (pick < 0) break;
-    used  = pick;
-    usedd = best;
-    if (m[0] * n[u] + m[1] * n[u + 1] < -1e-12) continue; /* the far side of a thin wall */
-    n[u] += m[0];
-    n[u + 1] += m[1];
+  }
+  if (nearest >= l0) return;
+  for (PetscInt i = 0, j = s->nvert - 1; i < s->nvert; j = i++) {
+    const PetscReal *a = &s->vert[2 * j], *b = &s->vert[2 * i], ex = b[0] - a[0], ey = b[1] - a[1], len = PetscSqrtReal(ex * ex + ey * ey);
+    PetscReal        e[2];
+    if (SegmentDistance(a, b, q) >= reach) continue;
+    EdgeInwardNormal(a, b, ccw, e);
+    if (e[0] * side[0] + e[1] * side[1] < -1e-12) continue; /* the far side of a thin wall */
+    const PetscInt  m  = (PetscInt)PetscCeilReal(ns * len / l0 - 1e-6); /* an edge n spacings long: ns samples per particle */
+    const PetscReal tq = ((q[0] - a[0]) * ex + (q[1] - a[1]) * ey) / (len * len), w = reach / len;
+    PetscInt        cnt = 0;
+    for (PetscInt k = PetscMax(0, (PetscInt)((tq - w) * m)); k < PetscMin(m, (PetscInt)((tq + w) * m) + 1); k++) {
+      const PetscReal t = (k + 0.5) / m, p[2] = {a[0] + t * ex, a[1] + t * ey};
+      if ((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) < reach * reach && NearestInside(s, q, p, l0)) cnt++;
+    }
+    n[u] += e[0] * cnt * len / (m * l0);
+    n[u + 1] += e[1] * cnt * len / (m * l0);
   }
 }
 

@@ -75,6 +75,39 @@ static void test_hull_polygon_area(void **state)
   assert_float_equal(abs[1], 0.15 + 0.14 + 0.13 + 0.01 + 0.15, 1e-12); /* the horizontal ones */
 }
 
+/* The round-bilge hull: its arcs' chords (1.6 spacings at l0 = 5 mm) meet at
+ * obtuse corners; every piece of the outline is carried once, so the area
+ * vectors close and project onto 2 D and 2 B exactly (the rule by distance
+ * alone left +0.0166 m of upward area at 5 mm, 11 % of B). */
+static void RoundHull(const char *spacing, PetscReal l0, PetscReal sum[2], PetscReal abs[2])
+{
+  MpsScene sc;
+  Surface *S;
+  T(PetscNew(&S));
+  Load(MPS_TEST_DATA "/surface_round_hull.yaml", spacing, &sc, S);
+  sum[0] = sum[1] = abs[0] = abs[1] = 0;
+  for (PetscInt i = 0; i < S->n; i++)
+    for (int d = 0; d < 2; d++) sum[d] += S->nrm[i][d] * l0, abs[d] += PetscAbsReal(S->nrm[i][d]) * l0;
+  T(MpsSceneDestroy(&sc));
+  T(PetscFree(S));
+}
+
+static void test_round_hull_area(void **state)
+{
+  const char     *sp[] = {"0.005", "0.0025"};
+  const PetscReal l0[] = {0.005, 0.0025};
+  (void)state;
+  for (int k = 0; k < 2; k++) {
+    PetscReal sum[2], abs[2];
+    RoundHull(sp[k], l0[k], sum, abs);
+    T(PetscPrintf(PETSC_COMM_WORLD, "round hull, l0 = %s: sum n dS (%+.1e, %+.1e) m, |n_x| dS %.9f m (0.2), |n_z| dS %.9f m (0.3)\n", sp[k], sum[0], sum[1], abs[0], abs[1]));
+    assert_float_equal(sum[0], 0, 1e-9);
+    assert_float_equal(sum[1], 0, 1e-9);
+    assert_float_equal(abs[0], 2 * 0.1, 1e-9); /* the sides and the bilges' vertical extent */
+    assert_float_equal(abs[1], 2 * 0.15, 1e-9);
+  }
+}
+
 /* The box B x D heeled by theta about its centroid G on the still level:
  * the exact hydrostatic pressure at each particle's surface point gives
  * the buoyancy m g (half the box is under water) and the wall-sided
@@ -118,5 +151,5 @@ static void test_heeled_box_moment(void **state)
   assert_true(PetscAbsReal(m2) < PetscAbsReal(m1)); /* converging */
 }
 
-static const struct CMUnitTest tests[] = {cmocka_unit_test(test_box_3d_area), cmocka_unit_test(test_hull_polygon_area), cmocka_unit_test(test_heeled_box_moment)};
+static const struct CMUnitTest tests[] = {cmocka_unit_test(test_box_3d_area), cmocka_unit_test(test_hull_polygon_area), cmocka_unit_test(test_round_hull_area), cmocka_unit_test(test_heeled_box_moment)};
 MPS_TEST_MAIN(tests)
