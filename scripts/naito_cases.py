@@ -240,7 +240,7 @@ def decay_section(runs, res, A, S):
       "(and of all), damping ratio ζ from the mean decrement of the first four half cycles, as in bodies.md (b). "
       f"Linear estimate with the flat-plate added inertia π ρ (B/2)⁴/16 = {added_inertia():.5f} kg m²/m: "
       f"**{t_est:.3f} s**; Case C's wave period: **{t_c:g} s**, the period of a first run of this decay at 5 mm "
-      "(0.831 s over its first two cycles). *Bottom pressure / hydrostatic*: the pressure field's health, the median "
+      "(0.960 s over its first two cycles). *Bottom pressure / hydrostatic*: the pressure field's health, the median "
       "of p / (ρ g (h − z)) over the fluid within 5 cm of the bottom, mean ± rms spread over the snapshots from "
       "t = 0.2 s (**unsteady** where it is off by more than 15 %), and the solver's pressure noise (series `p_noise`: "
       "the rms over inner fluid of P_i less its neighbours' weighted mean, in ρ g l0; mean over t ≥ 0.2 s; the scenes "
