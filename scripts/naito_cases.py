@@ -254,7 +254,7 @@ def decay_section(runs, res, A, S):
     box = [(k, out) for k, _s, out, _o in runs if k.startswith("decaybox_") and res.get(k)]
     for k, out in box:
         a = V.roll_analysis(out, "hull")
-        A(f"The damaged hull of Cases B and E with its compartment dry is the box outline without the round bilges "
+        A(f"Case E's damaged hull with its compartment dry is the box outline without the round bilges "
           f"(mass {BOX_MASS} kg/m, KG 0.05 m, GM {BOX_GM} m, I_G {BOX_INERTIA} kg m²/m, a 1 cm box shell); the same "
           f"decay with that hull (`{k}`, {', '.join(f'{o} {v}' for o, v in BOX_DECAY.items())}, a shell of 2 layers): "
           f"period {a['T']:.3f} s over the first two cycles, ζ = {a['zeta']:.3f} (the round-bilge hull above: less "
