@@ -113,7 +113,7 @@ COG = {"B": (0.735, 0.18), "E": (0.735, 0.20)}
 # BILGE_R, each arc in BILGE_SEGMENTS chords. Sharp bilges shed vortices that damp
 # the roll strongly at large angles (docs/naito2002_reconstruction.md).
 BILGE_R, BILGE_SEGMENTS = 0.03, 6
-INTACT_DRAFT, WATER_LEVEL = 0.05, 0.20
+INTACT_DRAFT = 0.05
 RADIUS_OF_GYRATION = 0.35   # of the breadth
 
 

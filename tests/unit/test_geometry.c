@@ -36,13 +36,13 @@ static void Load(const char *file, const char *spacing, MpsScene *sc, Surface *S
 }
 
 /* Sum of n dS and of |n_d| dS over the surface particles of FILE's body
- * (body frame). */
-static void AreaVectors(const char *file, PetscReal dS, PetscReal sum[3], PetscReal abs[3])
+ * (body frame), at the file's spacing or SPACING. */
+static void AreaVectors(const char *file, const char *spacing, PetscReal dS, PetscReal sum[3], PetscReal abs[3])
 {
   MpsScene sc;
   Surface *S;
   T(PetscNew(&S));
-  Load(file, NULL, &sc, S);
+  Load(file, spacing, &sc, S);
   for (int d = 0; d < 3; d++) sum[d] = abs[d] = 0;
   for (PetscInt i = 0; i < S->n; i++)
     for (int d = 0; d < 3; d++) sum[d] += S->nrm[i][d] * dS, abs[d] += PetscAbsReal(S->nrm[i][d]) * dS;
@@ -55,7 +55,7 @@ static void test_box_3d_area(void **state)
 {
   PetscReal sum[3], abs[3];
   (void)state;
-  AreaVectors(MPS_TEST_DATA "/surface_box_3d.yaml", 0.02 * 0.02, sum, abs);
+  AreaVectors(MPS_TEST_DATA "/surface_box_3d.yaml", NULL, 0.02 * 0.02, sum, abs);
   for (int d = 0; d < 3; d++) assert_float_equal(sum[d], 0, 1e-12);
   assert_float_equal(abs[0], 2 * 0.16 * 0.12, 1e-12); /* faces normal to x: y-by-z */
   assert_float_equal(abs[1], 2 * 0.2 * 0.12, 1e-12);
@@ -68,7 +68,7 @@ static void test_hull_polygon_area(void **state)
 {
   PetscReal sum[3], abs[3];
   (void)state;
-  AreaVectors(MPS_TEST_DATA "/surface_hull.yaml", 0.0025, sum, abs);
+  AreaVectors(MPS_TEST_DATA "/surface_hull.yaml", NULL, 0.0025, sum, abs);
   assert_float_equal(sum[0], 0, 1e-12);
   assert_float_equal(sum[1], 0, 1e-12);
   assert_float_equal(abs[0], 0.06 + 0.03 + 0.01 + 0.02 + 0.10, 1e-12); /* the vertical edges */
@@ -79,27 +79,14 @@ static void test_hull_polygon_area(void **state)
  * obtuse corners; every piece of the outline is carried once, so the area
  * vectors close and project onto 2 D and 2 B exactly (the rule by distance
  * alone left +0.0166 m of upward area at 5 mm, 11 % of B). */
-static void RoundHull(const char *spacing, PetscReal l0, PetscReal sum[2], PetscReal abs[2])
-{
-  MpsScene sc;
-  Surface *S;
-  T(PetscNew(&S));
-  Load(MPS_TEST_DATA "/surface_round_hull.yaml", spacing, &sc, S);
-  sum[0] = sum[1] = abs[0] = abs[1] = 0;
-  for (PetscInt i = 0; i < S->n; i++)
-    for (int d = 0; d < 2; d++) sum[d] += S->nrm[i][d] * l0, abs[d] += PetscAbsReal(S->nrm[i][d]) * l0;
-  T(MpsSceneDestroy(&sc));
-  T(PetscFree(S));
-}
-
 static void test_round_hull_area(void **state)
 {
   const char     *sp[] = {"0.005", "0.0025"};
   const PetscReal l0[] = {0.005, 0.0025};
   (void)state;
   for (int k = 0; k < 2; k++) {
-    PetscReal sum[2], abs[2];
-    RoundHull(sp[k], l0[k], sum, abs);
+    PetscReal sum[3], abs[3];
+    AreaVectors(MPS_TEST_DATA "/surface_round_hull.yaml", sp[k], l0[k], sum, abs);
     T(PetscPrintf(PETSC_COMM_WORLD, "round hull, l0 = %s: sum n dS (%+.1e, %+.1e) m, |n_x| dS %.9f m (0.2), |n_z| dS %.9f m (0.3)\n", sp[k], sum[0], sum[1], abs[0], abs[1]));
     assert_float_equal(sum[0], 0, 1e-9);
     assert_float_equal(sum[1], 0, 1e-9);
