@@ -23,6 +23,8 @@ void MpsBodyProperties(const MpsBodySpec *, PetscReal *mass, PetscReal *inertia,
  * along the body axes, and the largest product of inertia the offset of
  * the centre of gravity adds (the integrator needs it zero). */
 void MpsBodyInertia3(const MpsBodySpec *, PetscReal mass, const PetscReal cog[3], PetscReal Ip[3], PetscReal *offdiag);
+/* Outline of body b in its upright frame, as a solid (vert shared with b). */
+MpsSolid MpsBodyOutline(const MpsBodySpec *);
 /* Number of rigid groups: bodies, then walls with prescribed motion. */
 PetscInt MpsRigidGroupCount(const MpsScene *);
 /* Rigid group of wall w, or -1 for a fixed wall. */

@@ -77,7 +77,7 @@ PetscBool MpsSolidOutwardNormal(const MpsSolid *w, PetscInt dim, const PetscReal
   return PETSC_TRUE;
 }
 
-static MpsSolid BodyShape(const MpsBodySpec *b)
+MpsSolid MpsBodyOutline(const MpsBodySpec *b)
 {
   MpsSolid s;
   PetscMemzero(&s, sizeof(s));
@@ -345,7 +345,7 @@ static void Rotate(PetscInt dim, PetscReal th, const PetscReal *a, PetscReal *b)
 static PetscBool InBody(const MpsBodySpec *b, const PetscReal cog[3], PetscReal l0, const PetscReal x[3])
 {
   PetscReal d[3], u[3];
-  MpsSolid  s = BodyShape(b);
+  MpsSolid  s = MpsBodyOutline(b);
   for (int k = 0; k < 3; k++) d[k] = x[k] - cog[k];
   Rotate(b->dim, -b->heel, d, u);
   for (int k = 0; k < 3; k++) u[k] += cog[k];
@@ -355,7 +355,7 @@ static PetscBool InBody(const MpsBodySpec *b, const PetscReal cog[3], PetscReal 
 static PetscErrorCode GenerateBody(const MpsScene *sc, PetscInt ib, MpsLatticeVisitor visit, void *ctx, PetscInt64 *id)
 {
   const MpsBodySpec *b  = &sc->body[ib];
-  const MpsSolid     s  = BodyShape(b);
+  const MpsSolid     s  = MpsBodyOutline(b);
   const PetscReal    l0 = sc->l0, T = b->shell * l0, wl = b->wall_layers * l0;
   PetscReal          lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0}, m, inert, cog[3];
 

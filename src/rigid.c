@@ -72,8 +72,26 @@ void MpsRigidMatrix(const MpsRigid *r, PetscInt dim, PetscReal R[9])
   }
 }
 
+static void Omega3(const MpsRigid *, const PetscReal R[9], PetscReal w[3]);
+
+/* V + w x d: the velocity of the 3D group's point at offset d from G. */
+static void Velocity3(const MpsRigid *r, const PetscReal w[3], const PetscReal d[3], PetscReal v[3])
+{
+  v[0] = r->V[0] + w[1] * d[2] - w[2] * d[1];
+  v[1] = r->V[1] + w[2] * d[0] - w[0] * d[2];
+  v[2] = r->V[2] + w[0] * d[1] - w[1] * d[0];
+}
+
 void MpsRigidPointVelocity(const MpsRigid *r, const PetscReal x[3], PetscReal v[3])
 {
+  if (r->dim == 3) {
+    const PetscReal d[3] = {x[0] - r->G[0], x[1] - r->G[1], x[2] - r->G[2]};
+    PetscReal       R[9], w[3];
+    MpsQuaternionMatrix(r->q, R);
+    Omega3(r, R, w);
+    Velocity3(r, w, d, v);
+    return;
+  }
   v[0] = r->V[0] - r->omega * (x[1] - r->G[1]);
   v[1] = r->V[1] + r->omega * (x[0] - r->G[0]);
   v[2] = r->V[2];
@@ -326,9 +344,7 @@ PetscErrorCode MpsRigidPlace(PetscInt ng, const MpsRigid *b, MpsParticles *P)
       const PetscReal *w = &W[3 * g];
       MatVec(&R[9 * g], o, d);
       for (int k = 0; k < 3; k++) P->x[3 * i + k] = r->G[k] + d[k];
-      P->v[3 * i]     = r->V[0] + w[1] * d[2] - w[2] * d[1];
-      P->v[3 * i + 1] = r->V[1] + w[2] * d[0] - w[0] * d[2];
-      P->v[3 * i + 2] = r->V[2] + w[0] * d[1] - w[1] * d[0];
+      Velocity3(r, w, d, &P->v[3 * i]);
       continue;
     }
     const PetscReal c = PetscCosReal(r->theta), s = PetscSinReal(r->theta);

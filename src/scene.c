@@ -56,8 +56,8 @@ static const KeySpec schema[] = {
   {"min_distance", T_REAL, "0.05", NULL, "stop with a diagnosis when two particles come closer than this [l0]"},
   {"max_density_ratio", T_REAL, "3", NULL, "stop with a diagnosis when a number density exceeds this times n0"},
   {"pressure_noise_limit", T_REAL, "0", NULL, "stop with a diagnosis when the pressure noise (series column p_noise: rms of P_i less its neighbours' mean over inner fluid, in rho g l0), averaged over 0.02 s, exceeds this; 0 = off: neither measured nor written"},
-  {"wall_clamp", T_CHOICE, "auto", "auto|on|off", "put fluid that crossed a wall's surface back on it (auto: in 3D only, where particles slip between the wall's particles at the waterline)"},
-  {"leak_check", T_BOOL, "true", NULL, "stop with a diagnosis when fluid has gone through a wall"},
+  {"wall_clamp", T_CHOICE, "auto", "auto|on|off", "put fluid that crossed the surface of a wall or a solid body back on it (auto: in 3D, where particles slip between the wall's particles at the waterline, and in 2D where a wall or solid body has a polygon edge off the lattice's axes, whose staircase of particles has gaps as wide)"},
+  {"leak_check", T_BOOL, "true", NULL, "stop with a diagnosis when fluid has gone through a wall or a solid body"},
   {"contact", T_BOOL, "true", NULL, "contact of bodies with walls and each other (only scenes with bodies pay for it)"},
   {"contact_stiffness", T_REAL, "1", NULL, "contact stiffness as a multiple of m_p (0.5/dt_max)^2, m_p the body's mass per surface particle"},
   {"contact_damping", T_REAL, "0.5", NULL, "damping ratio of the contact dashpot"},
@@ -553,9 +553,29 @@ static PetscErrorCode ReadSeries(const char *file, const char *key, PetscReal un
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* A polygon edge along neither lattice axis: its wall particles form a
+ * staircase with gaps a fluid particle slips through (a 2D solid body's
+ * round bilge let one into the hull at l0 = 2.5 mm). Shell bodies are not
+ * clamped (MpsWallClamp). */
+static PetscBool SlopedEdge(const PetscReal *v, PetscInt n)
+{
+  for (PetscInt i = 0, j = n - 1; i < n; j = i++)
+    if (v[2 * i] != v[2 * j] && v[2 * i + 1] != v[2 * j + 1]) return PETSC_TRUE;
+  return PETSC_FALSE;
+}
+
+static PetscBool HasSlopedWall(const MpsScene *s)
+{
+  for (PetscInt w = 0; w < s->nsolid; w++)
+    if (s->solid[w].type == MPS_SOLID_POLYGON && SlopedEdge(s->solid[w].vert, s->solid[w].nvert)) return PETSC_TRUE;
+  for (PetscInt b = 0; b < s->nbody; b++)
+    if (!s->body[b].shell && s->body[b].type == MPS_SOLID_POLYGON && SlopedEdge(s->body[b].vert, s->body[b].nvert)) return PETSC_TRUE;
+  return PETSC_FALSE;
+}
+
 PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
 {
-  char key[128], buf[256];
+  char key[128], buf[256], clamp[16];
 
   PetscFunctionBegin;
   PetscCall(PetscMemzero(s, sizeof(*s)));
@@ -627,8 +647,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
   PetscCall(GetString(file, "laplacian", buf, sizeof(buf)));
   s->hl = (PetscBool)!strcmp(buf, "hl");
   PetscCheck(s->hl || !strcmp(buf, "standard"), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'laplacian' must be standard or hl, got '%s'", file, buf);
-  PetscCall(GetString(file, "wall_clamp", buf, sizeof(buf)));
-  s->wall_clamp = (PetscBool)(!strcmp(buf, "on") || (!strcmp(buf, "auto") && s->dim == 3));
+  PetscCall(GetString(file, "wall_clamp", clamp, sizeof(clamp)));
   PetscCall(GetString(file, "body_pressure", buf, sizeof(buf)));
   s->body_pressure_fluid = (PetscBool)!strcmp(buf, "fluid");
   PetscCheck(s->body_pressure_fluid || !strcmp(buf, "wall"), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'body_pressure' must be wall or fluid, got '%s'", file, buf);
@@ -899,6 +918,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscCall(GetReal(file, key, &p->width));
     PetscCheck(p->width == 0 || p->width >= s->l0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' must be 0 or at least the spacing %g (a narrower window sees single particles)", file, key, (double)s->l0);
   }
+  s->wall_clamp = (PetscBool)(!strcmp(clamp, "on") || (!strcmp(clamp, "auto") && (s->dim == 3 || HasSlopedWall(s))));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

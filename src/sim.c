@@ -421,7 +421,12 @@ static PetscErrorCode Health(MpsSim *s, PetscReal rmin, char *msg, size_t len)
       PetscCall(MPIU_Allreduce(&key, &idmin, 1, MPIU_INT64, MPI_MIN, s->comm));
       PetscInt w = (nleak && id == idmin) ? wall : -1, wmax;
       PetscCall(MPIU_Allreduce(&w, &wmax, 1, MPIU_INT, MPI_MAX, s->comm));
-      PetscCall(PetscSNPrintf(msg, len, "step %" PetscInt_FMT ", t = %.6g s: %" PetscInt_FMT " fluid particles went through wall 'walls_%" PetscInt_FMT "' (first: id %" PetscInt64_FMT "); give the wall more wall_layers or refine the spacing", s->step, (double)s->t, tot, wmax, idmin));
+      char where[96];
+      if (wmax < sc->nsolid) PetscCall(PetscSNPrintf(where, sizeof(where), "wall 'walls_%" PetscInt_FMT "'", wmax));
+      else
+        for (PetscInt b = 0, k = sc->nsolid; b < sc->nbody; b++) /* the solid bodies follow the walls */
+          if (!sc->body[b].shell && k++ == wmax) PetscCall(PetscSNPrintf(where, sizeof(where), "body '%s'", sc->body[b].name));
+      PetscCall(PetscSNPrintf(msg, len, "step %" PetscInt_FMT ", t = %.6g s: %" PetscInt_FMT " fluid particles went through %s (first: id %" PetscInt64_FMT "); give it more wall_layers, refine the spacing, or set wall_clamp: on", s->step, (double)s->t, tot, where, idmin));
       PetscFunctionReturn(PETSC_SUCCESS);
     }
   }

@@ -56,10 +56,10 @@ static void test_box_3d_area(void **state)
   PetscReal sum[3], abs[3];
   (void)state;
   AreaVectors(MPS_TEST_DATA "/surface_box_3d.yaml", NULL, 0.02 * 0.02, sum, abs);
-  for (int d = 0; d < 3; d++) assert_float_equal(sum[d], 0, 1e-12);
-  assert_float_equal(abs[0], 2 * 0.16 * 0.12, 1e-12); /* faces normal to x: y-by-z */
-  assert_float_equal(abs[1], 2 * 0.2 * 0.12, 1e-12);
-  assert_float_equal(abs[2], 2 * 0.2 * 0.16, 1e-12);
+  for (int d = 0; d < 3; d++) assert_real_equal(sum[d], 0, 1e-12);
+  assert_real_equal(abs[0], 2 * 0.16 * 0.12, 1e-12); /* faces normal to x: y-by-z */
+  assert_real_equal(abs[1], 2 * 0.2 * 0.12, 1e-12);
+  assert_real_equal(abs[2], 2 * 0.2 * 0.16, 1e-12);
 }
 
 /* The damaged hull: reflex corners carry no area, the thin walls their own
@@ -69,10 +69,10 @@ static void test_hull_polygon_area(void **state)
   PetscReal sum[3], abs[3];
   (void)state;
   AreaVectors(MPS_TEST_DATA "/surface_hull.yaml", NULL, 0.0025, sum, abs);
-  assert_float_equal(sum[0], 0, 1e-12);
-  assert_float_equal(sum[1], 0, 1e-12);
-  assert_float_equal(abs[0], 0.06 + 0.03 + 0.01 + 0.02 + 0.10, 1e-12); /* the vertical edges */
-  assert_float_equal(abs[1], 0.15 + 0.14 + 0.13 + 0.01 + 0.15, 1e-12); /* the horizontal ones */
+  assert_real_equal(sum[0], 0, 1e-12);
+  assert_real_equal(sum[1], 0, 1e-12);
+  assert_real_equal(abs[0], 0.06 + 0.03 + 0.01 + 0.02 + 0.10, 1e-12); /* the vertical edges */
+  assert_real_equal(abs[1], 0.15 + 0.14 + 0.13 + 0.01 + 0.15, 1e-12); /* the horizontal ones */
 }
 
 /* The round-bilge hull: its arcs' chords (1.6 spacings at l0 = 5 mm) meet at
@@ -88,10 +88,10 @@ static void test_round_hull_area(void **state)
     PetscReal sum[3], abs[3];
     AreaVectors(MPS_TEST_DATA "/surface_round_hull.yaml", sp[k], l0[k], sum, abs);
     T(PetscPrintf(PETSC_COMM_WORLD, "round hull, l0 = %s: sum n dS (%+.1e, %+.1e) m, |n_x| dS %.9f m (0.2), |n_z| dS %.9f m (0.3)\n", sp[k], sum[0], sum[1], abs[0], abs[1]));
-    assert_float_equal(sum[0], 0, 1e-9);
-    assert_float_equal(sum[1], 0, 1e-9);
-    assert_float_equal(abs[0], 2 * 0.1, 1e-9); /* the sides and the bilges' vertical extent */
-    assert_float_equal(abs[1], 2 * 0.15, 1e-9);
+    assert_real_equal(sum[0], 0, 1e-9);
+    assert_real_equal(sum[1], 0, 1e-9);
+    assert_real_equal(abs[0], 2 * 0.1, 1e-9); /* the sides and the bilges' vertical extent */
+    assert_real_equal(abs[1], 2 * 0.15, 1e-9);
   }
 }
 
@@ -120,7 +120,7 @@ static void HeeledBox(const char *spacing, PetscReal l0, PetscReal *ferr, PetscR
   const PetscReal Mref = -m * g * s * (GM + 0.5 * BM * (s / c) * (s / c));
   *ferr = F[1] / (m * g) - 1;
   *merr = M / Mref - 1;
-  assert_float_equal(F[0], 0, 1e-9 * m * g);
+  assert_real_equal(F[0], 0, 1e-9 * m * g);
   T(MpsSceneDestroy(&sc));
   T(PetscFree(S));
 }

@@ -56,8 +56,8 @@ static void test_halo(void **state)
   Reduce(&P, s0);
   T(MpsHaloMigrate(&h, &P, &g, owner, PETSC_TRUE));
   Reduce(&P, s1);
-  for (int q = 0; q < 6; q++) assert_float_equal(s1[q], s0[q], 1e-9 * (1 + PetscAbsReal(s0[q])));
-  assert_float_equal(s1[0], N, 0);
+  for (int q = 0; q < 6; q++) assert_real_equal(s1[q], s0[q], 1e-9 * (1 + PetscAbsReal(s0[q])));
+  assert_real_equal(s1[0], N, 0);
   for (PetscInt i = 0; i < P.nown; i++) assert_int_equal(owner[MpsGridCell(&g, &P.x[3 * i])], rank);
   for (PetscInt i = 1; i < P.nown; i++) { /* stored along the Morton curve, then by id */
     const PetscInt a = g.sfc[MpsGridCell(&g, &P.x[3 * (i - 1)])], b = g.sfc[MpsGridCell(&g, &P.x[3 * i])];
@@ -84,7 +84,7 @@ static void test_halo(void **state)
   }
   assert_int_equal(P.nghost, expect);
   for (PetscInt i = P.nown; i < P.nown + P.nghost; i++) gsum += (PetscReal)P.id[i];
-  assert_float_equal(gsum, idsum, 0);
+  assert_real_equal(gsum, idsum, 0);
   /* refresh: ghosts receive their owners' values */
   for (PetscInt i = 0; i < P.nown; i++) P.p[i] = (PetscReal)P.id[i];
   for (PetscInt i = P.nown; i < P.nown + P.nghost; i++) {
@@ -94,8 +94,8 @@ static void test_halo(void **state)
   T(MpsHaloRefreshReal(&h, P.p));
   T(MpsHaloRefreshVec(&h, P.x));
   for (PetscInt i = P.nown; i < P.nown + P.nghost; i++) {
-    assert_float_equal(P.p[i], (PetscReal)P.id[i], 0);
-    for (int d = 0; d < 3; d++) assert_float_equal(P.x[3 * i + d], X[P.id[i]][d], 0);
+    assert_real_equal(P.p[i], (PetscReal)P.id[i], 0);
+    for (int d = 0; d < 3; d++) assert_real_equal(P.x[3 * i + d], X[P.id[i]][d], 0);
   }
 
   /* move everything, one particle out of the domain: it is counted as lost */
@@ -109,8 +109,8 @@ static void test_halo(void **state)
   T(MpsHaloMigrate(&h, &P, &g, owner, PETSC_TRUE));
   Reduce(&P, s1);
   assert_int_equal(h.lost, 1);
-  assert_float_equal(s1[0], N - 1, 0);
-  assert_float_equal(s1[1], s0[1] - 7, 0);
+  assert_real_equal(s1[0], N - 1, 0);
+  assert_real_equal(s1[1], s0[1] - 7, 0);
   T(MpsHaloDestroy(&h));
   T(MpsGridDestroy(&g));
   T(MpsParticlesDestroy(&P));

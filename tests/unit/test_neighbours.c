@@ -268,13 +268,13 @@ static void test_prism_body(void **state)
   assert_int_equal(c[1].bottom, 64);
   assert_int_equal(c[0].bottom, 64);
   for (int d = 0; d < 3; d++) {
-    assert_float_equal(c[1].nsum[d], 0, 1e-9);
-    assert_float_equal(cog[1][d], cog[0][d], 1e-12);
-    assert_float_equal(Ip[1][d], Ip[0][d], 1e-9 * Ip[0][d]);
+    assert_real_equal(c[1].nsum[d], 0, 1e-9);
+    assert_real_equal(cog[1][d], cog[0][d], 1e-12);
+    assert_real_equal(Ip[1][d], Ip[0][d], 1e-9 * Ip[0][d]);
   }
-  assert_float_equal(m[1], m[0], 1e-9 * m[0]);
-  assert_float_equal(m[0], 500 * 0.08 * 0.08 * 0.08, 1e-9);
-  assert_float_equal(off[1], 0, 1e-12);
+  assert_real_equal(m[1], m[0], 1e-9 * m[0]);
+  assert_real_equal(m[0], 500 * 0.08 * 0.08 * 0.08, 1e-9);
+  assert_real_equal(off[1], 0, 1e-12);
   { /* 2D: a square polygon is the box too, its corners on the bottom and the deck */
     MpsScene s;
     MpsSolid w;
@@ -293,7 +293,7 @@ static void test_prism_body(void **state)
     assert_int_equal(c[1].count[MPS_WALL], c[0].count[MPS_WALL]);
     assert_int_equal(c[1].bottom, 8);
     assert_int_equal(c[0].bottom, 8);
-    for (int d = 0; d < 3; d++) assert_float_equal(c[1].nsum[d], 0, 1e-9);
+    for (int d = 0; d < 3; d++) assert_real_equal(c[1].nsum[d], 0, 1e-9);
   }
 }
 
@@ -316,10 +316,10 @@ static void test_bounds_hold_stroke(void **state)
   w[1].amplitude = 0.05;
   s.nsolid       = 2;
   T(MpsGeometryBounds(&s, lo, hi));
-  assert_float_equal(hi[0], 0.17, 1e-12);
+  assert_real_equal(hi[0], 0.17, 1e-12);
   w[1].motion = -1;
   T(MpsGeometryBounds(&s, lo, hi));
-  assert_float_equal(hi[0], 0.14, 1e-12); /* the tank's right wall, 4 layers of 0.01 */
+  assert_real_equal(hi[0], 0.14, 1e-12); /* the tank's right wall, 4 layers of 0.01 */
 }
 
 int main(int argc, char **argv)

@@ -7,10 +7,10 @@
 static void test_kernel(void **state)
 {
   (void)state;
-  assert_float_equal(MpsKernelW(1.05, 2.1), 1.0, 1e-14);
-  assert_float_equal(MpsKernelW(2.1, 2.1), 0.0, 0);
-  assert_float_equal(MpsKernelW(3.0, 2.1), 0.0, 0);
-  assert_float_equal(MpsKernelW(0.0, 2.1), 0.0, 0); /* self excluded */
+  assert_real_equal(MpsKernelW(1.05, 2.1), 1.0, 1e-14);
+  assert_real_equal(MpsKernelW(2.1, 2.1), 0.0, 0);
+  assert_real_equal(MpsKernelW(3.0, 2.1), 0.0, 0);
+  assert_real_equal(MpsKernelW(0.0, 2.1), 0.0, 0); /* self excluded */
 }
 
 static void test_lattice_constants(void **state)
@@ -22,13 +22,13 @@ static void test_lattice_constants(void **state)
   T(MpsLatticeConstants(2, 1.0, 2.1, &n0, &lam, &c));
   assert_int_equal(c, 12);
   const PetscReal w1 = 1.1, w2 = 2.1 / PetscSqrtReal(2.0) - 1, w3 = 0.05;
-  assert_float_equal(n0, 4 * (w1 + w2 + w3), 1e-12);
-  assert_float_equal(lam, 4 * (w1 + 2 * w2 + 4 * w3) / (4 * (w1 + w2 + w3)), 1e-12);
+  assert_real_equal(n0, 4 * (w1 + w2 + w3), 1e-12);
+  assert_real_equal(lam, 4 * (w1 + 2 * w2 + 4 * w3) / (4 * (w1 + w2 + w3)), 1e-12);
   /* scales with l0^2 */
   PetscReal n0b, lamb;
   T(MpsLatticeConstants(2, 0.01, 0.021, &n0b, &lamb, NULL));
-  assert_float_equal(n0b, n0, 1e-10);
-  assert_float_equal(lamb, lam * 1e-4, 1e-14);
+  assert_real_equal(n0b, n0, 1e-10);
+  assert_real_equal(lamb, lam * 1e-4, 1e-14);
   /* 3D, re = 2.1: 6 at 1, 12 at sqrt 2, 8 at sqrt 3, 6 at 2 */
   T(MpsLatticeConstants(3, 1.0, 2.1, &n0, NULL, &c));
   assert_int_equal(c, 32);
@@ -64,36 +64,36 @@ static void CheckOperators(PetscInt dim)
   T(PetscMalloc3(P.nown, &phi, 3 * P.nown, &f, P.nown, &count));
   PetscReal rmin;
   T(MpsNumberDensity(&k, &nb, &P, count, &rmin));
-  assert_float_equal(rmin, l0, 1e-12);
-  assert_float_equal(P.n[c], k.n0, 1e-12 * k.n0);
+  assert_real_equal(rmin, l0, 1e-12);
+  assert_real_equal(P.n[c], k.n0, 1e-12 * k.n0);
   assert_int_equal(count[c], k.count0);
   /* gradient: constant -> 0, linear -> exact */
   const PetscReal a[3] = {2.0, -3.0, dim > 2 ? 0.5 : 0};
   for (PetscInt i = 0; i < P.nown; i++) phi[i] = 7.0;
   MpsGradient(&k, &nb, &P, phi, PETSC_FALSE, c, g);
-  for (int d = 0; d < 3; d++) assert_float_equal(g[d], 0.0, 1e-9);
+  for (int d = 0; d < 3; d++) assert_real_equal(g[d], 0.0, 1e-9);
   for (PetscInt i = 0; i < P.nown; i++) phi[i] = 1.0 + a[0] * P.x[3 * i] + a[1] * P.x[3 * i + 1] + a[2] * P.x[3 * i + 2];
   MpsGradient(&k, &nb, &P, phi, PETSC_FALSE, c, g);
-  for (int d = 0; d < 3; d++) assert_float_equal(g[d], a[d], 1e-9);
+  for (int d = 0; d < 3; d++) assert_real_equal(g[d], a[d], 1e-9);
   /* Laplacian: linear -> 0, quadratic x^2 (each component) -> 2 */
   for (PetscInt i = 0; i < P.nown; i++)
     for (int d = 0; d < 3; d++) f[3 * i + d] = a[d] * P.x[3 * i + d];
   MpsLaplacianVec(&k, &nb, &P, f, c, lap);
-  for (int d = 0; d < 3; d++) assert_float_equal(lap[d], 0.0, 1e-8);
+  for (int d = 0; d < 3; d++) assert_real_equal(lap[d], 0.0, 1e-8);
   for (PetscInt i = 0; i < P.nown; i++)
     for (int d = 0; d < 3; d++) f[3 * i + d] = P.x[3 * i + d] * P.x[3 * i + d];
   MpsLaplacianVec(&k, &nb, &P, f, c, lap);
-  for (int d = 0; d < dim; d++) assert_float_equal(lap[d], 2.0, 1e-8);
+  for (int d = 0; d < dim; d++) assert_real_equal(lap[d], 2.0, 1e-8);
   /* divergence of u = A x is the trace of A */
   for (PetscInt i = 0; i < P.nown; i++)
     for (int d = 0; d < 3; d++) P.v[3 * i + d] = a[d] * P.x[3 * i + d] + 0.3 * P.x[3 * i + (d + 1) % dim];
-  assert_float_equal(MpsDivergence(&k, &nb, &P, c), a[0] + a[1] + a[2], 1e-9);
+  assert_real_equal(MpsDivergence(&k, &nb, &P, c), a[0] + a[1] + a[2], 1e-9);
   /* the P_min gradient of a linear field is exact too (shifts the reference only) */
   for (PetscInt i = 0; i < P.nown; i++) phi[i] = 1.0 + a[0] * P.x[3 * i] + a[1] * P.x[3 * i + 1] + a[2] * P.x[3 * i + 2];
   MpsGradient(&k, &nb, &P, phi, PETSC_TRUE, c, g);
   /* with phi_hat = min the gradient is (d/n0) sum (phi_j - phi_min) dr w / r^2: the
    * linear part is exact; the constant offset adds (phi_i - phi_min) * (d/n0) sum dr w/r^2 = 0 */
-  for (int d = 0; d < 3; d++) assert_float_equal(g[d], a[d], 1e-9);
+  for (int d = 0; d < 3; d++) assert_real_equal(g[d], a[d], 1e-9);
   T(PetscFree3(phi, f, count));
   T(MpsNeighboursDestroy(&nb));
   T(MpsParticlesDestroy(&P));
@@ -125,14 +125,14 @@ static void CheckWallPressure(PetscInt dim)
     P.p[i] = z <= P.x[3 * c + up] + 1e-12 ? rho * 9.81 * (h - z) : 1e6; /* above: not this face's water */
   }
   for (int d = 0; d < 3; d++) xs[d] = P.x[3 * c + d] - 0.5 * l0 * n[d];
-  assert_float_equal(MpsWallPressureFromFluid(&k, &nb, &P, rho, g, n, xs, c), rho * 9.81 * (h - xs[up]), 1e-9);
+  assert_real_equal(MpsWallPressureFromFluid(&k, &nb, &P, rho, g, n, xs, c), rho * 9.81 * (h - xs[up]), 1e-9);
   /* a wall neighbour's pressure is not used; negative pressure clamps to zero */
   for (PetscInt i = 0; i < P.nown; i++) P.p[i] = -50.0 + rho * 9.81 * (0.0 - P.x[3 * i + up]);
-  assert_float_equal(MpsWallPressureFromFluid(&k, &nb, &P, rho, g, n, xs, c), 0.0, 0);
+  assert_real_equal(MpsWallPressureFromFluid(&k, &nb, &P, rho, g, n, xs, c), 0.0, 0);
   /* no wet neighbours: zero */
   for (PetscInt i = 0; i < P.nown; i++)
     if (i != c) P.kind[i] = MPS_DUMMY;
-  assert_float_equal(MpsWallPressureFromFluid(&k, &nb, &P, rho, g, n, xs, c), 0.0, 0);
+  assert_real_equal(MpsWallPressureFromFluid(&k, &nb, &P, rho, g, n, xs, c), 0.0, 0);
   T(MpsNeighboursDestroy(&nb));
   T(MpsParticlesDestroy(&P));
 }
@@ -186,7 +186,7 @@ static void CheckRoughness(PetscInt dim)
   }
   MpsPressureRoughness(&k, &nb, &P, &sum2, &cnt, &nz);
   assert_int_equal(cnt, inner);
-  assert_float_equal(sum2, 0.0, 1e-16 * inner);
+  assert_real_equal(sum2, 0.0, 1e-16 * inner);
   assert_int_equal(nz, 0); /* the linear field is positive there */
   PetscReal sw = 0, sws = 0;
   for (PetscInt kz = dim > 2 ? -2 : 0; kz <= (dim > 2 ? 2 : 0); kz++)
@@ -202,7 +202,7 @@ static void CheckRoughness(PetscInt dim)
     P.p[i] = s % 2 ? -A : A;
   }
   MpsPressureRoughness(&k, &nb, &P, &sum2, &cnt, &nz);
-  assert_float_equal(PetscSqrtReal(sum2 / cnt), A * (1 - sws / sw), 1e-12);
+  assert_real_equal(PetscSqrtReal(sum2 / cnt), A * (1 - sws / sw), 1e-12);
   PetscInt neg = 0; /* the checkerboard's negative half of the counted particles */
   for (PetscInt i = 0; i < P.nown; i++) neg += P.flag[i] == MPS_INNER && P.p[i] < 0;
   assert_int_equal(nz, neg);
@@ -231,10 +231,10 @@ static void test_collision_pair(void **state)
   PetscReal       du[3] = {0, 0, 0};
   (void)state;
   MpsCollisionPair(xi, xj, ui, uj, 0.2, 0.5, du); /* equal masses, approaching */
-  assert_float_equal(du[0], -(1 + 0.2) * 0.5 * 2.0, 1e-14);
+  assert_real_equal(du[0], -(1 + 0.2) * 0.5 * 2.0, 1e-14);
   du[0] = 0;
   MpsCollisionPair(xi, xj, uj, ui, 0.2, 0.5, du); /* separating: nothing */
-  assert_float_equal(du[0], 0.0, 0);
+  assert_real_equal(du[0], 0.0, 0);
 }
 
 static void test_damping_zone(void **state)
@@ -249,10 +249,10 @@ static void test_damping_zone(void **state)
     T(MpsParticlesAppend(&P, x, v, i == 2 ? MPS_WALL : MPS_FLUID, i));
   }
   T(MpsDampingApply(&P, 1, &z, dt));
-  assert_float_equal(P.v[0], 1 / (1 + dt * 10), 1e-14);          /* x = 0: s = 1 */
-  assert_float_equal(P.v[3], 1 / (1 + dt * 10 * 0.25), 1e-14);   /* x = 0.5: s^2 = 1/4 */
-  assert_float_equal(P.v[4], -2 / (1 + dt * 10 * 0.25), 1e-14);
-  assert_float_equal(P.v[6], 1, 0);                              /* walls are not damped */
+  assert_real_equal(P.v[0], 1 / (1 + dt * 10), 1e-14);          /* x = 0: s = 1 */
+  assert_real_equal(P.v[3], 1 / (1 + dt * 10 * 0.25), 1e-14);   /* x = 0.5: s^2 = 1/4 */
+  assert_real_equal(P.v[4], -2 / (1 + dt * 10 * 0.25), 1e-14);
+  assert_real_equal(P.v[6], 1, 0);                              /* walls are not damped */
   T(MpsParticlesDestroy(&P));
 }
 
@@ -283,12 +283,12 @@ static void CheckImproved(PetscInt dim)
       sq += a * (P.x[3 * j] * P.x[3 * j] - P.x[3 * c] * P.x[3 * c]);
       lin += a * (P.x[3 * j + 1] - P.x[3 * c + 1]);
     }
-    assert_float_equal(sq, 2.0, 1e-9);
-    assert_float_equal(lin, 0.0, 1e-6);
+    assert_real_equal(sq, 2.0, 1e-9);
+    assert_real_equal(lin, 0.0, 1e-6);
   }
   /* the hl kernel is re/r^3 */
-  assert_float_equal(MpsLaplacianCoefficient(&khl, l0) / MpsLaplacianCoefficient(&khl, 2 * l0), 8.0, 1e-12);
-  assert_float_equal(MpsLaplacianCoefficient(&khl, 3.2 * l0), 0.0, 0);
+  assert_real_equal(MpsLaplacianCoefficient(&khl, l0) / MpsLaplacianCoefficient(&khl, 2 * l0), 8.0, 1e-12);
+  assert_real_equal(MpsLaplacianCoefficient(&khl, 3.2 * l0), 0.0, 0);
   /* symmetric gradient: exact for linear P on a full stencil */
   const PetscReal a[3] = {2.0, -3.0, dim > 2 ? 0.5 : 0}, rho = 1000, dt = 1e-3;
   for (PetscInt i = 0; i < P.nown; i++) P.p[i] = 100.0 + a[0] * P.x[3 * i] + a[1] * P.x[3 * i + 1] + a[2] * P.x[3 * i + 2];
@@ -296,7 +296,7 @@ static void CheckImproved(PetscInt dim)
   T(PetscMalloc1(3 * P.nown, &x0));
   T(PetscArraycpy(x0, P.x, 3 * P.nown));
   T(MpsPressureCorrection(&k, &nb, &P, MPS_GRADIENT_SYMMETRIC, rho, dt, du));
-  for (int d = 0; d < 3; d++) assert_float_equal(du[3 * c + d], -dt / rho * a[d], 1e-12);
+  for (int d = 0; d < 3; d++) assert_real_equal(du[3 * c + d], -dt / rho * a[d], 1e-12);
   /* ... and its pair forces cancel: the total momentum change of the cluster is zero, for any P */
   T(PetscArraycpy(P.x, x0, 3 * P.nown));
   for (PetscInt i = 0; i < P.nown; i++) P.p[i] = 50.0 + 30.0 * PetscSinReal(7.0 * i);
@@ -330,12 +330,12 @@ static void CheckImproved(PetscInt dim)
     for (int d = 0; d < 3; d++) P.x[3 * i + d] += h * P.v[3 * i + d];
   T(MpsNumberDensity(&k, &nb, &P, count, NULL));
   assert_true(rate > 0); /* compression raises n */
-  assert_float_equal(rate, (P.n[c] - n_before) / h, 1e-5 * rate);
+  assert_real_equal(rate, (P.n[c] - n_before) / h, 1e-5 * rate);
   T(PetscArraycpy(P.x, x0, 3 * P.nown));
   /* shifting: nothing on the perfect lattice; a displaced particle goes back towards its site */
   for (PetscInt i = 0; i < P.nown; i++) P.flag[i] = MPS_INNER;
   T(MpsShift(&k, &nb, &P, 0.05, 0.1 * l0, du));
-  for (int d = 0; d < 3; d++) assert_float_equal(P.x[3 * c + d], x0[3 * c + d], 1e-15);
+  for (int d = 0; d < 3; d++) assert_real_equal(P.x[3 * c + d], x0[3 * c + d], 1e-15);
   P.x[3 * c] += 0.2 * l0;
   T(MpsShift(&k, &nb, &P, 0.05, 0.1 * l0, du));
   assert_true(du[3 * c] < 0 && du[3 * c] > -0.2 * l0);
@@ -343,7 +343,7 @@ static void CheckImproved(PetscInt dim)
   P.x[3 * c] = x0[3 * c] + 0.2 * l0;
   P.flag[c + 1] = MPS_SURFACE;
   T(MpsShift(&k, &nb, &P, 0.05, 0.1 * l0, du));
-  assert_float_equal(du[3 * c], 0.0, 0);
+  assert_real_equal(du[3 * c], 0.0, 0);
   T(PetscFree(x0));
   T(PetscFree2(du, count));
   T(MpsNeighboursDestroy(&nb));
@@ -385,13 +385,13 @@ static void CheckCorrected(PetscInt dim)
       for (PetscInt i = 0; i < P.nown; i++) P.p[i] += 40.0 * PetscSinReal(5.0 * i);
       MpsGradient(&k, &nb, &P, P.p, PETSC_TRUE, c, gs);
       MpsGradientCorrected(&k, &nb, &P, P.p, c, gc);
-      for (int d = 0; d < 3; d++) assert_float_equal(gc[d], gs[d], 1e-9 * (1 + PetscAbsReal(gs[d])));
+      for (int d = 0; d < 3; d++) assert_real_equal(gc[d], gs[d], 1e-9 * (1 + PetscAbsReal(gs[d])));
       for (PetscInt i = 0; i < P.nown; i++) P.p[i] -= 40.0 * PetscSinReal(5.0 * i);
     }
     /* particle 0, the corner with the smallest x, y, z: a quarter (eighth) of a neighbourhood */
     MpsGradient(&k, &nb, &P, P.p, PETSC_TRUE, 0, gs);
     MpsGradientCorrected(&k, &nb, &P, P.p, 0, gc);
-    for (int d = 0; d < 3; d++) assert_float_equal(gc[d], a[d], 1e-9);
+    for (int d = 0; d < 3; d++) assert_real_equal(gc[d], a[d], 1e-9);
     assert_true(PetscAbsReal(gs[0] - a[0]) > 0.2 * a[0]);
     if (!jitter) { /* hydrostatic surface pressure: rho g l0/2 on top, 0 at the bottom and on the sides */
       const PetscReal top[3] = {(m / 2) * l0, dim == 2 ? (m - 1) * l0 : (m / 2) * l0, dim == 3 ? (m - 1) * l0 : 0};
@@ -404,9 +404,9 @@ static void CheckCorrected(PetscInt dim)
         if (PetscAbsReal(P.x[3 * i]) < 1e-9 && PetscAbsReal(P.x[3 * i + up] - top[up] / 2) < 0.6 * l0 && (dim == 2 || PetscAbsReal(P.x[3 * i + 1] - top[1]) < 1e-9)) iside = i;
       }
       assert_true(itop >= 0 && ibot >= 0 && iside >= 0);
-      assert_float_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, itop), 0.5 * 1000 * 9.81 * l0, 1e-9);
-      assert_float_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, ibot), 0, 0);
-      assert_float_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, iside), 0, 1e-9);
+      assert_real_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, itop), 0.5 * 1000 * 9.81 * l0, 1e-9);
+      assert_real_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, ibot), 0, 0);
+      assert_real_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, iside), 0, 1e-9);
     }
     T(PetscFree(count));
     T(MpsNeighboursDestroy(&nb));
@@ -424,7 +424,7 @@ static void CheckCorrected(PetscInt dim)
     T(MpsNeighboursBuild(&nb, dim, &P, 3.1 * l0));
     MpsGradient(&k, &nb, &P, P.p, PETSC_TRUE, 3, gs);
     MpsGradientCorrected(&k, &nb, &P, P.p, 3, gc);
-    for (int d = 0; d < 3; d++) assert_float_equal(gc[d], gs[d], 1e-12 * (1 + PetscAbsReal(gs[d])));
+    for (int d = 0; d < 3; d++) assert_real_equal(gc[d], gs[d], 1e-12 * (1 + PetscAbsReal(gs[d])));
     T(MpsNeighboursDestroy(&nb));
     T(MpsParticlesDestroy(&P));
   }

@@ -71,19 +71,19 @@ static void test_flat_and_spray(void **state)
   (void)state;
   Fill(&P, Flat, 0, NULL);
   Gauges(&P, 2, xs, 4 * L0, g);
-  assert_float_equal(g[0], 0.2, 1e-12);
-  assert_float_equal(g[1], 0.2, 1e-12); /* a hat of whole-l0 half-width sums to its width on the lattice */
+  assert_real_equal(g[0], 0.2, 1e-12);
+  assert_real_equal(g[1], 0.2, 1e-12); /* a hat of whole-l0 half-width sums to its width on the lattice */
   T(MpsParticlesDestroy(&P));
 
   Fill(&P, Flat, 0.1, NULL); /* the bed is found under the window */
   Gauges(&P, 2, xs, 4 * L0, g);
-  assert_float_equal(g[1], 0.3, 1e-12);
+  assert_real_equal(g[1], 0.3, 1e-12);
   T(MpsParticlesDestroy(&P));
 
   /* one drop above the station: the highest particle jumps to it, the volume gauge by its volume only */
   Fill(&P, Flat, 0, spray);
   Gauges(&P, 2, xs, 4 * L0, g);
-  assert_float_equal(g[0], 0.355, 1e-12);
+  assert_real_equal(g[0], 0.355, 1e-12);
   assert_true(g[1] > 0.2 && g[1] <= 0.2 + L0 / 4 + 1e-12);
   T(MpsParticlesDestroy(&P));
 }
@@ -99,7 +99,7 @@ static void test_wavy(void **state)
     const PetscReal expect = 0.2 + 0.02 * PetscCosReal(k * xs[0]) * PetscSqr(PetscSinReal(a) / a);
     PetscReal       g[2];
     Gauges(&P, 2, xs, w, g);
-    assert_float_equal(g[1], expect, 0.3 * L0); /* whole layers: the columns are rounded by up to l0/2 */
+    assert_real_equal(g[1], expect, 0.3 * L0); /* whole layers: the columns are rounded by up to l0/2 */
   }
   T(MpsParticlesDestroy(&P));
 }
@@ -122,8 +122,8 @@ static void test_flat_3d(void **state)
         if (n % size == rank) T(MpsParticlesAppend(&P, X, v, MPS_FLUID, n));
       }
   Gauges(&P, 3, xs, 2 * l, g);
-  assert_float_equal(g[0], 0.2, 1e-12);
-  assert_float_equal(g[1], 0.2, 1e-12);
+  assert_real_equal(g[0], 0.2, 1e-12);
+  assert_real_equal(g[1], 0.2, 1e-12);
   T(MpsParticlesDestroy(&P));
 }
 

@@ -27,7 +27,7 @@ static PetscReal FallError(PetscReal dt)
   MPI_Allreduce(&z, &zmax, 1, MPIU_REAL, MPI_MAX, PETSC_COMM_WORLD);
   MPI_Allreduce(&z, &zmin, 1, MPIU_REAL, MPI_MIN, PETSC_COMM_WORLD);
   assert_true(zmax == zmin);
-  assert_float_equal(b.G[0], 0.5 * T, 1e-12); /* no horizontal force */
+  assert_real_equal(b.G[0], 0.5 * T, 1e-12); /* no horizontal force */
   return PetscAbsReal(b.G[1] - (1.0 - 0.5 * 9.81 * T * T));
 }
 
@@ -36,8 +36,8 @@ static void test_free_fall(void **state)
   (void)state;
   const PetscReal e1 = FallError(1e-3), e2 = FallError(5e-4);
   /* symplectic Euler: error g dt t / 2, first order */
-  assert_float_equal(e1, 0.5 * 9.81 * 1e-3 * 0.5, 1e-9);
-  assert_float_equal(e1 / e2, 2.0, 1e-6);
+  assert_real_equal(e1, 0.5 * 9.81 * 1e-3 * 0.5, 1e-9);
+  assert_real_equal(e1 / e2, 2.0, 1e-6);
 }
 
 static void test_restoring_moment(void **state)
@@ -55,7 +55,7 @@ static void test_restoring_moment(void **state)
     err = PetscMax(err, PetscAbsReal(b.theta - th0 * PetscCosReal(w * (k + 1) * dt)));
   }
   assert_true(err < 0.01 * th0);
-  assert_float_equal(b.G[1], 1.0, 0); /* held degrees of freedom stay */
+  assert_real_equal(b.G[1], 1.0, 0); /* held degrees of freedom stay */
 }
 
 static void test_mooring(void **state)
@@ -73,7 +73,7 @@ static void test_mooring(void **state)
     err = PetscMax(err, PetscAbsReal(b.G[0] - (0.1 * PetscCosReal(w * t) + 0.5 / w * PetscSinReal(w * t))));
   }
   assert_true(err < 0.01 * 0.14); /* 1 % of the amplitude over 5.6 periods */
-  assert_float_equal(b.G[1], 1.0, 0);
+  assert_real_equal(b.G[1], 1.0, 0);
 }
 
 static void test_prescribed(void **state)
@@ -88,16 +88,16 @@ static void test_prescribed(void **state)
   b.period    = 1.0;
   b.ramp_time = 2.0;
   MpsRigidPrescribed(&b, 0, &q0, &qd);
-  assert_float_equal(q0, 0, 0);
-  assert_float_equal(qd, 0, 1e-14); /* starts from rest */
+  assert_real_equal(q0, 0, 0);
+  assert_real_equal(qd, 0, 1e-14); /* starts from rest */
   for (PetscReal t = 0.3; t < 4; t += 0.7) { /* rate is the derivative */
     MpsRigidPrescribed(&b, t + h, &q1, &qd);
     MpsRigidPrescribed(&b, t - h, &qm, &qd);
     MpsRigidPrescribed(&b, t, &q0, &qd);
-    assert_float_equal(qd, (q1 - qm) / (2 * h), 1e-6);
+    assert_real_equal(qd, (q1 - qm) / (2 * h), 1e-6);
   }
   MpsRigidPrescribed(&b, 3.25, &q0, &qd); /* after the ramp: full amplitude */
-  assert_float_equal(q0, 0.02, 1e-12);
+  assert_real_equal(q0, 0.02, 1e-12);
 }
 
 static void test_biesel(void **state)
@@ -107,8 +107,8 @@ static void test_biesel(void **state)
   /* kh = 1 (reference/wavemaker_biesel_transfer.csv: H/S = 0.98179) */
   const PetscReal h = 0.3, g = 9.81, k = 1 / h, T = 2 * PETSC_PI / PetscSqrtReal(g * k * PetscTanhReal(k * h));
   const PetscReal S = MpsPistonStroke(0.02, T, h, g, &kh);
-  assert_float_equal(kh, 1.0, 1e-10);
-  assert_float_equal(0.02 / S, 0.98179, 1e-5);
+  assert_real_equal(kh, 1.0, 1e-10);
+  assert_real_equal(0.02 / S, 0.98179, 1e-5);
 }
 
 /* 3D: free rigid body, no force, no torque. */
@@ -160,7 +160,7 @@ static void test_torque_free(void **state)
   assert_true(lerr < 1e-11);
   assert_true(emax1 < 1e-5 && emax2 < 1e-5);
   assert_true(emax2 < 2 * emax1); /* bounded: no drift */
-  assert_float_equal(b.q[0] * b.q[0] + b.q[1] * b.q[1] + b.q[2] * b.q[2] + b.q[3] * b.q[3], 1.0, 1e-12);
+  assert_real_equal(b.q[0] * b.q[0] + b.q[1] * b.q[1] + b.q[2] * b.q[2] + b.q[3] * b.q[3], 1.0, 1e-12);
 
   /* symmetric top I = (1, 1, 2), L = (1, 0, 1): (L1, L2) turns at 0.5 rad/s */
   PetscReal err[2];
@@ -173,7 +173,7 @@ static void test_torque_free(void **state)
   }
   printf("symmetric top: error %.2e at dt 1e-2, %.2e at 5e-3\n", (double)err[0], (double)err[1]);
   assert_true(err[0] < 1e-3);
-  assert_float_equal(err[0] / err[1], 4.0, 0.2); /* second order */
+  assert_real_equal(err[0] / err[1], 4.0, 0.2); /* second order */
 }
 
 /* Roll past 180 degrees stays continuous in 3D too. */
@@ -188,7 +188,7 @@ static void test_roll_continuous_3d(void **state)
     assert_true(PetscAbsReal(b.euler[0] - last) < 0.01);
     last = b.euler[0];
   }
-  assert_float_equal(b.euler[0], 1.5 * 2 * PETSC_PI, 1e-6);
+  assert_real_equal(b.euler[0], 1.5 * 2 * PETSC_PI, 1e-6);
 }
 
 static const struct CMUnitTest tests[] = {cmocka_unit_test(test_free_fall), cmocka_unit_test(test_torque_free), cmocka_unit_test(test_roll_continuous_3d), cmocka_unit_test(test_restoring_moment),

@@ -14,16 +14,16 @@ static void test_body_scene(void **state)
   T(MpsSceneLoad(MPS_TEST_DATA "/body_cog.yaml"));
   T(MpsSceneFromOptions(MPS_TEST_DATA "/body_cog.yaml", &s));
   assert_int_equal(s.nbody, 1);
-  assert_float_equal(s.body[0].heel, 7 * PETSC_PI / 180, 1e-14);
+  assert_real_equal(s.body[0].heel, 7 * PETSC_PI / 180, 1e-14);
   MpsBodyProperties(&s.body[0], &m, &inert, cog);
-  assert_float_equal(m, 0.1 * 0.1 * 500, 1e-12);
-  assert_float_equal(cog[0], 0.2, 0);
-  assert_float_equal(cog[1], 0.12, 0);
-  assert_float_equal(cog[2], 0, 0); /* a 2D scene: the unused component is zero */
+  assert_real_equal(m, 0.1 * 0.1 * 500, 1e-12);
+  assert_real_equal(cog[0], 0.2, 0);
+  assert_real_equal(cog[1], 0.12, 0);
+  assert_real_equal(cog[2], 0, 0); /* a 2D scene: the unused component is zero */
   /* uniform box about a point 0.03 below its centroid: m (B^2 + D^2)/12 + m 0.03^2 */
-  assert_float_equal(inert, m * (0.01 + 0.01) / 12 + m * 0.03 * 0.03, 1e-12);
-  assert_float_equal(s.g[1], -9.81, 0); /* default gravity along the last axis */
-  assert_float_equal(s.rho, 1000, 0);
+  assert_real_equal(inert, m * (0.01 + 0.01) / 12 + m * 0.03 * 0.03, 1e-12);
+  assert_real_equal(s.g[1], -9.81, 0); /* default gravity along the last axis */
+  assert_real_equal(s.rho, 1000, 0);
   T(MpsSceneDestroy(&s));
 }
 
