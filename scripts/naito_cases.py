@@ -98,7 +98,7 @@ def plan(args):
     if q:
         runs = [case("E", 0.01), decay(0.02)] + counts[:2]
     else:
-        runs = [decay(0.005), decay_box(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [heel(0.005)] + [case(c, 0.01) for c in "ACD"] + \
+        runs = [case("C", 0.0025), decay(0.005), decay_box(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [heel(0.005)] + [case(c, 0.01) for c in "ACD"] + \
             [old_step(0.005), old_step(0.005, True), case("C", 0.005, 10.0), flooded(0.005)] + \
             [sway_held(c, 0.005) for c in "CA"] + [moored(0.005)]
         if args.all_fine:
@@ -406,6 +406,7 @@ def cases_section(runs, res, A, S):
           f"roll over 30°), l0 = {sp:g} m, {t[-1]:.3g} s: max |roll| {mx:.1f}°, half range in the second half "
           f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}°"
           + (" (" + ", ".join(f"Case {o} {v:.1f}°" for o, v in others) + " at the same spacing, off resonance)" if others else "")
+          + f"; the wall clamp put {s.get('wall_clamps', 0)} fluid particles back out of the hull or the walls"
           + (". Over 30°: **reproduced**." if mx > 30 else ". **Not** over 30°."))
         dec = [r for r in runs if r[0] == f"decay_{sp:g}" and res.get(r[0])]
         if dec:
