@@ -4,7 +4,9 @@ other, a number-density spike), ends with a non-zero exit, status and cause
 in summary.json, and the last state on disk; so does a particle leaving the
 domain (no headroom above a tank whose walls the run-up overtops). The guards are set tight here so
 that they trip on an ordinary dam break. A pressure field that oscillates from
-particle to particle (pressure_noise_limit) stops a still tank."""
+particle to particle (pressure_noise_limit) stops a still tank. Fluid driven
+through a solid body stops the run with a diagnosis that names the body,
+unless the wall clamp puts it back."""
 import json, os, shutil, subprocess, sys
 from mpsrun import EXE, MPIEXEC, ROOT, check, run, series, snapshots
 import numpy as np
@@ -80,4 +82,24 @@ ok &= check(qr < 0.5 * q, f"quarter step: the relaxation per unit time halves th
 ok &= check(abs(bottom["quarter step, relaxation per time"]) < 0.05, "quarter step, relaxation per time: bottom pressure within 5 % of hydrostatic")
 with open(os.path.join("phys_stop_noisy_own_step", "series.csv")) as a, open(os.path.join("phys_stop_relax_own_step_relaxation_per_time", "series.csv")) as b:
     ok &= check(a.read() == b.read(), "own step: source_relaxation_dt at the step changes nothing (series.csv identical)")
+
+# A fixed plate three particles thick (0.048 m at l0 = 16 mm) with one wall
+# layer and no dummy layer, so its middle row is empty, in the path of the
+# impact scene's surge: water goes into it. The leak check stops the run and
+# names the body; with the clamp on, the same run ends with every particle out.
+plate = ["-spacing", "0.016", "-end_time", "0.6", "-bodies_0_name", "plate", "-bodies_0_type", "box", "-bodies_0_min", "0.40,0",
+         "-bodies_0_max", "0.448,0.3", "-bodies_0_fix", "x,z,roll", "-bodies_0_density", "1000", "-bodies_0_dummy_layers", "0"]
+for clamp in ("off", "on"):
+    out = os.path.abspath("phys_stop_body_leak_" + clamp)
+    shutil.rmtree(out, ignore_errors=True)
+    cmd = [MPIEXEC, "-n", "2", EXE, "-scene", os.path.join(ROOT, "input/stress/impact_2d.yaml"), "-output_dir", out, "-quiet",
+           "-wall_clamp", clamp] + plate
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    s = json.load(open(os.path.join(out, "summary.json")))
+    print(f"plate, wall_clamp {clamp}: exit {r.returncode}, status {s['status']}, clamps {s['wall_clamps']}; {s['message']}")
+    if clamp == "off":
+        ok &= check(r.returncode == 2 and s["status"] == "blowup" and "went through body 'plate'" in s["message"], "plate: the leak stops the run and names the body")
+    else:
+        ok &= check(r.returncode == 0 and s["status"] == "ok" and s["wall_clamps"] > 0 and s["particles_final"] == s["particles"],
+                    "plate, clamp on: runs to the end, fluid put back")
 sys.exit(0 if ok else 1)
