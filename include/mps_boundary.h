@@ -19,7 +19,7 @@ PetscReal MpsSurfacePressureHydrostatic(const MpsOperatorConstants *, const MpsN
  * geometry than its wall layers (wall_layers l0: behind the particles that
  * carry pressure, on a lattice staircase too), i.e. gone through it; nleak on
  * this rank, and the id of the first and where it went: wall w < nsolid, or
- * nsolid + k for the k-th solid body (shell bodies are not checked). */
+ * nsolid + b for body b (shell bodies are not checked). */
 PetscErrorCode MpsWallLeaks(const MpsScene *, const MpsRigid *, const MpsParticles *, PetscInt *nleak, PetscInt64 *id, PetscInt *wall);
 
 /* Impermeability safety net: a fluid particle that has crossed the surface

@@ -36,6 +36,7 @@ typedef struct {
   PetscBool       body; /* the body frame; else the wall's initial frame */
   PetscReal       R[9]; /* body: its rotation to the world */
   PetscInt        layers;
+  PetscInt        where; /* wall w, or nsolid + b for body b */
 } Outline;
 
 /* The walls, then the solid bodies (a shell's material is thin and holds
@@ -49,6 +50,7 @@ static PetscInt Outlines(const MpsScene *sc, const MpsRigid *rigid, Outline *o)
     o[n].r           = g >= 0 ? &rigid[g] : NULL;
     o[n].body        = PETSC_FALSE;
     o[n].layers      = sc->solid[w].wall_layers;
+    o[n].where       = w;
   }
   for (PetscInt b = 0; b < sc->nbody; b++) {
     if (sc->body[b].shell) continue;
@@ -56,6 +58,7 @@ static PetscInt Outlines(const MpsScene *sc, const MpsRigid *rigid, Outline *o)
     o[n].r      = &rigid[b];
     o[n].body   = PETSC_TRUE;
     o[n].layers = sc->body[b].wall_layers;
+    o[n].where  = sc->nsolid + b;
     MpsRigidMatrix(&rigid[b], sc->dim, o[n].R);
     n++;
   }
@@ -98,7 +101,7 @@ PetscErrorCode MpsWallLeaks(const MpsScene *sc, const MpsRigid *rigid, const Mps
       PetscReal xl[3];
       ToOutline(&o[w], &P->x[3 * i], xl);
       if (!(MpsSolidSignedDepth(&o[w].shape, sc->dim, xl) > o[w].layers * sc->l0)) continue;
-      if (!(*nleak)++) *id = P->id[i], *wall = w;
+      if (!(*nleak)++) *id = P->id[i], *wall = o[w].where;
     }
   }
   PetscCall(PetscFree(o));

@@ -423,9 +423,7 @@ static PetscErrorCode Health(MpsSim *s, PetscReal rmin, char *msg, size_t len)
       PetscCall(MPIU_Allreduce(&w, &wmax, 1, MPIU_INT, MPI_MAX, s->comm));
       char where[96];
       if (wmax < sc->nsolid) PetscCall(PetscSNPrintf(where, sizeof(where), "wall 'walls_%" PetscInt_FMT "'", wmax));
-      else
-        for (PetscInt b = 0, k = sc->nsolid; b < sc->nbody; b++) /* the solid bodies follow the walls */
-          if (!sc->body[b].shell && k++ == wmax) PetscCall(PetscSNPrintf(where, sizeof(where), "body '%s'", sc->body[b].name));
+      else PetscCall(PetscSNPrintf(where, sizeof(where), "body '%s'", sc->body[wmax - sc->nsolid].name));
       PetscCall(PetscSNPrintf(msg, len, "step %" PetscInt_FMT ", t = %.6g s: %" PetscInt_FMT " fluid particles went through %s (first: id %" PetscInt64_FMT "); give it more wall_layers, refine the spacing, or set wall_clamp: on", s->step, (double)s->t, tot, where, idmin));
       PetscFunctionReturn(PETSC_SUCCESS);
     }
