@@ -90,8 +90,9 @@ def group_velocity(T, h):
 def plan(args):
     """(key, scene, outdir, options) of every run, in priority order."""
     q = args.quick
-    held_end = {0.02: 2.0, 0.01: 2.0, 0.005: 1.5, 0.0025: 1.0}
-    free_end = {0.02: 3.0, 0.01: 3.0, 0.005: 2.0, 0.0025: 1.0}
+    # 5 mm: 3 s, so that the window's standard error (0.36 % over 0.75 s) can decide the 1 % target
+    held_end = {0.02: 2.0, 0.01: 2.0, 0.005: 3.0, 0.0025: 1.0}
+    free_end = {0.02: 3.0, 0.01: 3.0, 0.005: 3.0, 0.0025: 1.0}
 
     def held(sp):
         return (f"held_{sp:g}", BOX, {"spacing": sp, "end_time": 0.3 if q else held_end[sp], "output_interval": 0.5,
@@ -99,6 +100,9 @@ def plan(args):
 
     def free(sp):
         return (f"free_{sp:g}", BOX, {"spacing": sp, "end_time": 0.3 if q else free_end[sp], "output_interval": 0.5})
+
+    def held_long(sp, end):   # the held box over a longer time: does its force settle where the window says?
+        return (f"long_held_{sp:g}", BOX, {"spacing": sp, "end_time": end, "output_interval": 1.0, "bodies_0_fix": "x,z,roll"})
 
     def heel(sp):
         return (f"heel_{sp:g}", BOX, {"spacing": sp, "end_time": 0.3 if q else 1.0, "output_interval": 0.5,
@@ -117,7 +121,7 @@ def plan(args):
                 roll(0.02, 4.0), held(0.005), free(0.005), heel(0.005), roll(0.005, 3.0),
                 wave(1.0, "damping"), wave(1.0, "beach")]
         runs += [wave(1.6, "damping"), wave(1.6, "beach")]
-        runs += [held(0.0025)]
+        runs += [held(0.0025), held_long(0.005, 8.0), held_long(0.0025, 3.0)]
         if args.fine:
             runs += [free(0.0025)]
     return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
@@ -258,6 +262,23 @@ def archimedes(args, runs, res):
 
 
 HEEL_DEG = 5
+
+
+def held_drift(runs, res):
+    """The long held runs: the error of the vertical force against m g, time-mean over each second and over
+    the second half."""
+    W = box_consts()["m"] * G
+    rows = []
+    for key, scene, out, opts in runs:
+        if not key.startswith("long_held_") or not res.get(key):
+            continue
+        ser = M.read_series(out)
+        t, fz = ser["t"], ser["box_fz"]
+        per = [time_mean(t[(t >= a) & (t <= a + 1)], fz[(t >= a) & (t <= a + 1)], a) / W - 1
+               for a in np.arange(0.0, t[-1] - 0.5, 1.0)]
+        rows.append(dict(sp=float(opts["spacing"]), tend=t[-1], per=per, half=time_mean(t, fz, 0.5 * t[-1]) / W - 1,
+                         se=block_se(t, fz, 0.5 * t[-1]) / W, wall=res[key]["wall_time_s"], status=res[key]["status"]))
+    return sorted(rows, key=lambda r: -r["sp"])
 
 
 def heeling(runs, res):
@@ -450,6 +471,18 @@ def report(args, runs, res):
     if noise:
         A("Noise of the held box's force (step to step, from the pressure of the surface particles): "
           + "; ".join(noise) + " (right-hand plot).\n")
+    drift = held_drift(runs, res)
+    if drift:
+        A("*Longer runs of the held box* (`long_held_*`: the same run as *held*, longer): the force's error against "
+          "m g, time-mean over each second and over the run's second half. Where the error moves from second to "
+          "second by more than the block SE, the window of the table above has not seen the force settle.\n")
+        A(M.md_table(["l0 [m]", "t_end [s]", "error in each second (0-1, 1-2, ... s)", "second half", "± block SE",
+                      "wall [s]", "status"],
+                     [[f"{r['sp']:g}", f"{r['tend']:g}", " / ".join(f"{100 * e:+.1f}" for e in r["per"]) + " %",
+                       f"{100 * r['half']:+.2f} %", f"± {100 * r['se']:.2f} %", f"{r['wall']:.0f}", r["status"]]
+                      for r in drift]) + "\n")
+        S.append("Archimedes, the held box over longer runs (second half): " +
+                 ", ".join(f"{100 * r['half']:+.2f} % at l0 = {r['sp']:g} m ({r['tend']:g} s)" for r in drift) + ".")
     A("± block SE: the standard error of the time mean estimated from five consecutive blocks of the window "
       "(the step-to-step noise is correlated, so this is the honest uncertainty of the mean; where it is "
       "larger than 1 % the window is too short to decide the 1 % target either way).\n")
