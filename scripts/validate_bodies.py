@@ -253,6 +253,8 @@ def archimedes(args, runs, res):
             ref = c["d"]
             err = (val - ref) / ref
             err_level = (level - (z - c["D"] / 2)) / c["d"] - 1
+        if s["status"] != "ok":   # a run that stopped itself has no settled window
+            val = err = se = level = err_level = float("nan")
         rows.append(dict(key=key, kind=key.split("_")[0], sp=float(opts["spacing"]), val=val, ref=ref, err=err, se=se,
                          level=level, err_level=err_level,
                          t0=t0, tend=tend, wall=s["wall_time_s"], n=s["particles"], steps=s["steps"],
@@ -262,6 +264,11 @@ def archimedes(args, runs, res):
 
 
 HEEL_DEG = 5
+
+
+def pct(x, spec="+.2f"):
+    """A fraction as per cent, n/a where there is none."""
+    return "n/a" if not np.isfinite(x) else f"{100 * x:{spec}} %"
 
 
 def held_drift(runs, res):
@@ -442,9 +449,10 @@ def report(args, runs, res):
     tab = []
     for r in rows:
         tab.append([r["kind"], f"{r['sp']:g}", r["n"], f"{r['tend']:g}", f"[{r['t0']:.2f}, {r['tend']:.2f}]",
-                    f"{r['val']:.4f}", f"{r['ref']:.4f}", f"{100 * r['err']:+.2f} %", f"± {100 * r['se']:.2f} %",
-                    f"{r['level']:.4f}", f"{100 * r['err_level']:+.2f} %",
-                    "yes" if abs(r["err"]) <= 0.01 else "no", f"{r['wall']:.0f}", r["status"]])
+                    M.fmt(r['val'], ".4f"), f"{r['ref']:.4f}", pct(r['err']), "± " + pct(r['se'], ".2f"),
+                    M.fmt(r['level'], ".4f"), pct(r['err_level']),
+                    ("yes" if abs(r["err"]) <= 0.01 else "no") if r["status"] == "ok" else "—", f"{r['wall']:.0f}",
+                    r["status"] if r["status"] == "ok" else f"{r['status']} at t = {r['tend']:.3g} s"])
     A(M.md_table(["case", "l0 [m]", "particles", "t_end [s]", "mean over [s]", "measured", "reference",
                   "error", "± block SE", "level [m]", "error against the level", "≤ 1 %", "wall [s]", "status"], tab) + "\n")
     for kind, what in (("held", "vertical force of the held box"), ("free", "mean draft of the free box")):
@@ -452,14 +460,15 @@ def report(args, runs, res):
         if not rr:
             continue
         ok = [r for r in rr if abs(r["err"]) <= 0.01]
-        errs = ", ".join(f"{100 * r['err']:+.2f} % at l0 = {r['sp']:g} m" for r in rr)
+        errs = ", ".join(f"{100 * r['err']:+.2f} % at l0 = {r['sp']:g} m" if r["status"] == "ok" else
+                         f"stopped itself ({r['status']}) at t = {r['tend']:.3g} s at l0 = {r['sp']:g} m" for r in rr)
         S.append(f"Archimedes, {what}: {errs} (target 1 %: " + ("met at l0 = " + ", ".join(f"{r['sp']:g}" for r in ok)
                  + " m" if ok else "not met") + ").")
         A(f"*{what.capitalize()}*: {errs}. " + ("The 1 % target is met at l0 = " + ", ".join(f"{r['sp']:g}" for r in ok) + " m." if ok else "The 1 % target is **not met** at any spacing run.")
           + "\n")
     noise = []
     for r in rows:
-        if r["kind"] == "held":
+        if r["kind"] == "held" and r["status"] == "ok":
             sel = r["t"] >= r["t0"]
             y = r["y"][sel] / (c["m"] * G)
             early = (r["t"] >= 0.1) & (r["t"] <= 0.4)
@@ -498,7 +507,7 @@ def report(args, runs, res):
             for r in rr:
                 ax[0].annotate(f"l0={r['sp']:g}", (r["wall"], max(abs(r["err"]), 1e-5) * 100), fontsize=8)
         for kind, mk in (("held", "o-"), ("free", "s-")):
-            rr = sorted([r for r in rows if r["kind"] == kind], key=lambda r: r["wall"])
+            rr = sorted([r for r in rows if r["kind"] == kind and r["status"] == "ok"], key=lambda r: r["wall"])
             if rr:
                 ax[0].loglog([r["wall"] for r in rr], [max(abs(r["err"]), 1e-5) * 100 for r in rr], mk,
                              label={"held": "held: force", "free": "free heave: draft"}[kind])
