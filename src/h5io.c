@@ -1,4 +1,16 @@
 #include "mps_h5.h"
+#include <stdlib.h>
+
+/* Open MPI's shared-file-pointer component `sm` guards each MPI-IO file with a
+ * POSIX semaphore named after the file's base name alone (/dev/shm/sem.OMPIO_<name>):
+ * a run killed while opening snap_00269.h5.tmp leaves it taken, and any later
+ * run on the machine hangs for good when it writes its own snapshot 269.
+ * HDF5 here never uses shared file pointers, so the component is left out,
+ * unless the user has chosen the components (their OMPI_MCA_sharedfp stays). */
+void MpsH5BeforeInit(void)
+{
+  setenv("OMPI_MCA_sharedfp", "^sm", 0);
+}
 
 PetscErrorCode MpsH5Create(MPI_Comm comm, const char path[], hid_t *file)
 {

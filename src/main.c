@@ -1,6 +1,7 @@
 /* mpsfloat: mpiexec -n N mpsfloat -scene FILE.yaml -output_dir DIR [options] */
 #include "mps_sim.h"
 #include "mps_log.h"
+#include "mps_h5.h"
 #include <sys/resource.h>
 
 static PetscErrorCode Run(int argc, char **argv, int *status)
@@ -49,6 +50,7 @@ int main(int argc, char **argv)
   PetscErrorCode ierr;
   PetscBool      trace;
 
+  MpsH5BeforeInit();
   PetscCall(PetscInitialize(&argc, &argv, NULL, "mpsfloat: MPS solver for violent free-surface flow. Scene keys are listed after the PETSc options.\n"));
   /* Input errors are reported as one clean line; -traceback keeps PETSc's trace. */
   PetscCall(PetscOptionsHasName(NULL, NULL, "-traceback", &trace));
