@@ -284,8 +284,26 @@ def held_drift(runs, res):
         per = [time_mean(t[(t >= a) & (t <= a + 1)], fz[(t >= a) & (t <= a + 1)], a) / W - 1
                for a in np.arange(0.0, t[-1] - 0.5, 1.0)]
         rows.append(dict(sp=float(opts["spacing"]), tend=t[-1], per=per, half=time_mean(t, fz, 0.5 * t[-1]) / W - 1,
-                         se=block_se(t, fz, 0.5 * t[-1]) / W, wall=res[key]["wall_time_s"], status=res[key]["status"]))
+                         se=block_se(t, fz, 0.5 * t[-1]) / W, wall=res[key]["wall_time_s"], status=res[key]["status"],
+                         level=open_water_level(out, float(opts["spacing"]))))
     return sorted(rows, key=lambda r: -r["sp"])
+
+
+BOX_SPAN = (0.3, 0.5)   # the box's x range in input/floating_box_2d.yaml
+
+
+def open_water_level(out, sp):
+    """[(t, level, mean height of the water)] from the snapshots: the level is the mean over the columns clear
+    of the box (2 cm each side) of the highest fluid particle, plus l0/2, as the lattice was filled."""
+    rows = []
+    for path in M.snapshots(out):
+        d = M.read_snapshot(path, ("position", "kind"))
+        x = d["position"][d["kind"] == 0]
+        col = np.floor(x[:, 0] / sp).astype(int)
+        keep = (x[:, 0] < BOX_SPAN[0] - 0.02) | (x[:, 0] > BOX_SPAN[1] + 0.02)
+        tops = [x[keep & (col == k), 1].max() for k in np.unique(col[keep])]
+        rows.append((d["time"], float(np.mean(tops)) + 0.5 * sp, float(x[:, 1].mean())))
+    return rows
 
 
 def heeling(runs, res):
@@ -485,11 +503,23 @@ def report(args, runs, res):
         A("*Longer runs of the held box* (`long_held_*`: the same run as *held*, longer): the force's error against "
           "m g, time-mean over each second and over the run's second half. Where the error moves from second to "
           "second by more than the block SE, the window of the table above has not seen the force settle.\n")
+        d = box_consts()["d"]
+
+        def lv(r):   # the level at 1 s and at the end, and what its change does to the force at a fixed draft
+            l1 = min(r["level"], key=lambda v: abs(v[0] - 1.0))
+            le = r["level"][-1]
+            return (f"{1e3 * l1[1]:.2f} → {1e3 * le[1]:.2f} mm ({100 * (le[1] - l1[1]) / d:+.1f} % of the force); "
+                    f"mean height {1e3 * l1[2]:.2f} → {1e3 * le[2]:.2f} mm")
         A(M.md_table(["l0 [m]", "t_end [s]", "error in each second (0-1, 1-2, ... s)", "second half", "± block SE",
-                      "wall [s]", "status"],
+                      "open-water level from 1 s to the end (snapshots)", "wall [s]", "status"],
                      [[f"{r['sp']:g}", f"{r['tend']:g}", " / ".join(f"{100 * e:+.1f}" for e in r["per"]) + " %",
-                       f"{100 * r['half']:+.2f} %", f"± {100 * r['se']:.2f} %", f"{r['wall']:.0f}", r["status"]]
+                       f"{100 * r['half']:+.2f} %", f"± {100 * r['se']:.2f} %", lv(r) if r["level"] else "n/a",
+                       f"{r['wall']:.0f}", r["status"]]
                       for r in drift]) + "\n")
+        A("*Open-water level*: the mean over the fluid columns clear of the box of the highest particle plus l0/2 "
+          "(what the filled lattice starts at, 0.2 m), from the snapshots written every second; a level that falls "
+          "while the box is held at its draft takes its share of the force with it (the force at a fixed keel is "
+          "ρ g B (level − keel)). *Mean height*: of all fluid particles: the water settling.\n")
         S.append("Archimedes, the held box over longer runs (second half): " +
                  ", ".join(f"{100 * r['half']:+.2f} % at l0 = {r['sp']:g} m ({r['tend']:g} s)" for r in drift) + ".")
     A("± block SE: the standard error of the time mean estimated from five consecutive blocks of the window "
