@@ -101,8 +101,8 @@ def plan(args):
         runs = [case("C", 0.0025), decay(0.005), decay_box(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [heel(0.005)] + [case(c, 0.01) for c in "ACD"] + \
             [old_step(0.005), old_step(0.005, True), case("C", 0.005, 10.0), flooded(0.005)] + \
             [sway_held(c, 0.005) for c in "CA"] + [moored(0.005)]
-        if args.all_fine:
-            runs += [case(c, 0.005) for c in "AD"]
+        if args.all_fine:   # and Case A, which rolls furthest, at the paper's 2.5 mm
+            runs += [case(c, 0.005) for c in "AD"] + [case("A", 0.0025)]
     return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
 
 
@@ -660,7 +660,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     M.add_study_options(ap, os.path.join(M.ROOT, "out", "naito_cases"))
     ap.add_argument("--end", type=float, default=6.0, help="simulated time of the cases [s] (default 6)")
-    ap.add_argument("--all-fine", action="store_true", help="also the intact Cases A and D at l0 = 5 mm")
+    ap.add_argument("--all-fine", action="store_true", help="also the intact Cases A and D at l0 = 5 mm, and Case A at 2.5 mm")
     args = ap.parse_args()
     global DOCS
     if args.quick:
