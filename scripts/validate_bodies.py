@@ -521,7 +521,9 @@ def report(args, runs, res):
           "while the box is held at its draft takes its share of the force with it (the force at a fixed keel is "
           "ρ g B (level − keel)). *Mean height*: of all fluid particles: the water settling.\n")
         S.append("Archimedes, the held box over longer runs (second half): " +
-                 ", ".join(f"{100 * r['half']:+.2f} % at l0 = {r['sp']:g} m ({r['tend']:g} s)" for r in drift) + ".")
+                 ", ".join(f"{100 * r['half']:+.2f} % at l0 = {r['sp']:g} m ({r['tend']:g} s; 1 %: "
+                           f"{'met' if abs(r['half']) <= 0.01 else 'not met'})" for r in drift) +
+                 "; the force still falls after the short runs' windows (section a).")
     A("± block SE: the standard error of the time mean estimated from five consecutive blocks of the window "
       "(the step-to-step noise is correlated, so this is the honest uncertainty of the mean; where it is "
       "larger than 1 % the window is too short to decide the 1 % target either way).\n")
