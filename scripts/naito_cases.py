@@ -402,12 +402,14 @@ def cases_section(runs, res, A, S):
       "of each run):\n")
     for sp, t, th, out, opts, s in got.get("C", []):
         late = t > 0.5 * t[-1]
-        others = [(o, float(np.max(np.abs(r[2])))) for o in "AD" for r in got.get(o, []) if r[0] == sp]
+        others = [(o, float(np.max(np.abs(r[2]))), r[5]) for o in "AD" for r in got.get(o, []) if r[0] == sp]
         mx = float(np.max(np.abs(th)))
         A(f"- **Case C** (wave period {scene_period(NAITO.format('C')):g} s at the hull's natural roll period; paper: "
           f"roll over 30°), l0 = {sp:g} m, {t[-1]:.3g} s: max |roll| {mx:.1f}°, half range in the second half "
           f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}°"
-          + (" (" + ", ".join(f"Case {o} {v:.1f}°" for o, v in others) + " at the same spacing, off resonance)" if others else "")
+          + (" (" + ", ".join(f"Case {o} {v:.1f}°" + ("" if so["status"] == "ok" else f" until it stopped ({so['status']}) at "
+                                                          f"{so['sim_time']:.2f} s") for o, v, so in others)
+             + " at the same spacing, off resonance)" if others else "")
           + f"; the wall clamp put {s.get('wall_clamps', 0)} fluid particles back out of the hull or the walls"
           + (". Over 30°: **reproduced**." if mx > 30 else ". **Not** over 30°."))
         dec = [r for r in runs if r[0] == f"decay_{sp:g}" and res.get(r[0])]
@@ -427,6 +429,11 @@ def cases_section(runs, res, A, S):
               f"period over the second half). Scaled linearly, 30° would need H ≈ {WAVE_H * 30 / mx:.3f} m (the paper "
               "gives no height) or less damping.")
         S.append(f"Case C at l0 = {sp:g} m, {t[-1]:.3g} s: max |roll| {mx:.1f}° (paper: over 30°).")
+    for c in "AD":   # an intact case that stopped itself: how far it got, and why
+        for sp, t, th, out, opts, s in got.get(c, []):
+            if s["status"] != "ok":
+                S.append(f"Case {c} at l0 = {sp:g} m stopped itself ({s['status']}) at {t[-1]:.2f} s: {s['message']}; "
+                         f"max |roll| until then {np.max(np.abs(th)):.1f}°.")
     harmonics_section(got, A)
     flood = damaged_section(got, A, S)
     fig, axs = plt.subplots(len(CASES), 1, figsize=(8, 1.7 * len(CASES)), sharex=True)
