@@ -6,6 +6,7 @@
 #include "mps_sim.h"
 #include "mps_boundary.h"
 #include "mps_log.h"
+#include "mps_h5.h"
 
 static void Check(const char *scene, PetscBool closed)
 {
@@ -143,6 +144,7 @@ int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {cmocka_unit_test(test_open_tank), cmocka_unit_test(test_closed_tank), cmocka_unit_test(test_kept_gamg), cmocka_unit_test(test_kept_hypre), cmocka_unit_test(test_kept_jacobi)};
   int failed, any;
+  MpsH5BeforeInit(); /* it writes snapshots, as the solver does */
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
   if (MpsLogRegister()) return 1;
   failed = cmocka_run_group_tests(tests, NULL, NULL);
