@@ -121,7 +121,7 @@ def plan(args):
                 roll(0.02, 4.0), held(0.005), free(0.005), heel(0.005), roll(0.005, 3.0),
                 wave(1.0, "damping"), wave(1.0, "beach")]
         runs += [wave(1.6, "damping"), wave(1.6, "beach")]
-        runs += [held(0.0025), held_long(0.005, 8.0), held_long(0.0025, 3.0)]
+        runs += [held(0.0025), held_long(0.01, 8.0), held_long(0.005, 8.0), held_long(0.0025, 3.0)]
         if args.fine:
             runs += [free(0.0025)]
     return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
