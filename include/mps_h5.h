@@ -9,10 +9,10 @@
     if ((call) < 0) SETERRQ(PETSC_COMM_SELF, PETSC_ERR_LIB, "HDF5 call failed: %s", #call); \
   } while (0)
 
-/* Creates (write) or opens (read) a file for collective access on comm;
- * *file < 0 when it cannot be opened. */
 /* Call before MPI_Init (PetscInitialize): MPI-IO settings read there. */
 void MpsH5BeforeInit(void);
+/* Creates (write) or opens (read) a file for collective access on comm;
+ * *file < 0 when it cannot be opened. */
 PetscErrorCode MpsH5Create(MPI_Comm, const char path[], hid_t *file);
 PetscErrorCode MpsH5Open(MPI_Comm, const char path[], hid_t *file);
 /* Rows [off, off + nloc) of an nglob x ncomp dataset, collectively. */

@@ -281,8 +281,7 @@ def held_drift(runs, res):
             continue
         ser = M.read_series(out)
         t, fz = ser["t"], ser["box_fz"]
-        per = [time_mean(t[(t >= a) & (t <= a + 1)], fz[(t >= a) & (t <= a + 1)], a) / W - 1
-               for a in np.arange(0.0, t[-1] - 0.5, 1.0)]
+        per = [time_mean(t[t <= a + 1], fz[t <= a + 1], a) / W - 1 for a in np.arange(0.0, t[-1] - 0.5, 1.0)]
         rows.append(dict(sp=float(opts["spacing"]), tend=t[-1], per=per, half=time_mean(t, fz, 0.5 * t[-1]) / W - 1,
                          se=block_se(t, fz, 0.5 * t[-1]) / W, wall=res[key]["wall_time_s"], status=res[key]["status"],
                          level=open_water_level(out, float(opts["spacing"]))))
@@ -523,7 +522,7 @@ def report(args, runs, res):
         S.append("Archimedes, the held box over longer runs (second half): " +
                  ", ".join(f"{100 * r['half']:+.2f} % at l0 = {r['sp']:g} m ({r['tend']:g} s; 1 %: "
                            f"{'met' if abs(r['half']) <= 0.01 else 'not met'})" for r in drift) +
-                 "; the force still falls after the short runs' windows (section a).")
+                 "; the force keeps moving after the short runs' windows (section a).")
     A("± block SE: the standard error of the time mean estimated from five consecutive blocks of the window "
       "(the step-to-step noise is correlated, so this is the honest uncertainty of the mean; where it is "
       "larger than 1 % the window is too short to decide the 1 % target either way).\n")

@@ -17,7 +17,8 @@ CMD = ["-scene", os.path.join(ROOT, "input/dam_break_2d.yaml"), "-spacing", "0.0
        "-output_interval", "0.01", "-quiet", "-overwrite"]
 
 r = subprocess.run([MPIEXEC, "--version"], capture_output=True, text=True)
-if "Open MPI" not in r.stdout + r.stderr and "OpenRTE" not in r.stdout + r.stderr or not os.path.isdir(SHM):
+version = r.stdout + r.stderr
+if not ("Open MPI" in version or "OpenRTE" in version) or not os.path.isdir(SHM):
     print("SKIP: not Open MPI on Linux")
     sys.exit(0)
 
