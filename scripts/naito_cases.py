@@ -47,11 +47,17 @@ BOX_INERTIA, BOX_MASS, BOX_GM = 0.020672, 7.5, 0.0125
 BOX_DECAY = {"bodies_0_type": "box", "bodies_0_min": "0.725,0.15", "bodies_0_max": "0.875,0.25",
              "bodies_0_mass": BOX_MASS, "bodies_0_inertia": BOX_INERTIA}
 DOCS = os.path.join(M.ROOT, "docs")
+IMG = "naito"   # prefix of the report's images; naito_paper for --paper
 HEEL = 10.0   # deg, the decays' initial heel and the held case's
 WAVE_H, DEPTH = 0.06, 0.2   # the cases' target wave height and water depth [m]
 FLOOD_HEEL = -20.0   # deg, initial heel of the flooded decay: the opening (right side) under water
 MOORING = 20.0   # N/m per m: sway period 2 pi sqrt(m / k) about 4 s with the added mass, four wave periods
 MOORED = f"moored ({MOORING:g} N/m per m)"   # its label in the sway section
+PAPER_SP = 0.0025   # the paper's spacing [m]
+# the tank's walls raised from 0.34 to 0.5 m (the piston keeps its 0.34 m): at 2.5 mm the run-up on the
+# beach went over the 0.34 m left wall in Cases A and E (naito2002_reconstruction.md, sessions 14-15)
+TALL_TANK = 0.5
+TALL = {"walls_0_max": f"1.08,{TALL_TANK:g}"}
 
 
 def plan(args):
@@ -95,7 +101,12 @@ def plan(args):
                                                         "bodies_0_mooring": MOORING})
 
     counts = [(f"count_{c}", NAITO.format(c), {"end_time": 0.001, "output_interval": 0.001}) for c in CASES]
-    if q:
+    if args.paper:   # the five cases at the paper's 2.5 mm, in the tall tank, with their particle counts there
+        runs = [r for c in "AB" for r in (counts[CASES.index(c)], (f"count_{c}_tall", NAITO.format(c),
+                                                                     {"end_time": 0.001, "output_interval": 0.001, **TALL}))]
+        runs += [(f"case{c}_{PAPER_SP:g}_tall", NAITO.format(c), {"spacing": PAPER_SP, "end_time": 0.2 if q else args.end,
+                                                                 "output_interval": 0.1, **TALL}) for c in args.cases]
+    elif q:
         runs = [case("E", 0.01), decay(0.02)] + counts[:2]
     else:
         runs = [case("C", 0.0025), decay(0.005), decay_box(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [heel(0.005)] + [case(c, 0.01) for c in "ACD"] + \
@@ -107,7 +118,12 @@ def plan(args):
 
 
 def img(name):
-    return os.path.join(DOCS, "img", f"naito_{name}.png")
+    return os.path.join(DOCS, "img", f"{IMG}_{name}.png")
+
+
+def tank_height(opts):
+    """The height of a run's tank walls [m]: the scenes' 0.34 m unless the run raised them."""
+    return float(opts.get("walls_0_max", "0,0.34").split(",")[1])
 
 
 def added_inertia():
@@ -205,14 +221,14 @@ def counts_section(runs, res, A):
     tab = []
     for key, scene, out, opts in runs:
         if key.startswith("count_") and res.get(key):
-            c = key[-1]
+            c = key.split("_")[1]
             n = res[key]["particles"]
-            tab.append([c, "damaged" if c in DAMAGED else "intact", n, PAPER[c], f"{100 * (n / PAPER[c] - 1):+.2f} %"])
+            tab.append([c, "damaged" if c in DAMAGED else "intact", tank_height(opts), n, PAPER[c], f"{100 * (n / PAPER[c] - 1):+.2f} %"])
     if tab:
         A("## Particle counts\n")
-        A("Initial particle counts of the scenes as written (l0 = 2.5 mm, `summary.json` \"particles\" of a "
-          "one-step run) against the paper's:\n")
-        A(M.md_table(["case", "hull", "particles (this scene)", "paper", "difference"], tab) + "\n")
+        A("Initial particle counts at l0 = 2.5 mm (`summary.json` \"particles\" of a one-step run) against the "
+          "paper's, with the scenes' 0.34 m tank walls" + (" and in the tall tank" if any(tank_height(o) != 0.34 for *_, o in runs) else "") + ":\n")
+        A(M.md_table(["case", "hull", "tank walls [m]", "particles", "paper", "difference"], tab) + "\n")
 
 
 def decay_section(runs, res, A, S):
@@ -366,10 +382,14 @@ def cases_section(runs, res, A, S):
     if not got:
         return
     A("## Roll in regular waves (cf. the paper's Fig. 3)\n")
-    A("The scenes are written for l0 = 2.5 mm (the paper's resolution; about 30k particles, hours for a few "
-      "seconds on this machine's 2 cores); the runs here are at 5 mm (all cases; the damaged hull's 1.5 cm walls "
-      f"are 3 particles) and 1 cm (A, C, D; the intact hull's 3 cm bilge radius is then 3 particles). At 1 cm the waves (H = {WAVE_H:g} m) "
-      f"are {WAVE_H / 0.01:g} l0 high, at 5 mm {WAVE_H / 0.005:g} l0.\n")
+    if IMG == "naito":
+        A("The scenes are written for l0 = 2.5 mm (the paper's resolution; about 30k particles, hours for a few "
+          "seconds on this machine's 2 cores); the runs here are at 5 mm (all cases; the damaged hull's 1.5 cm walls "
+          f"are 3 particles) and 1 cm (A, C, D; the intact hull's 3 cm bilge radius is then 3 particles). At 1 cm the waves (H = {WAVE_H:g} m) "
+          f"are {WAVE_H / 0.01:g} l0 high, at 5 mm {WAVE_H / 0.005:g} l0. The paper's 2.5 mm: docs/naito2002_paper.md.\n")
+    else:
+        A(f"The scenes at the paper's l0 = 2.5 mm (waves H = {WAVE_H / PAPER_SP:g} l0 high, the hull's breadth 60 l0), in the "
+          f"tank with {TALL_TANK:g} m walls.\n")
     tab = []
     for c in CASES:
         for sp, t, th, out, opts, s in got.get(c, []):
@@ -449,11 +469,11 @@ def cases_section(runs, res, A, S):
     fig.tight_layout()
     fig.savefig(img("fig3"), dpi=110)
     plt.close(fig)
-    A("![Fig. 3](img/naito_fig3.png)\n")
+    A(f"![Fig. 3](img/{IMG}_fig3.png)\n")
     if flood:
         line_figure("flooding", [(f"Case {c}, l0 = {sp:g} m", fw["t"], fw["m"]) for (c, sp), fw in flood.items()],
                     "water in the\ncompartment [kg/m]", (next(iter(flood.values()))["cap"], "compartment full"))
-        A("![flooding](img/naito_flooding.png)\n")
+        A(f"![flooding](img/{IMG}_flooding.png)\n")
     fig4(got, A)
 
 
@@ -623,7 +643,7 @@ def fig4(got, A):
         ax.scatter(x[~fl, 0], x[~fl, 1], c="0.35", s=sz, linewidths=0)
         ax.set_aspect("equal")
         ax.set_xlim(-0.04, 1.1)
-        ax.set_ylim(-0.04, 0.36)
+        ax.set_ylim(-0.04, tank_height(opts) + 0.02)
         ax.set_title(f"t = {d['time']:.1f} s", fontsize=8)
         ax.tick_params(labelsize=6)
     for j in range(n, rows * cols):
@@ -632,7 +652,7 @@ def fig4(got, A):
     fig.suptitle("Case B (damaged hull), every 1.0 s, fluid coloured by pressure (cf. Fig. 4)", fontsize=10)
     fig.savefig(img("fig4"), dpi=110)
     plt.close(fig)
-    A(f"![Fig. 4](img/naito_fig4.png)\n\nFig. 4-like snapshots from the Case B run at l0 = {sp:g} m.\n")
+    A(f"![Fig. 4](img/{IMG}_fig4.png)\n\nFig. 4-like snapshots from the Case B run at l0 = {sp:g} m.\n")
 
 
 def report(args, runs, res):
@@ -640,10 +660,16 @@ def report(args, runs, res):
     L = []
     A = L.append
     summaries = [s for s in res.values() if s]
-    A("# Naito & Sueyoshi (2002), Cases A–E\n")
-    A("Written by `scripts/naito_cases` (`scripts/naito_cases.py`); every number below comes from the runs listed "
-      "in the last section, made by that script, and from `scripts/naito_hydrostatics.py`. What the paper gives and "
-      "what was reconstructed: [naito2002_reconstruction.md](naito2002_reconstruction.md).\n")
+    A("# Naito & Sueyoshi (2002), Cases A–E" + (" at the paper's l0 = 2.5 mm\n" if args.paper else "\n"))
+    A("Written by `scripts/naito_cases" + (" --paper" if args.paper else "") + "` (`scripts/naito_cases.py`); every number "
+      "below comes from the runs listed in the last section, made by that script, and from `scripts/naito_hydrostatics.py`. "
+      "What the paper gives and what was reconstructed: [naito2002_reconstruction.md](naito2002_reconstruction.md)"
+      + ("; the same cases at 5 mm and 1 cm, with the decays and the other studies: [naito2002.md](naito2002.md).\n" if args.paper else ".\n"))
+    if args.paper:
+        A(f"The tank's walls are raised from the scenes' 0.34 m to {TALL_TANK:g} m (`-walls_0_max 1.08,{TALL_TANK:g}`; the piston "
+          "keeps its 0.34 m): at 2.5 mm the run-up on the beach went over the 0.34 m left wall in Cases A and E, and a "
+          "particle that leaves the domain stops the run (naito2002_reconstruction.md, 'Manual runs, session 15'). The "
+          "taller walls add wall and dummy particles only, listed under Particle counts.\n")
     A(f"Machine: {mach['cpu']}, {mach['nproc']} cores; {mach['mpi']}; date {mach['date']}; repository revision "
       f"`{mach['git']}`. {M.revisions_note(summaries)} Runs: {args.jobs} at a time, {args.ranks} MPI rank(s) each; "
       "wall times include the slowdown of sharing the machine.\n")
@@ -660,7 +686,7 @@ def report(args, runs, res):
     A(M.plan_runs_table(runs, res) + "\n")
     A("Command lines: `command.txt` in each run directory under `" + os.path.relpath(args.workdir, M.ROOT) +
       "/` (the options are those of the plan in `scripts/naito_cases.py`).\n")
-    M.write_doc(os.path.join(DOCS, "naito2002.md"), L)
+    M.write_doc(os.path.join(DOCS, "naito2002_paper.md" if args.paper else "naito2002.md"), L)
 
 
 def main():
@@ -668,10 +694,17 @@ def main():
     M.add_study_options(ap, os.path.join(M.ROOT, "out", "naito_cases"))
     ap.add_argument("--end", type=float, default=6.0, help="simulated time of the cases [s] (default 6)")
     ap.add_argument("--all-fine", action="store_true", help="also the intact Cases A and D at l0 = 5 mm, and Case A at 2.5 mm")
+    ap.add_argument("--paper", action="store_true", help="only the five cases at the paper's l0 = 2.5 mm in a tank with "
+                    f"{TALL_TANK:g} m walls, --end s each (work directory out/naito_paper; docs/naito2002_paper.md)")
+    ap.add_argument("--cases", default="AEBCD", help="with --paper: the cases to run, in this order (default AEBCD)")
     args = ap.parse_args()
-    global DOCS
+    global DOCS, IMG
+    if args.paper:
+        IMG = "naito_paper"
+    if args.paper and args.workdir == os.path.join(M.ROOT, "out", "naito_cases"):
+        args.workdir = os.path.join(M.ROOT, "out", "naito_paper")
     if args.quick:
-        if args.workdir == os.path.join(M.ROOT, "out", "naito_cases"):
+        if args.workdir in (os.path.join(M.ROOT, "out", "naito_cases"), os.path.join(M.ROOT, "out", "naito_paper")):
             args.workdir += "_quick"
         DOCS = os.path.join(args.workdir, "docs")
     os.makedirs(os.path.join(DOCS, "img"), exist_ok=True)
