@@ -12,6 +12,8 @@ typedef struct {
   PetscSF      sf;
   MPI_Datatype vec3;
   PetscInt     lost;     /* particles that left the domain, all ranks */
+  PetscInt64   lost_id;  /* the first of them (lowest id of the step it happened), its last position and velocity */
+  PetscReal    lost_x[3], lost_v[3];
   PetscReal    slack;    /* how far [m] a particle may stray outside its rank's cells between full migrations (0: not at all) */
   PetscBT      border;   /* cells with another rank's cell within two cells: only their particles can be ghosts elsewhere */
 } MpsHalo;
@@ -21,7 +23,9 @@ PetscErrorCode MpsHaloDestroy(MpsHalo *);
 /* Drops ghosts, sends owned particles whose cell has another owner (unless
  * not full and the particle lies within slack of this rank's cells:
  * particles then stay put, and with them the pressure system's rows),
- * removes those outside the grid, sorts owned particles by cell. */
+ * removes those outside the grid (counted in lost; the first one's id,
+ * position and velocity kept for the diagnosis), sorts owned particles by
+ * cell. */
 PetscErrorCode MpsHaloMigrate(MpsHalo *, MpsParticles *, const MpsGrid *, const PetscInt owner[], PetscBool full);
 /* Marks the border cells of this rank's partition; after every change of the
  * owners, before the next MpsHaloBuildGhosts. */

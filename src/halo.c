@@ -185,12 +185,27 @@ static PetscInt NeighbourRanks(const MpsGrid *g, const PetscInt owner[], const P
   return n;
 }
 
+/* The lowest id lost on any rank, with its position and velocity (xv) from its rank. */
+static PetscErrorCode FirstLost(MpsHalo *h, PetscInt64 id, const PetscReal xv[6])
+{
+  PetscReal mine[6] = {0, 0, 0, 0, 0, 0}, all[6];
+
+  PetscFunctionBegin;
+  PetscCall(MPIU_Allreduce(&id, &h->lost_id, 1, MPIU_INT64, MPI_MIN, h->comm));
+  if (id == h->lost_id)
+    for (int d = 0; d < 6; d++) mine[d] = xv[d];
+  PetscCall(MPIU_Allreduce(mine, all, 6, MPIU_REAL, MPI_SUM, h->comm));
+  for (int d = 0; d < 3; d++) h->lost_x[d] = all[d], h->lost_v[d] = all[3 + d];
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode MpsHaloMigrate(MpsHalo *h, MpsParticles *P, const MpsGrid *g, const PetscInt owner[], PetscBool full)
 {
   PetscMPIInt rank, size;
   int        *count, *off;
   PetscInt   *dest, nrecv, keep = 0, lost = 0, nsend = 0, lostall;
-  PetscReal  *sbuf, *rbuf;
+  PetscInt64  firstlost = INT64_MAX;
+  PetscReal  *sbuf, *rbuf, xv[6] = {0, 0, 0, 0, 0, 0};
 
   PetscFunctionBegin;
   PetscCallMPI(MPI_Comm_rank(h->comm, &rank));
@@ -225,7 +240,13 @@ PetscErrorCode MpsHaloMigrate(MpsHalo *h, MpsParticles *P, const MpsGrid *g, con
         Unpack(P, keep, r, PETSC_FALSE);
       }
       keep++;
-    } else lost++;
+    } else {
+      if (P->id[i] < firstlost) {
+        firstlost = P->id[i];
+        for (int d = 0; d < 3; d++) xv[d] = P->x[3 * i + d], xv[3 + d] = P->v[3 * i + d];
+      }
+      lost++;
+    }
   }
   PetscCall(Exchange(h->comm, w, count, sbuf, &nrecv, &rbuf, NULL));
   P->nown = keep;
@@ -236,6 +257,7 @@ PetscErrorCode MpsHaloMigrate(MpsHalo *h, MpsParticles *P, const MpsGrid *g, con
   PetscCall(PetscFree(dest));
   PetscCall(PetscFree2(count, off));
   PetscCall(MPIU_Allreduce(&lost, &lostall, 1, MPIU_INT, MPI_SUM, h->comm));
+  if (lostall && !h->lost) PetscCall(FirstLost(h, firstlost, xv));
   h->lost += lostall;
   PetscCall(SortByCell(P, g));
   PetscFunctionReturn(PETSC_SUCCESS);

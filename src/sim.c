@@ -395,6 +395,23 @@ static void FormatEta(double s, char *buf, size_t n)
   else snprintf(buf, n, "%dh%02dm", (int)(s / 3600), ((int)s % 3600) / 60);
 }
 
+/* Names the first particle that left the domain, where it was and the face
+ * of the domain it crossed. */
+static void LostWhere(const MpsGrid *g, const MpsHalo *h, char *buf, size_t n)
+{
+  const char *axis[3] = {"x", g->dim == 2 ? "z" : "y", "z"}, *dims = g->dim == 2 ? "(x, z)" : "(x, y, z)";
+  const PetscReal *x = h->lost_x, *v = h->lost_v;
+  char             past[64] = "";
+
+  for (PetscInt d = g->dim - 1; d >= 0; d--) {
+    const PetscReal lo = g->origin[d], hi = g->origin[d] + g->nc[d] * g->h;
+    if (x[d] < lo) snprintf(past, sizeof(past), ", past %s < %.4g m", axis[d], (double)lo);
+    else if (x[d] >= hi) snprintf(past, sizeof(past), ", past %s > %.4g m", axis[d], (double)hi);
+  }
+  if (g->dim == 2) snprintf(buf, n, "first: id %lld at %s = (%.4g, %.4g) m moving (%.3g, %.3g) m/s%s", (long long)h->lost_id, dims, (double)x[0], (double)x[1], (double)v[0], (double)v[1], past);
+  else snprintf(buf, n, "first: id %lld at %s = (%.4g, %.4g, %.4g) m moving (%.3g, %.3g, %.3g) m/s%s", (long long)h->lost_id, dims, (double)x[0], (double)x[1], (double)x[2], (double)v[0], (double)v[1], (double)v[2], past);
+}
+
 /* Blow-up guards after the number density: particles lost from the domain,
  * NaN or Inf, particles collapsing onto each other, density spikes. One
  * reduction; msg is empty when all is well. */
@@ -428,8 +445,11 @@ static PetscErrorCode Health(MpsSim *s, PetscReal rmin, char *msg, size_t len)
       PetscFunctionReturn(PETSC_SUCCESS);
     }
   }
-  if (s->halo.lost > 0)
-    PetscCall(PetscSNPrintf(msg, len, "step %" PetscInt_FMT ", t = %.6g s: %" PetscInt_FMT " particles left the domain (enlarge the tank or its headroom)", s->step, (double)s->t, s->halo.lost));
+  if (s->halo.lost > 0) {
+    char where[256];
+    LostWhere(&s->grid, &s->halo, where, sizeof(where));
+    PetscCall(PetscSNPrintf(msg, len, "step %" PetscInt_FMT ", t = %.6g s: %" PetscInt_FMT " particles left the domain (%s); enlarge the tank, raise its walls, or give it more headroom", s->step, (double)s->t, s->halo.lost, where));
+  }
   else if (all[0] > 0) PetscCall(PetscSNPrintf(msg, len, "step %" PetscInt_FMT ", t = %.6g s: NaN or Inf in the particle positions", s->step, (double)s->t));
   else if (-all[1] < sc->min_distance * sc->l0)
     PetscCall(PetscSNPrintf(msg, len, "step %" PetscInt_FMT ", t = %.6g s: two particles %.3g l0 apart, closer than min_distance = %g l0 (particles collapsing)", s->step, (double)s->t, (double)(-all[1] / sc->l0), (double)sc->min_distance));

@@ -2,7 +2,8 @@
 converge, or a blow-up (speed above max_speed, particles collapsing onto each
 other, a number-density spike), ends with a non-zero exit, status and cause
 in summary.json, and the last state on disk; so does a particle leaving the
-domain (no headroom above a tank whose walls the run-up overtops). The guards are set tight here so
+domain (no headroom above a tank whose walls the run-up overtops; the message
+names the first particle lost, where it was and the face it crossed). The guards are set tight here so
 that they trip on an ordinary dam break. A pressure field that oscillates from
 particle to particle (pressure_noise_limit) stops a still tank. Fluid driven
 through a solid body stops the run with a diagnosis that names the body,
@@ -29,6 +30,16 @@ for k, (status, opts, why) in enumerate(cases):
     last = list(snapshots(out))[-1]
     ok &= check(abs(last[0] - s["sim_time"]) < 1e-12 and len(last[1]["id"]) == s["particles_final"],
                 f"{status}: last state written at t = {last[0]:.4g}")
+    if why == "left the domain":   # the diagnosis names the first particle lost, where it was and the face it crossed
+        import re
+        m = re.search(r"first: id (\d+) at \(x, z\) = \(([-0-9.e+]+), ([-0-9.e+]+)\) m moving .* past ([xz]) ([<>]) ([-0-9.e+]+) m", s["message"])
+        ok &= check(m is not None, "left the domain: the first particle's id, position and the face it crossed named")
+        if m:
+            pid, pos, ax, side, bound = int(m[1]), {"x": float(m[2]), "z": float(m[3])}, m[4], m[5], float(m[6])
+            snaps = list(snapshots(out))
+            ok &= check(pos[ax] < bound if side == "<" else pos[ax] > bound, f"left the domain: its {ax} = {pos[ax]:.4g} m is past {bound:.4g} m")
+            ok &= check(pid in set(snaps[0][1]["id"]) and pid not in set(last[1]["id"]),
+                        f"left the domain: particle {pid} was in the first snapshot and is not in the last")
     if k == 0:  # the dam break sets no pressure_noise_limit: the noise is neither measured nor written
         ok &= check("pressure_noise" not in s and "p_noise" not in series(out).dtype.names, "no limit: no noise column or summary entry")
 
