@@ -403,7 +403,7 @@ static void LostWhere(const MpsGrid *g, const MpsHalo *h, char *buf, size_t n)
   const PetscReal *x = h->lost_x, *v = h->lost_v;
   char             past[64] = "";
 
-  for (PetscInt d = g->dim - 1; d >= 0; d--) {
+  for (PetscInt d = 0; d < g->dim && !past[0]; d++) {
     const PetscReal lo = g->origin[d], hi = g->origin[d] + g->nc[d] * g->h;
     if (x[d] < lo) snprintf(past, sizeof(past), ", past %s < %.4g m", axis[d], (double)lo);
     else if (x[d] >= hi) snprintf(past, sizeof(past), ", past %s > %.4g m", axis[d], (double)hi);

@@ -8,7 +8,7 @@ that they trip on an ordinary dam break. A pressure field that oscillates from
 particle to particle (pressure_noise_limit) stops a still tank. Fluid driven
 through a solid body stops the run with a diagnosis that names the body,
 unless the wall clamp puts it back."""
-import json, os, shutil, subprocess, sys
+import json, os, re, shutil, subprocess, sys
 from mpsrun import EXE, MPIEXEC, ROOT, check, run, series, snapshots
 import numpy as np
 
@@ -31,7 +31,6 @@ for k, (status, opts, why) in enumerate(cases):
     ok &= check(abs(last[0] - s["sim_time"]) < 1e-12 and len(last[1]["id"]) == s["particles_final"],
                 f"{status}: last state written at t = {last[0]:.4g}")
     if why == "left the domain":   # the diagnosis names the first particle lost, where it was and the face it crossed
-        import re
         m = re.search(r"first: id (\d+) at \(x, z\) = \(([-0-9.e+]+), ([-0-9.e+]+)\) m moving .* past ([xz]) ([<>]) ([-0-9.e+]+) m", s["message"])
         ok &= check(m is not None, "left the domain: the first particle's id, position and the face it crossed named")
         if m:
