@@ -454,6 +454,10 @@ def cases_section(runs, res, A, S):
             if s["status"] != "ok":
                 S.append(f"Case {c} at l0 = {sp:g} m stopped itself ({s['status']}) at {t[-1]:.2f} s: {s['message']}; "
                          f"max |roll| until then {np.max(np.abs(th)):.1f}°.")
+            else:
+                late = t > 0.5 * t[-1]
+                S.append(f"Case {c} at l0 = {sp:g} m, {t[-1]:.3g} s: max |roll| {np.max(np.abs(th)):.1f}°, half range in the "
+                         f"second half {0.5 * (np.max(th[late]) - np.min(th[late])):.1f}° (the paper: Case C, near the roll resonance, rolls past 30°).")
     harmonics_section(got, A)
     flood = damaged_section(got, A, S)
     fig, axs = plt.subplots(len(CASES), 1, figsize=(8, 1.7 * len(CASES)), sharex=True)
@@ -510,7 +514,7 @@ def damaged_section(got, A, S):
       f"per unit hull weight at {pred['E'][0]:+.1f}° (dry GM {BOX_GM} m) and, with the compartment's water as a rigid "
       f"mass ({jw:.4f} kg m²/m about G, an upper bound of its inertia), a linear roll period of {t_fl:.2f} s against "
       f"{t_int:.3f} s dry (same flat-plate added inertia): a shift to a higher frequency, as the paper says. "
-      "Measured below (Flooded hull in still water).\n")
+      + ("Measured below (Flooded hull in still water).\n" if IMG == "naito" else "Measured at 5 mm in naito2002.md (Flooded hull in still water).\n"))
     return flood
 
 
