@@ -212,6 +212,17 @@ def health(out):
     return f"{m:.2f} ± {sd:.2f}" + ("" if ok else " **unsteady**") + f"; zero p ≤ {100 * z:.0f} %; noise {pn:.2f}", ok
 
 
+def force_noise(out, c):
+    """The hull's vertical fluid force over t >= 0.5 s against its weight: the spread of its step values
+    and their step-to-step jump (rms of successive differences / sqrt 2: equal to the spread for noise
+    uncorrelated from step to step, far below it for a force that swings with the waves)."""
+    ser = M.read_series(out)
+    f = ser["hull_fz"][ser["t"] >= 0.5] / ((BOX_MASS if c in DAMAGED else MASS) * 9.81)
+    if f.size < 3:
+        return float("nan"), float("nan")
+    return float(np.std(f)), float(np.sqrt(np.mean(np.diff(f) ** 2) / 2))
+
+
 def step_ms(out):
     """The median time step of a run [ms]."""
     return 1e3 * float(np.median(M.read_series(out)["dt"][1:]))
@@ -395,10 +406,12 @@ def cases_section(runs, res, A, S):
         for sp, t, th, out, opts, s in got.get(c, []):
             late = t > 0.5 * t[-1]
             tab.append([c, f"{sp:g}", "damaged" if c in DAMAGED else "intact",
-                        f"{scene_period(NAITO.format(c)):g}", f"{step_ms(out):.2g}", health(out)[0], s["particles"], f"{t[-1]:.3g}", f"{np.max(np.abs(th)):.1f}",
+                        f"{scene_period(NAITO.format(c)):g}", f"{step_ms(out):.2g}", health(out)[0],
+                        "{:.2f} / {:.2f} W".format(*force_noise(out, c)), s["particles"], f"{t[-1]:.3g}", f"{np.max(np.abs(th)):.1f}",
                         f"{np.mean(th[late]):+.1f}", f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}",
                         f"{s['wall_time_s']:.0f}", s["status"]])
-    A(M.md_table(["case", "l0 [m]", "hull", "wave period [s]", "dt [ms]", "bottom pressure / hydrostatic", "particles", "t_end [s]", "max |roll| [deg]",
+    A(M.md_table(["case", "l0 [m]", "hull", "wave period [s]", "dt [ms]", "bottom pressure / hydrostatic",
+                  "hull force from t = 0.5 s: spread / step-to-step jump", "particles", "t_end [s]", "max |roll| [deg]",
                   "mean roll, 2nd half [deg]", "half range, 2nd half [deg]", "wall [s]", "status"], tab) + "\n")
     swing = [f"{r[0]} at {r[1]}" for r in tab if "unsteady" in r[5]]
     bad = [bottom_pressure(out) for c in CASES for *_, out, _o, _s in got.get(c, []) if not health(out)[1]]
@@ -409,7 +422,10 @@ def cases_section(runs, res, A, S):
           f"{WAVE_H:g} m: ± {100 * 0.5 * WAVE_H / DEPTH / math.cosh(V.wavenumber(0.8, DEPTH) * DEPTH):.0f} % of the "
           "bed's hydrostatic at T = 0.8 s) the median should stay within a few per cent. At the low snapshots "
           f"(medians down to {min(b[2] for b in bad):.2f}) up to {100 * max(b[3] for b in bad):.0f} % of the fluid "
-          "sits at zero pressure (negative, clamped), against a few per cent in a calm tank. **Open.**\n")
+          "sits at zero pressure (negative, clamped), against a few per cent in a calm tank. The hull's force column "
+          "shows what the snapshots catch: where the step-to-step jump of the force comes near its spread, the pressure "
+          "field jumps from one step to the next about a mean that holds the hull up (the relaxed source's noise in "
+          "time), and each snapshot is one step of it. **Open.**\n")
     elif allp:
         A(f"Every run's bottom pressure holds within 15 % of hydrostatic over its snapshots (medians "
           f"{min(b[0] for b in allp):.2f}-{max(b[0] for b in allp):.2f}, spread at most ± {max(b[1] for b in allp):.2f}, "
