@@ -58,6 +58,7 @@ PAPER_SP = 0.0025   # the paper's spacing [m]
 # beach went over the 0.34 m left wall in Cases A and E (naito2002_reconstruction.md, sessions 14-15)
 TALL_TANK = 0.5
 TALL = {"walls_0_max": f"1.08,{TALL_TANK:g}"}
+TALLER_TANK = 0.8   # Case B's: at 0.5 m a jet of its run-up went over the left wall at 4.66 s (session 16)
 
 
 def plan(args):
@@ -105,7 +106,9 @@ def plan(args):
         runs = [r for c in "AB" for r in (counts[CASES.index(c)], (f"count_{c}_tall", NAITO.format(c),
                                                                      {"end_time": 0.001, "output_interval": 0.001, **TALL}))]
         runs += [(f"case{c}_{PAPER_SP:g}_tall", NAITO.format(c), {"spacing": PAPER_SP, "end_time": 0.2 if q else args.end,
-                                                                 "output_interval": 0.1, **TALL}) for c in args.cases]
+                                                                 "output_interval": 0.1,
+                                                                 "walls_0_max": f"1.08,{TALLER_TANK if c == 'B' else TALL_TANK:g}"})
+                 for c in args.cases]
     elif q:
         runs = [case("E", 0.01), decay(0.02)] + counts[:2]
     else:
@@ -688,8 +691,10 @@ def report(args, runs, res):
     if args.paper:
         A(f"The tank's walls are raised from the scenes' 0.34 m to {TALL_TANK:g} m (`-walls_0_max 1.08,{TALL_TANK:g}`; the piston "
           "keeps its 0.34 m): at 2.5 mm the run-up on the beach went over the 0.34 m left wall in Cases A and E, and a "
-          "particle that leaves the domain stops the run (naito2002_reconstruction.md, 'Manual runs, session 15'). The "
-          "taller walls add wall and dummy particles only, listed under Particle counts.\n")
+          "particle that leaves the domain stops the run (naito2002_reconstruction.md, 'Manual runs, session 15'). Case B's "
+          f"walls are {TALLER_TANK:g} m: at 0.5 m a thin jet of its run-up climbed the left wall past 0.51 m and left the "
+          "domain at 4.66 s (session 16). The taller walls add wall and dummy particles only (Particle counts; each run's "
+          "own count is in the roll table).\n")
     A(f"Machine: {mach['cpu']}, {mach['nproc']} cores; {mach['mpi']}; date {mach['date']}; repository revision "
       f"`{mach['git']}`. {M.revisions_note(summaries)} Runs: {args.jobs} at a time, {args.ranks} MPI rank(s) each; "
       "wall times include the slowdown of sharing the machine.\n")
