@@ -57,7 +57,6 @@ PAPER_SP = 0.0025   # the paper's spacing [m]
 # the tank's walls raised from 0.34 to 0.5 m (the piston keeps its 0.34 m): at 2.5 mm the run-up on the
 # beach went over the 0.34 m left wall in Cases A and E (naito2002_reconstruction.md, sessions 14-15)
 TALL_TANK = 0.5
-TALL = {"walls_0_max": f"1.08,{TALL_TANK:g}"}
 TALLER_TANK = 0.8   # Case B's: at 0.5 m a jet of its run-up went over the left wall at 4.66 s (session 16)
 
 
@@ -103,12 +102,12 @@ def plan(args):
 
     counts = [(f"count_{c}", NAITO.format(c), {"end_time": 0.001, "output_interval": 0.001}) for c in CASES]
     if args.paper:   # the five cases at the paper's 2.5 mm, in the tall tank, with their particle counts there
+        def tall(c):
+            return {"walls_0_max": f"1.08,{TALLER_TANK if c == 'B' else TALL_TANK:g}"}
         runs = [r for c in "AB" for r in (counts[CASES.index(c)], (f"count_{c}_tall", NAITO.format(c),
-                                                                     {"end_time": 0.001, "output_interval": 0.001, **TALL}))]
+                                                                     {"end_time": 0.001, "output_interval": 0.001, **tall(c)}))]
         runs += [(f"case{c}_{PAPER_SP:g}_tall", NAITO.format(c), {"spacing": PAPER_SP, "end_time": 0.2 if q else args.end,
-                                                                 "output_interval": 0.1,
-                                                                 "walls_0_max": f"1.08,{TALLER_TANK if c == 'B' else TALL_TANK:g}"})
-                 for c in args.cases]
+                                                                 "output_interval": 0.1, **tall(c)}) for c in args.cases]
     elif q:
         runs = [case("E", 0.01), decay(0.02)] + counts[:2]
     else:
@@ -476,7 +475,7 @@ def cases_section(runs, res, A, S):
             else:
                 late = t > 0.5 * t[-1]
                 S.append(f"Case {c} at l0 = {sp:g} m, {t[-1]:.3g} s: max |roll| {np.max(np.abs(th)):.1f}°, half range in the "
-                         f"second half {0.5 * (np.max(th[late]) - np.min(th[late])):.1f}° (the paper: Case C, near the roll resonance, rolls past 30°).")
+                         f"second half {0.5 * (np.max(th[late]) - np.min(th[late])):.1f}°.")
     harmonics_section(got, A)
     flood = damaged_section(got, A, S)
     fig, axs = plt.subplots(len(CASES), 1, figsize=(8, 1.7 * len(CASES)), sharex=True)
@@ -646,12 +645,11 @@ def fig4(got, A):
         return
     sp, t, th, out, opts, s = b[0]
     pick = []
-    for tt in np.arange(0.0, t[-1] + 1e-9, 1.0):
-        for p in M.snapshots(out):
-            d = M.read_snapshot(p, ("position", "pressure", "kind"))
-            if abs(d["time"] - tt) < 1e-6:
-                pick.append(d)
-                break
+    snaps = [(M.read_snapshot(p, ("position", "pressure", "kind"))) for p in M.snapshots(out)]
+    for tt in np.arange(0.0, t[-1] + 1e-9, 1.0):   # snapshots fall on the first step at or past their time
+        d = min(snaps, key=lambda d: abs(d["time"] - tt))
+        if abs(d["time"] - tt) < 0.5 * opts["output_interval"]:
+            pick.append(d)
     if not pick:
         return
     cols, n = 2, len(pick)
@@ -666,7 +664,7 @@ def fig4(got, A):
         ax.scatter(x[~fl, 0], x[~fl, 1], c="0.35", s=sz, linewidths=0)
         ax.set_aspect("equal")
         ax.set_xlim(-0.04, 1.1)
-        ax.set_ylim(-0.04, tank_height(opts) + 0.02)
+        ax.set_ylim(-0.04, min(tank_height(opts), 0.45) + 0.02)   # the water and its run-up, not the tall walls' tops
         ax.set_title(f"t = {d['time']:.1f} s", fontsize=8)
         ax.tick_params(labelsize=6)
     for j in range(n, rows * cols):
