@@ -448,7 +448,7 @@ static PetscErrorCode Health(MpsSim *s, PetscReal rmin, char *msg, size_t len)
   if (s->halo.lost > 0) {
     char where[256];
     LostWhere(&s->grid, &s->halo, where, sizeof(where));
-    PetscCall(PetscSNPrintf(msg, len, "step %" PetscInt_FMT ", t = %.6g s: %" PetscInt_FMT " particles left the domain (%s); enlarge the tank, raise its walls, or give it more headroom", s->step, (double)s->t, s->halo.lost, where));
+    PetscCall(PetscSNPrintf(msg, len, "step %" PetscInt_FMT ", t = %.6g s: %" PetscInt_FMT " particle%s left the domain (%s); enlarge the tank, raise its walls, or give it more headroom", s->step, (double)s->t, s->halo.lost, s->halo.lost == 1 ? "" : "s", where));
   }
   else if (all[0] > 0) PetscCall(PetscSNPrintf(msg, len, "step %" PetscInt_FMT ", t = %.6g s: NaN or Inf in the particle positions", s->step, (double)s->t));
   else if (-all[1] < sc->min_distance * sc->l0)
