@@ -402,7 +402,7 @@ def cases_section(runs, res, A, S):
           f"are {WAVE_H / 0.01:g} l0 high, at 5 mm {WAVE_H / 0.005:g} l0. The paper's 2.5 mm: docs/naito2002_paper.md.\n")
     else:
         A(f"The scenes at the paper's l0 = 2.5 mm (waves H = {WAVE_H / PAPER_SP:g} l0 high, the hull's breadth 60 l0), in the "
-          f"tank with {TALL_TANK:g} m walls.\n")
+          f"tank with {TALL_TANK:g} m walls ({TALLER_TANK:g} m for Case B).\n")
     tab = []
     for c in CASES:
         for sp, t, th, out, opts, s in got.get(c, []):
