@@ -645,11 +645,11 @@ def fig4(got, A):
         return
     sp, t, th, out, opts, s = b[0]
     pick = []
-    snaps = [(M.read_snapshot(p, ("position", "pressure", "kind"))) for p in M.snapshots(out)]
+    snaps = [(M.read_snapshot(p, ())["time"], p) for p in M.snapshots(out)]   # times only: fields for the picked ones
     for tt in np.arange(0.0, t[-1] + 1e-9, 1.0):   # snapshots fall on the first step at or past their time
-        d = min(snaps, key=lambda d: abs(d["time"] - tt))
-        if abs(d["time"] - tt) < 0.5 * opts["output_interval"]:
-            pick.append(d)
+        ts, p = min(snaps, key=lambda sp: abs(sp[0] - tt))
+        if abs(ts - tt) < 0.5 * opts["output_interval"]:
+            pick.append(M.read_snapshot(p, ("position", "pressure", "kind")))
     if not pick:
         return
     cols, n = 2, len(pick)

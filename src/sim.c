@@ -399,17 +399,19 @@ static void FormatEta(double s, char *buf, size_t n)
  * of the domain it crossed. */
 static void LostWhere(const MpsGrid *g, const MpsHalo *h, char *buf, size_t n)
 {
-  const char *axis[3] = {"x", g->dim == 2 ? "z" : "y", "z"}, *dims = g->dim == 2 ? "(x, z)" : "(x, y, z)";
-  const PetscReal *x = h->lost_x, *v = h->lost_v;
-  char             past[64] = "";
+  const char *axis[3] = {"x", g->dim == 2 ? "z" : "y", "z"};
+  char        names[16] = "", at[64] = "", vel[64] = "", past[64] = "";
 
-  for (PetscInt d = 0; d < g->dim && !past[0]; d++) {
-    const PetscReal lo = g->origin[d], hi = g->origin[d] + g->nc[d] * g->h;
-    if (x[d] < lo) snprintf(past, sizeof(past), ", past %s < %.4g m", axis[d], (double)lo);
-    else if (x[d] >= hi) snprintf(past, sizeof(past), ", past %s > %.4g m", axis[d], (double)hi);
+  for (PetscInt d = 0; d < g->dim; d++) {
+    const PetscReal lo = g->origin[d], hi = g->origin[d] + g->nc[d] * g->h, x = h->lost_x[d];
+    const char     *sep = d ? ", " : "";
+    snprintf(names + strlen(names), sizeof(names) - strlen(names), "%s%s", sep, axis[d]);
+    snprintf(at + strlen(at), sizeof(at) - strlen(at), "%s%.4g", sep, (double)x);
+    snprintf(vel + strlen(vel), sizeof(vel) - strlen(vel), "%s%.3g", sep, (double)h->lost_v[d]);
+    if (!past[0] && x < lo) snprintf(past, sizeof(past), ", past %s < %.4g m", axis[d], (double)lo);
+    else if (!past[0] && x >= hi) snprintf(past, sizeof(past), ", past %s > %.4g m", axis[d], (double)hi);
   }
-  if (g->dim == 2) snprintf(buf, n, "first: id %lld at %s = (%.4g, %.4g) m moving (%.3g, %.3g) m/s%s", (long long)h->lost_id, dims, (double)x[0], (double)x[1], (double)v[0], (double)v[1], past);
-  else snprintf(buf, n, "first: id %lld at %s = (%.4g, %.4g, %.4g) m moving (%.3g, %.3g, %.3g) m/s%s", (long long)h->lost_id, dims, (double)x[0], (double)x[1], (double)x[2], (double)v[0], (double)v[1], (double)v[2], past);
+  snprintf(buf, n, "first: id %lld at (%s) = (%s) m moving (%s) m/s%s", (long long)h->lost_id, names, at, vel, past);
 }
 
 /* Blow-up guards after the number density: particles lost from the domain,
