@@ -17,14 +17,15 @@ cases = (("ksp_diverged", ["-ppe_ksp_max_it", "1"], "did not converge"), ("blowu
          ("blowup", ["-min_distance", "0.99"], "collapsing"), ("blowup", ["-max_density_ratio", "1.01"], "clustering"),
          # walls lower than the splash and no headroom: spray leaves the domain
          ("blowup", ["-walls_0_max", "0.584,0.3", "-headroom", "0", "-end_time", "0.6"], "left the domain"))
-for k, (status, opts, why) in enumerate(cases):
+cases = [c + (2,) for c in cases] + [cases[-1] + (1,)]   # 2 ranks; the lost particle's diagnosis at 1 rank too
+for k, (status, opts, why, nranks) in enumerate(cases):
     out = os.path.abspath(f"phys_stop_{k}")
     shutil.rmtree(out, ignore_errors=True)
-    cmd = [MPIEXEC, "-n", "2", EXE, "-scene", os.path.join(ROOT, "input/dam_break_2d.yaml"),
+    cmd = [MPIEXEC, "-n", str(nranks), EXE, "-scene", os.path.join(ROOT, "input/dam_break_2d.yaml"),
            "-output_dir", out, "-quiet", "-spacing", "0.008", "-end_time", "0.3"] + opts
     r = subprocess.run(cmd, capture_output=True, text=True)
     s = json.load(open(os.path.join(out, "summary.json")))
-    print(f"{status}: exit {r.returncode}; {s['message']}")
+    print(f"{status}, {nranks} rank(s): exit {r.returncode}; {s['message']}")
     ok &= check(r.returncode == 2, f"{status}: exit status 2")
     ok &= check(s["status"] == status and "step" in s["message"] and why in s["message"], f"{status}: status, step and cause ({why}) in summary.json")
     last = list(snapshots(out))[-1]
