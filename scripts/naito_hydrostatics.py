@@ -145,11 +145,11 @@ def intact_hydrostatics(kg=None, hull=None):
             "bm": bm, "gm": bz - keel + bm - kg, "breadth": breadth}
 
 
-def equilibria(hull, holes, mass, g, step_deg=0.25):
-    """Stable equilibria over -180..180 degrees of heel: [(heel [deg],
+def equilibria(hull, holes, mass, g, step_deg=0.25, span_deg=180):
+    """Stable equilibria over -span..span degrees of heel: [(heel [deg],
     restoring slope -dM/dphi [m], water level [m])], or None where the body
     cannot float at some heel."""
-    phis = np.radians(np.arange(-180, 180 + 1e-9, step_deg))
+    phis = np.radians(np.arange(-span_deg, span_deg + 1e-9, step_deg))
     arms = [heeling_arm(hull, holes, mass, g, p) for p in phis]
     if any(r is None for r in arms):
         return None
@@ -168,6 +168,63 @@ def flooded(case):
     return equilibria(box(*map(float, HULL.split(","))), [shape(COMPARTMENT)], MASS, COG[case])
 
 
+def trunk_compartment(db, w, wl, top):
+    """The damaged hull's compartment family searched by --search: a double bottom from 0.165 m to
+    db across the hull, the right wing trunk (w wide, at the opening's side) and a left one (wl
+    wide; none if 0), both up to top."""
+    c = [(0.675, 0.165), (0.795, 0.165), (0.795, top), (0.795 - w, top), (0.795 - w, db)]
+    return c + ([(0.675 + wl, db), (0.675 + wl, top), (0.675, top)] if wl > 0 else [(0.675, db)])
+
+
+SEARCH = {"db": (0.175, 0.18, 0.185, 0.19, 0.195), "w": (0.01, 0.015, 0.02, 0.025, 0.03),
+          "wl": (0, 0.01, 0.015, 0.02, 0.025, 0.03), "top": (0.235, 0.24, 0.245)}
+
+
+def search():
+    """Flooded equilibria of B and E over the trunk_compartment family: is there a hull on which E
+    heels over while B, with the same hull and a lower G, hardly moves (the paper's text)?
+    Returns [(design, (B heel, slope), (E heel, slope))], the equilibrium nearest upright within 60 deg."""
+    hull = box(*map(float, HULL.split(",")))
+    out = []
+    for db in SEARCH["db"]:
+        for w in SEARCH["w"]:
+            for wl in SEARCH["wl"]:
+                for top in SEARCH["top"]:
+                    comp = trunk_compartment(db, w, wl, top)
+                    near = []
+                    for case in "BE":
+                        eq = equilibria(hull, [comp], MASS, COG[case], step_deg=0.5, span_deg=90) or []
+                        eq = [e for e in eq if abs(e[0]) < 60]
+                        near.append(min(eq, key=lambda e: abs(e[0]))[:2] if eq else None)
+                    if None not in near:
+                        out.append(((db, w, wl, top), near[0], near[1]))
+    return out
+
+
+def print_search():
+    res = search()
+    intact_e = intact_hydrostatics(kg=COG["E"][1] - 0.15, hull=box(*map(float, HULL.split(","))))["gm"]
+    print(f"{len(res)} designs float (double bottom top, right trunk width, left trunk width, trunk top [m]); "
+          f"E's intact GM {intact_e:.4f} m")
+    for r in res:
+        if trunk_compartment(*r[0]) == shape(COMPARTMENT):
+            print(f"the scenes' design {r[0]}: B {r[1][0]:+.1f} deg, E {r[2][0]:+.1f} deg (E's flooded slope {r[2][1]:.4f} m)")
+    big = [r for r in res if abs(r[2][0]) >= 8]
+    if not big:
+        print("no design heels E by 8 deg or more")
+        return
+    best = max(big, key=lambda r: abs(r[2][0]) / max(abs(r[1][0]), 0.25))
+    print(f"{len(big)} heel E by >= 8 deg; largest ratio of E's heel to B's: {best[0]}: "
+          f"B {best[1][0]:+.1f} deg, E {best[2][0]:+.1f} deg (E's flooded slope {best[2][1]:.4f} m)")
+    for lim in (3, 5):
+        few = [r for r in big if abs(r[1][0]) <= lim]
+        top = max(few, key=lambda r: abs(r[2][0])) if few else None
+        print(f"  with |B's heel| <= {lim} deg: {len(few)} designs" +
+              (f"; E heels at most {abs(top[2][0]):.1f} deg, with {top[0]} (B {top[1][0]:+.1f} deg, E's flooded "
+               f"slope {top[2][1]:.4f} m); flooded slopes {min(r[2][1] for r in few):.4f}-{max(r[2][1] for r in few):.4f} m"
+               if few else ""))
+
+
 def roll_period(inertia, added, mass, slope, water_inertia=0.0):
     """Linear natural roll period 2 pi sqrt(I / (m g slope)) [s]."""
     return 2 * math.pi * math.sqrt((inertia + added + water_inertia) / (mass * 9.81 * slope))
@@ -181,7 +238,11 @@ def main():
     ap.add_argument("--side", type=float, default=0.81, help="x of the hull's right side [m]")
     ap.add_argument("--mass", type=float, default=MASS)
     ap.add_argument("--cog", action="append", default=None, help="x,z of G (repeatable; default: Cases E and B)")
+    ap.add_argument("--search", action="store_true", help="search the trunk_compartment family instead (minutes)")
     a = ap.parse_args()
+    if a.search:
+        print_search()
+        return 0
     hull = box(*map(float, a.hull.split(",")))
     comp = shape(a.compartment)
     op = tuple(map(float, a.opening.split(",")))

@@ -36,6 +36,12 @@ for case in "BE":
         arm, _ = NH.heeling_arm(hull, [comp], NH.MASS, NH.COG[case], math.radians(phi))
         ok &= check(abs(arm) < 1e-4 and slope > 0, f"Case {case}: flooded equilibrium {phi:+.1f} deg, arm {arm:+.1e} m, slope {slope:.4f} m")
 
+# --search's family holds the scenes' compartment, and a narrower span finds the same upright equilibrium
+ok &= check(NH.trunk_compartment(0.185, 0.02, 0, 0.24) == NH.shape(NH.COMPARTMENT), "the scenes' compartment is in --search's family")
+sym = NH.trunk_compartment(0.185, 0.02, 0.02, 0.24)    # a left trunk like the right one: symmetric, upright
+eq = [e for e in NH.equilibria(hull, [sym], m, NH.COG["E"], step_deg=0.5, span_deg=90) if abs(e[0]) < 60]
+ok &= check(len(eq) == 1 and abs(eq[0][0]) < 0.5, f"two equal trunks keep the flooded hull upright ({eq[0][0]:+.2f} deg)")
+
 sq = NH.intact_hydrostatics(hull=NH.round_bilge_hull(r=0))
 ok &= check(abs(sq["mass"] - m) < 1e-9 and abs(sq["gm"] - (d / 2 + B * B / (12 * d) - 0.05)) < 1e-9,
             f"no bilges: mass {sq['mass']:.4f} kg/m, GM {sq['gm']:.5f} m (the box)")
