@@ -1,0 +1,143 @@
+#!/usr/bin/env python3
+"""Where the held box's buoyancy goes: the force on the box of
+input/floating_box_2d.yaml held at its analytic draft, split into what the
+water's level, the pressure of the open water and the water next to the box
+each take from it. The box is held (x, z, roll fixed) for 5 s (10 mm: 8 s;
+2.5 mm: 3 s) with snapshots every 0.01 s, four volume gauges and pressure
+probes. Per window of time:
+
+- level: the volume gauges' mean (the water's volume per unit breadth);
+- head: p + rho g z of the fluid 3-14 cm above the bed in the open water
+  (x 0.15-0.25 and 0.55-0.65 m, clear of the box and of the damping zones),
+  the level the pressure says the water has;
+- the face: the bottom face's pressure as the solver takes it (body_pressure:
+  fluid, the kernel mean of the wet fluid neighbours moved hydrostatically to
+  the face), recomputed from each snapshot, and the head of the first fluid
+  row under the box.
+
+Force = B x face pressure, so the error against m g splits exactly into
+(level - 0.2) / d + (head level - level) / d + (face - (head - rho g keel)) / (rho g d).
+Writes docs/archimedes_budget.md; every number comes from the runs made here."""
+import glob
+import os
+import sys
+
+import h5py
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mpslib as M  # noqa: E402
+
+SCENE = "input/floating_box_2d.yaml"
+RG = 1000.0 * 9.81
+B, KEEL, DRAFT, WEIGHT = 0.2, 0.15, 0.05, 98.1
+GAUGES = (0.1, 0.2, 0.6, 0.7)
+PROBES = (("under", 0.4, 0.135), ("far", 0.7, 0.135))
+RUNS = {0.01: (8.0, ((1, 2), (2, 4), (4, 6), (6, 8))),
+        0.005: (5.0, ((1, 2), (2, 3), (3, 4), (4, 5))),
+        0.0025: (3.0, ((0.5, 1), (1, 2), (2, 3)))}
+
+
+def options(sp, end, quick):
+    o = {"spacing": sp, "end_time": 0.1 if quick else end, "output_interval": 0.01, "bodies_0_fix": "x,z,roll"}
+    i = 1
+    for name, x, z in PROBES:
+        o.update({f"probes_{i}_name": name, f"probes_{i}_type": "pressure", f"probes_{i}_at": f"{x},{z}"})
+        i += 1
+    for n, x in enumerate(GAUGES):
+        o.update({f"probes_{i}_name": f"v{n + 1}", f"probes_{i}_type": "gauge", f"probes_{i}_at": x, f"probes_{i}_width": 0.04})
+        i += 1
+    return o
+
+
+def window(out, sp, t0, t1):
+    """The budget's terms over snapshots in [t0, t1) and the series' means there."""
+    ser = M.read_series(out)
+    t = ser["t"]
+    m = (t >= t0) & (t < t1)
+    level = np.mean([ser[f"v{n + 1}_eta"][m].mean() for n in range(len(GAUGES))])
+    fz = ser["box_fz"][m].mean()
+    re = 2.1 * sp   # the solver's number-density radius (radius_n = 2.1 l0)
+    heads, faces, first = [], [], []
+    for fn in sorted(glob.glob(os.path.join(out, "snap_*.h5"))):
+        with h5py.File(fn, "r") as f:
+            tt = float(f.attrs["time"])
+            if not (t0 <= tt < t1):
+                continue
+            k, x, p = f["kind"][:], f["position"][:, :2], f["pressure"][:]
+        fl = k == 0
+        X, Z = x[:, 0], x[:, 1]
+        far = fl & (((X > 0.15) & (X < 0.25)) | ((X > 0.55) & (X < 0.65))) & (Z > 0.03) & (Z < 0.14)
+        heads.append(np.mean(p[far] + RG * Z[far]))
+        row = fl & (X > 0.32) & (X < 0.48) & (np.abs(Z - (KEEL - sp / 2)) < sp / 2)
+        first.append(np.mean(p[row] + RG * Z[row]))
+        bottom = np.where((k == 1) & (X > 0.3 - 1e-3) & (X < 0.5 + 1e-3) & (np.abs(Z - (KEEL + sp / 2)) < 1e-4))[0]
+        wet = np.where(fl & (Z < KEEL + sp))[0]
+        pf = []
+        for i in bottom:   # MpsWallPressureFromFluid at the face point below particle i
+            d = x[wet] - x[i]
+            r = np.hypot(d[:, 0], d[:, 1])
+            s = (r < re) & (d[:, 1] < 0)
+            w = re / r[s] - 1
+            pf.append(max(np.sum(w * (p[wet][s] + RG * (Z[wet][s] - KEEL))) / np.sum(w), 0) if s.any() else 0.0)
+        faces.append(np.mean(pf))
+    head, face = np.mean(heads), np.mean(faces)
+    return {"t0": t0, "t1": t1, "level": level, "head": head / RG, "first": np.mean(first) / RG, "face": face,
+            "n": len(heads), "fz": fz, "fz_snap": B * face,
+            "e_level": (level - 0.2) / DRAFT, "e_head": (head / RG - level) / DRAFT,
+            "e_face": (face - (head - RG * KEEL)) / (RG * DRAFT), "e_total": B * face / WEIGHT - 1,
+            "e_series": fz / WEIGHT - 1,
+            "under": ser["under_p"][m].mean() / (RG * (level - 0.135)) - 1,
+            "farp": ser["far_p"][m].mean() / (RG * (level - 0.135)) - 1}
+
+
+def main():
+    ap = M.study_parser(__doc__, "archimedes_budget")
+    ap.add_argument("--jobs", type=int, default=2)
+    args = ap.parse_args()
+    import concurrent.futures as cf
+    plan = [(sp, os.path.join(args.workdir, f"held_{sp:g}"), options(sp, end, args.quick))
+            for sp, (end, _) in (sorted(RUNS.items(), reverse=True)[:1] if args.quick else RUNS.items())]
+    with cf.ThreadPoolExecutor(max_workers=args.jobs) as ex:
+        res = dict(zip([p[0] for p in plan], ex.map(lambda p: M.run_mps(SCENE, p[1], 1, p[2], reuse=args.reuse), plan)))
+    L = ["# Where the held box's buoyancy goes\n",
+         f"Written by `scripts/archimedes_budget` (`scripts/archimedes_budget.py`); every number comes from the runs it "
+         f"made. Machine: {M.machine()}. {M.revisions_note(list(res.values()))}\n",
+         "The box of `input/floating_box_2d.yaml` (B = 0.2 m, density 500, weight m g = 98.1 N/m) held at its analytic "
+         "draft d = 0.05 m (keel at 0.15 m) in water filled to 0.2 m, with the scene's numerics (corrected gradient, "
+         "hydrostatic surface value, standard number-density source, dt 1 ms); snapshots every 0.01 s. Its vertical "
+         "force is the bottom face's pressure times B, so its error against m g splits exactly into three terms, "
+         "each in per cent of the force:\n",
+         "- **level**: the volume gauges' level (x = 0.1, 0.2, 0.6, 0.7 m) against the filled 0.2 m, over d: water "
+         "the lattice has lost or gained;",
+         "- **head**: the level the open water's pressure implies, (p + ρ g z)/(ρ g) over the fluid 3-14 cm above the "
+         "bed at x = 0.15-0.25 and 0.55-0.65 m, against the volume level, over d: the pressure of the whole tank "
+         "standing off its own water;",
+         "- **layer**: the bottom face's pressure as the solver takes it (body_pressure: fluid; recomputed from each "
+         "snapshot with the solver's rule) against the open water's head at the keel, over ρ g d: the water next "
+         "to the box.\n",
+         "Their sum is the force at the snapshots' steps; the series' mean over every step of the window is given "
+         "beside it (the force's step-to-step noise is several per cent, so the two differ by its sampling). *First "
+         "row*: the head of the fluid row next to the keel (x 0.32-0.48 m), as a level. *Probes*: the pressure "
+         "probes under the box and in the open water, 15 mm below the keel's height, against ρ g (level − z).\n"]
+    rows = []
+    for sp, s in res.items():
+        out = os.path.join(args.workdir, f"held_{sp:g}")
+        wins = [(0.02, 0.06)] if args.quick else RUNS[sp][1]
+        for t0, t1 in wins:
+            w = window(out, sp, t0, t1)
+            rows.append([f"{1000 * sp:g}", f"{t0:g}-{t1:g}", w["n"], f"{1000 * w['level']:.2f}", f"{1000 * w['head']:.2f}",
+                         f"{1000 * w['first']:.2f}", f"{100 * w['e_level']:+.2f} %", f"{100 * w['e_head']:+.2f} %",
+                         f"{100 * w['e_face']:+.2f} %", f"**{100 * w['e_total']:+.2f} %**", f"{100 * w['e_series']:+.2f} %",
+                         f"{100 * w['under']:+.2f} / {100 * w['farp']:+.2f} %"])
+    L.append(M.md_table(["l0 [mm]", "window [s]", "snapshots", "volume level [mm]", "head level [mm]",
+                         "first row's head [mm]", "level", "head", "layer", "force at the snapshots",
+                         "force, every step", "probes under / open"], rows) + "\n")
+    L.append("Runs (1 rank each, two at a time):\n")
+    L.append(M.runs_table([{"key": f"held_{sp:g}", "s": s} for sp, s in res.items()]))
+    os.makedirs(args.docs, exist_ok=True)
+    M.write_doc(os.path.join(args.docs if not args.quick else args.workdir, "archimedes_budget.md"), L)
+
+
+if __name__ == "__main__":
+    main()
