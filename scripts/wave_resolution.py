@@ -14,7 +14,6 @@ import concurrent.futures as cf
 import os
 import sys
 
-
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mpslib as M  # noqa: E402
 import validate_bodies as VB  # noqa: E402
