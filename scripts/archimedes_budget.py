@@ -7,9 +7,11 @@ each take from it. The box is held (x, z, roll fixed) for 5 s (10 mm: 8 s;
 probes. Per window of time:
 
 - level: the volume gauges' mean (the water's volume per unit breadth);
-- head: p + rho g z of the fluid 3-14 cm above the bed in the open water
-  (x 0.15-0.25 and 0.55-0.65 m, clear of the box and of the damping zones),
-  the level the pressure says the water has;
+- head: p + rho g z of the open water at the keel's height (z 0.125-0.17 m,
+  x 0.15-0.25 and 0.55-0.65 m, clear of the box and of the damping zones),
+  the level the pressure says the water has there (and, for comparison, the
+  same 3-10 cm above the bed: the time-mean pressure is not exactly
+  hydrostatic in depth);
 - the face: the bottom face's pressure as the solver takes it (body_pressure:
   fluid, the kernel mean of the wet fluid neighbours moved hydrostatically to
   the face), recomputed from each snapshot, and the head of the first fluid
@@ -57,8 +59,10 @@ def window(out, sp, t0, t1):
     m = (t >= t0) & (t < t1)
     level = np.mean([ser[f"v{n + 1}_eta"][m].mean() for n in range(len(GAUGES))])
     fz = ser["box_fz"][m].mean()
+    at_snap = m & (np.abs(t * 100 - np.round(t * 100)) < 1e-6)   # the steps the snapshots (every 0.01 s) were written at
+    se = ser["box_fz"][at_snap].std() / np.sqrt(max(at_snap.sum(), 1)) / WEIGHT
     re = 2.1 * sp   # the solver's number-density radius (radius_n = 2.1 l0)
-    heads, faces, first = [], [], []
+    heads, deeps, faces, first = [], [], [], []
     for fn in sorted(glob.glob(os.path.join(out, "snap_*.h5"))):
         with h5py.File(fn, "r") as f:
             tt = float(f.attrs["time"])
@@ -67,8 +71,11 @@ def window(out, sp, t0, t1):
             k, x, p = f["kind"][:], f["position"][:, :2], f["pressure"][:]
         fl = k == 0
         X, Z = x[:, 0], x[:, 1]
-        far = fl & (((X > 0.15) & (X < 0.25)) | ((X > 0.55) & (X < 0.65))) & (Z > 0.03) & (Z < 0.14)
+        open_water = fl & (((X > 0.15) & (X < 0.25)) | ((X > 0.55) & (X < 0.65)))
+        far = open_water & (Z > KEEL - 0.025) & (Z < KEEL + 0.02)
+        deep = open_water & (Z > 0.03) & (Z < 0.10)
         heads.append(np.mean(p[far] + RG * Z[far]))
+        deeps.append(np.mean(p[deep] + RG * Z[deep]))
         row = fl & (X > 0.32) & (X < 0.48) & (np.abs(Z - (KEEL - sp / 2)) < sp / 2)
         first.append(np.mean(p[row] + RG * Z[row]))
         bottom = np.where((k == 1) & (X > 0.3 - 1e-3) & (X < 0.5 + 1e-3) & (np.abs(Z - (KEEL + sp / 2)) < 1e-4))[0]
@@ -82,11 +89,12 @@ def window(out, sp, t0, t1):
             pf.append(max(np.sum(w * (p[wet][s] + RG * (Z[wet][s] - KEEL))) / np.sum(w), 0) if s.any() else 0.0)
         faces.append(np.mean(pf))
     head, face = np.mean(heads), np.mean(faces)
-    return {"t0": t0, "t1": t1, "level": level, "head": head / RG, "first": np.mean(first) / RG, "face": face,
+    return {"t0": t0, "t1": t1, "level": level, "head": head / RG, "deep": np.mean(deeps) / RG,
+            "first": np.mean(first) / RG, "face": face,
             "n": len(heads), "fz": fz, "fz_snap": B * face,
             "e_level": (level - 0.2) / DRAFT, "e_head": (head / RG - level) / DRAFT,
             "e_face": (face - (head - RG * KEEL)) / (RG * DRAFT), "e_total": B * face / WEIGHT - 1,
-            "e_series": fz / WEIGHT - 1,
+            "e_series": fz / WEIGHT - 1, "se": se,
             "under": ser["under_p"][m].mean() / (RG * (level - 0.135)) - 1,
             "farp": ser["far_p"][m].mean() / (RG * (level - 0.135)) - 1}
 
@@ -100,9 +108,15 @@ def main():
             for sp, (end, _) in (sorted(RUNS.items(), reverse=True)[:1] if args.quick else RUNS.items())]
     with cf.ThreadPoolExecutor(max_workers=args.jobs) as ex:
         res = dict(zip([p[0] for p in plan], ex.map(lambda p: M.run_mps(SCENE, p[1], 1, p[2], reuse=args.reuse), plan)))
+    mach = M.machine()
+    spread = {}
+    for sp in res:
+        ser = M.read_series(os.path.join(args.workdir, f"held_{sp:g}"))
+        spread[sp] = ser["box_fz"][ser["t"] >= min(1.0, ser["t"][-1] / 2)].std() / WEIGHT
     L = ["# Where the held box's buoyancy goes\n",
          f"Written by `scripts/archimedes_budget` (`scripts/archimedes_budget.py`); every number comes from the runs it "
-         f"made. Machine: {M.machine()}. {M.revisions_note(list(res.values()))}\n",
+         f"made. Machine: {mach['cpu']}, {mach['nproc']} cores; {mach['mpi']}; date {mach['date']}; repository "
+         f"revision `{mach['git']}`. {M.revisions_note(list(res.values()))}\n",
          "The box of `input/floating_box_2d.yaml` (B = 0.2 m, density 500, weight m g = 98.1 N/m) held at its analytic "
          "draft d = 0.05 m (keel at 0.15 m) in water filled to 0.2 m, with the scene's numerics (corrected gradient, "
          "hydrostatic surface value, standard number-density source, dt 1 ms); snapshots every 0.01 s. Its vertical "
@@ -110,29 +124,48 @@ def main():
          "each in per cent of the force:\n",
          "- **level**: the volume gauges' level (x = 0.1, 0.2, 0.6, 0.7 m) against the filled 0.2 m, over d: water "
          "the lattice has lost or gained;",
-         "- **head**: the level the open water's pressure implies, (p + ρ g z)/(ρ g) over the fluid 3-14 cm above the "
-         "bed at x = 0.15-0.25 and 0.55-0.65 m, against the volume level, over d: the pressure of the whole tank "
-         "standing off its own water;",
+         "- **head**: the level the open water's pressure implies at the keel's height, (p + ρ g z)/(ρ g) over the "
+         "fluid at z = 0.125-0.17 m and x = 0.15-0.25 and 0.55-0.65 m, against the volume level, over d: the "
+         "pressure of the tank standing off its own water;",
          "- **layer**: the bottom face's pressure as the solver takes it (body_pressure: fluid; recomputed from each "
          "snapshot with the solver's rule) against the open water's head at the keel, over ρ g d: the water next "
          "to the box.\n",
+         "The open water's time-mean pressure is not exactly hydrostatic: its head 3-10 cm above the bed (a column "
+         "of the table) differs from that at the keel's height, so the split between *head* and *layer* depends "
+         "on where the open water is read; the sum does not.\n",
          "Their sum is the force at the snapshots' steps; the series' mean over every step of the window is given "
-         "beside it (the force's step-to-step noise is several per cent, so the two differ by its sampling). *First "
+         "beside it. The force jumps from step to step (its standard deviation after 1 s: " + ", ".join(
+             f"{spread[sp]:.3f} of the weight at {1000 * sp:g} mm" for sp in res) + "), so the snapshots sample it with the standard error given after the sum (uncorrelated steps assumed): at 10 mm the split is buried in that noise. *First "
          "row*: the head of the fluid row next to the keel (x 0.32-0.48 m), as a level. *Probes*: the pressure "
          "probes under the box and in the open water, 15 mm below the keel's height, against ρ g (level − z).\n"]
-    rows = []
+    rows, terms = [], {}
     for sp, s in res.items():
         out = os.path.join(args.workdir, f"held_{sp:g}")
         wins = [(0.02, 0.06)] if args.quick else RUNS[sp][1]
         for t0, t1 in wins:
             w = window(out, sp, t0, t1)
+            terms.setdefault(sp, []).append(w)
             rows.append([f"{1000 * sp:g}", f"{t0:g}-{t1:g}", w["n"], f"{1000 * w['level']:.2f}", f"{1000 * w['head']:.2f}",
-                         f"{1000 * w['first']:.2f}", f"{100 * w['e_level']:+.2f} %", f"{100 * w['e_head']:+.2f} %",
-                         f"{100 * w['e_face']:+.2f} %", f"**{100 * w['e_total']:+.2f} %**", f"{100 * w['e_series']:+.2f} %",
+                         f"{1000 * w['deep']:.2f}", f"{1000 * w['first']:.2f}", f"{100 * w['e_level']:+.2f} %", f"{100 * w['e_head']:+.2f} %",
+                         f"{100 * w['e_face']:+.2f} %", f"**{100 * w['e_total']:+.2f} %** ± {100 * w['se']:.2f}", f"{100 * w['e_series']:+.2f} %",
                          f"{100 * w['under']:+.2f} / {100 * w['farp']:+.2f} %"])
-    L.append(M.md_table(["l0 [mm]", "window [s]", "snapshots", "volume level [mm]", "head level [mm]",
-                         "first row's head [mm]", "level", "head", "layer", "force at the snapshots",
+    L.append(M.md_table(["l0 [mm]", "window [s]", "snapshots", "volume level [mm]", "head level at the keel's height [mm]",
+                         "head level 3-10 cm above the bed [mm]", "first row's head [mm]", "level", "head", "layer", "force at the snapshots",
                          "force, every step", "probes under / open"], rows) + "\n")
+    def span(ws, key):
+        v = [100 * w[key] for w in ws]
+        return f"{min(v):+.2f} to {max(v):+.2f} %"
+    fine = [sp for sp in sorted(terms) if sp < 0.01]
+    if fine:
+        L.append("Reading, at " + " and ".join(f"{1000 * sp:g} mm" for sp in fine) + " (where the noise allows it), "
+                 "over the windows: " + "; ".join(
+                     f"{1000 * sp:g} mm: level {span(terms[sp], 'e_level')}, head {span(terms[sp], 'e_head')}, "
+                     f"layer {span(terms[sp], 'e_face')}, every step's force {span(terms[sp], 'e_series')}" for sp in fine)
+                 + ". No one term makes the deficit: the water's volume stays a little short of the filled level, "
+                 "the open water's pressure falls below its own level's hydrostatic as the run goes on, and the row "
+                 "under the keel reads lower still (its head is the *first row* column). The probes read the open "
+                 "water's pressure at one point; they differ from the band averages by a few pascals (the time-mean "
+                 "field is not uniform across the tank to better than about 1 % of the keel's pressure).\n")
     L.append("Runs (1 rank each, two at a time):\n")
     L.append(M.runs_table([{"key": f"held_{sp:g}", "s": s} for sp, s in res.items()]))
     os.makedirs(args.docs, exist_ok=True)
