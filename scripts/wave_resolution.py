@@ -59,9 +59,11 @@ def main():
                      f"{a['KR']:.3f}" if a else "n/a",
                      " / ".join(f"{h:.4f}" for h in a["Hg"]) if a else "n/a",
                      f"{s['wall_time_s']:.0f}", s["status"]])
+    mach = M.machine()
     L = ["# The wave maker's height against the spacing\n",
          f"Written by `scripts/wave_resolution` (`scripts/wave_resolution.py`); every number comes from the runs it "
-         f"made. Machine: {M.machine()}. {M.revisions_note(summ)} Runs: {args.jobs} at a time, 1 rank each (the wall "
+         f"made. Machine: {mach['cpu']}, {mach['nproc']} cores; {mach['mpi']}; date {mach['date']}; repository "
+         f"revision `{mach['git']}`. {M.revisions_note(summ)} Runs: {args.jobs} at a time, 1 rank each (the wall "
          "times include sharing the machine).\n",
          "The damping-zone tank of docs/bodies.md (c): `input/wave_tank_2d.yaml` shortened to 3.2 m (paddle face at "
          "x = 3.0 m, water 0.3 m deep, damping zone over the first 1.41 m), the piston's stroke from Biesel's "
@@ -73,6 +75,10 @@ def main():
          M.md_table(["T [s]", "l0 [mm]", "H/l0", "particles", "steps", "H_I [m]", "vs target", "K_R",
                      "first-harmonic H at x = " + " / ".join(f"{x:g}" for x in VB.GAUGES) + " m", "wall [s]", "status"],
                     rows) + "\n"]
+    for T, p in sorted(pts.items()):
+        within = [f"{1000 * sp:g} mm" for _, e, sp in sorted(p, key=lambda q: -q[2]) if e <= 0.1]
+        L.append(f"T = {T:g} s: |H_I/H - 1| from {100 * min(q[1] for q in p):.1f} to {100 * max(q[1] for q in p):.1f} % "
+                 f"over the spacings; within 10 % at " + (", ".join(within) if within else "none") + ".\n")
     if pts:
         fig, ax = plt.subplots(figsize=(6, 4))
         for T, p in sorted(pts.items()):
