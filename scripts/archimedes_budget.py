@@ -94,7 +94,7 @@ def window(out, sp, t0, t1):
             "n": len(heads), "fz": fz, "fz_snap": B * face,
             "e_level": (level - 0.2) / DRAFT, "e_head": (head / RG - level) / DRAFT,
             "e_face": (face - (head - RG * KEEL)) / (RG * DRAFT), "e_total": B * face / WEIGHT - 1,
-            "e_series": fz / WEIGHT - 1, "se": se,
+            "e_series": fz / WEIGHT - 1, "se": se, "e_solver_snap": ser["box_fz"][at_snap].mean() / WEIGHT - 1,
             "under": ser["under_p"][m].mean() / (RG * (level - 0.135)) - 1,
             "farp": ser["far_p"][m].mean() / (RG * (level - 0.135)) - 1}
 
@@ -133,7 +133,7 @@ def main():
          "The open water's time-mean pressure is not exactly hydrostatic: its head 3-10 cm above the bed (a column "
          "of the table) differs from that at the keel's height, so the split between *head* and *layer* depends "
          "on where the open water is read; the sum does not.\n",
-         "Their sum is the force at the snapshots' steps; the series' mean over every step of the window is given "
+         "Their sum is the force at the snapshots' steps (the recomputed face pressure gives the solver's own force at those steps to within 0.1 %: the next column); the series' mean over every step of the window is given "
          "beside it. The force jumps from step to step (its standard deviation after 1 s: " + ", ".join(
              f"{spread[sp]:.3f} of the weight at {1000 * sp:g} mm" for sp in res) + "), so the snapshots sample it with the standard error given after the sum (uncorrelated steps assumed): at 10 mm the split is buried in that noise. *First "
          "row*: the head of the fluid row next to the keel (x 0.32-0.48 m), as a level. *Probes*: the pressure "
@@ -147,11 +147,11 @@ def main():
             terms.setdefault(sp, []).append(w)
             rows.append([f"{1000 * sp:g}", f"{t0:g}-{t1:g}", w["n"], f"{1000 * w['level']:.2f}", f"{1000 * w['head']:.2f}",
                          f"{1000 * w['deep']:.2f}", f"{1000 * w['first']:.2f}", f"{100 * w['e_level']:+.2f} %", f"{100 * w['e_head']:+.2f} %",
-                         f"{100 * w['e_face']:+.2f} %", f"**{100 * w['e_total']:+.2f} %** ± {100 * w['se']:.2f}", f"{100 * w['e_series']:+.2f} %",
+                         f"{100 * w['e_face']:+.2f} %", f"**{100 * w['e_total']:+.2f} %** ± {100 * w['se']:.2f}", f"{100 * w['e_solver_snap']:+.2f} %", f"{100 * w['e_series']:+.2f} %",
                          f"{100 * w['under']:+.2f} / {100 * w['farp']:+.2f} %"])
     L.append(M.md_table(["l0 [mm]", "window [s]", "snapshots", "volume level [mm]", "head level at the keel's height [mm]",
                          "head level 3-10 cm above the bed [mm]", "first row's head [mm]", "level", "head", "layer", "force at the snapshots",
-                         "force, every step", "probes under / open"], rows) + "\n")
+                         "solver's force at those steps", "force, every step", "probes under / open"], rows) + "\n")
     def span(ws, key):
         v = [100 * w[key] for w in ws]
         return f"{min(v):+.2f} to {max(v):+.2f} %"
