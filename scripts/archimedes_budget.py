@@ -20,11 +20,10 @@ probes. Per window of time:
 Force = B x face pressure, so the error against m g splits exactly into
 (level - 0.2) / d + (head level - level) / d + (face - (head - rho g keel)) / (rho g d).
 Writes docs/archimedes_budget.md; every number comes from the runs made here."""
-import glob
+import concurrent.futures as cf
 import os
 import sys
 
-import h5py
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -52,9 +51,13 @@ def options(sp, end, quick):
     return o
 
 
-def window(out, sp, t0, t1):
-    """The budget's terms over snapshots in [t0, t1) and the series' means there."""
-    ser = M.read_series(out)
+def snapshot_times(out):
+    """[(time, path)] of a run's snapshots (times only: the fields are read per window)."""
+    return [(M.read_snapshot(p, ())["time"], p) for p in M.snapshots(out)]
+
+
+def window(ser, snaps, sp, t0, t1):
+    """The budget's terms over the snapshots in [t0, t1) and the series' means there."""
     t = ser["t"]
     m = (t >= t0) & (t < t1)
     level = np.mean([ser[f"v{n + 1}_eta"][m].mean() for n in range(len(GAUGES))])
@@ -63,12 +66,11 @@ def window(out, sp, t0, t1):
     se = ser["box_fz"][at_snap].std() / np.sqrt(max(at_snap.sum(), 1)) / WEIGHT
     re = 2.1 * sp   # the solver's number-density radius (radius_n = 2.1 l0)
     heads, deeps, faces, first = [], [], [], []
-    for fn in sorted(glob.glob(os.path.join(out, "snap_*.h5"))):
-        with h5py.File(fn, "r") as f:
-            tt = float(f.attrs["time"])
-            if not (t0 <= tt < t1):
-                continue
-            k, x, p = f["kind"][:], f["position"][:, :2], f["pressure"][:]
+    for tt, path in snaps:
+        if not (t0 <= tt < t1):
+            continue
+        d = M.read_snapshot(path, ("kind", "position", "pressure"))
+        k, x, p = d["kind"], d["position"][:, :2], d["pressure"]
         fl = k == 0
         X, Z = x[:, 0], x[:, 1]
         open_water = fl & (((X > 0.15) & (X < 0.25)) | ((X > 0.55) & (X < 0.65)))
@@ -79,14 +81,15 @@ def window(out, sp, t0, t1):
         row = fl & (X > 0.32) & (X < 0.48) & (np.abs(Z - (KEEL - sp / 2)) < sp / 2)
         first.append(np.mean(p[row] + RG * Z[row]))
         bottom = np.where((k == 1) & (X > 0.3 - 1e-3) & (X < 0.5 + 1e-3) & (np.abs(Z - (KEEL + sp / 2)) < 1e-4))[0]
-        wet = np.where(fl & (Z < KEEL + sp))[0]
+        wet = fl & (Z < KEEL + sp)
+        xw, pw = x[wet], p[wet] + RG * (Z[wet] - KEEL)   # the wet fluid's pressure moved hydrostatically to the face
         pf = []
         for i in bottom:   # MpsWallPressureFromFluid at the face point below particle i
-            d = x[wet] - x[i]
-            r = np.hypot(d[:, 0], d[:, 1])
-            s = (r < re) & (d[:, 1] < 0)
+            dx = xw - x[i]
+            r = np.hypot(dx[:, 0], dx[:, 1])
+            s = (r < re) & (dx[:, 1] < 0)
             w = re / r[s] - 1
-            pf.append(max(np.sum(w * (p[wet][s] + RG * (Z[wet][s] - KEEL))) / np.sum(w), 0) if s.any() else 0.0)
+            pf.append(max(np.sum(w * pw[s]) / np.sum(w), 0) if s.any() else 0.0)
         faces.append(np.mean(pf))
     head, face = np.mean(heads), np.mean(faces)
     return {"t0": t0, "t1": t1, "level": level, "head": head / RG, "deep": np.mean(deeps) / RG,
@@ -103,16 +106,13 @@ def main():
     ap = M.study_parser(__doc__, "archimedes_budget")
     ap.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args()
-    import concurrent.futures as cf
     plan = [(sp, os.path.join(args.workdir, f"held_{sp:g}"), options(sp, end, args.quick))
             for sp, (end, _) in (sorted(RUNS.items(), reverse=True)[:1] if args.quick else RUNS.items())]
     with cf.ThreadPoolExecutor(max_workers=args.jobs) as ex:
         res = dict(zip([p[0] for p in plan], ex.map(lambda p: M.run_mps(SCENE, p[1], 1, p[2], reuse=args.reuse), plan)))
     mach = M.machine()
-    spread = {}
-    for sp in res:
-        ser = M.read_series(os.path.join(args.workdir, f"held_{sp:g}"))
-        spread[sp] = ser["box_fz"][ser["t"] >= min(1.0, ser["t"][-1] / 2)].std() / WEIGHT
+    series = {sp: M.read_series(os.path.join(args.workdir, f"held_{sp:g}")) for sp in res}
+    spread = {sp: ser["box_fz"][ser["t"] >= min(1.0, ser["t"][-1] / 2)].std() / WEIGHT for sp, ser in series.items()}
     L = ["# Where the held box's buoyancy goes\n",
          f"Written by `scripts/archimedes_budget` (`scripts/archimedes_budget.py`); every number comes from the runs it "
          f"made. Machine: {mach['cpu']}, {mach['nproc']} cores; {mach['mpi']}; date {mach['date']}; repository "
@@ -140,10 +140,10 @@ def main():
          "probes under the box and in the open water, 15 mm below the keel's height, against ρ g (level − z).\n"]
     rows, terms = [], {}
     for sp, s in res.items():
-        out = os.path.join(args.workdir, f"held_{sp:g}")
+        snaps = snapshot_times(os.path.join(args.workdir, f"held_{sp:g}"))
         wins = [(0.02, 0.06)] if args.quick else RUNS[sp][1]
         for t0, t1 in wins:
-            w = window(out, sp, t0, t1)
+            w = window(series[sp], snaps, sp, t0, t1)
             terms.setdefault(sp, []).append(w)
             rows.append([f"{1000 * sp:g}", f"{t0:g}-{t1:g}", w["n"], f"{1000 * w['level']:.2f}", f"{1000 * w['head']:.2f}",
                          f"{1000 * w['deep']:.2f}", f"{1000 * w['first']:.2f}", f"{100 * w['e_level']:+.2f} %", f"{100 * w['e_head']:+.2f} %",

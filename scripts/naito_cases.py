@@ -647,7 +647,7 @@ def fig4(got, A):
     pick = []
     snaps = [(M.read_snapshot(p, ())["time"], p) for p in M.snapshots(out)]   # times only: fields for the picked ones
     for tt in np.arange(0.0, t[-1] + 1e-9, 1.0):   # snapshots fall on the first step at or past their time
-        ts, p = min(snaps, key=lambda sp: abs(sp[0] - tt))
+        ts, p = min(snaps, key=lambda q: abs(q[0] - tt))
         if abs(ts - tt) < 0.5 * opts["output_interval"]:
             pick.append(M.read_snapshot(p, ("position", "pressure", "kind")))
     if not pick:

@@ -8,6 +8,7 @@ and the equilibria they give. Used to choose the damaged hull of Cases B and E
 Heel phi > 0 turns the hull counter-clockwise (the solver's roll sign: the
 right side, where the opening is, rises)."""
 import argparse
+import itertools
 import math
 import sys
 
@@ -165,7 +166,7 @@ def equilibria(hull, holes, mass, g, step_deg=0.25, span_deg=180):
 
 def flooded(case):
     """Equilibria of Case B or E's hull with the compartment open to the sea."""
-    return equilibria(box(*map(float, HULL.split(","))), [shape(COMPARTMENT)], MASS, COG[case])
+    return equilibria(shape(HULL), [shape(COMPARTMENT)], MASS, COG[case])
 
 
 def trunk_compartment(db, w, wl, top):
@@ -184,26 +185,22 @@ def search():
     """Flooded equilibria of B and E over the trunk_compartment family: is there a hull on which E
     heels over while B, with the same hull and a lower G, hardly moves (the paper's text)?
     Returns [(design, (B heel, slope), (E heel, slope))], the equilibrium nearest upright within 60 deg."""
-    hull = box(*map(float, HULL.split(",")))
+    hull = shape(HULL)
     out = []
-    for db in SEARCH["db"]:
-        for w in SEARCH["w"]:
-            for wl in SEARCH["wl"]:
-                for top in SEARCH["top"]:
-                    comp = trunk_compartment(db, w, wl, top)
-                    near = []
-                    for case in "BE":
-                        eq = equilibria(hull, [comp], MASS, COG[case], step_deg=0.5, span_deg=90) or []
-                        eq = [e for e in eq if abs(e[0]) < 60]
-                        near.append(min(eq, key=lambda e: abs(e[0]))[:2] if eq else None)
-                    if None not in near:
-                        out.append(((db, w, wl, top), near[0], near[1]))
+    for design in itertools.product(*SEARCH.values()):
+        comp = trunk_compartment(*design)
+        near = []
+        for case in "BE":
+            eq = [e for e in equilibria(hull, [comp], MASS, COG[case], step_deg=0.5, span_deg=90) or [] if abs(e[0]) < 60]
+            near.append(min(eq, key=lambda e: abs(e[0]))[:2] if eq else None)
+        if None not in near:
+            out.append((design, near[0], near[1]))
     return out
 
 
 def print_search():
     res = search()
-    intact_e = intact_hydrostatics(kg=COG["E"][1] - 0.15, hull=box(*map(float, HULL.split(","))))["gm"]
+    intact_e = intact_hydrostatics(kg=COG["E"][1] - 0.15, hull=shape(HULL))["gm"]
     print(f"{len(res)} designs float (double bottom top, right trunk width, left trunk width, trunk top [m]); "
           f"E's intact GM {intact_e:.4f} m")
     for r in res:
