@@ -7,12 +7,19 @@ at T = 1.0 s (kh = 1.37) and 1.6 s (kh = 0.75), at l0 = 15, 10 and 7.5 mm (H/l0
 step bound (signal_speed 4: dt = courant l0 / 4 m/s) keeps l0/dt, and so the
 water's stiffness, the same at every spacing. The analysis is bodies.md's:
 first-harmonic heights of the volume gauges, incident height H_I from the pair
-at 1.1 and 0.8 m from the paddle (Goda & Suzuki). Writes
+at 1.1 and 0.8 m from the paddle (Goda & Suzuki). Beside it, an array of 25
+volume gauges every 5 cm from 0.3 to 1.5 m before the paddle (past the
+paddle's evanescent modes, before the damping zone): an incident wave that
+loses height as e^(-delta s) with the distance s from the paddle and a
+reflected one, with its wavenumber and delta fitted; its height at the paddle
+is the generated height Biesel's transfer predicts. Writes
 docs/wave_resolution.md and docs/img/wave_resolution.png; every number comes
 from the runs made here."""
 import concurrent.futures as cf
 import os
 import sys
+
+import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mpslib as M  # noqa: E402
@@ -24,6 +31,45 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 SPACINGS = (0.0075, 0.01, 0.015)
 PERIODS = (1.0, 1.6)
+ARRAY = [round(x, 3) for x in np.arange(1.5, 2.701, 0.05)]  # x [m]: 1.5 .. 0.3 m before the paddle's face
+
+
+def array_opts(sp, T, quick):
+    """bodies.md's wave tank with the gauge array a1.. added after its own probes."""
+    o = VB.wave_opts(sp, T, "damping", quick)
+    n = 2 * len(VB.GAUGES)
+    for i, x in enumerate(ARRAY):
+        o.update({f"probes_{n + i}_name": f"a{i + 1}", f"probes_{n + i}_type": "gauge", f"probes_{n + i}_at": x,
+                  f"probes_{n + i}_width": VB.VOL_WIDTH})
+    return o
+
+
+def array_fit(out, T):
+    """Least squares over the array's first harmonics Z(s), s = x_paddle - x:
+    Z = a_I e^{-i k s} e^{-delta s} + a_R e^{i k s} e^{delta (s - s_mid)}, over a grid of k within 15 % of
+    linear theory's and delta in [0, 1] 1/m, the smallest residual kept; and the same with delta = 0 (a wave
+    of constant height, k still fitted). Returns the incident height at the paddle, delta, k / k_linear,
+    K_R at the array's middle, the relative residual, the constant-height fit's incident height and the
+    array's mean first-harmonic height."""
+    ser = M.read_series(out)
+    t = ser["t"]
+    k0 = VB.wavenumber(T, VB.WAVE_DEPTH)
+    gain = np.sinc(k0 * VB.VOL_WIDTH / 2 / np.pi) ** 2
+    t0 = VB.wave_window(T)[0]
+    Z = np.array([VB.first_harmonic(t, (ser[f"a{i + 1}_eta"] - VB.WAVE_DEPTH) / gain, T, t0, t[-1])[0]
+                  for i in range(len(ARRAY))])
+    s = VB.X_PADDLE - np.array(ARRAY)
+    sm = float(s.mean())
+    k, d = np.meshgrid(np.linspace(0.85 * k0, 1.15 * k0, 121), np.linspace(0.0, 1.0, 101), indexing="ij")
+    k, d = k.ravel()[:, None], d.ravel()[:, None]
+    A = np.stack([np.exp(-1j * k * s - d * s), np.exp(1j * k * s + d * (s - sm))], axis=2)  # (grid, gauges, 2)
+    AH = np.conj(np.transpose(A, (0, 2, 1)))
+    c = np.linalg.solve(AH @ A, AH @ Z)                                                     # normal equations
+    r = np.linalg.norm(np.einsum("gij,gj->gi", A, c) - Z, axis=1)
+    b, b0 = int(np.argmin(r)), int(np.argmin(np.where(d[:, 0] == 0, r, np.inf)))
+    aI, aR = abs(c[b, 0]), abs(c[b, 1])
+    return dict(s=s, H=2 * np.abs(Z), Hfit=2 * np.abs(A[b] @ c[b]), H0=2 * aI, delta=float(d[b, 0]), kratio=float(k[b, 0] / k0), KR=aR / (aI * np.exp(-d[b, 0] * sm)),
+                resid=float(r[b] / np.linalg.norm(Z)), Hconst=2 * abs(c[b0, 0]), Hmean=float(np.mean(2 * np.abs(Z))))
 
 
 def main():
@@ -36,29 +82,34 @@ def main():
         T, sp = r
         out = os.path.join(args.workdir, f"wave_T{T:g}_{1000 * sp:g}mm")
         try:
-            return r, out, M.run_mps(VB.WAVE, out, 1, VB.wave_opts(sp, T, "damping", args.quick), reuse=args.reuse)
+            return r, out, M.run_mps(VB.WAVE, out, 1, array_opts(sp, T, args.quick), reuse=args.reuse)
         except Exception as e:  # keep going: the report says which run failed
             M.log(f"run {out} failed: {e}")
             return r, out, None
 
     with cf.ThreadPoolExecutor(max_workers=args.jobs) as ex:
         done = list(ex.map(one, plan))
-    rows, pts, summ = [], {}, []
+    rows, pts, summ, fits = [], {}, [], []
     for (T, sp), out, s in sorted(done, key=lambda d: (d[0][0], -d[0][1])):
         if s is None:
-            rows.append([f"{T:g}", f"{1000 * sp:g}"] + ["n/a"] * 7 + ["failed"])
+            rows.append([f"{T:g}", f"{1000 * sp:g}"] + ["n/a"] * 13 + ["failed"])
             continue
         summ.append(s)
         ok = s["status"] == "ok" and not args.quick
         a = VB.wave_analysis(out, T, "v") if ok else None
-        err = a["HI"] / VB.WAVE_H - 1 if a else float("nan")
+        f = array_fit(out, T) if ok else None
         if a:
-            pts.setdefault(T, []).append((s["wall_time_s"], abs(err), sp))
-        rows.append([f"{T:g}", f"{1000 * sp:g}", f"{VB.WAVE_H / sp:.1f}", s["particles"], s["steps"],
-                     f"{a['HI']:.4f}" if a else "n/a", f"{100 * err:+.1f} %" if a else "n/a",
-                     f"{a['KR']:.3f}" if a else "n/a",
-                     " / ".join(f"{h:.4f}" for h in a["Hg"]) if a else "n/a",
-                     f"{s['wall_time_s']:.0f}", s["status"]])
+            fits.append((T, sp, f))
+            pair, fit = a["HI"] / VB.WAVE_H - 1, f["H0"] / VB.WAVE_H - 1
+            pts.setdefault(T, []).append((s["wall_time_s"], abs(fit), abs(pair), sp))
+        rows.append([f"{T:g}", f"{1000 * sp:g}", f"{VB.WAVE_H / sp:.1f}", s["particles"], s["steps"]] +
+                    ([f"{f['H0']:.4f} ({100 * fit:+.1f} %)", f"{f['delta']:.2f}",
+                      f"{f['H0'] * np.exp(-f['delta']):.4f} ({100 * (f['H0'] * np.exp(-f['delta']) / VB.WAVE_H - 1):+.1f} %)", f"{f['kratio']:.3f}",
+                      f"{f['KR']:.3f}", f"{f['resid']:.3f}", f"{f['Hconst']:.4f} ({100 * (f['Hconst'] / VB.WAVE_H - 1):+.1f} %)",
+                      f"{f['Hmean']:.4f}",
+                      f"{a['HI']:.4f} ({100 * pair:+.1f} %)", f"{a['KR']:.3f}",
+                      " / ".join(f"{h:.4f}" for h in a["Hg"])] if a else ["n/a"] * 11) +
+                    [f"{s['wall_time_s']:.0f}", s["status"]])
     mach = M.machine()
     L = ["# The wave maker's height against the spacing\n",
          f"Written by `scripts/wave_resolution` (`scripts/wave_resolution.py`); every number comes from the runs it "
@@ -67,33 +118,62 @@ def main():
          "times include sharing the machine).\n",
          "The damping-zone tank of docs/bodies.md (c): `input/wave_tank_2d.yaml` shortened to 3.2 m (paddle face at "
          "x = 3.0 m, water 0.3 m deep, damping zone over the first 1.41 m), the piston's stroke from Biesel's "
-         f"transfer for H = {VB.WAVE_H} m. Volume gauges at x = " + ", ".join(f"{x:g}" for x in VB.GAUGES) +
-         " m; H_I from the pair at x = " + " and ".join(f"{VB.GAUGES[i]:g}" for i in VB.GAUGE_PAIR) +
-         " m (Goda & Suzuki, first harmonics over whole periods from the time the absorber's reflection is steady "
-         "there to the end). The step: the scene's `signal_speed: 4` bound, dt = 0.2 l0 / (4 m/s), so l0/dt is "
-         "the same at every spacing. The issue's goal: H_I within 10 % of the target.\n",
-         M.md_table(["T [s]", "l0 [mm]", "H/l0", "particles", "steps", "H_I [m]", "vs target", "K_R",
-                     "first-harmonic H at x = " + " / ".join(f"{x:g}" for x in VB.GAUGES) + " m", "wall [s]", "status"],
-                    rows) + "\n"]
+         f"transfer for H = {VB.WAVE_H} m. The step: the scene's `signal_speed: 4` bound, dt = 0.2 l0 / (4 m/s), "
+         "so l0/dt is the same at every spacing. First harmonics of volume gauges (window half-width "
+         f"{VB.VOL_WIDTH:g} m, its gain divided out) over whole periods from the time the absorber's reflection is "
+         "steady at the gauges to the end. The issue's goal: the generated height within 10 % of the target.\n",
+         f"*Array fit*: {len(ARRAY)} gauges every 5 cm from x = {ARRAY[0]:g} to {ARRAY[-1]:g} m "
+         f"({VB.X_PADDLE - ARRAY[-1]:.1f} to {VB.X_PADDLE - ARRAY[0]:.1f} m before the paddle: past its evanescent "
+         "modes, which fall as e^(-k_1 s) with k_1 h = 2.6-3.0 here, and before the damping zone). Least squares of "
+         "an incident wave a_I e^(-i k s - delta s) and a reflected one, over k within 15 % of linear theory's and "
+         "delta in [0, 1] 1/m: *H at the paddle* = 2 |a_I|, the height Biesel's transfer is about; delta is the "
+         "height's decay per metre of travel (so the fitted incident height 1 m from the paddle is H e^(-delta)), K_R the reflection at the array's middle, *resid* the fit's residual "
+         "relative to the data; *delta = 0*: the same fit for a wave of constant height (k still fitted). *Pair*: bodies.md's estimate from the two gauges at x = " +
+         " and ".join(f"{VB.GAUGES[i]:g}" for i in VB.GAUGE_PAIR) + " m (Goda & Suzuki) with linear theory's k, "
+         "which takes the gauges' scatter at face value.\n",
+         M.md_table(["T [s]", "l0 [mm]", "H/l0", "particles", "steps", "array: H at the paddle [m]", "delta [1/m]", "array: H 1 m from the paddle [m]",
+                     "k / k_linear", "K_R", "resid", "array, delta = 0: H_I [m]", "array: mean H [m]", "pair: H_I [m]", "pair: K_R",
+                     "first-harmonic H at x = " + " / ".join(f"{x:g}" for x in VB.GAUGES) + " m", "wall [s]",
+                     "status"], rows) + "\n"]
     for T, p in sorted(pts.items()):
-        within = [f"{1000 * sp:g} mm" for _, e, sp in sorted(p, key=lambda q: -q[2]) if e <= 0.1]
-        L.append(f"T = {T:g} s: |H_I/H - 1| from {100 * min(q[1] for q in p):.1f} to {100 * max(q[1] for q in p):.1f} % "
-                 f"over the spacings; within 10 % at " + (", ".join(within) if within else "none") + ".\n")
+        for what, j in (("array fit, H at the paddle", 1), ("pair", 2)):
+            within = [f"{1000 * q[3]:g} mm" for q in sorted(p, key=lambda q: -q[3]) if q[j] <= 0.1]
+            L.append(f"T = {T:g} s, {what}: |H/H_target - 1| from {100 * min(q[j] for q in p):.1f} to "
+                     f"{100 * max(q[j] for q in p):.1f} % over the spacings; within 10 % at " +
+                     (", ".join(within) if within else "none") + ".\n")
     if pts:
         fig, ax = plt.subplots(figsize=(6, 4))
         for T, p in sorted(pts.items()):
             p.sort()
-            ax.loglog([q[0] for q in p], [100 * max(q[1], 1e-3) for q in p], "o-", label=f"T = {T:g} s")
-            for w, e, sp in p:
+            line, = ax.loglog([q[0] for q in p], [100 * max(q[1], 1e-3) for q in p], "o-",
+                              label=f"T = {T:g} s, array fit")
+            ax.loglog([q[0] for q in p], [100 * max(q[2], 1e-3) for q in p], "s--", color=line.get_color(),
+                      mfc="none", label=f"T = {T:g} s, pair")
+            for w, e, _, sp in p:
                 ax.annotate(f"{1000 * sp:g} mm", (w, 100 * max(e, 1e-3)), fontsize=8)
         ax.axhline(10, color="0.5", ls="--", lw=0.8)
         ax.set_xlabel("wall time [s] (1 rank)")
-        ax.set_ylabel("|H_I / H - 1| [%]")
+        ax.set_ylabel("|H / H_target - 1| [%]")
         ax.legend()
         fig.tight_layout()
         os.makedirs(os.path.join(args.docs, "img"), exist_ok=True)
         fig.savefig(os.path.join(args.docs, "img", "wave_resolution.png"), dpi=110)
-        L.append("![error against wall time](img/wave_resolution.png)\n")
+        L.append("![error against wall time](img/wave_resolution.png) (array fit: the height at the paddle)\n")
+        fig, axs = plt.subplots(1, len(PERIODS), figsize=(5 * len(PERIODS), 3.6), squeeze=False)
+        for T, sp, f in fits:
+            ax = axs[0][PERIODS.index(T)]
+            line, = ax.plot(f["s"], f["H"], "o", ms=3, label=f"{1000 * sp:g} mm")
+            ax.plot(f["s"], f["Hfit"], "-", color=line.get_color(), lw=0.8)
+        for T, ax in zip(PERIODS, axs[0]):
+            ax.axhline(VB.WAVE_H, color="0.5", ls="--", lw=0.8)
+            ax.set_title(f"T = {T:g} s")
+            ax.set_xlabel("distance from the paddle s [m]")
+            ax.set_ylabel("first-harmonic height [m]")
+            ax.legend(fontsize=8)
+        fig.tight_layout()
+        fig.savefig(os.path.join(args.docs, "img", "wave_array.png"), dpi=110)
+        L.append("The array's first-harmonic heights (points) and the fit (lines); dashed: the target.\n\n"
+                 "![the array and its fit](img/wave_array.png)\n")
     M.write_doc(os.path.join(args.docs if not args.quick else args.workdir, "wave_resolution.md"), L)
 
 
