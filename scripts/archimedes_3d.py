@@ -124,11 +124,11 @@ def main():
         fig, ax = plt.subplots(figsize=(6, 4))
         for v, p in sorted(pts.items()):
             p.sort()
-            line, = ax.loglog([q[0] for q in p], [100 * max(q[1], 1e-3) for q in p], "o-", label=f"{v}, vs nominal")
-            ax.loglog([q[0] for q in p], [100 * max(q[2], 1e-3) for q in p], "s--", color=line.get_color(),
+            line, = ax.loglog([q[0] for q in p], [100 * max(q[1], 1e-4) for q in p], "o-", label=f"{v}, vs nominal")
+            ax.loglog([q[0] for q in p], [100 * max(q[2], 1e-4) for q in p], "s--", color=line.get_color(),
                       mfc="none", label=f"{v}, vs measured level")
             for w, e, _, sp in p:
-                ax.annotate(f"{1000 * sp:g} mm", (w, 100 * max(e, 1e-3)), fontsize=8)
+                ax.annotate(f"{1000 * sp:g} mm", (w, 100 * max(e, 1e-4)), fontsize=8)
         ax.axhline(2, color="0.5", ls="--", lw=0.8)
         ax.set_xlabel("wall time [s] (1 rank)")
         ax.set_ylabel("|error| [%]")
