@@ -68,8 +68,14 @@ def array_fit(out, T):
     r = np.linalg.norm(np.einsum("gij,gj->gi", A, c) - Z, axis=1)
     b, b0 = int(np.argmin(r)), int(np.argmin(np.where(d[:, 0] == 0, r, np.inf)))
     aI, aR = abs(c[b, 0]), abs(c[b, 1])
-    return dict(s=s, H=2 * np.abs(Z), Hfit=2 * np.abs(A[b] @ c[b]), H0=2 * aI, delta=float(d[b, 0]), kratio=float(k[b, 0] / k0), KR=aR / (aI * np.exp(-d[b, 0] * sm)),
-                resid=float(r[b] / np.linalg.norm(Z)), Hconst=2 * abs(c[b0, 0]), Hmean=float(np.mean(2 * np.abs(Z))))
+    return dict(s=s, H=2 * np.abs(Z), Hfit=2 * np.abs(A[b] @ c[b]), H0=2 * aI, delta=float(d[b, 0]),
+                kratio=float(k[b, 0] / k0), KR=aR / (aI * np.exp(-d[b, 0] * sm)), resid=float(r[b] / np.linalg.norm(Z)),
+                Hconst=2 * abs(c[b0, 0]), Hmean=float(np.mean(2 * np.abs(Z))))
+
+
+def height(H):
+    """A height with its error against the target."""
+    return f"{H:.4f} ({100 * (H / VB.WAVE_H - 1):+.1f} %)"
 
 
 def main():
@@ -92,7 +98,7 @@ def main():
     rows, pts, summ, fits = [], {}, [], []
     for (T, sp), out, s in sorted(done, key=lambda d: (d[0][0], -d[0][1])):
         if s is None:
-            rows.append([f"{T:g}", f"{1000 * sp:g}"] + ["n/a"] * 13 + ["failed"])
+            rows.append([f"{T:g}", f"{1000 * sp:g}"] + ["n/a"] * 15 + ["failed"])
             continue
         summ.append(s)
         ok = s["status"] == "ok" and not args.quick
@@ -103,11 +109,10 @@ def main():
             pair, fit = a["HI"] / VB.WAVE_H - 1, f["H0"] / VB.WAVE_H - 1
             pts.setdefault(T, []).append((s["wall_time_s"], abs(fit), abs(pair), sp))
         rows.append([f"{T:g}", f"{1000 * sp:g}", f"{VB.WAVE_H / sp:.1f}", s["particles"], s["steps"]] +
-                    ([f"{f['H0']:.4f} ({100 * fit:+.1f} %)", f"{f['delta']:.2f}",
-                      f"{f['H0'] * np.exp(-f['delta']):.4f} ({100 * (f['H0'] * np.exp(-f['delta']) / VB.WAVE_H - 1):+.1f} %)", f"{f['kratio']:.3f}",
-                      f"{f['KR']:.3f}", f"{f['resid']:.3f}", f"{f['Hconst']:.4f} ({100 * (f['Hconst'] / VB.WAVE_H - 1):+.1f} %)",
+                    ([height(f["H0"]), f"{f['delta']:.2f}", height(f["H0"] * np.exp(-f["delta"])),
+                      f"{f['kratio']:.3f}", f"{f['KR']:.3f}", f"{f['resid']:.3f}", height(f["Hconst"]),
                       f"{f['Hmean']:.4f}",
-                      f"{a['HI']:.4f} ({100 * pair:+.1f} %)", f"{a['KR']:.3f}",
+                      height(a["HI"]), f"{a['KR']:.3f}",
                       " / ".join(f"{h:.4f}" for h in a["Hg"])] if a else ["n/a"] * 11) +
                     [f"{s['wall_time_s']:.0f}", s["status"]])
     mach = M.machine()
@@ -127,12 +132,15 @@ def main():
          "modes, which fall as e^(-k_1 s) with k_1 h = 2.6-3.0 here, and before the damping zone). Least squares of "
          "an incident wave a_I e^(-i k s - delta s) and a reflected one, over k within 15 % of linear theory's and "
          "delta in [0, 1] 1/m: *H at the paddle* = 2 |a_I|, the height Biesel's transfer is about; delta is the "
-         "height's decay per metre of travel (so the fitted incident height 1 m from the paddle is H e^(-delta)), K_R the reflection at the array's middle, *resid* the fit's residual "
-         "relative to the data; *delta = 0*: the same fit for a wave of constant height (k still fitted). *Pair*: bodies.md's estimate from the two gauges at x = " +
+         "height's decay per metre of travel (so the fitted incident height 1 m from the paddle is H e^(-delta)), "
+         "K_R the reflection at the array's middle, *resid* the fit's residual relative to the data; *delta = 0*: "
+         "the same fit for a wave of constant height (k still fitted). *Pair*: bodies.md's estimate from the two "
+         "gauges at x = " +
          " and ".join(f"{VB.GAUGES[i]:g}" for i in VB.GAUGE_PAIR) + " m (Goda & Suzuki) with linear theory's k, "
          "which takes the gauges' scatter at face value.\n",
-         M.md_table(["T [s]", "l0 [mm]", "H/l0", "particles", "steps", "array: H at the paddle [m]", "delta [1/m]", "array: H 1 m from the paddle [m]",
-                     "k / k_linear", "K_R", "resid", "array, delta = 0: H_I [m]", "array: mean H [m]", "pair: H_I [m]", "pair: K_R",
+         M.md_table(["T [s]", "l0 [mm]", "H/l0", "particles", "steps", "array: H at the paddle [m]", "delta [1/m]",
+                     "array: H 1 m from the paddle [m]", "k / k_linear", "K_R", "resid", "array, delta = 0: H_I [m]",
+                     "array: mean H [m]", "pair: H_I [m]", "pair: K_R",
                      "first-harmonic H at x = " + " / ".join(f"{x:g}" for x in VB.GAUGES) + " m", "wall [s]",
                      "status"], rows) + "\n"]
     for T, p in sorted(pts.items()):
