@@ -25,10 +25,6 @@ import numpy as np
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mpslib as M  # noqa: E402
 
-import matplotlib  # noqa: E402
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-
 SCENE = "input/floating_box_3d.yaml"
 RHO, G = 1000.0, 9.81
 AREA, DRAFT, LEVEL0, Z0 = 0.04, 0.05, 0.2, 0.2   # water plane area, analytic draft, fill level, box centre
@@ -121,21 +117,8 @@ def main():
             L.append(f"{v} box, {what}: |error| from {100 * min(q[j] for q in p):.2f} to {100 * max(q[j] for q in p):.2f} %"
                      " over the spacings; within 2 % at " + (", ".join(within) if within else "none") + ".\n")
     if pts:
-        fig, ax = plt.subplots(figsize=(6, 4))
-        for v, p in sorted(pts.items()):
-            p.sort()
-            line, = ax.loglog([q[0] for q in p], [100 * max(q[1], 1e-4) for q in p], "o-", label=f"{v}, vs nominal")
-            ax.loglog([q[0] for q in p], [100 * max(q[2], 1e-4) for q in p], "s--", color=line.get_color(),
-                      mfc="none", label=f"{v}, vs measured level")
-            for w, e, _, sp in p:
-                ax.annotate(f"{1000 * sp:g} mm", (w, 100 * max(e, 1e-4)), fontsize=8)
-        ax.axhline(2, color="0.5", ls="--", lw=0.8)
-        ax.set_xlabel("wall time [s] (1 rank)")
-        ax.set_ylabel("|error| [%]")
-        ax.legend(fontsize=8)
-        fig.tight_layout()
-        os.makedirs(os.path.join(args.docs, "img"), exist_ok=True)
-        fig.savefig(os.path.join(args.docs, "img", "archimedes_3d.png"), dpi=110)
+        M.error_plot(os.path.join(args.docs, "img", "archimedes_3d.png"), pts, ("vs nominal", "vs measured level"), 2,
+                     "|error| [%]")
         L.append("![error against wall time](img/archimedes_3d.png)\n")
     M.write_doc(os.path.join(args.docs if not args.quick else args.workdir, "archimedes_3d.md"), L)
 

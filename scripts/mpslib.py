@@ -349,6 +349,31 @@ def study_parser(doc, name):
     return ap
 
 
+def error_plot(path, pts, names, goal, ylabel):
+    """Error against wall time, log-log, as the studies draw it: pts {group label: [(wall [s], error a,
+    error b, spacing [m])]}; error a solid with each spacing marked, error b dashed in the same colour;
+    names (a, b) end the legend's labels; goal [%] a grey line. Saves the figure at path."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6, 4))
+    for g, p in sorted(pts.items()):
+        p = sorted(p)
+        line, = ax.loglog([q[0] for q in p], [100 * max(q[1], 1e-4) for q in p], "o-", label=f"{g}, {names[0]}")
+        ax.loglog([q[0] for q in p], [100 * max(q[2], 1e-4) for q in p], "s--", color=line.get_color(),
+                  mfc="none", label=f"{g}, {names[1]}")
+        for w, e, _, sp in p:
+            ax.annotate(f"{1000 * sp:g} mm", (w, 100 * max(e, 1e-4)), fontsize=8)
+    ax.axhline(goal, color="0.5", ls="--", lw=0.8)
+    ax.set_xlabel("wall time [s] (1 rank)")
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def write_doc(path, lines):
     with open(path, "w") as f:
         f.write("\n".join(lines))

@@ -150,22 +150,8 @@ def main():
                      f"{100 * max(q[j] for q in p):.1f} % over the spacings; within 10 % at " +
                      (", ".join(within) if within else "none") + ".\n")
     if pts:
-        fig, ax = plt.subplots(figsize=(6, 4))
-        for T, p in sorted(pts.items()):
-            p.sort()
-            line, = ax.loglog([q[0] for q in p], [100 * max(q[1], 1e-3) for q in p], "o-",
-                              label=f"T = {T:g} s, array fit")
-            ax.loglog([q[0] for q in p], [100 * max(q[2], 1e-3) for q in p], "s--", color=line.get_color(),
-                      mfc="none", label=f"T = {T:g} s, pair")
-            for w, e, _, sp in p:
-                ax.annotate(f"{1000 * sp:g} mm", (w, 100 * max(e, 1e-3)), fontsize=8)
-        ax.axhline(10, color="0.5", ls="--", lw=0.8)
-        ax.set_xlabel("wall time [s] (1 rank)")
-        ax.set_ylabel("|H / H_target - 1| [%]")
-        ax.legend()
-        fig.tight_layout()
-        os.makedirs(os.path.join(args.docs, "img"), exist_ok=True)
-        fig.savefig(os.path.join(args.docs, "img", "wave_resolution.png"), dpi=110)
+        M.error_plot(os.path.join(args.docs, "img", "wave_resolution.png"),
+                     {f"T = {T:g} s": p for T, p in pts.items()}, ("array fit", "pair"), 10, "|H / H_target - 1| [%]")
         L.append("![error against wall time](img/wave_resolution.png) (array fit: the height at the paddle)\n")
         fig, axs = plt.subplots(1, len(PERIODS), figsize=(5 * len(PERIODS), 3.6), squeeze=False)
         for T, sp, f in fits:
