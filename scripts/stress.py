@@ -84,7 +84,7 @@ NUMERICS = {"standard": {}, "corrected": M.AT_REST}
 class Case:
     def __init__(self, args, name, scene_name, opts, ranks=None):
         self.args, self.name, self.scene = args, name, scene(scene_name)
-        self.opts, self.ranks = dict(opts, **NUMERICS[args.numerics]), ranks or args.ranks
+        self.opts, self.ranks = dict(opts, **NUMERICS[args.numerics], **args.extra), ranks or args.ranks
         self.out = os.path.join(args.workdir, name)
         self.fail, self.notes = [], []
 
@@ -320,6 +320,7 @@ def main():
     ap.add_argument("--numerics", choices=sorted(NUMERICS), default="standard",
                     help="standard MPS (the scenes' own) or the corrected gradient with the hydrostatic surface value")
     args = ap.parse_args()
+    args.extra = {}  # scene keys every case gets (scripts/collision_study sets some)
     q = args.quick
     args.sp = (lambda full: 2 * full) if q else (lambda full: full)
     args.short = (lambda key, full: {key: full / 2}) if q else (lambda key, full: {})

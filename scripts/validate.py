@@ -54,10 +54,11 @@ def front_errors(T, Z, Tr, Zr, T_cut):
     return res
 
 
-def dam_case(args, spacing):
+def dam_case(args, spacing, extra=None):
+    """The dam break at one spacing (extra: more scene keys as options)."""
     out = os.path.join(args.workdir, f"dam_{spacing:g}")
     s = M.run_mps(DAM_SCENE, out, args.ranks,
-                  {"spacing": spacing, "end_time": args.dam_end, "output_interval": 0.05},
+                  {"spacing": spacing, "end_time": args.dam_end, "output_interval": 0.05, **(extra or {})},
                   reuse=args.reuse, logfile=os.path.join(args.workdir, f"dam_{spacing:g}.log"))
     ser, opts = M.read_series(out), M.read_options(out)
     lo, hi = M.option_vec(opts, "fluid_0_min"), M.option_vec(opts, "fluid_0_max")
@@ -82,10 +83,12 @@ def dam_case(args, spacing):
 
 
 # -------------------------------------------------------------- hydrostatic
-def hydro_case(args, spacing):
+def hydro_case(args, spacing, extra=None):
+    """The hydrostatic tank at one spacing (extra: more scene keys as options)."""
     out = os.path.join(args.workdir, f"hydro_{spacing:g}")
     s = M.run_mps(HYD_SCENE, out, args.ranks,
-                  {"spacing": spacing, "end_time": args.hyd_end, "output_interval": args.hyd_interval},
+                  {"spacing": spacing, "end_time": args.hyd_end, "output_interval": args.hyd_interval,
+                   **(extra or {})},
                   reuse=args.reuse, logfile=os.path.join(args.workdir, f"hydro_{spacing:g}.log"))
     ser, opts = M.read_series(out), M.read_options(out)
     H = M.option_vec(opts, "fluid_0_max")[1] - M.option_vec(opts, "fluid_0_min")[1]

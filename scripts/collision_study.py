@@ -1,0 +1,213 @@
+#!/usr/bin/env python3
+"""The collision model's distance (scene key collision_distance, in l0; the
+scenes' 0.5) against the scenes it serves: the wave maker's height and its
+damping along the tank (docs/wave_resolution.md's tank and gauge array at
+10 mm, T = 1.0 and 1.6 s), the dam break's front (docs/validation.md, 4 mm),
+the hydrostatic tank's pressure (10 mm), the free box's draft and the roll
+decay (docs/bodies.md, 10 mm), and the stress cases that a weaker collision
+model could break (violent impact, heavy body on the bed, flooding,
+capsizing, thin wall, a light box). Each distance runs the same set with the
+same build, 1 rank per run. Writes docs/collision_study.md and
+docs/img/collision_study.png; every number comes from the runs made here."""
+import concurrent.futures as cf
+import os
+import sys
+import types
+
+import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import mpslib as M  # noqa: E402
+import stress as S  # noqa: E402
+import validate as V  # noqa: E402
+import validate_bodies as VB  # noqa: E402
+import wave_resolution as WR  # noqa: E402
+
+import matplotlib  # noqa: E402
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+DISTANCES = (0.3, 0.4, 0.5)
+SCENE_DISTANCE = 0.5   # what the scenes use (src/scene.c's default)
+
+
+def plan(args, d):
+    """The jobs of one distance: (name, callable returning a dict of metrics)."""
+    q = args.quick
+    work = os.path.join(args.workdir, f"d{d:g}")
+    extra = {"collision_distance": d}
+    wave_sp = 0.02 if q else 0.01
+
+    def wave(T):
+        def job():
+            out = os.path.join(work, f"wave_T{T:g}")
+            s = M.run_mps(VB.WAVE, out, 1, dict(WR.array_opts(wave_sp, T, q), **extra), reuse=args.reuse)
+            r = dict(s=s)
+            if s["status"] == "ok" and not q:
+                a, f = VB.wave_analysis(out, T, "v"), WR.array_fit(out, T)
+                r.update(H0=f["H0"] / VB.WAVE_H - 1, delta=f["delta"], Hconst=f["Hconst"] / VB.WAVE_H - 1,
+                         pair=a["HI"] / VB.WAVE_H - 1, resid=f["resid"], fit=f)
+            return r
+        return (f"wave_T{T:g}", job)
+
+    ns = types.SimpleNamespace(workdir=work, ranks=1, reuse=args.reuse, dam_end=0.3,
+                               hyd_end=1.0 if q else 2.0, hyd_interval=0.02, window=(0.5, 1.0) if q else (1.0, 2.0))
+
+    def dam():
+        c = V.dam_case(ns, 0.016 if q else 0.004, extra)
+        return dict(s=c["summary"], mm=c["mm"]["rms"], ko=c["ko"]["rms"], mm_shift=c["mm"]["rms_shift"])
+
+    def hydro():
+        c = V.hydro_case(ns, 0.03 if q else 0.01, extra)
+        return dict(s=c["summary"], e_avg=c["e_avg"], e_probe=c["e_probe"], vrms=c["vrms"])
+
+    box_sp, box_end = (0.02, 0.3) if q else (0.01, 3.0)
+
+    def free_box():
+        key = f"free_{box_sp:g}"
+        out = os.path.join(work, key)
+        opts = {"spacing": box_sp, "end_time": box_end, "output_interval": 0.5, **extra}
+        s = M.run_mps(VB.BOX, out, 1, opts, reuse=args.reuse)
+        r = VB.archimedes(None, [(key, VB.BOX, out, opts)], {key: s})[0]
+        return dict(s=s, draft=r["err"], draft_level=r["err_level"])
+
+    def roll():
+        out = os.path.join(work, f"roll_{box_sp:g}")
+        s = M.run_mps(VB.ROLL, out, 1, {"spacing": box_sp, "end_time": 0.3 if q else 4.0, "output_interval": 0.5,
+                                        **extra}, reuse=args.reuse)
+        r = VB.roll_analysis(out) if s["status"] == "ok" else {}
+        return dict(s=s, T=r.get("T", np.nan) / VB.box_consts()["T_est"] - 1, zeta=r.get("zeta", np.nan))
+
+    sa = types.SimpleNamespace(workdir=work, ranks=1, reuse=args.reuse, numerics="standard", extra=extra,
+                               sp=(lambda full: 2 * full) if q else (lambda full: full),
+                               short=(lambda key, full: {key: full / 2}) if q else (lambda key, full: {}))
+
+    def stress(fn, *a):
+        def job():
+            c = fn(sa, *a)
+            return dict(s=c.s, passed=c.passed, why="; ".join(c.fail), notes="; ".join(c.notes))
+        return job
+
+    jobs = [wave(1.0), wave(1.6), ("dam", dam), ("hydro", hydro), ("free_box", free_box), ("roll", roll),
+            ("impact", stress(S.case_impact)), ("light_300", stress(S.case_light, 300, 0.0)),
+            ("thin_wall", stress(S.case_thin_wall)), ("capsize", stress(S.case_capsize))]
+    if not q:
+        jobs += [("heavy", stress(S.case_heavy)), ("flooding", stress(S.case_flooding))]
+    return jobs
+
+
+def pc(x):
+    return M.fmt(100 * x, "+.1f") + " %" if np.isfinite(x) else "n/a"
+
+
+# (row label, job, metric, format)
+METRICS = [
+    ("wave T = 1.0 s: H at the paddle (array fit) vs target", "wave_T1", "H0", pc),
+    ("wave T = 1.0 s: delta, loss of height [1/m]", "wave_T1", "delta", lambda x: M.fmt(x, ".2f")),
+    ("wave T = 1.0 s: constant-height fit vs target", "wave_T1", "Hconst", pc),
+    ("wave T = 1.0 s: pair (Goda & Suzuki) vs target", "wave_T1", "pair", pc),
+    ("wave T = 1.6 s: H at the paddle (array fit) vs target", "wave_T1.6", "H0", pc),
+    ("wave T = 1.6 s: delta [1/m]", "wave_T1.6", "delta", lambda x: M.fmt(x, ".2f")),
+    ("wave T = 1.6 s: constant-height fit vs target", "wave_T1.6", "Hconst", pc),
+    ("wave T = 1.6 s: pair vs target", "wave_T1.6", "pair", pc),
+    ("dam break 4 mm: front RMS vs Martin & Moyce (Z)", "dam", "mm", lambda x: M.fmt(x, ".3f")),
+    ("dam break 4 mm: the same, best time shift", "dam", "mm_shift", lambda x: M.fmt(x, ".3f")),
+    ("dam break 4 mm: front RMS vs K&O experiment", "dam", "ko", lambda x: M.fmt(x, ".3f")),
+    ("hydrostatic 10 mm: (a) RMS of time-mean p / rho g H", "hydro", "e_avg", lambda x: M.fmt(100 * x, ".2f") + " %"),
+    ("hydrostatic 10 mm: (b) bottom probe vs rho g (H - y)", "hydro", "e_probe", pc),
+    ("hydrostatic 10 mm: RMS speed of the water at rest [m/s]", "hydro", "vrms", lambda x: M.fmt(x, ".4f")),
+    ("free box 10 mm: draft vs m / (rho B)", "free_box", "draft", pc),
+    ("free box 10 mm: draft vs the measured level", "free_box", "draft_level", pc),
+    ("roll decay 10 mm: period vs linear estimate", "roll", "T", pc),
+    ("roll decay 10 mm: damping ratio", "roll", "zeta", lambda x: M.fmt(x, ".3f")),
+]
+STRESS = ["impact", "light_300", "thin_wall", "capsize", "heavy", "flooding"]
+
+
+def main():
+    ap = M.study_parser(__doc__, "collision_study")
+    ap.add_argument("--jobs", type=int, default=2)
+    args = ap.parse_args()
+    dists = (0.4, 0.5) if args.quick else DISTANCES
+    todo = [(d, name, job) for d in dists for name, job in plan(args, d)]
+    todo.sort(key=lambda x: not x[1].startswith("wave"))  # the long runs first keep both workers busy
+
+    def one(item):
+        d, name, job = item
+        try:
+            return d, name, job()
+        except Exception as e:  # keep going: the report says which run failed
+            M.log(f"collision_study: {name} at {d:g} failed: {e}")
+            return d, name, None
+
+    with cf.ThreadPoolExecutor(max_workers=args.jobs) as ex:
+        res = {(d, n): r for d, n, r in ex.map(one, todo)}
+
+    def cell(d, job, key, f):
+        if (d, job) not in res:
+            return "—"
+        r = res[(d, job)]
+        if r is None:
+            return "failed"
+        if r["s"]["status"] != "ok":
+            return f"stopped at t = {r['s'].get('sim_time', float('nan')):.2f} s"
+        return f(r.get(key, np.nan))
+
+    rows = [[label] + [cell(d, job, key, f) for d in dists] for label, job, key, f in METRICS]
+    for name in STRESS:
+        if not any((d, name) in res for d in dists):
+            continue
+        cells = []
+        for d in dists:
+            r = res.get((d, name))
+            cells.append("failed" if r is None else
+                         ("pass" if r["passed"] else "**FAIL**: " + r["why"]) + f" ({r['notes']})")
+        rows.append([f"stress `{name}`"] + cells)
+    walls = [[f"wall [s], {name}"] + [M.fmt(res[(d, name)]["s"]["wall_time_s"], ".0f") if res.get((d, name)) else "—"
+                                      for d in dists]
+             for name in dict.fromkeys(n for _, n, _ in todo)]
+    summ = [r["s"] for r in res.values() if r]
+    mach = M.machine()
+    L = ["# The collision model's distance against the scenes\n",
+         f"Written by `scripts/collision_study` (`scripts/collision_study.py`); every number comes from the runs it "
+         f"made. Machine: {mach['cpu']}, {mach['nproc']} cores; {mach['mpi']}; date {mach['date']}; repository "
+         f"revision `{mach['git']}`. {M.revisions_note(summ)} Runs: {args.jobs} at a time, 1 rank each.\n",
+         "The collision model (K&O 1996: a pair of fluid particles closer than `collision_distance` l0 that "
+         "approach each other loses the approach velocity's share (1 + e)/2, e = `collision_restitution` = 0.2) "
+         f"keeps particles apart where the pressure does not. The scenes use {SCENE_DISTANCE:g} l0. "
+         "docs/wave_resolution.md found the wave losing 6-20 % of its height per metre along the tank, and manual "
+         "runs (session 18) found much less loss at 0.3-0.4 l0. This study runs the same set of scenes at "
+         + ", ".join(f"{d:g}" for d in dists) + " l0 with the scenes' other settings unchanged, so a change of "
+         "the default can be judged on all of them at once. The metrics are those of the studies named: "
+         "docs/wave_resolution.md (the array fit and the pair), docs/validation.md (front RMS in Z = x/a without "
+         "a shift; hydrostatic (a) and (b)), docs/bodies.md (draft; roll period against the linear estimate with "
+         "a flat plate's added inertia, damping ratio from the first two cycles), docs/stress.md (each case's pass "
+         "criteria, at 1 rank).\n",
+         M.md_table(["case / metric"] + [f"d = {d:g} l0" + (" (scenes)" if d == SCENE_DISTANCE else "")
+                                         for d in dists], rows + walls) + "\n"]
+    fits = {(d, T): res[(d, f"wave_T{T:g}")]["fit"] for d in dists for T in WR.PERIODS
+            if res.get((d, f"wave_T{T:g}")) and "fit" in res[(d, f"wave_T{T:g}")]}
+    if fits:
+        fig, axs = plt.subplots(1, len(WR.PERIODS), figsize=(5 * len(WR.PERIODS), 3.6), squeeze=False)
+        for (d, T), f in sorted(fits.items()):
+            ax = axs[0][WR.PERIODS.index(T)]
+            line, = ax.plot(f["s"], f["H"], "o", ms=3, label=f"d = {d:g} l0")
+            ax.plot(f["s"], f["Hfit"], "-", color=line.get_color(), lw=0.8)
+        for T, ax in zip(WR.PERIODS, axs[0]):
+            ax.axhline(VB.WAVE_H, color="0.5", ls="--", lw=0.8)
+            ax.set_title(f"T = {T:g} s, l0 = 10 mm")
+            ax.set_xlabel("distance from the paddle s [m]")
+            ax.set_ylabel("first-harmonic height [m]")
+            ax.legend(fontsize=8)
+        fig.tight_layout()
+        img = os.path.join(args.docs, "img", "collision_study.png")
+        os.makedirs(os.path.dirname(img), exist_ok=True)
+        fig.savefig(img, dpi=110)
+        L.append("The gauge array's first-harmonic heights (points) and the fit (lines) at each distance; dashed: "
+                 "the target.\n\n![the array at each distance](img/collision_study.png)\n")
+    M.write_doc(os.path.join(args.docs if not args.quick else args.workdir, "collision_study.md"), L)
+    return 0 if all(r and r["s"]["status"] == "ok" for r in res.values()) else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
