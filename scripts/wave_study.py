@@ -165,7 +165,7 @@ def main():
          "four stations. Decaying fit: an incident wave whose height falls as e^(-δ (distance from the paddle)) "
          "plus a reflected one, fitted to the four stations by least squares for δ in [0, 2] 1/m (5 real "
          "unknowns, 8 real data): its height extrapolated to the paddle (what Biesel's transfer predicts), δ, "
-         "and K_R at the stations. dt is bounded by courant l0 / signal_speed (signal_speed {SS:g} m/s, courant 0.2) and "
+         f"and K_R at the stations. dt is bounded by courant l0 / signal_speed (signal_speed {SS:g} m/s, courant 0.2) and "
          "dt_max 1 ms. Numerics: `standard` MPS, or `corrected` (`gradient: corrected`, `surface_pressure: "
          "hydrostatic`, docs/pressure_bias.md).\n",
          M.md_table(["T [s]", "kh", "l0 [mm]", "numerics", "H/l0", "particles", "steps", "gauge", "H_I pair [m]", "K_R pair",
