@@ -55,8 +55,9 @@ void MpsPressureRoughness(const MpsOperatorConstants *, const MpsNeighbours *, c
 PetscErrorCode MpsExplicitStep(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, PetscReal nu, const PetscReal g[3], PetscReal dt);
 /* Damping zones: u <- u / (1 + dt rate s^2), s rising 0 -> 1 from 'from' to 'to' along x. */
 PetscErrorCode MpsDampingApply(MpsParticles *, PetscInt n, const MpsDamping *, PetscReal dt);
-/* Collision model on owned fluid (K&O 1996): pairs closer than dist approach. */
-PetscErrorCode MpsCollision(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, PetscReal dist, PetscReal e, PetscReal dt, PetscReal *scratch);
+/* Collision model on owned fluid (K&O 1996): approaching pairs closer than
+ * dist (two fluid particles) or dist_wall (fluid and wall or body) [m]. */
+PetscErrorCode MpsCollision(const MpsOperatorConstants *, const MpsNeighbours *, MpsParticles *, PetscReal dist, PetscReal dist_wall, PetscReal e, PetscReal dt, PetscReal *scratch);
 /* Corrected gradient of owned particle i: C_i^-1 sum_j (phi_j - phat_i) x_ij w / r^2
  * with the moment matrix C_i = sum_j x_ij x_ij^T w / r^2 over the same
  * neighbours (those with a pressure), phat_i the neighbourhood minimum. The

@@ -73,7 +73,7 @@ typedef struct {
   PetscReal     signal_speed; /* dt <= courant l0 / signal_speed; 0 = off */
   PetscReal     re_n, re_lap; /* influence radii in units of l0 */
   PetscReal     surface_beta, surface_count_ratio;
-  PetscReal     collision_distance, restitution;
+  PetscReal     collision_distance, collision_distance_wall, restitution;
   PetscReal     compressibility; /* 1/Pa, Ikeda et al. 2001 */
   PetscBool     clamp_negative;
   PetscInt      ppe_reuse;        /* steps a preconditioner may be kept */

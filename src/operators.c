@@ -209,9 +209,9 @@ PetscErrorCode MpsDampingApply(MpsParticles *P, PetscInt n, const MpsDamping *z,
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode MpsCollision(const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, PetscReal dist, PetscReal e, PetscReal dt, PetscReal *du)
+PetscErrorCode MpsCollision(const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, PetscReal dist, PetscReal dist_wall, PetscReal e, PetscReal dt, PetscReal *du)
 {
-  const PetscReal d2 = dist * dist;
+  const PetscReal d2 = dist * dist, d2w = dist_wall * dist_wall;
 
   PetscFunctionBegin;
   for (PetscInt i = 0; i < P->nown; i++) {
@@ -219,9 +219,10 @@ PetscErrorCode MpsCollision(const MpsOperatorConstants *k, const MpsNeighbours *
     dui[0] = dui[1] = dui[2] = 0;
     if (P->kind[i] != MPS_FLUID) continue;
     for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
-      const PetscInt j = nb->idx[q];
-      if (MpsDist2(&P->x[3 * i], &P->x[3 * j]) >= d2) continue;
-      MpsCollisionPair(&P->x[3 * i], &P->x[3 * j], &P->v[3 * i], &P->v[3 * j], e, P->kind[j] == MPS_FLUID ? 0.5 : 1.0, dui);
+      const PetscInt  j     = nb->idx[q];
+      const PetscBool fluid = (PetscBool)(P->kind[j] == MPS_FLUID);
+      if (MpsDist2(&P->x[3 * i], &P->x[3 * j]) >= (fluid ? d2 : d2w)) continue;
+      MpsCollisionPair(&P->x[3 * i], &P->x[3 * j], &P->v[3 * i], &P->v[3 * j], e, fluid ? 0.5 : 1.0, dui);
     }
   }
   for (PetscInt i = 0; i < P->nown; i++)

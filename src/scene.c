@@ -34,6 +34,7 @@ static const KeySpec schema[] = {
   {"surface_beta", T_REAL, "0.97", NULL, "free surface where n* < beta n0 ..."},
   {"surface_count_ratio", T_REAL, "0.85", NULL, "... and neighbour count < ratio * full count"},
   {"collision_distance", T_REAL, "0.5", NULL, "collision model acts on pairs closer than this [l0]; 0 = off"},
+  {"collision_distance_wall", T_STRING, "auto", NULL, "the collision model's distance between a fluid particle and a wall or body particle [l0] (auto: collision_distance); 0 = off for such pairs"},
   {"collision_restitution", T_REAL, "0.2", NULL, "coefficient of restitution of the collision model"},
   {"compressibility", T_REAL, "4.5e-10", NULL, "artificial compressibility of the PPE [1/Pa] (Ikeda et al. 2001); keeps a closed tank solvable"},
   {"ppe_reuse", T_INT, "10", NULL, "steps a pressure preconditioner (GAMG hierarchy) may be kept while the particles it was built for stay on their ranks; 0 = a new one each step"},
@@ -612,6 +613,10 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
   PetscCall(CheckPositive(file, "surface_count_ratio", s->surface_count_ratio));
   PetscCall(GetReal(file, "collision_distance", &s->collision_distance));
   PetscCheck(s->collision_distance >= 0 && s->collision_distance < 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'collision_distance' must lie in [0, 1) (units of l0)", file);
+  PetscCall(GetString(file, "collision_distance_wall", buf, sizeof(buf)));
+  if (!strcmp(buf, "auto")) s->collision_distance_wall = s->collision_distance;
+  else PetscCheck(ParseReal(buf, &s->collision_distance_wall), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'collision_distance_wall' expects a number or auto, got '%s'", file, buf);
+  PetscCheck(s->collision_distance_wall >= 0 && s->collision_distance_wall < 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'collision_distance_wall' must lie in [0, 1) (units of l0)", file);
   PetscCall(GetReal(file, "collision_restitution", &s->restitution));
   PetscCheck(s->restitution >= 0 && s->restitution <= 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'collision_restitution' must lie in [0, 1]", file);
   PetscCall(GetReal(file, "compressibility", &s->compressibility));

@@ -361,7 +361,7 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   fprintf(fp, "  \"phases_s\": {\"neighbour_search\": %.6g, \"halo_migration\": %.6g, \"ppe_assembly\": %.6g, \"ppe_solve\": %.6g, \"output\": %.6g, \"other\": %.6g},\n", ph[MPS_PH_NEIGHBOUR], ph[MPS_PH_HALO], ph[MPS_PH_ASSEMBLY], ph[MPS_PH_SOLVE], ph[MPS_PH_OUTPUT], PetscMax(0.0, wall - named));
   fprintf(fp, "  \"phases_detail_s\": {");
   for (int p = 0; p < MPS_PH_COUNT; p++) fprintf(fp, "%s\"%s\": %.6g", p ? ", " : "", MpsPhaseName((MpsPhase)p), ph[p]);
-  fprintf(fp, "},\n  \"modules\": {\"viscosity\": %s, \"collision\": %s, \"source\": \"%s\", \"gradient\": \"%s\", \"surface_pressure\": \"%s\", \"laplacian\": \"%s\", \"shifting\": %g, \"body_pressure\": \"%s\", \"wall_clamp\": %s, \"bodies\": %d, \"moving_walls\": %d, \"damping_zones\": %d, \"probes\": %d},\n", s->scene.nu > 0 ? "true" : "false", s->scene.collision_distance > 0 ? "true" : "false", MpsSourceName(s->scene.source), MpsGradientName(s->scene.gradient), s->scene.surface_hydrostatic ? "hydrostatic" : "zero", s->scene.hl ? "hl" : "standard", (double)s->scene.shifting, s->scene.body_pressure_fluid ? "fluid" : "wall", s->scene.wall_clamp ? "true" : "false", (int)s->scene.nbody, (int)(s->ngroup - s->scene.nbody), (int)s->scene.ndamping, (int)s->scene.nprobe);
+  fprintf(fp, "},\n  \"modules\": {\"viscosity\": %s, \"collision\": %s, \"source\": \"%s\", \"gradient\": \"%s\", \"surface_pressure\": \"%s\", \"laplacian\": \"%s\", \"shifting\": %g, \"body_pressure\": \"%s\", \"wall_clamp\": %s, \"bodies\": %d, \"moving_walls\": %d, \"damping_zones\": %d, \"probes\": %d},\n", s->scene.nu > 0 ? "true" : "false", s->scene.collision_distance > 0 || s->scene.collision_distance_wall > 0 ? "true" : "false", MpsSourceName(s->scene.source), MpsGradientName(s->scene.gradient), s->scene.surface_hydrostatic ? "hydrostatic" : "zero", s->scene.hl ? "hl" : "standard", (double)s->scene.shifting, s->scene.body_pressure_fluid ? "fluid" : "wall", s->scene.wall_clamp ? "true" : "false", (int)s->scene.nbody, (int)(s->ngroup - s->scene.nbody), (int)s->scene.ndamping, (int)s->scene.nprobe);
   fprintf(fp, "  \"snapshot_bytes\": %.0f,\n  \"snapshot_write_s\": %.6g,\n  \"snapshot_MB_per_s\": %.6g,\n", s->out.snap_bytes, s->out.snap_seconds, s->out.snap_seconds > 0 ? 1e-6 * s->out.snap_bytes / s->out.snap_seconds : 0.0);
   fprintf(fp, "  \"snapshots\": %d,\n  \"git_revision\": \"%s\",\n  \"petsc_version\": \"%s\",\n  \"mpi_version\": \"%s\"\n}\n", (int)s->out.nsnap, MPS_GIT_REV, petscver, mpiver);
   fclose(fp);
@@ -539,9 +539,9 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     PetscCall(MpsPhaseEnd(MPS_PH_EXPLICIT));
     PetscCall(Rebuild(s));
     s->ghost_sum += s->P.nghost;
-    if (sc->collision_distance > 0) {
+    if (sc->collision_distance > 0 || sc->collision_distance_wall > 0) {
       PetscCall(MpsPhaseBegin(MPS_PH_EXPLICIT));
-      PetscCall(MpsCollision(&s->k, &s->nb, &s->P, sc->collision_distance * sc->l0, sc->restitution, dt, s->scratch));
+      PetscCall(MpsCollision(&s->k, &s->nb, &s->P, sc->collision_distance * sc->l0, sc->collision_distance_wall * sc->l0, sc->restitution, dt, s->scratch));
       PetscCall(MpsPhaseEnd(MPS_PH_EXPLICIT));
       PetscCall(MpsPhaseBegin(MPS_PH_HALO));
       PetscCall(MpsHaloRefreshVec(&s->halo, s->P.x));

@@ -237,6 +237,38 @@ static void test_collision_pair(void **state)
   assert_real_equal(du[0], 0.0, 0);
 }
 
+/* Fluid pairs and fluid-wall pairs collide at their own distances. */
+static void test_collision_distances(void **state)
+{
+  const PetscReal l0 = 0.01, e = 0.2, dt = 1e-3;
+  const PetscReal x[3][3] = {{0, 0, 0}, {0.4 * l0, 0, 0}, {0, -0.4 * l0, 0}}, v[3][3] = {{0, -1, 0}, {-1, 0, 0}, {0, 0, 0}};
+  const PetscInt  kind[3] = {MPS_FLUID, MPS_FLUID, MPS_WALL};
+  PetscReal       du[9];
+  (void)state;
+  for (int pass = 0; pass < 2; pass++) {
+    MpsParticles  P;
+    MpsNeighbours nb = {0};
+    T(MpsParticlesCreate(&P));
+    for (int i = 0; i < 3; i++) T(MpsParticlesAppend(&P, x[i], v[i], kind[i], i));
+    T(MpsNeighboursBuild(&nb, 2, &P, 2.1 * l0));
+    if (pass == 0) { /* fluid 0.3 l0: the fluid pair 0.4 l0 apart is left alone; wall 0.5 l0: the wall pair collides */
+      T(MpsCollision(NULL, &nb, &P, 0.3 * l0, 0.5 * l0, e, dt, du));
+      assert_real_equal(P.v[0], 0, 0);
+      assert_real_equal(P.v[1], -1 + (1 + e), 1e-14); /* against a wall: the whole approach velocity */
+      assert_real_equal(P.v[3], -1, 0);
+      assert_real_equal(P.x[1], dt * (1 + e), 1e-16);
+    } else { /* the other way round */
+      T(MpsCollision(NULL, &nb, &P, 0.5 * l0, 0, e, dt, du));
+      assert_real_equal(P.v[0], -(1 + e) * 0.5, 1e-14); /* equal masses: half each */
+      assert_real_equal(P.v[1], -1, 0);
+      assert_real_equal(P.v[3], -1 + (1 + e) * 0.5, 1e-14);
+    }
+    assert_real_equal(P.v[6], 0, 0); /* walls do not move */
+    T(MpsNeighboursDestroy(&nb));
+    T(MpsParticlesDestroy(&P));
+  }
+}
+
 static void test_damping_zone(void **state)
 {
   MpsParticles    P;
@@ -458,7 +490,7 @@ static void test_improved_3d(void **state)
 int main(int argc, char **argv)
 {
   const struct CMUnitTest tests[] = {
-    cmocka_unit_test(test_kernel), cmocka_unit_test(test_lattice_constants), cmocka_unit_test(test_operators_2d), cmocka_unit_test(test_operators_3d), cmocka_unit_test(test_collision_pair), cmocka_unit_test(test_damping_zone), cmocka_unit_test(test_improved_2d), cmocka_unit_test(test_improved_3d), cmocka_unit_test(test_wall_pressure), cmocka_unit_test(test_corrected_2d), cmocka_unit_test(test_corrected_3d), cmocka_unit_test(test_roughness),
+    cmocka_unit_test(test_kernel), cmocka_unit_test(test_lattice_constants), cmocka_unit_test(test_operators_2d), cmocka_unit_test(test_operators_3d), cmocka_unit_test(test_collision_pair), cmocka_unit_test(test_collision_distances), cmocka_unit_test(test_damping_zone), cmocka_unit_test(test_improved_2d), cmocka_unit_test(test_improved_3d), cmocka_unit_test(test_wall_pressure), cmocka_unit_test(test_corrected_2d), cmocka_unit_test(test_corrected_3d), cmocka_unit_test(test_roughness),
   };
   int failed;
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
