@@ -27,15 +27,24 @@ import matplotlib  # noqa: E402
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-DISTANCES = (0.3, 0.4, 0.5)
-SCENE_DISTANCE = 0.5   # what the scenes use (src/scene.c's default)
+# (collision_distance, collision_distance_wall or None: the same), in l0
+VARIANTS = ((0.3, None), (0.4, None), (0.5, None), (0.3, 0.5), (0.4, 0.5))
+SCENES = (0.5, None)   # what the scenes use (src/scene.c's defaults)
 
 
-def plan(args, d):
+def label(v):
+    return f"d = {v[0]:g} l0" + ("" if v[1] is None else f", wall {v[1]:g} l0")
+
+
+def variant_opts(v):
+    return {"collision_distance": v[0], **({} if v[1] is None else {"collision_distance_wall": v[1]})}
+
+
+def plan(args, v):
     """The jobs of one distance: (name, callable returning a dict of metrics)."""
     q = args.quick
-    work = os.path.join(args.workdir, f"d{d:g}")
-    extra = {"collision_distance": d}
+    work = os.path.join(args.workdir, f"d{v[0]:g}" + ("" if v[1] is None else f"_w{v[1]:g}"))
+    extra = variant_opts(v)
     wave_sp = 0.02 if q else 0.01
 
     def wave(T):
@@ -128,7 +137,7 @@ def main():
     ap = M.study_parser(__doc__, "collision_study")
     ap.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args()
-    dists = (0.4, 0.5) if args.quick else DISTANCES
+    dists = ((0.4, None), (0.4, 0.5)) if args.quick else VARIANTS
     todo = [(d, name, job) for d in dists for name, job in plan(args, d)]
     todo.sort(key=lambda x: not x[1].startswith("wave"))  # the long runs first keep both workers busy
 
@@ -137,7 +146,7 @@ def main():
         try:
             return d, name, job()
         except Exception as e:  # keep going: the report says which run failed
-            M.log(f"collision_study: {name} at {d:g} failed: {e}")
+            M.log(f"collision_study: {name} at {label(d)} failed: {e}")
             return d, name, None
 
     with cf.ThreadPoolExecutor(max_workers=args.jobs) as ex:
@@ -174,24 +183,25 @@ def main():
          f"revision `{mach['git']}`. {M.revisions_note(summ)} Runs: {args.jobs} at a time, 1 rank each.\n",
          "The collision model (K&O 1996: a pair of fluid particles closer than `collision_distance` l0 that "
          "approach each other loses the approach velocity's share (1 + e)/2, e = `collision_restitution` = 0.2) "
-         f"keeps particles apart where the pressure does not. The scenes use {SCENE_DISTANCE:g} l0. "
+         "keeps particles apart where the pressure does not; `collision_distance_wall` is the distance for a fluid "
+         "particle against a wall or body particle (auto: the same). The scenes use 0.5 l0 for both. "
          "docs/wave_resolution.md found the wave losing 6-20 % of its height per metre along the tank, and manual "
          "runs (session 18) found much less loss at 0.3-0.4 l0. This study runs the same set of scenes at "
-         + ", ".join(f"{d:g}" for d in dists) + " l0 with the scenes' other settings unchanged, so a change of "
+         + "; ".join(label(d) for d in dists) + ", the scenes' other settings unchanged, so a change of "
          "the default can be judged on all of them at once. The metrics are those of the studies named: "
          "docs/wave_resolution.md (the array fit and the pair), docs/validation.md (front RMS in Z = x/a without "
          "a shift; hydrostatic (a) and (b)), docs/bodies.md (draft; roll period against the linear estimate with "
          "a flat plate's added inertia, damping ratio from the first two cycles), docs/stress.md (each case's pass "
          "criteria, at 1 rank).\n",
-         M.md_table(["case / metric"] + [f"d = {d:g} l0" + (" (scenes)" if d == SCENE_DISTANCE else "")
+         M.md_table(["case / metric"] + [label(d) + (" (scenes)" if d == SCENES else "")
                                          for d in dists], rows + walls) + "\n"]
     fits = {(d, T): res[(d, f"wave_T{T:g}")]["fit"] for d in dists for T in WR.PERIODS
             if res.get((d, f"wave_T{T:g}")) and "fit" in res[(d, f"wave_T{T:g}")]}
     if fits:
         fig, axs = plt.subplots(1, len(WR.PERIODS), figsize=(5 * len(WR.PERIODS), 3.6), squeeze=False)
-        for (d, T), f in sorted(fits.items()):
+        for (d, T), f in fits.items():
             ax = axs[0][WR.PERIODS.index(T)]
-            line, = ax.plot(f["s"], f["H"], "o", ms=3, label=f"d = {d:g} l0")
+            line, = ax.plot(f["s"], f["H"], "o", ms=3, label=label(d))
             ax.plot(f["s"], f["Hfit"], "-", color=line.get_color(), lw=0.8)
         for T, ax in zip(WR.PERIODS, axs[0]):
             ax.axhline(VB.WAVE_H, color="0.5", ls="--", lw=0.8)
