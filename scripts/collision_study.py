@@ -30,6 +30,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 # (collision_distance, collision_distance_wall or None: the same), in l0
 VARIANTS = ((0.3, None), (0.4, None), (0.5, None), (0.3, 0.5), (0.4, 0.5))
 SCENES = (0.5, None)   # what the scenes use (src/scene.c's defaults)
+FINE = ((0.4, None), SCENES)   # also at 5 mm
 
 
 def label(v):
@@ -50,7 +51,8 @@ def plan(args, v):
     def wave(T):
         def job():
             out = os.path.join(work, f"wave_T{T:g}")
-            s = M.run_mps(VB.WAVE, out, 1, dict(WR.array_opts(wave_sp, T, q), **extra), reuse=args.reuse)
+            s = M.run_mps(VB.WAVE, out, 1, dict(WR.array_opts(wave_sp, T, q), **extra), reuse=args.reuse,
+                          reuse_stopped=True)
             r = dict(s=s)
             if s["status"] == "ok" and not q:
                 a, f = VB.wave_analysis(out, T, "v"), WR.array_fit(out, T)
@@ -66,26 +68,30 @@ def plan(args, v):
         c = V.dam_case(ns, 0.016 if q else 0.004, extra)
         return dict(s=c["summary"], mm=c["mm"]["rms"], ko=c["ko"]["rms"], mm_shift=c["mm"]["rms_shift"])
 
-    def hydro():
-        c = V.hydro_case(ns, 0.03 if q else 0.01, extra)
-        return dict(s=c["summary"], e_avg=c["e_avg"], e_probe=c["e_probe"], vrms=c["vrms"])
+    def hydro(sp):
+        def job():
+            c = V.hydro_case(ns, sp, extra)
+            return dict(s=c["summary"], e_avg=c["e_avg"], e_probe=c["e_probe"], vrms=c["vrms"])
+        return job
 
-    box_sp, box_end = (0.02, 0.3) if q else (0.01, 3.0)
+    def free_box(sp):
+        def job():
+            key = f"free_{sp:g}"
+            out = os.path.join(work, key)
+            opts = {"spacing": sp, "end_time": 0.3 if q else 3.0, "output_interval": 0.5, **extra}
+            s = M.run_mps(VB.BOX, out, 1, opts, reuse=args.reuse)
+            r = VB.archimedes(None, [(key, VB.BOX, out, opts)], {key: s})[0]
+            return dict(s=s, draft=r["err"], draft_level=r["err_level"])
+        return job
 
-    def free_box():
-        key = f"free_{box_sp:g}"
-        out = os.path.join(work, key)
-        opts = {"spacing": box_sp, "end_time": box_end, "output_interval": 0.5, **extra}
-        s = M.run_mps(VB.BOX, out, 1, opts, reuse=args.reuse)
-        r = VB.archimedes(None, [(key, VB.BOX, out, opts)], {key: s})[0]
-        return dict(s=s, draft=r["err"], draft_level=r["err_level"])
-
-    def roll():
-        out = os.path.join(work, f"roll_{box_sp:g}")
-        s = M.run_mps(VB.ROLL, out, 1, {"spacing": box_sp, "end_time": 0.3 if q else 4.0, "output_interval": 0.5,
-                                        **extra}, reuse=args.reuse)
-        r = VB.roll_analysis(out) if s["status"] == "ok" else {}
-        return dict(s=s, T=r.get("T", np.nan) / VB.box_consts()["T_est"] - 1, zeta=r.get("zeta", np.nan))
+    def roll(sp, end):
+        def job():
+            out = os.path.join(work, f"roll_{sp:g}")
+            s = M.run_mps(VB.ROLL, out, 1, {"spacing": sp, "end_time": 0.3 if q else end, "output_interval": 0.5,
+                                            **extra}, reuse=args.reuse)
+            r = VB.roll_analysis(out) if s["status"] == "ok" else {}
+            return dict(s=s, T=r.get("T", np.nan) / VB.box_consts()["T_est"] - 1, zeta=r.get("zeta", np.nan))
+        return job
 
     sa = types.SimpleNamespace(workdir=work, ranks=1, reuse=args.reuse, numerics="standard", extra=extra,
                                sp=(lambda full: 2 * full) if q else (lambda full: full),
@@ -97,11 +103,15 @@ def plan(args, v):
             return dict(s=c.s, passed=c.passed, why="; ".join(c.fail), notes="; ".join(c.notes))
         return job
 
-    jobs = [wave(1.0), wave(1.6), ("dam", dam), ("hydro", hydro), ("free_box", free_box), ("roll", roll),
+    sp10 = 0.02 if q else 0.01
+    jobs = [wave(1.0), wave(1.6), ("dam", dam), ("hydro", hydro(0.03 if q else 0.01)), ("free_box", free_box(sp10)),
+            ("roll", roll(sp10, 4.0)),
             ("impact", stress(S.case_impact)), ("light_300", stress(S.case_light, 300, 0.0)),
             ("thin_wall", stress(S.case_thin_wall)), ("capsize", stress(S.case_capsize))]
     if not q:
         jobs += [("heavy", stress(S.case_heavy)), ("flooding", stress(S.case_flooding))]
+    if not q and v in FINE:  # the still-water metrics at a second spacing, where they decide between these
+        jobs += [("hydro_5mm", hydro(0.005)), ("free_box_5mm", free_box(0.005)), ("roll_5mm", roll(0.005, 3.0))]
     return jobs
 
 
@@ -125,10 +135,17 @@ METRICS = [
     ("hydrostatic 10 mm: (a) RMS of time-mean p / rho g H", "hydro", "e_avg", lambda x: M.fmt(100 * x, ".2f") + " %"),
     ("hydrostatic 10 mm: (b) bottom probe vs rho g (H - y)", "hydro", "e_probe", pc),
     ("hydrostatic 10 mm: RMS speed of the water at rest [m/s]", "hydro", "vrms", lambda x: M.fmt(x, ".4f")),
+    ("hydrostatic 5 mm: (a)", "hydro_5mm", "e_avg", lambda x: M.fmt(100 * x, ".2f") + " %"),
+    ("hydrostatic 5 mm: (b)", "hydro_5mm", "e_probe", pc),
+    ("hydrostatic 5 mm: RMS speed [m/s]", "hydro_5mm", "vrms", lambda x: M.fmt(x, ".4f")),
     ("free box 10 mm: draft vs m / (rho B)", "free_box", "draft", pc),
     ("free box 10 mm: draft vs the measured level", "free_box", "draft_level", pc),
+    ("free box 5 mm: draft vs m / (rho B)", "free_box_5mm", "draft", pc),
+    ("free box 5 mm: draft vs the measured level", "free_box_5mm", "draft_level", pc),
     ("roll decay 10 mm: period vs linear estimate", "roll", "T", pc),
     ("roll decay 10 mm: damping ratio", "roll", "zeta", lambda x: M.fmt(x, ".3f")),
+    ("roll decay 5 mm: period vs linear estimate", "roll_5mm", "T", pc),
+    ("roll decay 5 mm: damping ratio", "roll_5mm", "zeta", lambda x: M.fmt(x, ".3f")),
 ]
 STRESS = ["impact", "light_300", "thin_wall", "capsize", "heavy", "flooding"]
 
@@ -172,6 +189,9 @@ def main():
             cells.append("failed" if r is None else
                          ("pass" if r["passed"] else "**FAIL**: " + r["why"]) + f" ({r['notes']})")
         rows.append([f"stress `{name}`"] + cells)
+    rows.append(["stress cases passed"] + [
+        f"{sum(1 for n in STRESS if res.get((d, n)) and res[(d, n)]['passed'])} of "
+        f"{sum(1 for n in STRESS if (d, n) in res)}" for d in dists])
     walls = [[f"wall [s], {name}"] + [M.fmt(res[(d, name)]["s"]["wall_time_s"], ".0f") if res.get((d, name)) else "—"
                                       for d in dists]
              for name in dict.fromkeys(n for _, n, _ in todo)]
@@ -182,7 +202,8 @@ def main():
          f"made. Machine: {mach['cpu']}, {mach['nproc']} cores; {mach['mpi']}; date {mach['date']}; repository "
          f"revision `{mach['git']}`. {M.revisions_note(summ)} Runs: {args.jobs} at a time, 1 rank each.\n",
          "The collision model (K&O 1996: a pair of fluid particles closer than `collision_distance` l0 that "
-         "approach each other loses the approach velocity's share (1 + e)/2, e = `collision_restitution` = 0.2) "
+         "approach each other loses the approach velocity's share (1 + e)/2, e = `collision_restitution` = 0.2; "
+         "against a wall or body particle the fluid one takes all of 1 + e) "
          "keeps particles apart where the pressure does not; `collision_distance_wall` is the distance for a fluid "
          "particle against a wall or body particle (auto: the same). The scenes use 0.5 l0 for both. "
          "docs/wave_resolution.md found the wave losing 6-20 % of its height per metre along the tank, and manual "
@@ -199,10 +220,17 @@ def main():
             if res.get((d, f"wave_T{T:g}")) and "fit" in res[(d, f"wave_T{T:g}")]}
     if fits:
         fig, axs = plt.subplots(1, len(WR.PERIODS), figsize=(5 * len(WR.PERIODS), 3.6), squeeze=False)
+        same = set()   # a variant whose array reads exactly as another's is not drawn again
         for (d, T), f in fits.items():
+            twin = next((e for e in dists if e != d and dists.index(e) < dists.index(d) and (e, T) in fits
+                         and np.array_equal(fits[(e, T)]["H"], f["H"])), None)
+            if twin:
+                same.add(f"{label(d)} as {label(twin)}")
+                continue
             ax = axs[0][WR.PERIODS.index(T)]
-            line, = ax.plot(f["s"], f["H"], "o", ms=3, label=label(d))
-            ax.plot(f["s"], f["Hfit"], "-", color=line.get_color(), lw=0.8)
+            c = f"C{dists.index(d)}"
+            ax.plot(f["s"], f["H"], "o", ms=3, color=c, label=label(d))
+            ax.plot(f["s"], f["Hfit"], "-", color=c, lw=0.8)
         for T, ax in zip(WR.PERIODS, axs[0]):
             ax.axhline(VB.WAVE_H, color="0.5", ls="--", lw=0.8)
             ax.set_title(f"T = {T:g} s, l0 = 10 mm")
@@ -214,7 +242,8 @@ def main():
         os.makedirs(os.path.dirname(img), exist_ok=True)
         fig.savefig(img, dpi=110)
         L.append("The gauge array's first-harmonic heights (points) and the fit (lines) at each distance; dashed: "
-                 "the target.\n\n![the array at each distance](img/collision_study.png)\n")
+                 "the target" + ("; not drawn, because their arrays read exactly the same: " + ", ".join(sorted(same))
+                                 if same else "") + ".\n\n![the array at each distance](img/collision_study.png)\n")
     M.write_doc(os.path.join(args.docs if not args.quick else args.workdir, "collision_study.md"), L)
     return 0 if all(r and r["s"]["status"] == "ok" for r in res.values()) else 1
 

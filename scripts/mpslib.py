@@ -101,12 +101,16 @@ def scene_digest(scene):
         return hashlib.sha1(f.read()).hexdigest()
 
 
-def run_mps(scene, outdir, ranks, opts, reuse=False, logfile=None, binary=None):
+STOPPED = ("blowup", "noisy", "ksp_diverged")   # a run that stopped itself with a diagnosis
+
+
+def run_mps(scene, outdir, ranks, opts, reuse=False, logfile=None, binary=None, reuse_stopped=False):
     """Runs mpsfloat (or `binary`, another build's) on `ranks` ranks with extra
     options `opts` (a dict or a list); returns the summary (dict). With reuse, an earlier run in outdir
     made with the same command line and scene file and status ok is taken as
     it is (a stamp from before the scene's digest was recorded counts when it
-    is newer than the scene file)."""
+    is newer than the scene file); with reuse_stopped also one that stopped itself with a diagnosis
+    (for a study that reports where a setting stops)."""
     if isinstance(opts, dict):
         args = []
         for k, v in opts.items():
@@ -122,7 +126,7 @@ def run_mps(scene, outdir, ranks, opts, reuse=False, logfile=None, binary=None):
             old = f.read().strip()
         s = read_summary(outdir)
         legacy = same_run(old, shlex.join(cmd)) and os.path.getmtime(stamp) > os.path.getmtime(os.path.join(ROOT, scene))
-        if (same_run(old, text) or legacy) and s.get("status") == "ok":
+        if (same_run(old, text) or legacy) and (s.get("status") == "ok" or reuse_stopped and s.get("status") in STOPPED):
             try:
                 with open(os.path.join(outdir, "other_load.json")) as f:
                     ol = json.load(f)

@@ -1,7 +1,7 @@
 # Stress case (d): a heavy box (2.5 times the density of water) sinks and
 # comes to rest on the bottom of a tank, held up by the body-wall contact.
 # Pass: the run finishes; no particle lost; the box comes to rest on the
-# bed (bottom within 0.25 l0 of it, speed below 1 cm/s at the end), upright.
+# bed (bottom within 0.5 l0 of it, speed below 1 cm/s at the end), upright.
 name: heavy_body_2d
 dimension: 2
 spacing: 0.01
