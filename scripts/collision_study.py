@@ -18,6 +18,7 @@ import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import mpslib as M  # noqa: E402
+import naito_cases as NC  # noqa: E402
 import stress as S  # noqa: E402
 import validate as V  # noqa: E402
 import validate_bodies as VB  # noqa: E402
@@ -110,8 +111,23 @@ def plan(args, v):
             ("thin_wall", stress(S.case_thin_wall)), ("capsize", stress(S.case_capsize))]
     if not q:
         jobs += [("heavy", stress(S.case_heavy)), ("flooding", stress(S.case_flooding))]
+    def naito(c):
+        def job():
+            scene = NC.NAITO.format(c)
+            out = os.path.join(work, f"naito{c}_0.005")
+            s = M.run_mps(scene, out, 1, {"spacing": 0.005, "end_time": 6.0, "output_interval": 0.1, **extra},
+                          reuse=args.reuse, reuse_stopped=True)
+            ser = M.read_series(out)
+            t, th, eta = ser["t"], ser["hull_roll"], ser["up_eta"]
+            late = t > t[-1] / 2
+            Z, _ = VB.first_harmonic(t, eta - np.mean(eta[t > 2.0]), NC.scene_period(scene), 2.0, t[-1])
+            return dict(s=s, maxroll=float(np.max(np.abs(th))), heel=float(np.mean(th[late])),
+                        half=float(np.ptp(th[late]) / 2), H=2 * abs(Z))
+        return job
+
     if not q and v in FINE:  # the still-water metrics at a second spacing, where they decide between these
         jobs += [("hydro_5mm", hydro(0.005)), ("free_box_5mm", free_box(0.005)), ("roll_5mm", roll(0.005, 3.0))]
+        jobs += [(f"naito{c}", naito(c)) for c in "ABCE"]
     return jobs
 
 
@@ -146,7 +162,11 @@ METRICS = [
     ("roll decay 10 mm: damping ratio", "roll", "zeta", lambda x: M.fmt(x, ".3f")),
     ("roll decay 5 mm: period vs linear estimate", "roll_5mm", "T", pc),
     ("roll decay 5 mm: damping ratio", "roll_5mm", "zeta", lambda x: M.fmt(x, ".3f")),
-]
+] + [row for c in "ABCE" for row in (
+    (f"Naito Case {c} 5 mm, 6 s: largest roll [deg]", f"naito{c}", "maxroll", lambda x: M.fmt(x, ".1f")),
+    (f"Naito Case {c}: mean roll, 2nd half [deg]", f"naito{c}", "heel", lambda x: M.fmt(x, "+.1f")),
+    (f"Naito Case {c}: half range of roll, 2nd half [deg]", f"naito{c}", "half", lambda x: M.fmt(x, ".1f")),
+    (f"Naito Case {c}: up-wave gauge, first-harmonic height [mm]", f"naito{c}", "H", lambda x: M.fmt(1000 * x, ".1f")))]
 STRESS = ["impact", "light_300", "thin_wall", "capsize", "heavy", "flooding"]
 
 
