@@ -6,8 +6,11 @@ damping along the tank (docs/wave_resolution.md's tank and gauge array at
 the hydrostatic tank's pressure (10 mm), the free box's draft and the roll
 decay (docs/bodies.md, 10 mm), and the stress cases that a weaker collision
 model could break (violent impact, heavy body on the bed, flooding,
-capsizing, thin wall, a light box). Each distance runs the same set with the
-same build, 1 rank per run. Writes docs/collision_study.md and
+capsizing, thin wall, a light box); for 0.4 and 0.5 l0 also the still-water
+cases at 5 mm and Naito Cases A, B, C and E at 5 mm. Beside the scenes' own
+(collision_distance_wall: auto, the same), 0.3 and 0.4 l0 run with the
+fluid-wall pairs kept at 0.5. Each variant runs the same set with the same
+build, 1 rank per run. Writes docs/collision_study.md and
 docs/img/collision_study.png; every number comes from the runs made here."""
 import concurrent.futures as cf
 import os
