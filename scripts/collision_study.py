@@ -27,9 +27,6 @@ import validate as V  # noqa: E402
 import validate_bodies as VB  # noqa: E402
 import wave_resolution as WR  # noqa: E402
 
-import matplotlib  # noqa: E402
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
 
 # (collision_distance, collision_distance_wall or None: the same), in l0
 VARIANTS = ((0.3, None), (0.4, None), (0.5, None), (0.3, 0.5), (0.4, 0.5))
@@ -202,7 +199,7 @@ def main():
             return f"stopped at t = {r['s'].get('sim_time', float('nan')):.2f} s"
         return f(r.get(key, np.nan))
 
-    rows = [[label] + [cell(d, job, key, f) for d in dists] for label, job, key, f in METRICS]
+    rows = [[what] + [cell(d, job, key, f) for d in dists] for what, job, key, f in METRICS]
     for name in STRESS:
         if not any((d, name) in res for d in dists):
             continue
@@ -242,28 +239,15 @@ def main():
     fits = {(d, T): res[(d, f"wave_T{T:g}")]["fit"] for d in dists for T in WR.PERIODS
             if res.get((d, f"wave_T{T:g}")) and "fit" in res[(d, f"wave_T{T:g}")]}
     if fits:
-        fig, axs = plt.subplots(1, len(WR.PERIODS), figsize=(5 * len(WR.PERIODS), 3.6), squeeze=False)
-        same = set()   # a variant whose array reads exactly as another's is not drawn again
+        same, curves = set(), []   # a variant whose array reads exactly as another's is not drawn again
         for (d, T), f in fits.items():
             twin = next((e for e in dists if e != d and dists.index(e) < dists.index(d) and (e, T) in fits
                          and np.array_equal(fits[(e, T)]["H"], f["H"])), None)
             if twin:
                 same.add(f"{label(d)} as {label(twin)}")
-                continue
-            ax = axs[0][WR.PERIODS.index(T)]
-            c = f"C{dists.index(d)}"
-            ax.plot(f["s"], f["H"], "o", ms=3, color=c, label=label(d))
-            ax.plot(f["s"], f["Hfit"], "-", color=c, lw=0.8)
-        for T, ax in zip(WR.PERIODS, axs[0]):
-            ax.axhline(VB.WAVE_H, color="0.5", ls="--", lw=0.8)
-            ax.set_title(f"T = {T:g} s, l0 = 10 mm")
-            ax.set_xlabel("distance from the paddle s [m]")
-            ax.set_ylabel("first-harmonic height [m]")
-            ax.legend(fontsize=8)
-        fig.tight_layout()
-        img = os.path.join(args.docs, "img", "collision_study.png")
-        os.makedirs(os.path.dirname(img), exist_ok=True)
-        fig.savefig(img, dpi=110)
+            else:
+                curves.append((T, label(d), f, f"C{dists.index(d)}"))
+        WR.array_plot(os.path.join(args.docs, "img", "collision_study.png"), curves, ", l0 = 10 mm")
         L.append("The gauge array's first-harmonic heights (points) and the fit (lines) at each distance; dashed: "
                  "the target" + ("; not drawn, because their arrays read exactly the same: " + ", ".join(sorted(same))
                                  if same else "") + ".\n\n![the array at each distance](img/collision_study.png)\n")

@@ -73,6 +73,27 @@ def array_fit(out, T):
                 Hconst=2 * abs(c[b0, 0]), Hmean=float(np.mean(2 * np.abs(Z))))
 
 
+def array_plot(path, curves, title=""):
+    """The array's first-harmonic heights (points) and fits (lines) against the distance from the paddle, one
+    panel per period, the target dashed: curves [(T, label, array_fit's dict, colour or None: the next one)];
+    title is added to each panel's T."""
+    fig, axs = plt.subplots(1, len(PERIODS), figsize=(5 * len(PERIODS), 3.6), squeeze=False)
+    for T, lab, f, colour in curves:
+        ax = axs[0][PERIODS.index(T)]
+        line, = ax.plot(f["s"], f["H"], "o", ms=3, color=colour, label=lab)
+        ax.plot(f["s"], f["Hfit"], "-", color=line.get_color(), lw=0.8)
+    for T, ax in zip(PERIODS, axs[0]):
+        ax.axhline(VB.WAVE_H, color="0.5", ls="--", lw=0.8)
+        ax.set_title(f"T = {T:g} s{title}")
+        ax.set_xlabel("distance from the paddle s [m]")
+        ax.set_ylabel("first-harmonic height [m]")
+        ax.legend(fontsize=8)
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(path), exist_ok=True)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def height(H):
     """A height with its error against the target."""
     return f"{H:.4f} ({100 * (H / VB.WAVE_H - 1):+.1f} %)"
@@ -153,19 +174,8 @@ def main():
         M.error_plot(os.path.join(args.docs, "img", "wave_resolution.png"),
                      {f"T = {T:g} s": p for T, p in pts.items()}, ("array fit", "pair"), 10, "|H / H_target - 1| [%]")
         L.append("![error against wall time](img/wave_resolution.png) (array fit: the height at the paddle)\n")
-        fig, axs = plt.subplots(1, len(PERIODS), figsize=(5 * len(PERIODS), 3.6), squeeze=False)
-        for T, sp, f in fits:
-            ax = axs[0][PERIODS.index(T)]
-            line, = ax.plot(f["s"], f["H"], "o", ms=3, label=f"{1000 * sp:g} mm")
-            ax.plot(f["s"], f["Hfit"], "-", color=line.get_color(), lw=0.8)
-        for T, ax in zip(PERIODS, axs[0]):
-            ax.axhline(VB.WAVE_H, color="0.5", ls="--", lw=0.8)
-            ax.set_title(f"T = {T:g} s")
-            ax.set_xlabel("distance from the paddle s [m]")
-            ax.set_ylabel("first-harmonic height [m]")
-            ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(os.path.join(args.docs, "img", "wave_array.png"), dpi=110)
+        array_plot(os.path.join(args.docs, "img", "wave_array.png"),
+                   [(T, f"{1000 * sp:g} mm", f, None) for T, sp, f in fits])
         L.append("The array's first-harmonic heights (points) and the fit (lines); dashed: the target.\n\n"
                  "![the array and its fit](img/wave_array.png)\n")
     M.write_doc(os.path.join(args.docs if not args.quick else args.workdir, "wave_resolution.md"), L)
