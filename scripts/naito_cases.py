@@ -106,8 +106,9 @@ def plan(args):
             return {"walls_0_max": f"1.08,{TALLER_TANK if c == 'B' else TALL_TANK:g}"}
         runs = [r for c in "AB" for r in (counts[CASES.index(c)], (f"count_{c}_tall", NAITO.format(c),
                                                                      {"end_time": 0.001, "output_interval": 0.001, **tall(c)}))]
+        cd = {"collision_distance": args.collision_distance} if args.collision_distance is not None else {}
         runs += [(f"case{c}_{PAPER_SP:g}_tall", NAITO.format(c), {"spacing": PAPER_SP, "end_time": 0.2 if q else args.end,
-                                                                 "output_interval": 0.1, **tall(c)}) for c in args.cases]
+                                                                 "output_interval": 0.1, **tall(c), **cd}) for c in args.cases]
     elif q:
         runs = [case("E", 0.01), decay(0.02)] + counts[:2]
     else:
@@ -693,6 +694,9 @@ def report(args, runs, res):
           f"walls are {TALLER_TANK:g} m: at 0.5 m a thin jet of its run-up climbed the left wall past 0.51 m and left the "
           "domain at 4.66 s (session 16). The taller walls add wall and dummy particles only (Particle counts; each run's "
           "own count is in the roll table).\n")
+    if args.collision_distance is not None:
+        A(f"**The cases run with `collision_distance: {args.collision_distance:g}`** (l0; the scenes' own 0.5 elsewhere), the "
+          "candidate default of docs/collision_study.md; the same cases at 0.5: [naito2002_paper.md](naito2002_paper.md).\n")
     A(f"Machine: {mach['cpu']}, {mach['nproc']} cores; {mach['mpi']}; date {mach['date']}; repository revision "
       f"`{mach['git']}`. {M.revisions_note(summaries)} Runs: {args.jobs} at a time, {args.ranks} MPI rank(s) each; "
       "wall times include the slowdown of sharing the machine.\n")
@@ -709,7 +713,7 @@ def report(args, runs, res):
     A(M.plan_runs_table(runs, res) + "\n")
     A("Command lines: `command.txt` in each run directory under `" + os.path.relpath(args.workdir, M.ROOT) +
       "/` (the options are those of the plan in `scripts/naito_cases.py`).\n")
-    M.write_doc(os.path.join(DOCS, "naito2002_paper.md" if args.paper else "naito2002.md"), L)
+    M.write_doc(os.path.join(DOCS, (f"naito2002_{IMG[len('naito_'):]}.md" if args.paper else "naito2002.md")), L)
 
 
 def main():
@@ -720,14 +724,18 @@ def main():
     ap.add_argument("--paper", action="store_true", help="only the five cases at the paper's l0 = 2.5 mm in a tank with "
                     f"{TALL_TANK:g} m walls, --end s each (work directory out/naito_paper; docs/naito2002_paper.md)")
     ap.add_argument("--cases", default="AEBCD", help="with --paper: the cases to run, in this order (default AEBCD)")
+    ap.add_argument("--collision-distance", type=float, help="with --paper: the cases' collision_distance [l0] (work directory "
+                    "out/naito_paper_cdD, docs/naito2002_paper_cdD.md with D the digits, e.g. cd04 for 0.4)")
     args = ap.parse_args()
     global DOCS, IMG
+    if args.collision_distance is not None and not args.paper:
+        ap.error("--collision-distance goes with --paper")
     if args.paper:
-        IMG = "naito_paper"
+        IMG = "naito_paper" + (f"_cd{args.collision_distance:g}".replace(".", "") if args.collision_distance is not None else "")
     if args.paper and args.workdir == os.path.join(M.ROOT, "out", "naito_cases"):
-        args.workdir = os.path.join(M.ROOT, "out", "naito_paper")
+        args.workdir = os.path.join(M.ROOT, "out", IMG)
     if args.quick:
-        if args.workdir in (os.path.join(M.ROOT, "out", "naito_cases"), os.path.join(M.ROOT, "out", "naito_paper")):
+        if args.workdir in (os.path.join(M.ROOT, "out", "naito_cases"), os.path.join(M.ROOT, "out", IMG)):
             args.workdir += "_quick"
         DOCS = os.path.join(args.workdir, "docs")
     os.makedirs(os.path.join(DOCS, "img"), exist_ok=True)
