@@ -89,7 +89,7 @@ class Case:
         self.fail, self.notes = [], []
 
     def run(self):
-        self.s = M.run_mps(self.scene, self.out, self.ranks, self.opts, reuse=self.args.reuse,
+        self.s = M.run_mps(self.scene, self.out, self.ranks, self.opts, reuse=self.args.reuse, reuse_stopped=True,
                            logfile=self.out + ".log")
         self.ser = M.read_series(self.out)
         self.status = self.s["status"]
@@ -166,6 +166,16 @@ def settle(c, z_target, tol, t_from):
             c.fail.append(f"box rolls to {np.abs(roll).max():.1f} deg")
 
 
+def contact_share(c, t_from):
+    """Note what holds a box on the bed up, in units of its weight in water: the contact, and the fluid's force
+    beyond the box's buoyancy (a film of water under it)."""
+    m = c.ser["t"] >= t_from
+    vol = 0.1 * 0.05   # both boxes are 0.1 x 0.05 m
+    wet = (float(M.read_options(c.out)["bodies_0_density"]) - RHO) * G * vol
+    c.notes.append(f"of its weight in water, the contact carries {c.ser['box_contact_fz'][m].mean() / wet:.2f} and "
+                   f"the fluid beyond buoyancy {(c.ser['box_fz'][m].mean() - RHO * G * vol) / wet:.2f}")
+
+
 def case_light(args, density=150, added=4.0, spacing=None, tag=""):
     sp = spacing or 0.01  # the box is 10 x 5 particles; coarser would not float right
     mass = density * 0.1 * 0.05
@@ -176,6 +186,8 @@ def case_light(args, density=150, added=4.0, spacing=None, tag=""):
     draft = mass / (RHO * 0.1)
     z_rest = 0.2 + 0.025 - draft if density < RHO else 0.025  # afloat, or on the bed (contact)
     settle(c, z_rest, 0.5 * sp, 0.6 * c.ser["t"][-1])
+    if density > RHO and c.status == "ok":
+        contact_share(c, 0.6 * c.ser["t"][-1])
     return c
 
 
@@ -194,6 +206,7 @@ def case_heavy(args):
         c.fail.append("box still moving at the end")
     if not abs(c.ser["box_roll"][-1]) < 5:
         c.fail.append(f"box not upright ({c.ser['box_roll'][-1]:.1f} deg)")
+    contact_share(c, 0.6 * t[-1])
     return c
 
 
