@@ -7,7 +7,11 @@ the hydrostatic tank's pressure (10 mm), the free box's draft and the roll
 decay (docs/bodies.md, 10 mm), and the stress cases that a weaker collision
 model could break (violent impact, heavy body on the bed, flooding,
 capsizing, thin wall, a light box); for 0.4 and 0.5 l0 also the still-water
-cases at 5 mm and Naito Cases A, B, C and E at 5 mm. Beside the scenes' own
+cases at 5 mm and Naito Cases A, B, C and E at 5 mm. With --part 3d, instead,
+for 0.4 and 0.5 l0: the 3D dam break (input/dam_break_3d.yaml, the column
+extruded across its tank, 10 mm) against Martin & Moyce, and the 3D floating
+box free and held at 20 mm (docs/archimedes_3d.md's runs); it writes
+docs/collision_study_3d.md. Beside the scenes' own
 (collision_distance_wall: auto, the same), 0.3 and 0.4 l0 run with the
 fluid-wall pairs kept at 0.5. Each variant runs the same set with the same
 build, 1 rank per run. Writes docs/collision_study.md and
@@ -20,6 +24,7 @@ import types
 import numpy as np
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import archimedes_3d as A3  # noqa: E402
 import mpslib as M  # noqa: E402
 import naito_cases as NC  # noqa: E402
 import stress as S  # noqa: E402
@@ -65,9 +70,22 @@ def plan(args, v):
     ns = types.SimpleNamespace(workdir=work, ranks=1, reuse=args.reuse, dam_end=0.3,
                                hyd_end=1.0 if q else 2.0, hyd_interval=0.02, window=(0.5, 1.0) if q else (1.0, 2.0))
 
-    def dam():
-        c = V.dam_case(ns, 0.016 if q else 0.004, extra)
+    def dam(sp=0.016 if q else 0.004, scene=V.DAM_SCENE, name="dam"):
+        c = V.dam_case(ns, sp, extra, scene, name)
         return dict(s=c["summary"], mm=c["mm"]["rms"], ko=c["ko"]["rms"], mm_shift=c["mm"]["rms_shift"])
+
+    def box3(variant):
+        def job():
+            sp, (end, t0) = 0.02, A3.RUNS[0.02]
+            out = os.path.join(work, f"box3_{variant}_{1000 * sp:g}mm")
+            s = M.run_mps(A3.SCENE, out, 1, dict(A3.options(sp, end, variant, q), **extra), reuse=args.reuse,
+                          reuse_stopped=True)
+            return dict(s=s, **(A3.measure(out, variant, 0.05 if q else t0) if s["status"] == "ok" else {}))
+        return job
+
+    if args.part == "3d":
+        return [("box3_free", box3("free")), ("box3_held", box3("held")),
+                ("dam3d", lambda: dam(0.02 if q else 0.01, "input/dam_break_3d.yaml", "dam3d"))]
 
     def hydro(sp):
         def job():
@@ -167,14 +185,28 @@ METRICS = [
     (f"Naito Case {c}: mean roll, 2nd half [deg]", f"naito{c}", "heel", lambda x: M.fmt(x, "+.1f")),
     (f"Naito Case {c}: half range of roll, 2nd half [deg]", f"naito{c}", "half", lambda x: M.fmt(x, ".1f")),
     (f"Naito Case {c}: up-wave gauge, first-harmonic height [mm]", f"naito{c}", "H", lambda x: M.fmt(1000 * x, ".1f")))]
+METRICS_3D = [
+    ("3D dam break 10 mm: front RMS vs Martin & Moyce (Z)", "dam3d", "mm", lambda x: M.fmt(x, ".3f")),
+    ("3D dam break 10 mm: the same, best time shift", "dam3d", "mm_shift", lambda x: M.fmt(x, ".3f")),
+    ("3D dam break 10 mm: front RMS vs K&O experiment", "dam3d", "ko", lambda x: M.fmt(x, ".3f")),
+    ("3D free box 20 mm: draft vs m / (rho A)", "box3_free", "nominal", pc),
+    ("3D free box 20 mm: draft vs the measured level", "box3_free", "against_level", pc),
+    ("3D free box 20 mm: spread of its height [mm]", "box3_free", "spread", lambda x: M.fmt(1000 * x, ".2f")),
+    ("3D held box 20 mm: force vs m g", "box3_held", "nominal", pc),
+    ("3D held box 20 mm: force vs rho g A (level - keel)", "box3_held", "against_level", pc),
+    ("3D held box 20 mm: spread of the force [W]", "box3_held", "spread", lambda x: M.fmt(x, ".3f")),
+    ("3D: the level the gauges measure - 0.2 m [mm] (free box)", "box3_free", "level",
+     lambda x: M.fmt(1000 * (x - A3.LEVEL0), "+.2f"))]
 STRESS = ["impact", "light_300", "thin_wall", "capsize", "heavy", "flooding"]
 
 
 def main():
     ap = M.study_parser(__doc__, "collision_study")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--part", choices=("2d", "3d"), default="2d", help="the 2D set (default) or the 3D one")
     args = ap.parse_args()
-    dists = ((0.4, None), (0.4, 0.5)) if args.quick else VARIANTS
+    three = args.part == "3d"
+    dists = (((0.4, None),) if three else ((0.4, None), (0.4, 0.5))) if args.quick else (FINE if three else VARIANTS)
     todo = [(d, name, job) for d in dists for name, job in plan(args, d)]
     todo.sort(key=lambda x: not x[1].startswith("wave"))  # the long runs first keep both workers busy
 
@@ -199,7 +231,7 @@ def main():
             return f"stopped at t = {r['s'].get('sim_time', float('nan')):.2f} s"
         return f(r.get(key, np.nan))
 
-    rows = [[what] + [cell(d, job, key, f) for d in dists] for what, job, key, f in METRICS]
+    rows = [[what] + [cell(d, job, key, f) for d in dists] for what, job, key, f in (METRICS_3D if three else METRICS)]
     for name in STRESS:
         if not any((d, name) in res for d in dists):
             continue
@@ -209,33 +241,45 @@ def main():
             cells.append("failed" if r is None else
                          ("pass" if r["passed"] else "**FAIL**: " + r["why"]) + f" ({r['notes']})")
         rows.append([f"stress `{name}`"] + cells)
-    rows.append(["stress cases passed"] + [
+    rows += [] if three else [["stress cases passed"] + [
         f"{sum(1 for n in STRESS if res.get((d, n)) and res[(d, n)]['passed'])} of "
-        f"{sum(1 for n in STRESS if (d, n) in res)}" for d in dists])
+        f"{sum(1 for n in STRESS if (d, n) in res)}" for d in dists]]
     walls = [[f"wall [s], {name}"] + [M.fmt(res[(d, name)]["s"]["wall_time_s"], ".0f") if res.get((d, name)) else "—"
                                       for d in dists]
              for name in dict.fromkeys(n for _, n, _ in todo)]
     summ = [r["s"] for r in res.values() if r]
     mach = M.machine()
-    L = ["# The collision model's distance against the scenes\n",
-         f"Written by `scripts/collision_study` (`scripts/collision_study.py`); every number comes from the runs it "
-         f"made. Machine: {mach['cpu']}, {mach['nproc']} cores; {mach['mpi']}; date {mach['date']}; repository "
-         f"revision `{mach['git']}`. {M.revisions_note(summ)} Runs: {args.jobs} at a time, 1 rank each.\n",
-         "The collision model (K&O 1996: a pair of fluid particles closer than `collision_distance` l0 that "
-         "approach each other loses the approach velocity's share (1 + e)/2, e = `collision_restitution` = 0.2; "
-         "against a wall or body particle the fluid one takes all of 1 + e) "
-         "keeps particles apart where the pressure does not; `collision_distance_wall` is the distance for a fluid "
-         "particle against a wall or body particle (auto: the same). The scenes use 0.5 l0 for both. "
-         "docs/wave_resolution.md found the wave losing 6-20 % of its height per metre along the tank, and manual "
-         "runs (session 18) found much less loss at 0.3-0.4 l0. This study runs the same set of scenes at "
-         + "; ".join(label(d) for d in dists) + ", the scenes' other settings unchanged, so a change of "
-         "the default can be judged on all of them at once. The metrics are those of the studies named: "
-         "docs/wave_resolution.md (the array fit and the pair), docs/validation.md (front RMS in Z = x/a without "
-         "a shift; hydrostatic (a) and (b)), docs/bodies.md (draft; roll period against the linear estimate with "
-         "a flat plate's added inertia, damping ratio from the first two cycles), docs/stress.md (each case's pass "
-         "criteria, at 1 rank).\n",
-         M.md_table(["case / metric"] + [label(d) + (" (scenes)" if d == SCENES else "")
-                                         for d in dists], rows + walls) + "\n"]
+    head = ("Written by `scripts/collision_study" + (" --part 3d" if three else "") + "` (`scripts/collision_study.py`); "
+            f"every number comes from the runs it made. Machine: {mach['cpu']}, {mach['nproc']} cores; {mach['mpi']}; "
+            f"date {mach['date']}; repository revision `{mach['git']}`. {M.revisions_note(summ)} Runs: {args.jobs} at a "
+            "time, 1 rank each.\n")
+    model = ("The collision model (K&O 1996: a pair of fluid particles closer than `collision_distance` l0 that "
+             "approach each other loses the approach velocity's share (1 + e)/2, e = `collision_restitution` = 0.2; "
+             "against a wall or body particle the fluid one takes all of 1 + e) "
+             "keeps particles apart where the pressure does not; `collision_distance_wall` is the distance for a "
+             "fluid particle against a wall or body particle (auto: the same). The scenes use 0.5 l0 for both. ")
+    if three:
+        L = ["# The collision model's distance in 3D\n", head,
+             model + "docs/collision_study.md found 0.4 l0 as robust as 0.5 in 2D and the wave keeping much more of "
+             "its height; this part runs the 3D scenes that have a reference at "
+             + "; ".join(label(d) for d in dists) + ", their other settings unchanged: the 3D dam break "
+             "(`input/dam_break_3d.yaml`, the K&O column extruded across its 0.1 m tank, l0 = 10 mm, 0.3 s; front "
+             "RMS in Z = x/a against Martin & Moyce and the K&O experiment, as docs/validation.md does in 2D) and the "
+             "3D floating box at l0 = 20 mm, free and held (docs/archimedes_3d.md's runs and metrics: the draft "
+             "against the analytic 0.05 m and against the level the gauges measure; the held box's force against "
+             "its weight).\n"]
+    else:
+        L = ["# The collision model's distance against the scenes\n", head,
+             model + "docs/wave_resolution.md found the wave losing 6-20 % of its height per metre along the tank, "
+             "and manual runs (session 18) found much less loss at 0.3-0.4 l0. This study runs the same set of scenes at "
+             + "; ".join(label(d) for d in dists) + ", the scenes' other settings unchanged, so a change of "
+             "the default can be judged on all of them at once. The metrics are those of the studies named: "
+             "docs/wave_resolution.md (the array fit and the pair), docs/validation.md (front RMS in Z = x/a without "
+             "a shift; hydrostatic (a) and (b)), docs/bodies.md (draft; roll period against the linear estimate with "
+             "a flat plate's added inertia, damping ratio from the first two cycles), docs/stress.md (each case's pass "
+             "criteria, at 1 rank). The same distances in 3D: [collision_study_3d.md](collision_study_3d.md).\n"]
+    L.append(M.md_table(["case / metric"] + [label(d) + (" (scenes)" if d == SCENES else "") for d in dists],
+                        rows + walls) + "\n")
     fits = {(d, T): res[(d, f"wave_T{T:g}")]["fit"] for d in dists for T in WR.PERIODS
             if res.get((d, f"wave_T{T:g}")) and "fit" in res[(d, f"wave_T{T:g}")]}
     if fits:
@@ -251,7 +295,8 @@ def main():
         L.append("The gauge array's first-harmonic heights (points) and the fit (lines) at each distance; dashed: "
                  "the target" + ("; not drawn, because their arrays read exactly the same: " + ", ".join(sorted(same))
                                  if same else "") + ".\n\n![the array at each distance](img/collision_study.png)\n")
-    M.write_doc(os.path.join(args.docs if not args.quick else args.workdir, "collision_study.md"), L)
+    M.write_doc(os.path.join(args.docs if not args.quick else args.workdir,
+                             "collision_study_3d.md" if three else "collision_study.md"), L)
     return 0 if all(r and r["s"]["status"] == "ok" for r in res.values()) else 1
 
 

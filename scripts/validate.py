@@ -54,12 +54,13 @@ def front_errors(T, Z, Tr, Zr, T_cut):
     return res
 
 
-def dam_case(args, spacing, extra=None):
-    """The dam break at one spacing (extra: more scene keys as options)."""
-    out = os.path.join(args.workdir, f"dam_{spacing:g}")
-    s = M.run_mps(DAM_SCENE, out, args.ranks,
+def dam_case(args, spacing, extra=None, scene=DAM_SCENE, name="dam"):
+    """The dam break at one spacing (extra: more scene keys as options; scene: another column with a front
+    probe, such as the 3D one extruded across its tank)."""
+    out = os.path.join(args.workdir, f"{name}_{spacing:g}")
+    s = M.run_mps(scene, out, args.ranks,
                   {"spacing": spacing, "end_time": args.dam_end, "output_interval": 0.05, **(extra or {})},
-                  reuse=args.reuse, logfile=os.path.join(args.workdir, f"dam_{spacing:g}.log"))
+                  reuse=args.reuse, logfile=os.path.join(args.workdir, f"{name}_{spacing:g}.log"))
     ser, opts = M.read_series(out), M.read_options(out)
     lo, hi = M.option_vec(opts, "fluid_0_min"), M.option_vec(opts, "fluid_0_max")
     L, g = hi[0] - lo[0], gravity(opts)
