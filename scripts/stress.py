@@ -112,9 +112,14 @@ class Case:
         return not self.fail
 
 
-def case_courant(args, C, spacing, ref=None):
-    c = Case(args, f"courant_{C:g}_{spacing:g}", "courant_dam_break_2d",
-             {"courant": C, "spacing": spacing, **args.short("end_time", 0.6)}).run()
+RELAX_DT = 1e-3   # the second map's source_relaxation_dt [s], the Naito scenes' value
+
+
+def case_courant(args, C, spacing, ref=None, relax_dt=None):
+    """relax_dt: the source's relaxation per unit time (source_relaxation_dt), not per step."""
+    c = Case(args, f"courant_{C:g}_{spacing:g}" + (f"_rdt{relax_dt:g}" if relax_dt else ""), "courant_dam_break_2d",
+             {"courant": C, "spacing": spacing, **args.short("end_time", 0.6),
+              **({"source_relaxation_dt": relax_dt} if relax_dt else {})}).run()
     c.need_ok()
     c.energy()
     if ref is not None and c.status == "ok":
@@ -292,15 +297,20 @@ def report(args, cases, cmap, lmap):
              "Dam break (`courant_dam_break_2d`, dt_max large: dt from the Courant number, u_max dt <= C l0 and"
              " dt <= C sqrt(l0/g)): pass (P) or fail (F, with why)"
              " by Courant number and resolution.", ""]
-    heads = ["l0 [mm]"] + [f"C = {C:g}" for C in args.courants]
+    heads = ["source relaxation", "l0 [mm]"] + [f"C = {C:g}" for C in args.courants]
     rows = []
-    for sp in args.map_spacings:
-        r = [f"{sp * 1e3:g}"]
-        for C in args.courants:
-            c = cmap[(C, sp)]
-            r.append("P" if c.passed else "F (" + cause(c) + ")")
-        rows.append(r)
+    for rdt in (None, RELAX_DT):
+        for sp in args.map_spacings:
+            r = ["per step (the scenes')" if rdt is None else f"per unit time, source_relaxation_dt {rdt * 1e3:g} ms",
+                 f"{sp * 1e3:g}"]
+            for C in args.courants:
+                c = cmap[(C, sp, rdt)]
+                r.append("P" if c.passed else "F (" + cause(c) + ")")
+            rows.append(r)
     lines += [M.md_table(heads, rows), "",
+              "Per step, the source relaxes the number-density error by the same factor (0.2) whatever the step, so "
+              "its pressure grows as 1/dt^2 for a given error; with source_relaxation_dt the factor shrinks with the "
+              "step below it (docs/numerics.md).", "",
               "Light and heavy boxes (`light_body_2d` with bodies_0_density changed; 0.1 x 0.05 m released 2 cm"
               " below the floating position at l0 = 10 mm): plain explicit coupling (added mass 0) against the"
               " stabilised coupling with an artificial added mass of 4 kg/m (about the heave added mass).", ""]
@@ -343,13 +353,15 @@ def main():
 
     cases = []
     cmap = {}
-    for sp in args.map_spacings:
-        ref = None
-        for C in args.courants:
-            c = case_courant(args, C, sp, ref)
-            ref = ref or c
-            cmap[(C, sp)] = c
-            cases.append((c, f"(a) Courant {C:g}, l0 {sp * 1e3:g} mm"))
+    for rdt in (None,) if q else (None, RELAX_DT):
+        for sp in args.map_spacings:
+            ref = None
+            for C in args.courants:
+                c = case_courant(args, C, sp, ref, rdt)
+                ref = ref or c
+                cmap[(C, sp, rdt)] = c
+                cases.append((c, f"(a) Courant {C:g}, l0 {sp * 1e3:g} mm" +
+                              (f", source_relaxation_dt {rdt * 1e3:g} ms" if rdt else "")))
     lmap = {}
     for dens in args.densities:
         for added in ((0.0,) if q else (0.0, 4.0)):
