@@ -103,7 +103,7 @@ def plan(args):
     counts = [(f"count_{c}", NAITO.format(c), {"end_time": 0.001, "output_interval": 0.001}) for c in CASES]
     if args.paper:   # the five cases at the paper's 2.5 mm, in the tall tank, with their particle counts there
         def tall(c):
-            return {"walls_0_max": f"1.08,{TALLER_TANK if c == 'B' else TALL_TANK:g}"}
+            return {"walls_0_max": f"1.08,{TALLER_TANK if c in args.taller else TALL_TANK:g}"}
         runs = [r for c in "AB" for r in (counts[CASES.index(c)], (f"count_{c}_tall", NAITO.format(c),
                                                                      {"end_time": 0.001, "output_interval": 0.001, **tall(c)}))]
         cd = {"collision_distance": args.collision_distance} if args.collision_distance is not None else {}
@@ -118,6 +118,10 @@ def plan(args):
         if args.all_fine:   # and Case A, which rolls furthest, at the paper's 2.5 mm
             runs += [case(c, 0.005) for c in "AD"] + [case("A", 0.0025)]
     return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
+
+
+def cases_text(cases):
+    return ("Case " if len(cases) == 1 else "Cases ") + " and ".join(cases)
 
 
 def img(name):
@@ -402,8 +406,9 @@ def cases_section(runs, res, A, S):
           f"are 3 particles) and 1 cm (A, C, D; the intact hull's 3 cm bilge radius is then 3 particles). At 1 cm the waves (H = {WAVE_H:g} m) "
           f"are {WAVE_H / 0.01:g} l0 high, at 5 mm {WAVE_H / 0.005:g} l0. The paper's 2.5 mm: docs/naito2002_paper.md.\n")
     else:
+        taller = [c for c in sorted(got) if got[c][0][4].get("walls_0_max") == f"1.08,{TALLER_TANK:g}"]
         A(f"The scenes at the paper's l0 = 2.5 mm (waves H = {WAVE_H / PAPER_SP:g} l0 high, the hull's breadth 60 l0), in the "
-          f"tank with {TALL_TANK:g} m walls ({TALLER_TANK:g} m for Case B).\n")
+          f"tank with {TALL_TANK:g} m walls" + (f" ({TALLER_TANK:g} m for {cases_text(taller)})" if taller else "") + ".\n")
     tab = []
     for c in CASES:
         for sp, t, th, out, opts, s in got.get(c, []):
@@ -692,8 +697,10 @@ def report(args, runs, res):
           "keeps its 0.34 m): at 2.5 mm the run-up on the beach went over the 0.34 m left wall in Cases A and E, and a "
           "particle that leaves the domain stops the run (naito2002_reconstruction.md, 'Manual runs, session 15'). Case B's "
           f"walls are {TALLER_TANK:g} m: at 0.5 m a thin jet of its run-up climbed the left wall past 0.51 m and left the "
-          "domain at 4.66 s (session 16). The taller walls add wall and dummy particles only (Particle counts; each run's "
-          "own count is in the roll table).\n")
+          "domain at 4.66 s (session 16)." + (f" Here {cases_text(args.taller)} get the {TALLER_TANK:g} m walls." if
+                                               args.taller != "B" else "") +
+          " The taller walls add wall and dummy particles only (Particle counts; each run's own count is in the roll "
+          "table).\n")
     if args.collision_distance is not None:
         A(f"**The cases run with `collision_distance: {args.collision_distance:g}`** (l0; the scenes' own 0.5 elsewhere), the "
           "candidate default of docs/collision_study.md; the same cases at 0.5: [naito2002_paper.md](naito2002_paper.md).\n")
@@ -724,6 +731,8 @@ def main():
     ap.add_argument("--paper", action="store_true", help="only the five cases at the paper's l0 = 2.5 mm in a tank with "
                     f"{TALL_TANK:g} m walls, --end s each (work directory out/naito_paper; docs/naito2002_paper.md)")
     ap.add_argument("--cases", default="AEBCD", help="with --paper: the cases to run, in this order (default AEBCD)")
+    ap.add_argument("--taller", default="B", help=f"with --paper: the cases whose tank walls are {TALLER_TANK:g} m "
+                    f"(default B; the others' {TALL_TANK:g} m)")
     ap.add_argument("--collision-distance", type=float, help="with --paper: the cases' collision_distance [l0] (work directory "
                     "out/naito_paper_cdD, docs/naito2002_paper_cdD.md with D the digits, e.g. cd04 for 0.4)")
     args = ap.parse_args()
