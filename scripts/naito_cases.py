@@ -121,7 +121,7 @@ def plan(args):
 
 
 def cases_text(cases):
-    return ("Case " if len(cases) == 1 else "Cases ") + " and ".join(cases)
+    return "Case " + cases[0] if len(cases) == 1 else "Cases " + ", ".join(cases[:-1]) + " and " + cases[-1]
 
 
 def img(name):
