@@ -259,25 +259,25 @@ def main():
              "keeps particles apart where the pressure does not; `collision_distance_wall` is the distance for a "
              "fluid particle against a wall or body particle (auto: the same). The scenes use 0.5 l0 for both. ")
     if three:
-        L = ["# The collision model's distance in 3D\n", head,
-             model + "docs/collision_study.md found 0.4 l0 as robust as 0.5 in 2D and the wave keeping much more of "
-             "its height; this part runs the 3D scenes that have a reference at "
-             + "; ".join(label(d) for d in dists) + ", their other settings unchanged: the 3D dam break "
-             "(`input/dam_break_3d.yaml`, the K&O column extruded across its 0.1 m tank, l0 = 10 mm, 0.3 s; front "
-             "RMS in Z = x/a against Martin & Moyce and the K&O experiment, as docs/validation.md does in 2D) and the "
-             "3D floating box at l0 = 20 mm, free and held (docs/archimedes_3d.md's runs and metrics: the draft "
-             "against the analytic 0.05 m and against the level the gauges measure; the held box's force against "
-             "its weight).\n"]
+        title = "# The collision model's distance in 3D\n"
+        why = ("docs/collision_study.md found 0.4 l0 as robust as 0.5 in 2D and the wave keeping much more of its height; "
+               "this part runs the 3D scenes that have a reference at ")
+        what = (", their other settings unchanged: the 3D dam break (`input/dam_break_3d.yaml`, the K&O column extruded "
+                "across its 0.1 m tank, l0 = 10 mm, 0.3 s; front RMS in Z = x/a against Martin & Moyce and the K&O "
+                "experiment, as docs/validation.md does in 2D) and the 3D floating box at l0 = 20 mm, free and held "
+                "(docs/archimedes_3d.md's runs and metrics: the draft against the analytic 0.05 m and against the level "
+                "the gauges measure; the held box's force against its weight).\n")
     else:
-        L = ["# The collision model's distance against the scenes\n", head,
-             model + "docs/wave_resolution.md found the wave losing 6-20 % of its height per metre along the tank, "
-             "and manual runs (session 18) found much less loss at 0.3-0.4 l0. This study runs the same set of scenes at "
-             + "; ".join(label(d) for d in dists) + ", the scenes' other settings unchanged, so a change of "
-             "the default can be judged on all of them at once. The metrics are those of the studies named: "
-             "docs/wave_resolution.md (the array fit and the pair), docs/validation.md (front RMS in Z = x/a without "
-             "a shift; hydrostatic (a) and (b)), docs/bodies.md (draft; roll period against the linear estimate with "
-             "a flat plate's added inertia, damping ratio from the first two cycles), docs/stress.md (each case's pass "
-             "criteria, at 1 rank). The same distances in 3D: [collision_study_3d.md](collision_study_3d.md).\n"]
+        title = "# The collision model's distance against the scenes\n"
+        why = ("docs/wave_resolution.md found the wave losing 6-20 % of its height per metre along the tank, and manual "
+               "runs (session 18) found much less loss at 0.3-0.4 l0. This study runs the same set of scenes at ")
+        what = (", the scenes' other settings unchanged, so a change of the default can be judged on all of them at once. "
+                "The metrics are those of the studies named: docs/wave_resolution.md (the array fit and the pair), "
+                "docs/validation.md (front RMS in Z = x/a without a shift; hydrostatic (a) and (b)), docs/bodies.md "
+                "(draft; roll period against the linear estimate with a flat plate's added inertia, damping ratio from "
+                "the first two cycles), docs/stress.md (each case's pass criteria, at 1 rank). The same distances in 3D: "
+                "[collision_study_3d.md](collision_study_3d.md).\n")
+    L = [title, head, model + why + "; ".join(label(d) for d in dists) + what]
     L.append(M.md_table(["case / metric"] + [label(d) + (" (scenes)" if d == SCENES else "") for d in dists],
                         rows + walls) + "\n")
     fits = {(d, T): res[(d, f"wave_T{T:g}")]["fit"] for d in dists for T in WR.PERIODS
