@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Validation of mpsfloat: 2D dam break (Koshizuka & Oka 1996 geometry)
-against Martin & Moyce (1952) and the K&O experiment, and the 2D hydrostatic
+against Martin & Moyce (1952) and the K&O experiment (the surge front, and
+Martin & Moyce's residual column at the back wall), and the 2D hydrostatic
 tank against p = rho g (H - y), each at three resolutions. Writes
 DOCS/validation.md and DOCS/img/validation_*.png. Every number in the report
 comes from the runs made (or reused with --reuse) by this script."""
@@ -26,6 +27,7 @@ SHIFT_RANGE = 0.6    # best constant time shift searched in [-0.6, 0.6] (units o
 REF_MM = "mm1952_n2_2_front_table.csv"
 REF_KO = "ko1996_front_exp_pysph.csv"
 REF_KO_MPS = "ko1996_front_mps_pysph.csv"
+REF_COL = "mm1952_n2_2_residual_height_table.csv"   # tau = t sqrt(g/a), eta = h / (2a)
 
 
 def gravity(opts):
@@ -80,6 +82,12 @@ def dam_case(args, spacing, extra=None, scene=DAM_SCENE, name="dam"):
     for key, name in (("mm", REF_MM), ("ko", REF_KO)):
         _, ref = M.read_reference(name)
         c[key] = front_errors(T, Z, ref["T"], ref["Z"], T_cut)
+    if "column_eta" in ser:   # the residual column: the highest particle at the back wall
+        H = hi[1] - lo[1]
+        tc, h = ser["t"], ser["column_eta"]
+        c["tau"], c["eta"] = tc * np.sqrt(g / L), h / H
+        _, ref = M.read_reference(REF_COL)
+        c["col"] = front_errors(c["tau"], c["eta"], ref["tau"], ref["eta"], float(c["tau"][-1]))
     return c
 
 
@@ -189,17 +197,35 @@ def plot_front(dam, path):
     plt.close(fig)
 
 
+def plot_column(dam, path):
+    fig, ax = plt.subplots(figsize=(7, 5))
+    for c in dam:
+        ax.plot(c["tau"], c["eta"], lw=1.4, label=f"mpsfloat l0 = {c['spacing'] * 1000:g} mm")
+    _, ref = M.read_reference(REF_COL)
+    ax.plot(ref["tau"], ref["eta"], "ks", mfc="none", label="Martin & Moyce 1952, experiment (n²=2, table)")
+    ax.set_xlabel("τ = t √(g/L)")
+    ax.set_ylabel("η = h / (2L), column height at the back wall")
+    ax.set_xlim(0, max(c["tau"][-1] for c in dam) + 0.2)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("2D dam break, residual column (no time shift)")
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
 def plot_error_walltime(dam, hyd, path):
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(11, 4.5))
     w = [c["summary"]["wall_time_s"] for c in dam]
     a1.loglog(w, [c["mm"]["rms"] for c in dam], "ko-", label="RMS vs Martin & Moyce")
     a1.loglog(w, [c["ko"]["rms"] for c in dam], "r^-", label="RMS vs K&O experiment")
     a1.loglog(w, [c["mm"]["rms_shift"] for c in dam], "ks:", mfc="none", label="RMS vs M&M, best time shift")
+    a1.loglog(w, [c["col"]["rms"] for c in dam], "mD-", label="residual column: RMS of η vs M&M")
     for c, x in zip(dam, w):
         a1.annotate(f"{c['spacing'] * 1000:g} mm", (x, c["mm"]["rms"]), fontsize=8,
                     textcoords="offset points", xytext=(4, 4))
     a1.set_xlabel("wall-clock time [s]")
-    a1.set_ylabel("front error in Z = x/L")
+    a1.set_ylabel("front error in Z = x/L; column error in η = h/(2L)")
     a1.set_title("dam break")
     a1.grid(alpha=0.3, which="both")
     a1.legend(fontsize=8)
@@ -337,6 +363,26 @@ def report(args, dam, hyd, mach, path, imgrel):
           "opening, ~0.02–0.05 in Z), so the error is not expected to vanish with l0.\n")
     P(f"![front position](img/{imgrel['front']})\n")
 
+    P("### Residual column at the back wall\n")
+    com, _ = M.read_reference(REF_COL)
+    P("The probe `column_eta`: the highest fluid particle (plus l0/2) within l0/2 of x = 6 mm from the back "
+      "wall (the second column of particles at 8 and 4 mm, the third or fourth at 2 mm). Normalised as the "
+      "reference: τ = t √(g/L), η = h/(2L). "
+      f"Reference `{REF_COL}`:\n")
+    for line in com:
+        P(f"  > {line}")
+    P("")
+    P("Error = η_sim(τ) − η_ref(τ) at the reference points up to the end of the run, no time shift; the "
+      "best shift as for the front (searched in the same range, in units of τ).\n")
+    rows = [[f"{c['spacing']:g}", F(c["summary"]["wall_time_s"]), F(float(c["eta"][0]), ".3f"),
+             f"{F(c['col']['rms'], '.3f')} ({c['col']['n']}, τ ≤ {c['col']['T_last']:.2f})", F(c["col"]["max"], "+.3f"),
+             F(c["col"]["bias"], "+.3f"), f"{F(c['col']['rms_shift'], '.3f')} (Δτ = {c['col']['shift']:+.2f})"]
+            for c in dam]
+    P(M.md_table(["spacing [m]", "wall time [s]", "η_sim(0)", "RMS vs M&M (points)", "max err", "mean err",
+                  "RMS, best shift"], rows))
+    P("\n*max err* is the signed error of largest magnitude (positive: the simulated column stands higher).\n")
+    P(f"![residual column](img/{imgrel['column']})\n")
+
     # hydrostatic
     h0 = hyd[0]
     P("## 2. Hydrostatic tank\n")
@@ -430,16 +476,17 @@ def main():
 
     dam = [dam_case(args, s) for s in dam_sp]
     hyd = [hydro_case(args, s) for s in hyd_sp]
-    imgs = {"front": "validation_front.png", "hydro": "validation_hydrostatic.png",
+    imgs = {"front": "validation_front.png", "column": "validation_column.png", "hydro": "validation_hydrostatic.png",
             "cost": "validation_error_vs_walltime.png"}
     plot_front(dam, os.path.join(docs, "img", imgs["front"]))
+    plot_column(dam, os.path.join(docs, "img", imgs["column"]))
     plot_hydro(hyd, args, os.path.join(docs, "img", imgs["hydro"]))
     plot_error_walltime(dam, hyd, os.path.join(docs, "img", imgs["cost"]))
     report(args, dam, hyd, mach, os.path.join(docs, "validation.md"), imgs)
     M.log(f"wrote {os.path.join(docs, 'validation.md')} and {len(imgs)} images in {os.path.join(docs, 'img')}")
     for c in dam:
         M.log(f"dam {c['spacing']:g}: RMS vs M&M {c['mm']['rms']:.3f}, vs K&O {c['ko']['rms']:.3f}, "
-              f"wall {c['summary']['wall_time_s']:.1f} s")
+              f"column {c['col']['rms']:.3f}, wall {c['summary']['wall_time_s']:.1f} s")
     for c in hyd:
         M.log(f"hydro {c['spacing']:g}: (a) {100 * c['e_avg']:.2f} % (one snapshot {100 * c['e_inst_last']:.1f} %), "
               f"(b) {100 * c['e_probe']:+.2f} %, wall {c['summary']['wall_time_s']:.1f} s")

@@ -3,7 +3,10 @@ Moyce (1952) and the K&O experiment, T = t sqrt(2g/L), Z = x/L, no time shift,
 compared until the simulated front reaches Z = 3.9 (the far wall is at Z = 4).
 The bar is the original method: our RMS error must not exceed that of K&O's
 own MPS computation (reference/ko1996_front_mps_pysph.csv) against the same
-experiment over the same window."""
+experiment over the same window. The residual column at the back wall
+(probe column_eta) against Martin & Moyce's table, tau = t sqrt(g/L),
+eta = h/(2L): no MPS curve to set a bar, so the column must follow the
+experiment to a tenth of its initial height (RMS, no time shift)."""
 import os, sys
 import numpy as np
 from mpsrun import run, series, reference, check
@@ -27,4 +30,12 @@ for name in ("mm1952_n2_2_front_table.csv", "ko1996_front_exp_pysph.csv"):
     print(f"{name}: {sel.sum()} points up to T = {T_end:.2f}; RMS error {rms:.3f} L,"
           f" max {np.abs(err).max():.3f} L, mean {err.mean():+.3f} L (positive: simulated front ahead)")
     ok &= check(rms < limit, f"front RMS error against {name} {rms:.3f} < {limit}")
+ref = reference("mm1952_n2_2_residual_height_table.csv")
+tau, eta = ser["t"] * np.sqrt(g / L), ser["column_eta"] / (2 * L)
+sel = ref["tau"] <= tau[-1]
+err = np.interp(ref["tau"][sel], tau, eta) - ref["eta"][sel]
+rms = np.sqrt(np.mean(err ** 2))
+print(f"residual column: {sel.sum()} points up to tau = {tau[-1]:.2f}; RMS error {rms:.3f}, max {err[np.argmax(np.abs(err))]:+.3f} "
+      "(positive: simulated column higher)")
+ok &= check(sel.sum() >= 8 and rms < 0.1, f"residual column RMS error {rms:.3f} < 0.1 of the initial height")
 sys.exit(0 if ok else 1)
