@@ -19,10 +19,11 @@ signal_speed: 4.0
 gradient: corrected
 surface_pressure: hydrostatic
 # fluid pairs collide below 0.4 l0, not the default 0.5: the collisions take
-# the wave's height. At l0 = 10 mm the pair of gauges read 13.0 % (T = 1 s) and
-# 11.6 % (T = 1.6 s) low at 0.5, 9.5 and 0.5 % low at 0.4; at 0.3 the run
-# stopped (docs/collision_study.md). The default stays 0.5: at 0.4 the contact
-# and dam-break tests fail (a particle through a body, one out of the tank).
+# the wave's height. At l0 = 10 mm the pair of gauges read -13.0 % (T = 1 s)
+# and -11.6 % (T = 1.6 s) at 0.5, -9.5 and +0.5 % at 0.4; at 0.3 the run
+# stopped (docs/collision_study.md). The default stays 0.5: at 0.4 a fluid
+# particle goes through a box in the contact test, the hs-source dam break
+# loses a particle and the dam break's front misses its bar (docs/numerics.md).
 collision_distance: 0.4
 walls:
   - {type: tank, min: [0, 0], max: [4.2, 0.5]}

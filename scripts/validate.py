@@ -37,7 +37,7 @@ def gravity(opts):
 
 # ---------------------------------------------------------------- dam break
 def front_errors(T, Z, Tr, Zr, T_cut):
-    """Errors of the simulated front Z(T) at the reference times Tr <= T_cut."""
+    """Errors of a simulated curve Z(T) (the front, or the residual column) at the reference times Tr <= T_cut."""
     sel = Tr <= T_cut + 1e-12
     tr, zr = Tr[sel], Zr[sel]
     d = np.interp(tr, T, Z) - zr
@@ -366,20 +366,19 @@ def report(args, dam, hyd, mach, path, imgrel):
     P("### Residual column at the back wall\n")
     com, _ = M.read_reference(REF_COL)
     P("The probe `column_eta`: the highest fluid particle (plus l0/2) within l0/2 of x = 6 mm from the back "
-      "wall (the second column of particles at 8 and 4 mm, the third or fourth at 2 mm). Normalised as the "
+      "wall (the first column of particles at 16 and 8 mm, the second at 4 mm, the third and fourth at 2 mm). "
+      "Normalised as the "
       "reference: τ = t √(g/L), η = h/(2L). "
       f"Reference `{REF_COL}`:\n")
     for line in com:
         P(f"  > {line}")
     P("")
-    P("Error = η_sim(τ) − η_ref(τ) at the reference points up to the end of the run, no time shift; the "
-      "best shift as for the front (searched in the same range, in units of τ).\n")
+    P("Error = η_sim(τ) − η_ref(τ) at the reference points up to the end of the run, no time shift (the last "
+      "point stands at the run's end, so a shifted curve cannot be compared on the same points).\n")
     rows = [[f"{c['spacing']:g}", F(c["summary"]["wall_time_s"]), F(float(c["eta"][0]), ".3f"),
              f"{F(c['col']['rms'], '.3f')} ({c['col']['n']}, τ ≤ {c['col']['T_last']:.2f})", F(c["col"]["max"], "+.3f"),
-             F(c["col"]["bias"], "+.3f"), f"{F(c['col']['rms_shift'], '.3f')} (Δτ = {c['col']['shift']:+.2f})"]
-            for c in dam]
-    P(M.md_table(["spacing [m]", "wall time [s]", "η_sim(0)", "RMS vs M&M (points)", "max err", "mean err",
-                  "RMS, best shift"], rows))
+             F(c["col"]["bias"], "+.3f")] for c in dam]
+    P(M.md_table(["spacing [m]", "wall time [s]", "η_sim(0)", "RMS vs M&M (points)", "max err", "mean err"], rows))
     P("\n*max err* is the signed error of largest magnitude (positive: the simulated column stands higher).\n")
     P(f"![residual column](img/{imgrel['column']})\n")
 
