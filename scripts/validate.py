@@ -36,8 +36,9 @@ def gravity(opts):
 
 
 # ---------------------------------------------------------------- dam break
-def front_errors(T, Z, Tr, Zr, T_cut):
-    """Errors of a simulated curve Z(T) (the front, or the residual column) at the reference times Tr <= T_cut."""
+def front_errors(T, Z, Tr, Zr, T_cut, shift=True):
+    """Errors of a simulated curve Z(T) (the front, or the residual column) at the reference times Tr <= T_cut;
+    with shift, also the RMS after the best constant time shift."""
     sel = Tr <= T_cut + 1e-12
     tr, zr = Tr[sel], Zr[sel]
     d = np.interp(tr, T, Z) - zr
@@ -45,6 +46,8 @@ def front_errors(T, Z, Tr, Zr, T_cut):
     res = {"n": int(sel.sum()), "rms": float(np.sqrt(np.mean(d ** 2))) if d.size else np.nan,
            "max": float(d[k]) if d.size else np.nan, "bias": float(np.mean(d)) if d.size else np.nan,
            "T_last": float(tr.max()) if d.size else np.nan}
+    if not shift:
+        return res
     # best constant shift s of the simulated curve (Z_sim(T - s)) on the same points
     best = (np.inf, 0.0)
     for s in np.arange(-SHIFT_RANGE, SHIFT_RANGE + 1e-9, 0.002):
@@ -84,10 +87,9 @@ def dam_case(args, spacing, extra=None, scene=DAM_SCENE, name="dam"):
         c[key] = front_errors(T, Z, ref["T"], ref["Z"], T_cut)
     if "column_eta" in ser:   # the residual column: the highest particle at the back wall
         H = hi[1] - lo[1]
-        tc, h = ser["t"], ser["column_eta"]
-        c["tau"], c["eta"] = tc * np.sqrt(g / L), h / H
+        c["tau"], c["eta"] = ser["t"] * np.sqrt(g / L), ser["column_eta"] / H
         _, ref = M.read_reference(REF_COL)
-        c["col"] = front_errors(c["tau"], c["eta"], ref["tau"], ref["eta"], float(c["tau"][-1]))
+        c["col"] = front_errors(c["tau"], c["eta"], ref["tau"], ref["eta"], float(c["tau"][-1]), shift=False)
     return c
 
 
