@@ -38,6 +38,10 @@ source_relaxation_dt: 1.0e-3
 # where water falls and splashes (docs/pressure_bias.md), as it does when the
 # damaged hull floods
 gradient: standard
+# fluid pairs collide below 0.4 l0, not the default 0.5, as in the wave tank
+# (input/wave_tank_2d.yaml): the collisions take the waves' height
+# (docs/collision_study.md). The default stays 0.5 (docs/numerics.md)
+collision_distance: 0.4
 walls:
   - {type: tank, min: [0, 0], max: [1.0800, 0.34]}
   - type: polygon              # stair-like beach, four steps rising to the left wall

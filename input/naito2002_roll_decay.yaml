@@ -27,6 +27,8 @@ pressure_noise_limit: 3
 # without it (0.37 ms steps in a splash) and runs to the end with it (noise <= 1.1)
 source_relaxation_dt: 1.0e-3
 gradient: standard
+# the cases' collision distance (input/naito2002_caseA.yaml)
+collision_distance: 0.4
 walls:
   - {type: tank, min: [0, 0], max: [1.6, 0.45]}
 fluid:

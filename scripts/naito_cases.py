@@ -15,7 +15,9 @@ this script, and from scripts/naito_hydrostatics.py.
   - snapshots of Case B every 1.0 s coloured by pressure (cf. Fig. 4).
 
 The damaged hull's walls between sea and compartment are 1.5 cm, three
-particles at l0 = 5 mm: Cases B and E run at 5 mm only.
+particles at l0 = 5 mm: Cases B and E run at 5 mm only. The five cases at
+the paper's 2.5 mm are `--paper` (docs/naito2002_paper_cd04.md at the
+scenes' collision distance 0.4, docs/naito2002_paper.md at 0.5).
 """
 import argparse
 import functools
@@ -112,11 +114,11 @@ def plan(args):
     elif q:
         runs = [case("E", 0.01), decay(0.02)] + counts[:2]
     else:
-        runs = [case("C", 0.0025), decay(0.005), decay_box(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [heel(0.005)] + [case(c, 0.01) for c in "ACD"] + \
+        runs = [decay(0.005), decay_box(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [heel(0.005)] + [case(c, 0.01) for c in "ACD"] + \
             [old_step(0.005), old_step(0.005, True), case("C", 0.005, 10.0), flooded(0.005)] + \
             [sway_held(c, 0.005) for c in "CA"] + [moored(0.005)]
-        if args.all_fine:   # and Case A, which rolls furthest, at the paper's 2.5 mm
-            runs += [case(c, 0.005) for c in "AD"] + [case("A", 0.0025)]
+        if args.all_fine:
+            runs += [case(c, 0.005) for c in "AD"]
     return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
 
 
@@ -138,11 +140,15 @@ def added_inertia():
     return math.pi * RHO * (BREADTH / 2) ** 4 / 16
 
 
-def scene_period(path):
-    """The wave maker's period in a Naito scene (the first `period:` key)."""
+def scene_number(path, key):
+    """The first value of `key:` in a Naito scene (the wave maker's `period`, the `collision_distance`)."""
     import re
     with open(os.path.join(M.ROOT, path)) as f:
-        return float(re.search(r"^\s*period:\s*([0-9.eE+-]+)", f.read(), re.M).group(1))
+        return float(re.search(r"^\s*" + key + r":\s*([0-9.eE+-]+)", f.read(), re.M).group(1))
+
+
+def scene_period(path):
+    return scene_number(path, "period")
 
 
 def flood_water(out, case, sp):
@@ -404,7 +410,8 @@ def cases_section(runs, res, A, S):
         A("The scenes are written for l0 = 2.5 mm (the paper's resolution; about 30k particles, hours for a few "
           "seconds on this machine's 2 cores); the runs here are at 5 mm (all cases; the damaged hull's 1.5 cm walls "
           f"are 3 particles) and 1 cm (A, C, D; the intact hull's 3 cm bilge radius is then 3 particles). At 1 cm the waves (H = {WAVE_H:g} m) "
-          f"are {WAVE_H / 0.01:g} l0 high, at 5 mm {WAVE_H / 0.005:g} l0. The paper's 2.5 mm: docs/naito2002_paper.md.\n")
+          f"are {WAVE_H / 0.01:g} l0 high, at 5 mm {WAVE_H / 0.005:g} l0. The paper's 2.5 mm, in a tank with taller walls: docs/naito2002_paper_cd04.md (collision distance 0.4, as here; "
+          "session 20) and docs/naito2002_paper.md (0.5).\n")
     else:
         taller = [c for c in sorted(got) if got[c][0][4].get("walls_0_max") == f"1.08,{TALLER_TANK:g}"]
         A(f"The scenes at the paper's l0 = 2.5 mm (waves H = {WAVE_H / PAPER_SP:g} l0 high, the hull's breadth 60 l0), in the "
@@ -702,8 +709,9 @@ def report(args, runs, res):
           " The taller walls add wall and dummy particles only (Particle counts; each run's own count is in the roll "
           "table).\n")
     if args.collision_distance is not None:
-        A(f"**The cases run with `collision_distance: {args.collision_distance:g}`** (l0; the scenes' own 0.5 elsewhere), the "
-          "candidate default of docs/collision_study.md; the same cases at 0.5: [naito2002_paper.md](naito2002_paper.md).\n")
+        A(f"**The cases run with `collision_distance: {args.collision_distance:g}`** (l0; the scenes' own "
+          f"{scene_number(NAITO.format('A'), 'collision_distance'):g}); the same cases without the option: "
+          "[naito2002_paper.md](naito2002_paper.md).\n")
     A(f"Machine: {mach['cpu']}, {mach['nproc']} cores; {mach['mpi']}; date {mach['date']}; repository revision "
       f"`{mach['git']}`. {M.revisions_note(summaries)} Runs: {args.jobs} at a time, {args.ranks} MPI rank(s) each; "
       "wall times include the slowdown of sharing the machine.\n")
@@ -727,7 +735,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     M.add_study_options(ap, os.path.join(M.ROOT, "out", "naito_cases"))
     ap.add_argument("--end", type=float, default=6.0, help="simulated time of the cases [s] (default 6)")
-    ap.add_argument("--all-fine", action="store_true", help="also the intact Cases A and D at l0 = 5 mm, and Case A at 2.5 mm")
+    ap.add_argument("--all-fine", action="store_true", help="also the intact Cases A and D at l0 = 5 mm")
     ap.add_argument("--paper", action="store_true", help="only the five cases at the paper's l0 = 2.5 mm in a tank with "
                     f"{TALL_TANK:g} m walls, --end s each (work directory out/naito_paper; docs/naito2002_paper.md)")
     ap.add_argument("--cases", default="AEBCD", help="with --paper: the cases to run, in this order (default AEBCD)")

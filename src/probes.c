@@ -5,14 +5,17 @@ PetscErrorCode MpsProbesEvaluate(MPI_Comm comm, const MpsScene *sc, const MpsOpe
 {
   const PetscInt  np = sc->nprobe, up = sc->dim - 1;
   const PetscReal half = 0.5 * sc->l0, vol = PetscPowRealInt(sc->l0, sc->dim), m = sc->rho * vol;
-  PetscReal      *sum, *mx, *lo;
+  PetscReal      *sum, *mx, *lo, *bed;
+  PetscBool       volume = PETSC_FALSE;
 
   PetscFunctionBegin;
   if (!np) PetscFunctionReturn(PETSC_SUCCESS);
-  PetscCall(PetscCalloc3(2 * np, &sum, np, &mx, np, &lo));
+  PetscCall(PetscCalloc4(2 * np, &sum, np, &mx, np, &lo, np, &bed));
   for (PetscInt q = 0; q < np; q++) {
-    mx[q] = -PETSC_MAX_REAL;
-    lo[q] = PETSC_MAX_REAL;
+    mx[q]  = -PETSC_MAX_REAL;
+    lo[q]  = PETSC_MAX_REAL;
+    bed[q] = -PETSC_MAX_REAL;
+    volume = (PetscBool)(volume || (sc->probe[q].type == MPS_PROBE_GAUGE && sc->probe[q].width > 0));
   }
   for (PetscInt i = 0; i < P->nown; i++) {
     const PetscReal *x = &P->x[3 * i];
@@ -27,7 +30,7 @@ PetscErrorCode MpsProbesEvaluate(MPI_Comm comm, const MpsScene *sc, const MpsOpe
       } break;
       case MPS_PROBE_GAUGE:
         if (P->kind[i] != MPS_FLUID) break;
-        if (pr->width > 0) { /* water volume under a triangular window, and the bed below it */
+        if (pr->width > 0) { /* water volume under a triangular window, and its lowest particle */
           PetscReal w = 1;
           for (PetscInt d = 0; d < up; d++) w *= PetscMax(0, 1 - PetscAbsReal(x[d] - pr->at[d]) / pr->width);
           if (w > 0) {
@@ -57,13 +60,28 @@ PetscErrorCode MpsProbesEvaluate(MPI_Comm comm, const MpsScene *sc, const MpsOpe
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, sum, 2 * np, MPIU_REAL, MPI_SUM, comm));
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, mx, np, MPIU_REAL, MPI_MAX, comm));
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, lo, np, MPIU_REAL, MPI_MIN, comm));
+  if (volume) { /* the bed: the top of the highest wall particle under the window at least l0/2 below the lowest
+                 * fluid particle. The lowest fluid particle alone sits up to l0/2 low where the first row settles
+                 * towards the wall, and the gauge would read that low. Without a wall below, that particle. */
+    for (PetscInt i = 0; i < P->nown; i++) {
+      const PetscReal *x = &P->x[3 * i];
+      if (P->kind[i] != MPS_WALL) continue;
+      for (PetscInt q = 0; q < np; q++) {
+        const MpsProbe *pr = &sc->probe[q];
+        PetscBool       in = (PetscBool)(pr->type == MPS_PROBE_GAUGE && pr->width > 0 && x[up] <= lo[q]);
+        for (PetscInt d = 0; d < up && in; d++) in = (PetscBool)(PetscAbsReal(x[d] - pr->at[d]) < pr->width);
+        if (in) bed[q] = PetscMax(bed[q], x[up] + half);
+      }
+    }
+    PetscCall(MPIU_Allreduce(MPI_IN_PLACE, bed, np, MPIU_REAL, MPI_MAX, comm));
+  }
   for (PetscInt q = 0; q < np; q++) {
     const MpsProbe *pr = &sc->probe[q];
     if (pr->type == MPS_PROBE_PRESSURE) value[q] = sum[2 * q + 1] > 0 ? sum[2 * q] / sum[2 * q + 1] : 0;
     else if (pr->type == MPS_PROBE_ENERGY || pr->type == MPS_PROBE_KINETIC) value[q] = sum[2 * q];
-    else if (pr->type == MPS_PROBE_GAUGE && pr->width > 0) value[q] = lo[q] < PETSC_MAX_REAL ? lo[q] + sum[2 * q] / PetscPowRealInt(pr->width, up) : NAN;
+    else if (pr->type == MPS_PROBE_GAUGE && pr->width > 0) value[q] = lo[q] < PETSC_MAX_REAL ? (bed[q] > -PETSC_MAX_REAL ? bed[q] : lo[q]) + sum[2 * q] / PetscPowRealInt(pr->width, up) : NAN;
     else value[q] = mx[q] > -PETSC_MAX_REAL ? mx[q] : NAN;
   }
-  PetscCall(PetscFree3(sum, mx, lo));
+  PetscCall(PetscFree4(sum, mx, lo, bed));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

@@ -1,6 +1,7 @@
 /* Wave gauges at 1 and 2 ranks: the highest-particle gauge and the volume
- * gauge on flat water (2D and 3D), a lifted bed, a spray particle, and a
- * sinusoidal surface against its window-averaged elevation. */
+ * gauge on flat water (2D and 3D), a lifted bed, a spray particle, a wall
+ * bed under a first row that settled towards it, and a sinusoidal surface
+ * against its window-averaged elevation. */
 #include "mps_test.h"
 #include "mps_probes.h"
 
@@ -88,6 +89,38 @@ static void test_flat_and_spray(void **state)
   T(MpsParticlesDestroy(&P));
 }
 
+/* A wall layer at the bed (its particles l0/2 below it) and the first fluid row lowered by 0.3 l0, as it
+ * settles in a run: the volume gauge reads the bed from the wall, not from the lowest fluid particle. A side
+ * wall's particles inside the window, beside the fluid, do not count as bed. */
+static void test_wall_bed(void **state)
+{
+  MpsParticles    P, Q;
+  PetscMPIInt     rank, size;
+  PetscReal       g[2];
+  const PetscReal xs[2] = {0.3137, 0}, v[3] = {0, 0, 0};
+  (void)state;
+  T(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  T(MPI_Comm_size(PETSC_COMM_WORLD, &size));
+  Fill(&P, Flat, 0, NULL);
+  T(MpsParticlesCreate(&Q));
+  for (PetscInt i = 0; i < P.nown; i++) {
+    PetscReal X[3] = {P.x[3 * i], P.x[3 * i + 1], 0};
+    if (X[1] < L0) X[1] -= 0.3 * L0;
+    T(MpsParticlesAppend(&Q, X, v, MPS_FLUID, P.id[i]));
+  }
+  for (PetscInt i = 0; i < 100; i++) {
+    const PetscReal W[3] = {(i + 0.5) * L0, -0.5 * L0, 0}, S[3] = {0.3137 + 0.5 * L0, 0.5 * L0, 0};
+    if (i % size == rank) T(MpsParticlesAppend(&Q, W, v, MPS_WALL, 10000 + i));
+    if (i == 0 && rank == 0) T(MpsParticlesAppend(&Q, S, v, MPS_WALL, 20000));
+  }
+  Gauges(&Q, 2, xs, 4 * L0, g);
+  assert_real_equal(g[1], 0.2, 1e-12);
+  T(MpsParticlesDestroy(&Q));
+  Gauges(&P, 2, xs, 4 * L0, g); /* no wall: the lowest fluid particle's bottom, as before */
+  assert_real_equal(g[1], 0.2, 1e-12);
+  T(MpsParticlesDestroy(&P));
+}
+
 static void test_wavy(void **state)
 {
   MpsParticles P;
@@ -129,6 +162,7 @@ static void test_flat_3d(void **state)
 
 static const struct CMUnitTest tests[] = {
   cmocka_unit_test(test_flat_and_spray),
+  cmocka_unit_test(test_wall_bed),
   cmocka_unit_test(test_wavy),
   cmocka_unit_test(test_flat_3d),
 };
