@@ -161,9 +161,12 @@ def main():
                  "over the windows: " + "; ".join(
                      f"{1000 * sp:g} mm: level {span(terms[sp], 'e_level')}, head {span(terms[sp], 'e_head')}, "
                      f"layer {span(terms[sp], 'e_face')}, every step's force {span(terms[sp], 'e_series')}" for sp in fine)
-                 + ". No one term makes the deficit: the water's volume stays a little short of the filled level, "
-                 "the open water's pressure falls below its own level's hydrostatic as the run goes on, and the row "
-                 "under the keel reads lower still (its head is the *first row* column). The probes read the open "
+                 + ". At these two spacings the water's volume holds the filled level to 0.3 % of the draft (the "
+                 "volume gauges' bed is the wall's top; until session 22 it was the lowest fluid particle's bottom, "
+                 "which the first row's settling towards the bed put 0.1-0.3 mm low, about 1 mm at 10 mm, and this "
+                 "doc's level term read -0.4 to -0.6 %). The deficit is the pressure's: the open water's pressure falls below its own "
+                 "level's hydrostatic as the run goes on, and the row under the keel reads lower still (its head is "
+                 "the *first row* column). The probes read the open "
                  "water's pressure at one point; they differ from the band averages by a few pascals (the time-mean "
                  "field is not uniform across the tank to better than about 1 % of the keel's pressure).\n")
     L.append("Runs (1 rank each, two at a time):\n")
