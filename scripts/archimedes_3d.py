@@ -87,7 +87,7 @@ def main():
     rows, pts, summ = [], {}, []
     for (sp, v), out, s in sorted(done, key=lambda d: (d[0][1], -d[0][0])):
         if s is None:
-            rows.append([v, f"{1000 * sp:g}"] + ["n/a"] * 9 + ["failed"])
+            rows.append([v, f"{1000 * sp:g}"] + ["n/a"] * 10 + ["failed"])
             continue
         summ.append(s)
         t0 = 0.05 if args.quick else RUNS[sp][1]

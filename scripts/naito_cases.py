@@ -16,8 +16,10 @@ this script, and from scripts/naito_hydrostatics.py.
 
 The damaged hull's walls between sea and compartment are 1.5 cm, three
 particles at l0 = 5 mm: Cases B and E run at 5 mm only. The five cases at
-the paper's 2.5 mm are `--paper` (docs/naito2002_paper_cd04.md at the
-scenes' collision distance 0.4, docs/naito2002_paper.md at 0.5).
+the paper's 2.5 mm are `--paper`: docs/naito2002_paper_cd04.md was made
+with `--collision-distance 0.4`, the scenes' value now, and
+docs/naito2002_paper.md without it in session 20, when the scenes set 0.5
+(`--paper` would now make it at 0.4).
 """
 import argparse
 import functools
@@ -280,7 +282,7 @@ def decay_section(runs, res, A, S):
       "(and of all), damping ratio ζ from the mean decrement of the first four half cycles, as in bodies.md (b). "
       f"Linear estimate with the flat-plate added inertia π ρ (B/2)⁴/16 = {added_inertia():.5f} kg m²/m: "
       f"**{t_est:.3f} s**; Case C's wave period: **{t_c:g} s**, the period of a first run of this decay at 5 mm "
-      "(0.960 s over its first two cycles, before the wall clamp covered bodies; four realisations at 5 mm, 1 and 2 "
+      "(0.960 s over its first two cycles, before the wall clamp covered bodies; four realisations at 5 mm and collision distance 0.5, 1 and 2 "
       "ranks with and without the clamp, give 0.913-0.960 s and ζ 0.042-0.099: naito2002_reconstruction.md, "
       "session 14). *Bottom pressure / hydrostatic*: the pressure field's health, the median "
       "of p / (ρ g (h − z)) over the fluid within 5 cm of the bottom, mean ± rms spread over the snapshots from "
@@ -710,8 +712,8 @@ def report(args, runs, res):
           "table).\n")
     if args.collision_distance is not None:
         A(f"**The cases run with `collision_distance: {args.collision_distance:g}`** (l0; the scenes' own "
-          f"{scene_number(NAITO.format('A'), 'collision_distance'):g}); the same cases without the option: "
-          "[naito2002_paper.md](naito2002_paper.md).\n")
+          f"{scene_number(NAITO.format('A'), 'collision_distance'):g}); [naito2002_paper.md](naito2002_paper.md) "
+          "is the doc without the option, last made in session 20, when the scenes set 0.5.\n")
     A(f"Machine: {mach['cpu']}, {mach['nproc']} cores; {mach['mpi']}; date {mach['date']}; repository revision "
       f"`{mach['git']}`. {M.revisions_note(summaries)} Runs: {args.jobs} at a time, {args.ranks} MPI rank(s) each; "
       "wall times include the slowdown of sharing the machine.\n")

@@ -60,15 +60,17 @@ PetscErrorCode MpsProbesEvaluate(MPI_Comm comm, const MpsScene *sc, const MpsOpe
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, sum, 2 * np, MPIU_REAL, MPI_SUM, comm));
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, mx, np, MPIU_REAL, MPI_MAX, comm));
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, lo, np, MPIU_REAL, MPI_MIN, comm));
-  if (volume) { /* the bed: the top of the highest wall particle under the window at least l0/2 below the lowest
-                 * fluid particle. The lowest fluid particle alone sits up to l0/2 low where the first row settles
-                 * towards the wall, and the gauge would read that low. Without a wall below, that particle. */
+  if (volume) { /* the bed: the top of the highest wall particle under the window whose centre lies at least l0/4
+                 * below the lowest fluid particle's (a side wall's particle beside the first row does not count;
+                 * fluid the clamp put on the bed does not hide it). The lowest fluid particle alone sits up to l0/2
+                 * low where the first row settles towards the wall, and the gauge would read that low. Without a
+                 * wall below, that particle. */
     for (PetscInt i = 0; i < P->nown; i++) {
       const PetscReal *x = &P->x[3 * i];
       if (P->kind[i] != MPS_WALL) continue;
       for (PetscInt q = 0; q < np; q++) {
         const MpsProbe *pr = &sc->probe[q];
-        PetscBool       in = (PetscBool)(pr->type == MPS_PROBE_GAUGE && pr->width > 0 && x[up] <= lo[q]);
+        PetscBool       in = (PetscBool)(pr->type == MPS_PROBE_GAUGE && pr->width > 0 && x[up] <= lo[q] + 0.25 * sc->l0);
         for (PetscInt d = 0; d < up && in; d++) in = (PetscBool)(PetscAbsReal(x[d] - pr->at[d]) < pr->width);
         if (in) bed[q] = PetscMax(bed[q], x[up] + half);
       }

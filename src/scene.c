@@ -110,7 +110,7 @@ static const KeySpec schema[] = {
   {"probes_#_type", T_CHOICE, NULL, "pressure|gauge|front|energy|kinetic", "pressure at a point, free-surface elevation at a station, surge front, mechanical energy of the fluid (kinetic + potential above z = 0, per metre of span in 2D), its kinetic part"},
   {"probes_#_at", T_REALS, NULL, NULL, "pressure: point; gauge: horizontal position(s) [m]"},
   {"probes_#_axis", T_INT, "0", NULL, "front: axis along which the front advances"},
-  {"probes_#_width", T_REAL, "0", NULL, "gauge: half-width [m] of the triangular window over which the water column's volume is averaged (surface = bed + volume / window area, smooth in the particle positions; the bed is the top of the wall particles under the window, or the lowest fluid particle's bottom where there are none; at least l0); 0: the highest fluid particle within l0/2 of the station"},
+  {"probes_#_width", T_REAL, "0", NULL, "gauge: half-width [m] of the triangular window over which the water column's volume is averaged (surface = bed + volume / window area, smooth in the particle positions; the bed is the top of the wall particles under the window at least l0/4 below the lowest fluid particle, or that particle's bottom where there are none; at least l0); 0: the highest fluid particle within l0/2 of the station"},
 };
 static const int nschema = sizeof(schema) / sizeof(schema[0]);
 
