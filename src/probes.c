@@ -1,6 +1,12 @@
 #include "mps_probes.h"
 #include "mps_kernel.h"
 
+/* A gauge that reads the water's volume under a window (else the highest particle at its station). */
+static inline PetscBool VolumeGauge(const MpsProbe *pr)
+{
+  return (PetscBool)(pr->type == MPS_PROBE_GAUGE && pr->width > 0);
+}
+
 PetscErrorCode MpsProbesEvaluate(MPI_Comm comm, const MpsScene *sc, const MpsOperatorConstants *k, const MpsParticles *P, PetscReal value[])
 {
   const PetscInt  np = sc->nprobe, up = sc->dim - 1;
@@ -15,7 +21,7 @@ PetscErrorCode MpsProbesEvaluate(MPI_Comm comm, const MpsScene *sc, const MpsOpe
     mx[q]  = -PETSC_MAX_REAL;
     lo[q]  = PETSC_MAX_REAL;
     bed[q] = -PETSC_MAX_REAL;
-    volume = (PetscBool)(volume || (sc->probe[q].type == MPS_PROBE_GAUGE && sc->probe[q].width > 0));
+    volume = (PetscBool)(volume || VolumeGauge(&sc->probe[q]));
   }
   for (PetscInt i = 0; i < P->nown; i++) {
     const PetscReal *x = &P->x[3 * i];
@@ -70,7 +76,7 @@ PetscErrorCode MpsProbesEvaluate(MPI_Comm comm, const MpsScene *sc, const MpsOpe
       if (P->kind[i] != MPS_WALL) continue;
       for (PetscInt q = 0; q < np; q++) {
         const MpsProbe *pr = &sc->probe[q];
-        PetscBool       in = (PetscBool)(pr->type == MPS_PROBE_GAUGE && pr->width > 0 && x[up] <= lo[q] + 0.25 * sc->l0);
+        PetscBool       in = (PetscBool)(VolumeGauge(pr) && x[up] <= lo[q] + 0.25 * sc->l0);
         for (PetscInt d = 0; d < up && in; d++) in = (PetscBool)(PetscAbsReal(x[d] - pr->at[d]) < pr->width);
         if (in) bed[q] = PetscMax(bed[q], x[up] + half);
       }
@@ -81,7 +87,7 @@ PetscErrorCode MpsProbesEvaluate(MPI_Comm comm, const MpsScene *sc, const MpsOpe
     const MpsProbe *pr = &sc->probe[q];
     if (pr->type == MPS_PROBE_PRESSURE) value[q] = sum[2 * q + 1] > 0 ? sum[2 * q] / sum[2 * q + 1] : 0;
     else if (pr->type == MPS_PROBE_ENERGY || pr->type == MPS_PROBE_KINETIC) value[q] = sum[2 * q];
-    else if (pr->type == MPS_PROBE_GAUGE && pr->width > 0) value[q] = lo[q] < PETSC_MAX_REAL ? (bed[q] > -PETSC_MAX_REAL ? bed[q] : lo[q]) + sum[2 * q] / PetscPowRealInt(pr->width, up) : NAN;
+    else if (VolumeGauge(pr)) value[q] = lo[q] < PETSC_MAX_REAL ? (bed[q] > -PETSC_MAX_REAL ? bed[q] : lo[q]) + sum[2 * q] / PetscPowRealInt(pr->width, up) : NAN;
     else value[q] = mx[q] > -PETSC_MAX_REAL ? mx[q] : NAN;
   }
   PetscCall(PetscFree4(sum, mx, lo, bed));
