@@ -91,7 +91,8 @@ static void test_flat_and_spray(void **state)
 
 /* A wall layer at the bed (its particles l0/2 below it) and the first fluid row lowered by 0.3 l0, as it
  * settles in a run: the volume gauge reads the bed from the wall, not from the lowest fluid particle. A side
- * wall's particles inside the window, beside the fluid, do not count as bed. */
+ * wall's particles inside the window, beside the fluid, do not count as bed; nor does a fluid particle just
+ * inside the bed's surface hide it. */
 static void test_wall_bed(void **state)
 {
   MpsParticles    P, Q;
@@ -113,6 +114,12 @@ static void test_wall_bed(void **state)
     if (i % size == rank) T(MpsParticlesAppend(&Q, W, v, MPS_WALL, 10000 + i));
     if (i == 0 && rank == 0) T(MpsParticlesAppend(&Q, S, v, MPS_WALL, 20000));
   }
+  Gauges(&Q, 2, xs, 4 * L0, g);
+  assert_real_equal(g[1], 0.2, 1e-12);
+  /* one fluid particle under the station just inside the bed's surface (before the wall clamp puts it back):
+   * the wall layer 0.4 l0 below it is still the bed, and a particle's height does not enter the volume */
+  for (PetscInt i = 0; i < Q.nown; i++)
+    if (Q.kind[i] == MPS_FLUID && Q.x[3 * i + 1] < L0 && PetscAbsReal(Q.x[3 * i] - xs[0]) < 0.5 * L0) Q.x[3 * i + 1] = -0.1 * L0;
   Gauges(&Q, 2, xs, 4 * L0, g);
   assert_real_equal(g[1], 0.2, 1e-12);
   T(MpsParticlesDestroy(&Q));
