@@ -55,6 +55,7 @@ IMG = "naito"   # prefix of the report's images; naito_paper for --paper
 HEEL = 10.0   # deg, the decays' initial heel and the held case's
 WAVE_H, DEPTH = 0.06, 0.2   # the cases' target wave height and water depth [m]
 FLOOD_HEEL = -20.0   # deg, initial heel of the flooded decay: the opening (right side) under water
+REALISATIONS = 3     # more runs of the dry and flooded decays, their heel moved by 0.01 deg each: other particle paths
 MOORING = 20.0   # N/m per m: sway period 2 pi sqrt(m / k) about 4 s with the added mass, four wave periods
 MOORED = f"moored ({MOORING:g} N/m per m)"   # its label in the sway section
 PAPER_SP = 0.0025   # the paper's spacing [m]
@@ -104,6 +105,10 @@ def plan(args):
         return (f"moored_C_{sp:g}", NAITO.format("C"), {"spacing": sp, "end_time": 0.2 if q else args.end, "output_interval": 0.5,
                                                         "bodies_0_mooring": MOORING})
 
+    def realisation(run, i):   # the same run let go 0.01 i deg further over: physically the same, another particle path
+        key, scene, o = run
+        return (f"{key}_r{i}", scene, {**o, "bodies_0_heel": round(o.get("bodies_0_heel", HEEL) + 0.01 * i, 2)})
+
     counts = [(f"count_{c}", NAITO.format(c), {"end_time": 0.001, "output_interval": 0.001}) for c in CASES]
     if args.paper:   # the five cases at the paper's 2.5 mm, in the tall tank, with their particle counts there
         def tall(c):
@@ -118,7 +123,8 @@ def plan(args):
     else:
         runs = [decay(0.005), decay_box(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [heel(0.005)] + [case(c, 0.01) for c in "ACD"] + \
             [old_step(0.005), old_step(0.005, True), case("C", 0.005, 10.0), flooded(0.005)] + \
-            [sway_held(c, 0.005) for c in "CA"] + [moored(0.005)]
+            [sway_held(c, 0.005) for c in "CA"] + [moored(0.005)] + \
+            [realisation(r(0.005), i) for r in (decay_box, flooded) for i in range(1, REALISATIONS + 1)]
         if args.all_fine:
             runs += [case(c, 0.005) for c in "AD"]
     return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
@@ -295,7 +301,7 @@ def decay_section(runs, res, A, S):
       f"({_INTACT['kb'] + BM:.4f} and {_INTACT['kg']:.4f} m), "
       "1.4 spacings at l0 = 1 cm and 3 at 5 mm, so the restoring moment, and with it the period, is sensitive to "
       "the pressure's noise and to the step.\n")
-    box = [(k, out) for k, _s, out, _o in runs if k.startswith("decaybox_") and res.get(k)]
+    box = [(k, out) for k, _s, out, _o in runs if k.startswith("decaybox_") and "_r" not in k and res.get(k)]
     for k, out in box:
         a = V.roll_analysis(out, "hull")
         A(f"Case E's damaged hull with its compartment dry is the box outline without the round bilges "
@@ -614,9 +620,62 @@ def flooded_period(t, th, t0):
                 T_peak=float(1 / f[band][np.argmax(amp[band])]), df=1 / (t[-1] - t0))
 
 
+def flooded_measure(out, sp):
+    """The water the flooded hull holds (mean over the last second), the time it holds 90 % of that,
+    and its roll's period from then on (flooded_period)."""
+    ser = M.read_series(out)
+    tf, mf = flood_water(out, "E", sp)
+    full = float(np.mean(mf[tf > tf[-1] - 1.0]))
+    t0 = float(tf[np.argmax(mf >= 0.9 * full)])
+    return full, t0, flooded_period(ser["t"], ser["hull_roll"], t0)
+
+
+def realisations(runs, res, A, S, sp=0.005):
+    """The dry and the flooded decays over their realisations: each period's mean and spread, and the
+    flooded shift with the standard errors of the two means."""
+    rows, dry, wet = [], [], []
+    for i in range(REALISATIONS + 1):
+        tag = f"_{sp:g}" + (f"_r{i}" if i else "")
+        d = [(out, o) for k, _s, out, o in runs if k == "decaybox" + tag and res.get(k)]
+        f = [(out, o) for k, _s, out, o in runs if k == "flooded_E" + tag and res.get(k)]
+        if not (d and f):
+            continue
+        a = V.roll_analysis(d[0][0], "hull")
+        full, t0, fp = flooded_measure(f[0][0], sp)
+        dry.append(a["T"])
+        wet.append((fp["T_2c"], fp["T_zc"], fp["T_peak"]))
+        rows.append([str(i), f"{d[0][1].get('bodies_0_heel', HEEL):g} / {f[0][1]['bodies_0_heel']:g}", f"{a['T']:.3f}",
+                     f"{a['zeta']:.3f}", f"{full:.2f}", f"{fp['mean']:+.1f}", f"{fp['T_2c']:.3f}", f"{fp['T_zc']:.3f}",
+                     f"{fp['T_peak']:.3f}"])
+    if len(rows) < 2:
+        return
+    dry, wet = np.array(dry), np.array(wet)
+    n = len(dry)
+
+    def ms(x):
+        return f"{np.mean(x):.3f} ± {np.std(x, ddof=1):.3f}"
+    rows.append(["mean ± sd", "", ms(dry), "", "", "", *(ms(wet[:, j]) for j in range(3))])
+    A(f"*Realisations.* A run's particles follow one path of many: the dry decay (`decaybox_{sp:g}`) and the "
+      f"flooded one (`flooded_E_{sp:g}`) once more {REALISATIONS} times each, let go 0.01°, 0.02°, ... further over "
+      "(the same physics to 0.1 %; realisation 0 is the run above). The dry hull's period over its first two "
+      "cycles and the flooded hull's three estimates:\n")
+    A(M.md_table(["realisation", "initial heel, dry / flooded [deg]", "dry: T, first two cycles [s]", "dry: ζ",
+                  "flooded: water inside [kg/m]", "flooded: mean heel [deg]", "flooded: T, first two cycles [s]",
+                  "flooded: T, all zero crossings [s]", "flooded: T, spectrum peak [s]"], rows) + "\n")
+    shifts = []
+    for j, name in enumerate(("first two cycles", "all zero crossings", "spectrum peak")):
+        r = np.mean(wet[:, j]) / np.mean(dry)
+        se = r * math.sqrt((np.std(wet[:, j], ddof=1) / np.mean(wet[:, j])) ** 2 / n + (np.std(dry, ddof=1) / np.mean(dry)) ** 2 / n)
+        shifts.append(f"{name} {100 * (r - 1):+.1f} ± {100 * se:.1f} %")
+    A(f"The flooded period against the dry one, mean over mean (± the standard errors of the {n} realisations' means): "
+      + ", ".join(shifts) + ".\n")
+    S.append(f"Case E's hull flooded against dry, {n} realisations each (l0 = {sp:g} m): the roll period shifts by "
+             + ", ".join(shifts) + f"; the dry decay's period {ms(dry)} s.")
+
+
 def flooded_section(runs, res, A, S):
     """Case E's hull flooded in still water: the roll period about its new equilibrium against its dry decay."""
-    fl = [(k, out, o) for k, _s, out, o in runs if k.startswith("flooded_") and res.get(k)]
+    fl = [(k, out, o) for k, _s, out, o in runs if k.startswith("flooded_") and "_r" not in k and res.get(k)]
     dec = [out for k, _s, out, o in runs if k == "decaybox_0.005" and res.get(k)]
     if not fl:
         return
@@ -634,11 +693,7 @@ def flooded_section(runs, res, A, S):
     tab = []
     for key, out, o in fl:
         sp = float(o["spacing"])
-        ser = M.read_series(out)
-        tf, mf = flood_water(out, "E", sp)
-        full = float(np.mean(mf[tf > tf[-1] - 1.0]))
-        t0 = float(tf[np.argmax(mf >= 0.9 * full)])
-        fp = flooded_period(ser["t"], ser["hull_roll"], t0)
+        full, t0, fp = flooded_measure(out, sp)
         Tm = min(fp["T_2c"], fp["T_zc"], fp["T_peak"]), max(fp["T_2c"], fp["T_zc"], fp["T_peak"])
         tab.append([f"{sp:g}", f"{full:.2f}", f"{t0:.2f}", f"{fp['mean']:+.1f} ({heel:+.1f})", f"{fp['rms']:.1f}", fp["n"],
                     f"{fp['T_2c']:.3f}", f"{fp['T_zc']:.3f}", f"{fp['T_peak']:.3f} (Δf = {fp['df']:.2f} Hz)", f"{t_dec:.3f}",
@@ -652,6 +707,7 @@ def flooded_section(runs, res, A, S):
     A(M.md_table(["l0 [m]", "water inside [kg/m]", "from t [s]", "mean heel (flooded hydrostatics) [deg]", "roll rms about the trend [deg]",
                   "zero crossings", "T, first two cycles [s]", "T, all zero crossings [s]", "T, spectrum peak [s]", "dry hull's decay T (two cycles) [s]",
                   "shift of T", "wall [s]"], tab) + "\n")
+    realisations(runs, res, A, S)
 
 
 def fig4(got, A):

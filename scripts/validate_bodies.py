@@ -14,7 +14,10 @@ script; nothing is typed in by hand.
       paddle moved to x = 3.0 m, T = 1.0 s and 1.6 s: incident wave height
       from the first harmonic at two gauges (Goda & Suzuki 1976) against the
       target, and the reflection coefficient of the damping zone and of a
-      stair-like beach made of plain walls (same length, no damping zone).
+      stair-like beach made of plain walls (same length, no damping zone);
+      the paddle's own wave (what Biesel's transfer is about) by taking out
+      of the incident wave the reflected one the piston sends back; the
+      beach tank once more over a longer record.
 The Naito & Sueyoshi cases have their own script, scripts/naito_cases.
 
 Runs are independent, so they are made N at a time (--jobs), each on
@@ -114,6 +117,9 @@ def plan(args):
     def wave(T, ab):
         return (f"wave_T{T:g}_{ab}", WAVE, wave_opts(0.01, T, ab, q))
 
+    def wave_long(T):   # the beach tank past the piston's re-reflection of the beach's wave
+        return (f"wave_T{T:g}_beach_long", WAVE, wave_opts(0.01, T, "beach", q, WAVE_LONG_END))
+
     if q:
         runs = [held(0.02), free(0.02), heel(0.02), roll(0.02, 0.3), wave(1.0, "damping"), wave(1.0, "beach")]
     else:   # priority order: what is needed first runs first
@@ -121,12 +127,15 @@ def plan(args):
                 roll(0.02, 4.0), held(0.005), free(0.005), heel(0.005), roll(0.005, 3.0),
                 wave(1.0, "damping"), wave(1.0, "beach")]
         runs += [wave(1.6, "damping"), wave(1.6, "beach")]
+        runs += [wave_long(1.0), wave_long(1.6)]
         runs += [held(0.0025), held_long(0.01, 8.0), held_long(0.005, 8.0), held_long(0.0025, 3.0)]
         if args.fine:
             runs += [free(0.0025)]
     return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
 
 
+WAVE_LONG_END = 16.0   # [s] the long beach runs: two round trips paddle -> beach -> paddle and more
+WAVE_LONG_PERIODS = {1.0: 6, 1.6: 4}   # their window: the last periods
 WAVE_RAMP = {1.0: 2.0, 1.6: 1.6}   # ramp-up [s]: two periods at T = 1.0 s (the default), one at 1.6 s (time budget)
 
 
@@ -149,8 +158,8 @@ def wave_window(T):
     return t0, ti, tr
 
 
-def wave_opts(sp, T, absorber, quick):
-    o = {"spacing": sp, "end_time": 0.3 if quick else wave_end(T), "output_interval": 0.5,
+def wave_opts(sp, T, absorber, quick, end=None):
+    o = {"spacing": sp, "end_time": 0.3 if quick else (end or wave_end(T)), "output_interval": 0.5,
          "walls_0_max": f"{X_PADDLE + 0.2:g},0.5", "walls_1_min": f"{X_PADDLE:g},0",
          "walls_1_max": f"{X_PADDLE + 0.04:g},0.5", "walls_1_period": T,
          "fluid_0_max": f"{X_PADDLE:g},{WAVE_DEPTH:g}", "damping_0_from": ABSORBER_LEN}
@@ -387,17 +396,36 @@ def goda_suzuki(Z1, Z2, x1, x2, k):
     from two gauges: eta = Re[(A_I e^{+ikx} + A_R e^{-ikx}) e^{iwt}]."""
     A = np.array([[np.exp(1j * k * x1), np.exp(-1j * k * x1)], [np.exp(1j * k * x2), np.exp(-1j * k * x2)]])
     aI, aR = np.linalg.solve(A, np.array([Z1, Z2]))
-    return abs(aI), abs(aR)
+    return aI, aR
 
 
-def wave_analysis(out, T, kind="v"):
+def incident_reflected(Z, x, k, delta=0.0, xm=0.0):
+    """Complex a_I, a_R and the residual of the least-squares fit of the stations' complex amplitudes Z to
+    a_I e^{ikx} e^{delta (x - x_paddle)} + a_R e^{-ikx} e^{-delta (x - xm)} (delta = 0: Mansard & Funke 1980)."""
+    x, Z = np.array(x), np.array(Z)
+    A = np.array([np.exp(1j * k * x + delta * (x - X_PADDLE)), np.exp(-1j * k * x - delta * (x - xm))]).T
+    (aI, aR), *_ = np.linalg.lstsq(A, Z, rcond=None)
+    return aI, aR, float(np.linalg.norm(A @ np.array([aI, aR]) - Z))
+
+
+def paddle_own(aI, aR, k):
+    """The piston's own wave: at its face the wave leaving it is its own plus the incoming one reflected
+    (a vertical wall reflects in phase), so own = outgoing - incoming there (linear waves, steady)."""
+    return aI * np.exp(1j * k * X_PADDLE) - aR * np.exp(-1j * k * X_PADDLE)
+
+
+def wave_analysis(out, T, kind="v", window=None):
     """Incident and reflected heights from gauges of one kind (v: volume, g: highest particle); a volume
-    gauge's triangular window scales a wave of wavenumber k by sinc^2(k w / 2), divided out here."""
+    gauge's triangular window scales a wave of wavenumber k by sinc^2(k w / 2), divided out here.
+    window: (t0, t1) instead of the short runs' (from the absorber's reflection being steady to the end)."""
     ser = M.read_series(out)
     t = ser["t"]
     k = wavenumber(T, WAVE_DEPTH)
     gain = np.sinc(k * VOL_WIDTH / 2 / np.pi) ** 2 if kind == "v" else 1.0
     t0, ti, tr = wave_window(T)
+    t1 = t[-1]
+    if window:
+        t0, t1 = window
     i1, i2 = GAUGE_PAIR
     x1, x2 = GAUGES[i1], GAUGES[i2]
     names = [f"{kind}{i + 1}_eta" for i in range(len(GAUGES))]
@@ -405,15 +433,21 @@ def wave_analysis(out, T, kind="v"):
     for nm in names:
         ser[nm] = WAVE_DEPTH + (ser[nm] - WAVE_DEPTH) / gain
     e1, e2 = ser[names[i1]] - WAVE_DEPTH, ser[names[i2]] - WAVE_DEPTH
-    Z1, n = first_harmonic(t, e1, T, t0, t[-1])
-    Z2, _ = first_harmonic(t, e2, T, t0, t[-1])
+    Z1, n = first_harmonic(t, e1, T, t0, t1)
+    Z2, _ = first_harmonic(t, e2, T, t0, t1)
     aI, aR = goda_suzuki(Z1, Z2, x1, x2, k)
+    Zs = np.array([first_harmonic(t, ser[nm] - WAVE_DEPTH, T, t0, t1)[0] for nm in names])
+    Hg = list(2 * np.abs(Zs))
+    bI, bR, resid = incident_reflected(Zs, GAUGES, k)
+    resid /= np.linalg.norm(Zs)
     # incident-only window (before the first reflected front reaches the pair)
-    Hg = [2 * abs(first_harmonic(t, ser[nm] - WAVE_DEPTH, T, t0, t[-1])[0]) for nm in names]
     Zi1, ni = first_harmonic(t, e1, T, ti, tr)
     Zi2, _ = first_harmonic(t, e2, T, ti, tr)
     return dict(t=t, eta=[ser[nm] - WAVE_DEPTH for nm in names], k=k, kh=k * WAVE_DEPTH, dx=x2 - x1,
-                kdx=k * (x2 - x1), t0=t0, t1=t0 + n * T, n=n, HI=2 * aI, HR=2 * aR, KR=aR / aI if aI > 0 else np.nan,
+                kdx=k * (x2 - x1), t0=t0, t1=t0 + n * T, n=n, HI=2 * abs(aI), HR=2 * abs(aR),
+                KR=abs(aR) / abs(aI) if abs(aI) > 0 else np.nan, Hown=2 * abs(paddle_own(aI, aR, k)),
+                HIa=2 * abs(bI), KRa=abs(bR) / abs(bI) if abs(bI) > 0 else np.nan,
+                Howna=2 * abs(paddle_own(bI, bR, k)), resid=resid,
                 H1=2 * abs(Z1), H2=2 * abs(Z2), Hg=Hg, ti=ti, tr=tr, ni=ni,
                 Hi1=2 * abs(Zi1) if ni else np.nan, Hi2=2 * abs(Zi2) if ni else np.nan)
 
@@ -639,29 +673,49 @@ def report(args, runs, res):
       "(Goda & Suzuki 1976; the first-harmonic complex amplitude of each gauge from a Fourier sum over whole "
       "periods, k from linear dispersion at the nominal T). Window: from the time the wave reflected at the "
       "absorber's front (x = 1.41 m) is steady at the gauges (ramp + travel at the linear group velocity + T/2) "
-      "to the end of the run; the wave re-reflected by the paddle is then also present (a second-order effect "
-      "in K_R). In this short tank no window holds the steady incident wave alone: the front of the "
-      "reflected wave is back at the gauges before the incident wave is steady there. Time step: the scene's "
+      "to the end of the run (the long beach runs: their last periods). In this short tank no window holds the "
+      "steady incident wave alone: the front of the reflected wave is back at the gauges before the incident "
+      "wave is steady there. *4 stations*: the same two waves fitted to all four stations (least squares, "
+      "Mansard & Funke 1980; *resid*: the misfit relative to the data). *Paddle's own*: the piston is a wall "
+      "to the wave coming back from the absorber, and sends it back in phase; the incident wave is its own "
+      "plus that, so its own is the incident less the reflected at its face, a_own = a_I e^{ikx_p} - "
+      "a_R e^{-ikx_p} (linear, steady waves). That is the wave Biesel's transfer is about, as it arrives at "
+      "the stations. The re-reflected wave is of first order in K_R: with K_R = 0.3 it alone moves the "
+      "incident one by up to 30 %, up or down with the tank's length. The estimate leaves out the height the "
+      "waves lose on their way (0.1-0.16 1/m at 10 mm, docs/wave_resolution.md) over the 2 x 0.8-1.4 m from "
+      "the stations to the face and back: it takes out up to a fifth too much of the reflected wave, up to "
+      "about 1.5 % of the height with the damping zone and 5 % with the beach. Time step: the scene's "
       "`signal_speed: 4` bounds it at courant l0 / 4 m/s = 0.5 ms (the relaxed source's water is compressible "
       "with a sound speed ~ l0/dt; the runs of session 2 at dt = 1 ms gave H_I -24 / -14 % at T = 1 s, "
       "docs/numerics.md).\n")
-    tab, wv = [], []
+    def pc(h):
+        return f"{h:.4f} ({100 * (h / WAVE_H - 1):+.1f} %)"
+
+    tab, wv, longs = [], [], []
     for key, scene, out, opts in runs:
         if key.startswith("wave_") and res.get(key):
             T = float(opts["walls_1_period"])
             s = res[key]
+            win = None
+            if key.endswith("_long"):
+                tend = float(M.read_series(out)["t"][-1])
+                win = (tend - WAVE_LONG_PERIODS[T] * T, tend)
+                longs.append((key, T, out))
             for kind, kname in KINDS:
-                a = wave_analysis(out, T, kind)
-                if kind == "v":
+                a = wave_analysis(out, T, kind, win)
+                if kind == "v" and not win:
                     wv.append((key, T, a, wave_analysis(out, T, "g")))
-                tab.append([key.split("_")[2], f"{T:g}", kname, f"{a['kh']:.3f}", f"{a['k']:.3f}", f"{a['dx']:g}",
-                            f"{a['kdx']:.2f}", f"{float(opts['spacing']):g}", s["particles"],
+                tab.append([key.split("_")[2] + (", long" if win else ""), f"{T:g}", kname, f"{a['kh']:.3f}",
+                            f"{a['kdx']:.2f}", s["particles"],
                             f"[{a['t0']:.2f}, {a['t1']:.2f}] ({a['n']} T)", f"{a['HI']:.4f}",
-                            f"{100 * (a['HI'] / WAVE_H - 1):+.1f} %", f"{a['KR']:.3f}",
+                            f"{100 * (a['HI'] / WAVE_H - 1):+.1f} %", f"{a['KR']:.3f}", pc(a["Hown"]),
+                            pc(a["HIa"]), f"{a['KRa']:.3f}", pc(a["Howna"]), f"{a['resid']:.3f}",
                             " / ".join(f"{h:.4f}" for h in a["Hg"]),
                             f"{s['wall_time_s']:.0f}", s["status"]])
-    A(M.md_table(["absorber", "T [s]", "gauge", "kh", "k [1/m]", "gauge spacing [m]", "kΔx", "l0 [m]", "particles",
-                  "window [s]", "H_I [m]", "vs target", "K_R",
+    A(f"Every run at l0 = 0.01 m; the pair's gauge spacing {GAUGES[i2] - GAUGES[i1]:g} m.\n")
+    A(M.md_table(["absorber", "T [s]", "gauge", "kh", "kΔx", "particles",
+                  "window [s]", "pair: H_I [m]", "vs target", "pair: K_R", "pair: paddle's own H [m]",
+                  "4 stations: H_I [m]", "4 stations: K_R", "4 stations: paddle's own H [m]", "resid",
                   "first-harmonic H at each station, x = " + " / ".join(f"{x:g}" for x in GAUGES) + " m",
                   "wall [s]", "status"], tab) + "\n")
     A(f"Two gauges at each station: the water column's volume under a triangular window of half-width "
@@ -673,8 +727,47 @@ def report(args, runs, res):
     for key, T, a, g in wv:
         S.append(f"Wave maker, {key.split('_')[2]} absorber, T = {T:g} s (kh = {a['kh']:.2f}): incident H = "
                  f"{a['HI']:.4f} m ({100 * (a['HI'] / WAVE_H - 1):+.1f} % against {WAVE_H} m; goal 10 %), "
-                 f"K_R = {a['KR']:.2f} (volume gauges; highest-particle gauges: {100 * (g['HI'] / WAVE_H - 1):+.1f} %, "
-                 f"K_R = {g['KR']:.2f}).")
+                 f"K_R = {a['KR']:.2f}, the paddle's own wave {100 * (a['Hown'] / WAVE_H - 1):+.1f} % "
+                 f"(volume gauges; highest-particle gauges: {100 * (g['HI'] / WAVE_H - 1):+.1f} %, "
+                 f"K_R = {g['KR']:.2f}, own {100 * (g['Hown'] / WAVE_H - 1):+.1f} %).")
+    if longs:
+        lt, curves = [], []
+        for key, T, out in longs:
+            tend = float(M.read_series(out)["t"][-1])
+            t0 = wave_window(T)[0]
+            hs = []
+            while t0 + 2 * T <= tend + 1e-9:   # successive windows of two periods
+                a = wave_analysis(out, T, "v", (t0, t0 + 2 * T))
+                hs.append((t0, a))
+                t0 += 2 * T
+            for t0, a in hs:
+                lt.append([f"{T:g}", f"[{t0:.2f}, {t0 + 2 * T:.2f}]", pc(a["HI"]), f"{a['KR']:.3f}", pc(a["Hown"]),
+                           pc(a["HIa"]), f"{a['KRa']:.3f}", pc(a["Howna"]), f"{a['resid']:.3f}"])
+            curves.append((T, hs))
+            a = wave_analysis(out, T, "v", (tend - WAVE_LONG_PERIODS[T] * T, tend))
+            S.append(f"Beach tank over {tend:.0f} s, T = {T:g} s, the last {WAVE_LONG_PERIODS[T]} periods: incident "
+                     f"H {100 * (a['HI'] / WAVE_H - 1):+.1f} % (pair; 4 stations {100 * (a['HIa'] / WAVE_H - 1):+.1f} %), "
+                     f"K_R = {a['KR']:.2f}, the paddle's own wave {100 * (a['Hown'] / WAVE_H - 1):+.1f} % "
+                     f"(4 stations {100 * (a['Howna'] / WAVE_H - 1):+.1f} %).")
+        A(f"*The beach tank over a longer record* (`*_beach_long`, the same runs to {WAVE_LONG_END:g} s; volume "
+          "gauges): two-period windows from the time the beach's reflection is steady at the pair. The incident "
+          "wave the gauges see moves as the beach's reflection, and the piston's reflection of it, build up; "
+          "the paddle's own wave is what stays:\n")
+        A(M.md_table(["T [s]", "window [s]", "pair: H_I [m]", "pair: K_R", "pair: paddle's own H [m]",
+                      "4 stations: H_I [m]", "4 stations: K_R", "4 stations: paddle's own H [m]", "resid"], lt) + "\n")
+        fig, ax = plt.subplots(figsize=(7, 3.2))
+        for (T, hs), c in zip(curves, ("C0", "C1")):
+            tm = [t0 + T for t0, _ in hs]
+            ax.plot(tm, [a["HIa"] for _, a in hs], "o--", color=c, label=f"T = {T:g} s: incident, 4 stations")
+            ax.plot(tm, [a["Howna"] for _, a in hs], "s-", color=c, label=f"T = {T:g} s: the paddle's own")
+        ax.axhline(WAVE_H, color="k", lw=0.6, ls=":")
+        ax.set_xlabel("middle of the two-period window [s]")
+        ax.set_ylabel("H [m]")
+        ax.legend(fontsize=7)
+        fig.tight_layout()
+        fig.savefig(img("beach_long"), dpi=110)
+        plt.close(fig)
+        A("![the beach tank over a longer record](img/bodies_beach_long.png)\n")
     loss = ""
     for key, T, a, g in wv:
         if key == "wave_T1_damping":
@@ -688,7 +781,10 @@ def report(args, runs, res):
       + " ".join(f"{key}: H_I {100 * (a['HI'] / WAVE_H - 1):+.1f} % with the volume gauges "
                  f"({'within' if abs(a['HI'] / WAVE_H - 1) <= 0.1 else '**outside**'} 10 %), "
                  f"{100 * (g['HI'] / WAVE_H - 1):+.1f} % with the highest particle "
-                 f"({'within' if abs(g['HI'] / WAVE_H - 1) <= 0.1 else '**outside**'}), K_R = {a['KR']:.2f} / {g['KR']:.2f}."
+                 f"({'within' if abs(g['HI'] / WAVE_H - 1) <= 0.1 else '**outside**'}), K_R = {a['KR']:.2f} / {g['KR']:.2f}; "
+                 f"the paddle's own wave {100 * (a['Hown'] / WAVE_H - 1):+.1f} % "
+                 f"({'within' if abs(a['Hown'] / WAVE_H - 1) <= 0.1 else '**outside**'}) / "
+                 f"{100 * (g['Hown'] / WAVE_H - 1):+.1f} %."
                  for key, T, a, g in wv) + "\n")
     if wv:
         fig, axs = plt.subplots(len(wv), 1, figsize=(10, 2.3 * len(wv)), sharex=False)

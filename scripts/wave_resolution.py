@@ -32,11 +32,16 @@ import matplotlib.pyplot as plt  # noqa: E402
 SPACINGS = (0.0075, 0.01, 0.015)
 PERIODS = (1.0, 1.6)
 ARRAY = [round(x, 3) for x in np.arange(1.5, 2.701, 0.05)]  # x [m]: 1.5 .. 0.3 m before the paddle's face
+# more runs of the case whose height wandered most (session 21: -19.4 % on 1 rank, -3.5 % on 2), their
+# ramp-up 2 ms longer each: the same wave to 0.1 %, another particle path
+REALISE, NREAL = (1.0, 0.0075), 2
 
 
-def array_opts(sp, T, quick):
+def array_opts(sp, T, quick, realisation=0):
     """bodies.md's wave tank with the gauge array a1.. added after its own probes."""
     o = VB.wave_opts(sp, T, "damping", quick)
+    if realisation:
+        o["walls_1_ramp"] = round(VB.WAVE_RAMP.get(T, 2 * T) + 0.002 * realisation, 3)
     n = 2 * len(VB.GAUGES)
     for i, x in enumerate(ARRAY):
         o.update({f"probes_{n + i}_name": f"a{i + 1}", f"probes_{n + i}_type": "gauge", f"probes_{n + i}_at": x,
@@ -103,20 +108,24 @@ def main():
     ap = M.study_parser(__doc__, "wave_resolution")
     ap.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args()
-    plan = [(T, sp) for sp in ((0.02,) if args.quick else SPACINGS) for T in ((1.0,) if args.quick else PERIODS)]
+    plan = [(T, sp, 0) for sp in ((0.02,) if args.quick else SPACINGS) for T in ((1.0,) if args.quick else PERIODS)]
+    if not args.quick:
+        plan += [REALISE + (i,) for i in range(1, NREAL + 1)]
 
     def one(r):
-        T, sp = r
-        out = os.path.join(args.workdir, f"wave_T{T:g}_{1000 * sp:g}mm")
+        T, sp, i = r
+        out = os.path.join(args.workdir, f"wave_T{T:g}_{1000 * sp:g}mm" + (f"_r{i}" if i else ""))
         try:
-            return r, out, M.run_mps(VB.WAVE, out, 1, array_opts(sp, T, args.quick), reuse=args.reuse)
+            return r, out, M.run_mps(VB.WAVE, out, 1, array_opts(sp, T, args.quick, i), reuse=args.reuse)
         except Exception as e:  # keep going: the report says which run failed
             M.log(f"run {out} failed: {e}")
             return r, out, None
 
     with cf.ThreadPoolExecutor(max_workers=args.jobs) as ex:
         done = list(ex.map(one, plan))
-    rows, pts, summ, fits = [], {}, [], []
+    real = [d for d in done if d[0][2] or (d[0][:2] == REALISE and not args.quick)]
+    done = [(r[:2], out, s) for r, out, s in done if not r[2]]
+    rows, pts, summ, fits = [], {}, [s for r, _, s in real if r[2] and s], []
     for (T, sp), out, s in sorted(done, key=lambda d: (d[0][0], -d[0][1])):
         if s is None:
             rows.append([f"{T:g}", f"{1000 * sp:g}"] + ["n/a"] * 15 + ["failed"])
@@ -178,7 +187,35 @@ def main():
                    [(T, f"{1000 * sp:g} mm", f, None) for T, sp, f in fits])
         L.append("The array's first-harmonic heights (points) and the fit (lines); dashed: the target.\n\n"
                  "![the array and its fit](img/wave_array.png)\n")
+    L += realisations_text(real)
     M.write_doc(os.path.join(args.docs if not args.quick else args.workdir, "wave_resolution.md"), L)
+
+
+def realisations_text(real):
+    """The REALISE case's runs: each one's heights, then their mean and spread."""
+    got = [(r[2], out, s) for r, out, s in sorted(real) if s and s["status"] == "ok"]
+    if len(got) < 2:
+        return []
+    T, sp = REALISE
+    rows, vals = [], []
+    for i, out, s in got:
+        a, f = VB.wave_analysis(out, T, "v"), array_fit(out, T)
+        v = (f["H0"], f["Hconst"], f["Hmean"], a["HI"])
+        vals.append(v)
+        rows.append([str(i), f"{VB.WAVE_RAMP.get(T, 2 * T) + 0.002 * i:g}", *(height(h) for h in v), f"{f['delta']:.2f}",
+                     f"{s['wall_time_s']:.0f}"])
+    vals = np.array(vals)
+    m, sd = vals.mean(axis=0), vals.std(axis=0, ddof=1)
+    rows.append(["mean ± sd", "", *(f"{a:.4f} ± {b:.4f} ({100 * (a / VB.WAVE_H - 1):+.1f} ± {100 * b / VB.WAVE_H:.1f} %)"
+                                    for a, b in zip(m, sd)), "", ""])
+    return [f"## Realisations at T = {T:g} s, {1000 * sp:g} mm\n",
+            f"The same run {len(got) - 1} more times, its ramp-up 2 ms longer each (the same wave to 0.1 %; "
+            "realisation 0 is the run above): how far one run's height is from the mean of many.\n",
+            M.md_table(["realisation", "ramp-up [s]", "array: H at the paddle [m]", "array, delta = 0: H_I [m]",
+                        "array: mean H [m]", "pair: H_I [m]", "delta [1/m]", "wall [s]"], rows) + "\n",
+            f"Over the {len(got)} realisations the constant-height fit reads {100 * (m[1] / VB.WAVE_H - 1):+.1f} % "
+            f"± {100 * sd[1] / VB.WAVE_H:.1f} (sd; standard error of the mean {100 * sd[1] / VB.WAVE_H / np.sqrt(len(got)):.1f}) "
+            f"and the height at the paddle {100 * (m[0] / VB.WAVE_H - 1):+.1f} % ± {100 * sd[0] / VB.WAVE_H:.1f}.\n"]
 
 
 if __name__ == "__main__":

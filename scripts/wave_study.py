@@ -65,9 +65,9 @@ def decaying_fit(Z, x, k):
     plus a reflected one, a_R e^{-ikx} e^{-delta (x - x_mean)}: least squares over the stations for each
     delta in [0, 2] 1/m, the best kept. Returns (H_I at the paddle, K_R at the stations' mean, delta)."""
     xm = float(np.mean(x))
-    best = min((incident_reflected(Z, x, k, delta, xm) + (delta,) for delta in np.linspace(0.0, 2.0, 401)),
+    best = min((V.incident_reflected(Z, x, k, delta, xm) + (delta,) for delta in np.linspace(0.0, 2.0, 401)),
                key=lambda f: f[2])
-    aI, aR, _, delta = best
+    aI, aR, _, delta = abs(best[0]), abs(best[1]), best[2], best[3]
     return 2 * aI, aR / (aI * math.exp(delta * (xm - V.X_PADDLE))), float(delta)
 
 
@@ -75,18 +75,10 @@ def step_rms(ser, name, t0):
     return float(np.sqrt(np.mean(np.diff(ser[name][ser["t"] >= t0]) ** 2)))
 
 
-def incident_reflected(Z, x, k, delta=0.0, xm=0.0):
-    """|a_I|, |a_R| and the residual of the least-squares fit of the stations' complex amplitudes Z to
-    a_I e^{ikx} e^{delta (x - x_paddle)} + a_R e^{-ikx} e^{-delta (x - xm)}."""
-    x, Z = np.array(x), np.array(Z)
-    A = np.array([np.exp(1j * k * x + delta * (x - V.X_PADDLE)), np.exp(-1j * k * x - delta * (x - xm))]).T
-    (aI, aR), *_ = np.linalg.lstsq(A, Z, rcond=None)
-    return abs(aI), abs(aR), float(np.linalg.norm(A @ np.array([aI, aR]) - Z))
-
-
 def mansard_funke(Z, x, k):
     """Incident and reflected amplitudes, least squares over all gauges (Mansard & Funke 1980)."""
-    return incident_reflected(Z, x, k)[:2]
+    aI, aR, _ = V.incident_reflected(Z, x, k)
+    return abs(aI), abs(aR)
 
 
 def opts(sp, numerics, end, period=T):
@@ -128,7 +120,7 @@ def main():
             steps[sp], steps_g[sp] = step_rms(ser, "v2_eta", t0), step_rms(ser, "g2_eta", t0)
         for kind in ("g", "v"):
             Z = station_amplitudes(ser, kind, period, t0)
-            pI, pR = V.goda_suzuki(Z[i1], Z[i2], V.GAUGES[i1], V.GAUGES[i2], k)
+            pI, pR = np.abs(V.goda_suzuki(Z[i1], Z[i2], V.GAUGES[i1], V.GAUGES[i2], k))
             mI, mR = mansard_funke(Z, V.GAUGES, k)
             Hg = [2 * abs(z) for z in Z]
             att = attenuation(Hg)
