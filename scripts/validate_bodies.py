@@ -460,6 +460,14 @@ def img(name):
     return os.path.join(DOCS, "img", f"bodies_{name}.png")
 
 
+def figure(fig, name, alt):
+    """Saves and closes fig as img(name); the report's line that shows it."""
+    fig.tight_layout()
+    fig.savefig(img(name), dpi=110)
+    plt.close(fig)
+    return f"![{alt}](img/bodies_{name}.png)\n"
+
+
 def report(args, runs, res):
     c = box_consts()
     mach = M.machine()
@@ -592,10 +600,7 @@ def report(args, runs, res):
         ax[1].set_xlabel("t [s]")
         ax[1].set_ylabel("box_fz / (m g)")
         ax[1].legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(img("archimedes"), dpi=110)
-        plt.close(fig)
-        A("![Archimedes](img/bodies_archimedes.png)\n")
+        A(figure(fig, "archimedes", "Archimedes"))
 
     A("## (a2) Heeling moment\n")
     A(f"The box of (a) held at {HEEL_DEG}° of heel about G (`-bodies_0_fix x,z,roll -bodies_0_heel {HEEL_DEG}`, 1 s): "
@@ -655,10 +660,7 @@ def report(args, runs, res):
         ax.set_xlabel("t [s]")
         ax.set_ylabel("roll [deg]")
         ax.legend(fontsize=8)
-        fig.tight_layout()
-        fig.savefig(img("roll_decay"), dpi=110)
-        plt.close(fig)
-        A("![roll decay](img/bodies_roll_decay.png)\n")
+        A(figure(fig, "roll_decay", "roll decay"))
 
     # (c)
     A("## (c) Wave maker and absorbers\n")
@@ -764,10 +766,7 @@ def report(args, runs, res):
         ax.set_xlabel("middle of the two-period window [s]")
         ax.set_ylabel("H [m]")
         ax.legend(fontsize=7)
-        fig.tight_layout()
-        fig.savefig(img("beach_long"), dpi=110)
-        plt.close(fig)
-        A("![the beach tank over a longer record](img/bodies_beach_long.png)\n")
+        A(figure(fig, "beach_long", "the beach tank over a longer record"))
     loss = ""
     for key, T, a, g in wv:
         if key == "wave_T1_damping":
@@ -800,10 +799,7 @@ def report(args, runs, res):
             ax.set_title(f"{key}: H_I = {a['HI']:.4f} m, K_R = {a['KR']:.3f} (volume gauges)", fontsize=9)
             ax.legend(fontsize=7, loc="upper left")
         axs[-1].set_xlabel("t [s]")
-        fig.tight_layout()
-        fig.savefig(img("waves"), dpi=110)
-        plt.close(fig)
-        A("![waves](img/bodies_waves.png)\n")
+        A(figure(fig, "waves", "waves"))
 
     L[at_summary:at_summary] = ["## Summary\n", "\n".join(f"- {x}" for x in S) + "\n"]
     A("## Runs\n")
