@@ -397,4 +397,4 @@ def revisions_note(summaries):
     if len(revs) == 1:
         return f"All runs were made with the same solver build (`{revs[0]}`)."
     return ("**The runs were made with different solver builds** (" + ", ".join(f"`{r}`" for r in revs)
-            + "; src/ was being edited at the same time), so the cases are not strictly comparable.")
+            + "), so runs of different builds are not strictly comparable.")
