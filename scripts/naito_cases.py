@@ -25,6 +25,7 @@ import argparse
 import functools
 import math
 import os
+import re
 import sys
 
 import numpy as np
@@ -56,6 +57,7 @@ HEEL = 10.0   # deg, the decays' initial heel and the held case's
 WAVE_H, DEPTH = 0.06, 0.2   # the cases' target wave height and water depth [m]
 FLOOD_HEEL = -20.0   # deg, initial heel of the flooded decay: the opening (right side) under water
 REALISATIONS = 3     # more runs of the dry and flooded decays, their heel moved by 0.01 deg each: other particle paths
+REALISED = re.compile(r"_r\d+$")   # such a run's key ends in _r1, _r2, ...
 MOORING = 20.0   # N/m per m: sway period 2 pi sqrt(m / k) about 4 s with the added mass, four wave periods
 MOORED = f"moored ({MOORING:g} N/m per m)"   # its label in the sway section
 PAPER_SP = 0.0025   # the paper's spacing [m]
@@ -105,7 +107,7 @@ def plan(args):
         return (f"moored_C_{sp:g}", NAITO.format("C"), {"spacing": sp, "end_time": 0.2 if q else args.end, "output_interval": 0.5,
                                                         "bodies_0_mooring": MOORING})
 
-    def realisation(run, i):   # the same run let go 0.01 i deg further over: physically the same, another particle path
+    def realisation(run, i):   # the same run, its initial heel 0.01 i deg larger: physically the same, another particle path
         key, scene, o = run
         return (f"{key}_r{i}", scene, {**o, "bodies_0_heel": round(o.get("bodies_0_heel", HEEL) + 0.01 * i, 2)})
 
@@ -301,7 +303,7 @@ def decay_section(runs, res, A, S):
       f"({_INTACT['kb'] + BM:.4f} and {_INTACT['kg']:.4f} m), "
       "1.4 spacings at l0 = 1 cm and 3 at 5 mm, so the restoring moment, and with it the period, is sensitive to "
       "the pressure's noise and to the step.\n")
-    box = [(k, out) for k, _s, out, _o in runs if k.startswith("decaybox_") and "_r" not in k and res.get(k)]
+    box = [(k, out) for k, _s, out, _o in runs if k.startswith("decaybox_") and not REALISED.search(k) and res.get(k)]
     for k, out in box:
         a = V.roll_analysis(out, "hull")
         A(f"Case E's damaged hull with its compartment dry is the box outline without the round bilges "
@@ -602,6 +604,26 @@ def sway_section(runs, res, A, S):
              "not the drift.\n" if ("C", MOORED) in roll and roll[("C", MOORED)] <= roll.get(("C", "free"), 0) else ".\n"))
 
 
+SPEC_F = np.linspace(1 / 1.5, 1 / 0.5, 601)   # [Hz] the band of the flooded roll's spectrum
+
+
+def spectrum_peaks(p, ratio=0.8):
+    """Periods [s] of the local maxima of a spectrum on SPEC_F at least `ratio` of its highest, highest first."""
+    i = [j for j in range(1, p.size - 1) if p[j] >= p[j - 1] and p[j] >= p[j + 1] and p[j] >= ratio * p.max()]
+    return [float(1 / SPEC_F[j]) for j in sorted(i, key=lambda j: -p[j])]
+
+
+def half_power(p):
+    """Periods [s] between which a spectrum on SPEC_F stays above half its peak, around the peak."""
+    j = int(np.argmax(p))
+    lo, hi = j, j
+    while lo > 0 and p[lo - 1] >= p[j] / 2:
+        lo -= 1
+    while hi < p.size - 1 and p[hi + 1] >= p[j] / 2:
+        hi += 1
+    return float(1 / SPEC_F[hi]), float(1 / SPEC_F[lo])
+
+
 def flooded_period(t, th, t0):
     """Free roll of the flooded hull from t0: the mean heel, and the period from the zero crossings of the roll
     less a quadratic trend (its first two cycles, as the decays', and all of them: the roll decays into
@@ -614,7 +636,8 @@ def flooded_period(t, th, t0):
     f = np.fft.rfftfreq(16 * tt.size, tt[1] - tt[0])
     amp = np.abs(np.fft.rfft(r * np.hanning(r.size), 16 * tt.size))
     band = (f > 1 / 1.5) & (f < 1 / 0.5)
-    return dict(mean=float(np.mean(th[sel])), rms=float(np.std(r)), n=int(zc.size),
+    p = np.interp(SPEC_F, f, amp ** 2)
+    return dict(mean=float(np.mean(th[sel])), rms=float(np.std(r)), n=int(zc.size), spec=p / p.sum(),
                 T_2c=float(2 * np.mean(np.diff(zc)[:V.NHALF])) if zc.size > V.NHALF else float("nan"),
                 T_zc=float(2 * np.mean(np.diff(zc))) if zc.size > 2 else float("nan"),
                 T_peak=float(1 / f[band][np.argmax(amp[band])]), df=1 / (t[-1] - t0))
@@ -633,7 +656,7 @@ def flooded_measure(out, sp):
 def realisations(runs, res, A, S, sp=0.005):
     """The dry and the flooded decays over their realisations: each period's mean and spread, and the
     flooded shift with the standard errors of the two means."""
-    rows, dry, wet = [], [], []
+    rows, dry, wet, specs = [], [], [], []
     for i in range(REALISATIONS + 1):
         tag = f"_{sp:g}" + (f"_r{i}" if i else "")
         d = [(out, o) for k, _s, out, o in runs if k == "decaybox" + tag and res.get(k)]
@@ -644,9 +667,11 @@ def realisations(runs, res, A, S, sp=0.005):
         full, t0, fp = flooded_measure(f[0][0], sp)
         dry.append(a["T"])
         wet.append((fp["T_2c"], fp["T_zc"], fp["T_peak"]))
+        specs.append(fp["spec"])
+        other = spectrum_peaks(fp["spec"])[1:]
         rows.append([str(i), f"{d[0][1].get('bodies_0_heel', HEEL):g} / {f[0][1]['bodies_0_heel']:g}", f"{a['T']:.3f}",
                      f"{a['zeta']:.3f}", f"{full:.2f}", f"{fp['mean']:+.1f}", f"{fp['T_2c']:.3f}", f"{fp['T_zc']:.3f}",
-                     f"{fp['T_peak']:.3f}"])
+                     f"{fp['T_peak']:.3f}", ", ".join(f"{x:.3f}" for x in other) or "–"])
     if len(rows) < 2:
         return
     dry, wet = np.array(dry), np.array(wet)
@@ -654,28 +679,37 @@ def realisations(runs, res, A, S, sp=0.005):
 
     def ms(x):
         return f"{np.mean(x):.3f} ± {np.std(x, ddof=1):.3f}"
-    rows.append(["mean ± sd", "", ms(dry), "", "", "", *(ms(wet[:, j]) for j in range(3))])
+    rows.append(["mean ± sd", "", ms(dry), "", "", "", *(ms(wet[:, j]) for j in range(3)), ""])
     A(f"*Realisations.* A run's particles follow one path of many: the dry decay (`decaybox_{sp:g}`) and the "
-      f"flooded one (`flooded_E_{sp:g}`) once more {REALISATIONS} times each, let go 0.01°, 0.02°, ... further over "
-      "(the same physics to 0.1 %; realisation 0 is the run above). The dry hull's period over its first two "
-      "cycles and the flooded hull's three estimates:\n")
+      f"flooded one (`flooded_E_{sp:g}`) once more {REALISATIONS} times each, their initial heel 0.01°, 0.02°, ... "
+      "larger (by at most 0.3 % of it: the same physics; realisation 0 is the run above). The dry hull's period "
+      "over its first two cycles and the flooded hull's three estimates; *other peaks*: the flooded spectrum's "
+      "other local maxima at least 0.8 of its highest, where the peak's pick is fragile:\n")
     A(M.md_table(["realisation", "initial heel, dry / flooded [deg]", "dry: T, first two cycles [s]", "dry: ζ",
                   "flooded: water inside [kg/m]", "flooded: mean heel [deg]", "flooded: T, first two cycles [s]",
-                  "flooded: T, all zero crossings [s]", "flooded: T, spectrum peak [s]"], rows) + "\n")
+                  "flooded: T, all zero crossings [s]", "flooded: T, spectrum peak [s]", "flooded: other peaks [s]"],
+                 rows) + "\n")
+    P = np.mean(specs, axis=0)   # each run's spectrum normalised over the band, then averaged
+    tp, (t_lo, t_hi) = 1 / SPEC_F[np.argmax(P)], half_power(P)
+    rp, rlo, rhi = (100 * (x / np.mean(dry) - 1) for x in (tp, t_hi, t_lo))
     shifts = []
     for j, name in enumerate(("first two cycles", "all zero crossings", "spectrum peak")):
         r = np.mean(wet[:, j]) / np.mean(dry)
         se = r * math.sqrt((np.std(wet[:, j], ddof=1) / np.mean(wet[:, j])) ** 2 / n + (np.std(dry, ddof=1) / np.mean(dry)) ** 2 / n)
         shifts.append(f"{name} {100 * (r - 1):+.1f} ± {100 * se:.1f} %")
-    A(f"The flooded period against the dry one, mean over mean (± the standard errors of the {n} realisations' means): "
-      + ", ".join(shifts) + ".\n")
-    S.append(f"Case E's hull flooded against dry, {n} realisations each (l0 = {sp:g} m): the roll period shifts by "
-             + ", ".join(shifts) + f"; the dry decay's period {ms(dry)} s.")
+    A(f"The flooded period against the dry one, mean over mean (± the standard errors of the {n} realisations' means, "
+      "which leave out each estimator's bias: the wobble's extra crossings shorten the all-crossings one, a "
+      "fragile pick moves the peak): " + ", ".join(shifts) + f". The {n} flooded spectra averaged (each normalised "
+      f"over 0.5-1.5 s) peak at **{tp:.3f} s**, half power between {t_lo:.3f} and {t_hi:.3f} s: **{rp:+.1f} %** "
+      f"against the dry decays' mean ({rhi:+.1f} to {rlo:+.1f} % over the half-power band).\n")
+    S.append(f"Case E's hull flooded against dry, {n} realisations each (l0 = {sp:g} m): the averaged flooded spectrum "
+             f"peaks at {tp:.3f} s (half power {t_lo:.3f}-{t_hi:.3f} s), {rp:+.1f} % against the dry decays' "
+             f"{ms(dry)} s; by each run's estimates, mean over mean: " + ", ".join(shifts) + ".")
 
 
 def flooded_section(runs, res, A, S):
     """Case E's hull flooded in still water: the roll period about its new equilibrium against its dry decay."""
-    fl = [(k, out, o) for k, _s, out, o in runs if k.startswith("flooded_") and "_r" not in k and res.get(k)]
+    fl = [(k, out, o) for k, _s, out, o in runs if k.startswith("flooded_") and not REALISED.search(k) and res.get(k)]
     dec = [out for k, _s, out, o in runs if k == "decaybox_0.005" and res.get(k)]
     if not fl:
         return
@@ -685,9 +719,11 @@ def flooded_section(runs, res, A, S):
       "about its new equilibrium. From the time the compartment holds 90 % of its water of the last second on, the "
       "roll less a quadratic trend gives the period three ways: from the zero crossings of its first two cycles "
       "(as the decays' periods above), from all its zero crossings and from its spectrum's peak (the record's "
-      "length sets the spectrum's resolution, Δf below). The roll decays within a few cycles into the particle-scale "
-      "wobble of a degree or less, whose extra crossings shorten the all-crossings estimate, so the first two cycles "
-      "are the measure comparable with the decay of the same hull dry (decaybox above).\n")
+      "length sets the spectrum's resolution, Δf below). The hull settles near its flooded heel, so its roll about "
+      "the trend is small and decays within a few cycles into the particle-scale wobble of a degree or less: the "
+      "first two cycles are as loose as that wobble, its extra crossings shorten the all-crossings estimate, and the "
+      "spectrum's peak, averaged over realisations (below), is the measure it hurts least. The dry hull's "
+      "decay (decaybox above) is a clean one, measured over its first two cycles.\n")
     t_dec = V.roll_analysis(dec[0], "hull")["T"] if dec else float("nan")
     heel = min(NH.flooded("E"), key=lambda e: abs(e[0]))[0]
     tab = []

@@ -682,16 +682,21 @@ def report(args, runs, res):
       "to the wave coming back from the absorber, and sends it back in phase; the incident wave is its own "
       "plus that, so its own is the incident less the reflected at its face, a_own = a_I e^{ikx_p} - "
       "a_R e^{-ikx_p} (linear, steady waves). That is the wave Biesel's transfer is about, as it arrives at "
-      "the stations. The re-reflected wave is of first order in K_R: with K_R = 0.3 it alone moves the "
-      "incident one by up to 30 %, up or down with the tank's length. The estimate leaves out the height the "
-      "waves lose on their way (0.1-0.16 1/m at 10 mm, docs/wave_resolution.md) over the 2 x 0.8-1.4 m from "
-      "the stations to the face and back: it takes out up to a fifth too much of the reflected wave, up to "
-      "about 1.5 % of the height with the damping zone and 5 % with the beach. Time step: the scene's "
+      "the stations. The re-reflected wave is of first order in K_R: in a steady tank the incident height is "
+      "the own one over |1 - K_R e^{i phi}|, between 1/(1 + K_R) and 1/(1 - K_R) times it (-23 to +43 % at "
+      "K_R = 0.3), as the tank's length sets the phase phi. The estimate leaves out the height the waves lose "
+      "on their way (delta = 0.08-0.10 1/m at 10 mm, docs/wave_resolution.md) from the stations to the face "
+      "and back, 2 d with d = 0.5-1.4 m: it takes out too much of the reflected wave, by K_R (1 - e^{-2 delta d}) "
+      "of the height (about 0.2 K_R at the pair), which raises or lowers the own wave with the phase. Time step: the scene's "
       "`signal_speed: 4` bounds it at courant l0 / 4 m/s = 0.5 ms (the relaxed source's water is compressible "
       "with a sound speed ~ l0/dt; the runs of session 2 at dt = 1 ms gave H_I -24 / -14 % at T = 1 s, "
       "docs/numerics.md).\n")
     def pc(h):
         return f"{h:.4f} ({100 * (h / WAVE_H - 1):+.1f} %)"
+
+    def rng(hs):
+        e = 100 * (np.array(hs) / WAVE_H - 1)
+        return f"{np.mean(e):+.1f} % ({np.min(e):+.1f} to {np.max(e):+.1f})"
 
     tab, wv, longs = [], [], []
     for key, scene, out, opts in runs:
@@ -714,7 +719,9 @@ def report(args, runs, res):
                             pc(a["HIa"]), f"{a['KRa']:.3f}", pc(a["Howna"]), f"{a['resid']:.3f}",
                             " / ".join(f"{h:.4f}" for h in a["Hg"]),
                             f"{s['wall_time_s']:.0f}", s["status"]])
-    A(f"Every run at l0 = 0.01 m; the pair's gauge spacing {GAUGES[i2] - GAUGES[i1]:g} m.\n")
+    spacings = sorted({float(o["spacing"]) for k, _s, _out, o in runs if k.startswith("wave_")})
+    A(f"Spacing: l0 = {', '.join(f'{sp:g}' for sp in spacings)} m; the pair's gauge spacing "
+      f"{GAUGES[i2] - GAUGES[i1]:g} m.\n")
     A(M.md_table(["absorber", "T [s]", "gauge", "kh", "kΔx", "particles",
                   "window [s]", "pair: H_I [m]", "vs target", "pair: K_R", "pair: paddle's own H [m]",
                   "4 stations: H_I [m]", "4 stations: K_R", "4 stations: paddle's own H [m]", "resid",
@@ -751,10 +758,15 @@ def report(args, runs, res):
                      f"H {100 * (a['HI'] / WAVE_H - 1):+.1f} % (pair; 4 stations {100 * (a['HIa'] / WAVE_H - 1):+.1f} %), "
                      f"K_R = {a['KR']:.2f}, the paddle's own wave {100 * (a['Hown'] / WAVE_H - 1):+.1f} % "
                      f"(4 stations {100 * (a['Howna'] / WAVE_H - 1):+.1f} %).")
+        spread = "; ".join(
+            f"T = {T:g} s: pair H_I {rng([a['HI'] for _, a in hs])}, own {rng([a['Hown'] for _, a in hs])}; 4 stations "
+            f"H_I {rng([a['HIa'] for _, a in hs])}, own {rng([a['Howna'] for _, a in hs])}" for T, hs in curves)
         A(f"*The beach tank over a longer record* (`*_beach_long`, the same runs to {WAVE_LONG_END:g} s; volume "
           "gauges): two-period windows from the time the beach's reflection is steady at the pair. The incident "
-          "wave the gauges see moves as the beach's reflection, and the piston's reflection of it, build up; "
-          "the paddle's own wave is what stays:\n")
+          "wave the gauges see moves as the beach's reflection, and the piston's reflection of it, build up. "
+          "The paddle's own wave takes out the re-reflection's bias, not the scatter: the round trip from the "
+          "stations to the face and back takes one to two periods, so in these short windows the waves are not "
+          "steady (K_R and the residual jump). Over the windows (mean, and range): " + spread + ".\n")
         A(M.md_table(["T [s]", "window [s]", "pair: H_I [m]", "pair: K_R", "pair: paddle's own H [m]",
                       "4 stations: H_I [m]", "4 stations: K_R", "4 stations: paddle's own H [m]", "resid"], lt) + "\n")
         fig, ax = plt.subplots(figsize=(7, 3.2))

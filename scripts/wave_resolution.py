@@ -12,7 +12,9 @@ volume gauges every 5 cm from 0.3 to 1.5 m before the paddle (past the
 paddle's evanescent modes, before the damping zone): an incident wave that
 loses height as e^(-delta s) with the distance s from the paddle and a
 reflected one, with its wavenumber and delta fitted; its height at the paddle
-is the generated height Biesel's transfer predicts. Writes
+is the generated height Biesel's transfer predicts. The case whose height
+wandered most (T = 1 s at 7.5 mm) runs twice more, its ramp-up 2 and 4 ms
+longer: the spread of single runs against their mean. Writes
 docs/wave_resolution.md and docs/img/wave_resolution.png; every number comes
 from the runs made here."""
 import concurrent.futures as cf
@@ -33,7 +35,7 @@ SPACINGS = (0.0075, 0.01, 0.015)
 PERIODS = (1.0, 1.6)
 ARRAY = [round(x, 3) for x in np.arange(1.5, 2.701, 0.05)]  # x [m]: 1.5 .. 0.3 m before the paddle's face
 # more runs of the case whose height wandered most (session 21: -19.4 % on 1 rank, -3.5 % on 2), their
-# ramp-up 2 ms longer each: the same wave to 0.1 %, another particle path
+# ramp-up 2 ms longer each (0.1 % of it): physically the same wave, another particle path
 REALISE, NREAL = (1.0, 0.0075), 2
 
 
@@ -194,6 +196,7 @@ def main():
 def realisations_text(real):
     """The REALISE case's runs: each one's heights, then their mean and spread."""
     got = [(r[2], out, s) for r, out, s in sorted(real) if s and s["status"] == "ok"]
+    lost = [r[2] for r, out, s in sorted(real) if not (s and s["status"] == "ok")]
     if len(got) < 2:
         return []
     T, sp = REALISE
@@ -209,8 +212,9 @@ def realisations_text(real):
     rows.append(["mean ± sd", "", *(f"{a:.4f} ± {b:.4f} ({100 * (a / VB.WAVE_H - 1):+.1f} ± {100 * b / VB.WAVE_H:.1f} %)"
                                     for a, b in zip(m, sd)), "", ""])
     return [f"## Realisations at T = {T:g} s, {1000 * sp:g} mm\n",
-            f"The same run {len(got) - 1} more times, its ramp-up 2 ms longer each (the same wave to 0.1 %; "
-            "realisation 0 is the run above): how far one run's height is from the mean of many.\n",
+            "The same run with its ramp-up 2 ms longer each time (0.1 % of it: physically the same wave, another "
+            "particle path; realisation 0 is the run of the table above): how far one run's height is from the mean "
+            "of several." + (f" Not run or not finished: realisation {', '.join(map(str, lost))}." if lost else "") + "\n",
             M.md_table(["realisation", "ramp-up [s]", "array: H at the paddle [m]", "array, delta = 0: H_I [m]",
                         "array: mean H [m]", "pair: H_I [m]", "delta [1/m]", "wall [s]"], rows) + "\n",
             f"Over the {len(got)} realisations the constant-height fit reads {100 * (m[1] / VB.WAVE_H - 1):+.1f} % "
