@@ -643,6 +643,7 @@ def flooded_period(t, th, t0):
                 T_peak=float(1 / f[band][np.argmax(amp[band])]), df=1 / (t[-1] - t0))
 
 
+@functools.lru_cache(maxsize=None)   # the flooded section's table and the realisations' both ask for run 0
 def flooded_measure(out, sp):
     """The water the flooded hull holds (mean over the last second), the time it holds 90 % of that,
     and its roll's period from then on (flooded_period)."""

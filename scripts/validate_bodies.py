@@ -433,10 +433,10 @@ def wave_analysis(out, T, kind="v", window=None):
     for nm in names:
         ser[nm] = WAVE_DEPTH + (ser[nm] - WAVE_DEPTH) / gain
     e1, e2 = ser[names[i1]] - WAVE_DEPTH, ser[names[i2]] - WAVE_DEPTH
-    Z1, n = first_harmonic(t, e1, T, t0, t1)
-    Z2, _ = first_harmonic(t, e2, T, t0, t1)
-    aI, aR = goda_suzuki(Z1, Z2, x1, x2, k)
     Zs = np.array([first_harmonic(t, ser[nm] - WAVE_DEPTH, T, t0, t1)[0] for nm in names])
+    n = first_harmonic(t, e1, T, t0, t1)[1]
+    Z1, Z2 = Zs[i1], Zs[i2]
+    aI, aR = goda_suzuki(Z1, Z2, x1, x2, k)
     Hg = list(2 * np.abs(Zs))
     bI, bR, resid = incident_reflected(Zs, GAUGES, k)
     resid /= np.linalg.norm(Zs)
@@ -458,6 +458,16 @@ DOCS = os.path.join(M.ROOT, "docs")   # --quick writes its report under its work
 
 def img(name):
     return os.path.join(DOCS, "img", f"bodies_{name}.png")
+
+
+def height(H):
+    """A wave height with its error against the target."""
+    return f"{H:.4f} ({100 * (H / WAVE_H - 1):+.1f} %)"
+
+
+def within_goal(H):
+    """Whether a wave height meets the 10 % goal, as the report says it."""
+    return "within" if abs(H / WAVE_H - 1) <= 0.1 else "**outside**"
 
 
 def figure(fig, name, alt):
@@ -691,9 +701,6 @@ def report(args, runs, res):
       "`signal_speed: 4` bounds it at courant l0 / 4 m/s = 0.5 ms (the relaxed source's water is compressible "
       "with a sound speed ~ l0/dt; the runs of session 2 at dt = 1 ms gave H_I -24 / -14 % at T = 1 s, "
       "docs/numerics.md).\n")
-    def pc(h):
-        return f"{h:.4f} ({100 * (h / WAVE_H - 1):+.1f} %)"
-
     def rng(hs):
         e = 100 * (np.array(hs) / WAVE_H - 1)
         return f"{np.mean(e):+.1f} % ({np.min(e):+.1f} to {np.max(e):+.1f})"
@@ -707,16 +714,17 @@ def report(args, runs, res):
             if key.endswith("_long"):
                 tend = float(M.read_series(out)["t"][-1])
                 win = (tend - WAVE_LONG_PERIODS[T] * T, tend)
-                longs.append((key, T, out))
             for kind, kname in KINDS:
                 a = wave_analysis(out, T, kind, win)
-                if kind == "v" and not win:
+                if kind == "v" and win:
+                    longs.append((T, out, tend, a))   # its last periods
+                elif kind == "v":
                     wv.append((key, T, a, wave_analysis(out, T, "g")))
                 tab.append([key.split("_")[2] + (", long" if win else ""), f"{T:g}", kname, f"{a['kh']:.3f}",
                             f"{a['kdx']:.2f}", s["particles"],
                             f"[{a['t0']:.2f}, {a['t1']:.2f}] ({a['n']} T)", f"{a['HI']:.4f}",
-                            f"{100 * (a['HI'] / WAVE_H - 1):+.1f} %", f"{a['KR']:.3f}", pc(a["Hown"]),
-                            pc(a["HIa"]), f"{a['KRa']:.3f}", pc(a["Howna"]), f"{a['resid']:.3f}",
+                            f"{100 * (a['HI'] / WAVE_H - 1):+.1f} %", f"{a['KR']:.3f}", height(a["Hown"]),
+                            height(a["HIa"]), f"{a['KRa']:.3f}", height(a["Howna"]), f"{a['resid']:.3f}",
                             " / ".join(f"{h:.4f}" for h in a["Hg"]),
                             f"{s['wall_time_s']:.0f}", s["status"]])
     spacings = sorted({float(o["spacing"]) for k, _s, _out, o in runs if k.startswith("wave_")})
@@ -741,8 +749,7 @@ def report(args, runs, res):
                  f"K_R = {g['KR']:.2f}, own {100 * (g['Hown'] / WAVE_H - 1):+.1f} %).")
     if longs:
         lt, curves = [], []
-        for key, T, out in longs:
-            tend = float(M.read_series(out)["t"][-1])
+        for T, out, tend, last in longs:
             t0 = wave_window(T)[0]
             hs = []
             while t0 + 2 * T <= tend + 1e-9:   # successive windows of two periods
@@ -750,10 +757,10 @@ def report(args, runs, res):
                 hs.append((t0, a))
                 t0 += 2 * T
             for t0, a in hs:
-                lt.append([f"{T:g}", f"[{t0:.2f}, {t0 + 2 * T:.2f}]", pc(a["HI"]), f"{a['KR']:.3f}", pc(a["Hown"]),
-                           pc(a["HIa"]), f"{a['KRa']:.3f}", pc(a["Howna"]), f"{a['resid']:.3f}"])
+                lt.append([f"{T:g}", f"[{t0:.2f}, {t0 + 2 * T:.2f}]", height(a["HI"]), f"{a['KR']:.3f}", height(a["Hown"]),
+                           height(a["HIa"]), f"{a['KRa']:.3f}", height(a["Howna"]), f"{a['resid']:.3f}"])
             curves.append((T, hs))
-            a = wave_analysis(out, T, "v", (tend - WAVE_LONG_PERIODS[T] * T, tend))
+            a = last
             S.append(f"Beach tank over {tend:.0f} s, T = {T:g} s, the last {WAVE_LONG_PERIODS[T]} periods: incident "
                      f"H {100 * (a['HI'] / WAVE_H - 1):+.1f} % (pair; 4 stations {100 * (a['HIa'] / WAVE_H - 1):+.1f} %), "
                      f"K_R = {a['KR']:.2f}, the paddle's own wave {100 * (a['Hown'] / WAVE_H - 1):+.1f} % "
@@ -790,11 +797,11 @@ def report(args, runs, res):
       "at T = 1 s a loss of height away from the paddle" + loss + ".\n")
     A(f"Target H = {WAVE_H} m; the goal is within 10 %. "
       + " ".join(f"{key}: H_I {100 * (a['HI'] / WAVE_H - 1):+.1f} % with the volume gauges "
-                 f"({'within' if abs(a['HI'] / WAVE_H - 1) <= 0.1 else '**outside**'} 10 %), "
+                 f"({within_goal(a['HI'])} 10 %), "
                  f"{100 * (g['HI'] / WAVE_H - 1):+.1f} % with the highest particle "
-                 f"({'within' if abs(g['HI'] / WAVE_H - 1) <= 0.1 else '**outside**'}), K_R = {a['KR']:.2f} / {g['KR']:.2f}; "
+                 f"({within_goal(g['HI'])}), K_R = {a['KR']:.2f} / {g['KR']:.2f}; "
                  f"the paddle's own wave {100 * (a['Hown'] / WAVE_H - 1):+.1f} % "
-                 f"({'within' if abs(a['Hown'] / WAVE_H - 1) <= 0.1 else '**outside**'}) / "
+                 f"({within_goal(a['Hown'])}) / "
                  f"{100 * (g['Hown'] / WAVE_H - 1):+.1f} %."
                  for key, T, a, g in wv) + "\n")
     if wv:

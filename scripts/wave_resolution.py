@@ -18,6 +18,7 @@ longer: the spread of single runs against their mean. Writes
 docs/wave_resolution.md and docs/img/wave_resolution.png; every number comes
 from the runs made here."""
 import concurrent.futures as cf
+import functools
 import os
 import sys
 
@@ -39,11 +40,16 @@ ARRAY = [round(x, 3) for x in np.arange(1.5, 2.701, 0.05)]  # x [m]: 1.5 .. 0.3 
 REALISE, NREAL = (1.0, 0.0075), 2
 
 
+def ramp(T, realisation):
+    """The piston's ramp-up [s] of a realisation (0: the scenes' own)."""
+    return round(VB.WAVE_RAMP.get(T, 2 * T) + 0.002 * realisation, 3)
+
+
 def array_opts(sp, T, quick, realisation=0):
     """bodies.md's wave tank with the gauge array a1.. added after its own probes."""
     o = VB.wave_opts(sp, T, "damping", quick)
     if realisation:
-        o["walls_1_ramp"] = round(VB.WAVE_RAMP.get(T, 2 * T) + 0.002 * realisation, 3)
+        o["walls_1_ramp"] = ramp(T, realisation)
     n = 2 * len(VB.GAUGES)
     for i, x in enumerate(ARRAY):
         o.update({f"probes_{n + i}_name": f"a{i + 1}", f"probes_{n + i}_type": "gauge", f"probes_{n + i}_at": x,
@@ -51,6 +57,7 @@ def array_opts(sp, T, quick, realisation=0):
     return o
 
 
+@functools.lru_cache(maxsize=None)   # the realisations' table asks again for realisation 0's
 def array_fit(out, T):
     """Least squares over the array's first harmonics Z(s), s = x_paddle - x:
     Z = a_I e^{-i k s} e^{-delta s} + a_R e^{i k s} e^{delta (s - s_mid)}, over a grid of k within 15 % of
@@ -101,11 +108,6 @@ def array_plot(path, curves, title=""):
     plt.close(fig)
 
 
-def height(H):
-    """A height with its error against the target."""
-    return f"{H:.4f} ({100 * (H / VB.WAVE_H - 1):+.1f} %)"
-
-
 def main():
     ap = M.study_parser(__doc__, "wave_resolution")
     ap.add_argument("--jobs", type=int, default=2)
@@ -141,10 +143,10 @@ def main():
             pair, fit = a["HI"] / VB.WAVE_H - 1, f["H0"] / VB.WAVE_H - 1
             pts.setdefault(T, []).append((s["wall_time_s"], abs(fit), abs(pair), sp))
         rows.append([f"{T:g}", f"{1000 * sp:g}", f"{VB.WAVE_H / sp:.1f}", s["particles"], s["steps"]] +
-                    ([height(f["H0"]), f"{f['delta']:.2f}", height(f["H0"] * np.exp(-f["delta"])),
-                      f"{f['kratio']:.3f}", f"{f['KR']:.3f}", f"{f['resid']:.3f}", height(f["Hconst"]),
+                    ([VB.height(f["H0"]), f"{f['delta']:.2f}", VB.height(f["H0"] * np.exp(-f["delta"])),
+                      f"{f['kratio']:.3f}", f"{f['KR']:.3f}", f"{f['resid']:.3f}", VB.height(f["Hconst"]),
                       f"{f['Hmean']:.4f}",
-                      height(a["HI"]), f"{a['KR']:.3f}",
+                      VB.height(a["HI"]), f"{a['KR']:.3f}",
                       " / ".join(f"{h:.4f}" for h in a["Hg"])] if a else ["n/a"] * 11) +
                     [f"{s['wall_time_s']:.0f}", s["status"]])
     mach = M.machine()
@@ -205,7 +207,7 @@ def realisations_text(real):
         a, f = VB.wave_analysis(out, T, "v"), array_fit(out, T)
         v = (f["H0"], f["Hconst"], f["Hmean"], a["HI"])
         vals.append(v)
-        rows.append([str(i), f"{VB.WAVE_RAMP.get(T, 2 * T) + 0.002 * i:g}", *(height(h) for h in v), f"{f['delta']:.2f}",
+        rows.append([str(i), f"{ramp(T, i):g}", *(VB.height(h) for h in v), f"{f['delta']:.2f}",
                      f"{s['wall_time_s']:.0f}"])
     vals = np.array(vals)
     m, sd = vals.mean(axis=0), vals.std(axis=0, ddof=1)

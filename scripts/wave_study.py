@@ -67,7 +67,8 @@ def decaying_fit(Z, x, k):
     xm = float(np.mean(x))
     best = min((V.incident_reflected(Z, x, k, delta, xm) + (delta,) for delta in np.linspace(0.0, 2.0, 401)),
                key=lambda f: f[2])
-    aI, aR, _, delta = abs(best[0]), abs(best[1]), best[2], best[3]
+    aI, aR, _, delta = best
+    aI, aR = abs(aI), abs(aR)
     return 2 * aI, aR / (aI * math.exp(delta * (xm - V.X_PADDLE))), float(delta)
 
 
