@@ -19,7 +19,8 @@ typedef struct {
   PetscReal    G[3], V[3];     /* centre of gravity (reference point) and its velocity */
   PetscReal    theta, omega;   /* roll [rad], continuous past +-pi */
   PetscReal    G0[3], theta0;  /* initial */
-  PetscBool    fix[3];         /* x, vertical, roll held */
+  PetscBool    fix[3];         /* x, vertical, roll held ... */
+  PetscReal    release;        /* ... until this time (0: throughout) */
   PetscReal    F[3], M;        /* last fluid force and moment about G */
   PetscReal    Fc[3], Mc;      /* last contact force and moment about G */
   PetscReal    A[3];           /* last acceleration: x, vertical, roll */

@@ -36,6 +36,7 @@ typedef struct {
   PetscReal    mooring;    /* horizontal spring towards the initial centre of gravity [N/m per m span in 2D], 0 = off */
   PetscBool    fix[3]; /* 2D: x, z, roll; 3D: x, y, z */
   PetscBool    fix_rotation; /* 3D: all rotation held */
+  PetscReal    release;      /* time [s] the held degrees of freedom are let go; 0 = held throughout */
   PetscInt     opening_side; /* 0 none, -1 left, +1 right */
   PetscReal    opening_bottom, opening_size;
 } MpsBodySpec;

@@ -56,6 +56,9 @@ IMG = "naito"   # prefix of the report's images; naito_paper for --paper
 HEEL = 10.0   # deg, the decays' initial heel and the held case's
 WAVE_H, DEPTH = 0.06, 0.2   # the cases' target wave height and water depth [m]
 FLOOD_HEEL = -20.0   # deg, initial heel of the flooded decay: the opening (right side) under water
+# the same hull held in roll at a larger heel while it floods, let go at the time given: its free roll about the
+# flooded heel (about -21 deg) starts some 14 deg away, where the one let go at FLOOD_HEEL rolls 1-2 deg about it
+FLOOD_HOLD, FLOOD_RELEASE = -35.0, 2.0   # deg, s
 REALISATIONS = 3     # more runs of the dry and flooded decays, their heel moved by 0.01 deg each: other particle paths
 REALISED = re.compile(r"_r\d+$")   # such a run's key ends in _r1, _r2, ...
 MOORING = 20.0   # N/m per m: sway period 2 pi sqrt(m / k) about 4 s with the added mass, four wave periods
@@ -99,6 +102,11 @@ def plan(args):
         return (f"flooded_E_{sp:g}", NAITO.format("E"), {"spacing": sp, "end_time": 0.2 if q else 8.0, "output_interval": 0.25,
                                                           "walls_4_motion": "none", "bodies_0_heel": FLOOD_HEEL})
 
+    def flooded_held(sp):
+        return (f"flooded_E_held_{sp:g}", NAITO.format("E"), {"spacing": sp, "end_time": 0.2 if q else 8.0, "output_interval": 0.25,
+                                                               "walls_4_motion": "none", "bodies_0_heel": FLOOD_HOLD,
+                                                               "bodies_0_fix": "roll", "bodies_0_release": 0.1 if q else FLOOD_RELEASE})
+
     def sway_held(c, sp):   # the intact hull with its sway held (heave and roll free): no drift, no sway
         return (f"swayheld_{c}_{sp:g}", NAITO.format(c), {"spacing": sp, "end_time": 0.2 if q else args.end, "output_interval": 0.5,
                                                           "bodies_0_fix": "x"})
@@ -124,7 +132,7 @@ def plan(args):
         runs = [case("E", 0.01), decay(0.02)] + counts[:2]
     else:
         runs = [decay(0.005), decay_box(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [heel(0.005)] + [case(c, 0.01) for c in "ACD"] + \
-            [old_step(0.005), old_step(0.005, True), case("C", 0.005, 10.0), flooded(0.005)] + \
+            [old_step(0.005), old_step(0.005, True), case("C", 0.005, 10.0), flooded(0.005), flooded_held(0.005)] + \
             [sway_held(c, 0.005) for c in "CA"] + [moored(0.005)] + \
             [realisation(r(0.005), i) for r in (decay_box, flooded) for i in range(1, REALISATIONS + 1)]
         if args.all_fine:
@@ -644,13 +652,13 @@ def flooded_period(t, th, t0):
 
 
 @functools.lru_cache(maxsize=None)   # the flooded section's table and the realisations' both ask for run 0
-def flooded_measure(out, sp):
-    """The water the flooded hull holds (mean over the last second), the time it holds 90 % of that,
-    and its roll's period from then on (flooded_period)."""
+def flooded_measure(out, sp, release=0.0):
+    """The water the flooded hull holds (mean over the last second), the time it holds 90 % of that (or the
+    time its roll is let go, if later), and its roll's period from then on (flooded_period)."""
     ser = M.read_series(out)
     tf, mf = flood_water(out, "E", sp)
     full = float(np.mean(mf[tf > tf[-1] - 1.0]))
-    t0 = float(tf[np.argmax(mf >= 0.9 * full)])
+    t0 = max(float(tf[np.argmax(mf >= 0.9 * full)]), release)
     return full, t0, flooded_period(ser["t"], ser["hull_roll"], t0)
 
 
@@ -724,24 +732,29 @@ def flooded_section(runs, res, A, S):
       "the trend is small and decays within a few cycles into the particle-scale wobble of a degree or less: the "
       "first two cycles are as loose as that wobble, its extra crossings shorten the all-crossings estimate, and the "
       "spectrum's peak, averaged over realisations (below), is the measure it hurts least. The dry hull's "
-      "decay (decaybox above) is a clean one, measured over its first two cycles.\n")
+      "decay (decaybox above) is a clean one, measured over its first two cycles. "
+      f"So the same hull is also held in roll at {FLOOD_HOLD:g}° (sway and heave free) while it floods and let go at "
+      f"{FLOOD_RELEASE:g} s (`bodies_0_release`): its free roll about the flooded heel starts some "
+      f"{abs(FLOOD_HOLD - FLOOD_HEEL):.0f}° further over, and is measured from its release.\n")
     t_dec = V.roll_analysis(dec[0], "hull")["T"] if dec else float("nan")
     heel = min(NH.flooded("E"), key=lambda e: abs(e[0]))[0]
     tab = []
     for key, out, o in fl:
         sp = float(o["spacing"])
-        full, t0, fp = flooded_measure(out, sp)
+        full, t0, fp = flooded_measure(out, sp, float(o.get("bodies_0_release", 0.0)))
         Tm = min(fp["T_2c"], fp["T_zc"], fp["T_peak"]), max(fp["T_2c"], fp["T_zc"], fp["T_peak"])
-        tab.append([f"{sp:g}", f"{full:.2f}", f"{t0:.2f}", f"{fp['mean']:+.1f} ({heel:+.1f})", f"{fp['rms']:.1f}", fp["n"],
+        rel = float(o.get("bodies_0_release", 0.0))
+        start = (f"held at {o['bodies_0_heel']:g}° (roll only) to {rel:g} s" if rel else f"let go at {o['bodies_0_heel']:g}°")
+        tab.append([f"{sp:g}", start, f"{full:.2f}", f"{t0:.2f}", f"{fp['mean']:+.1f} ({heel:+.1f})", f"{fp['rms']:.1f}", fp["n"],
                     f"{fp['T_2c']:.3f}", f"{fp['T_zc']:.3f}", f"{fp['T_peak']:.3f} (Δf = {fp['df']:.2f} Hz)", f"{t_dec:.3f}",
                     f"{100 * (Tm[0] / t_dec - 1):+.0f} to {100 * (Tm[1] / t_dec - 1):+.0f} %", f"{res[key]['wall_time_s']:.0f}"])
-        S.append(f"Case E's hull flooded in still water ({full:.2f} kg/m inside) rolls about {fp['mean']:+.1f}° with a "
+        S.append(f"Case E's hull flooded in still water, {start} ({full:.2f} kg/m inside), rolls about {fp['mean']:+.1f}° with a "
                  f"period of {fp['T_2c']:.3f} s (first two cycles; all zero crossings {fp['T_zc']:.3f} s, spectrum peak "
                  f"{fp['T_peak']:.3f} s) against the dry hull's decay, {t_dec:.3f} s (first two cycles): " +
                  ("a higher frequency, as the paper says." if Tm[1] < 0.97 * t_dec else
                   "shorter by every estimate, as the paper says, but by the first two cycles within a few per cent." if Tm[1] < t_dec else
                   "**not** clearly a higher frequency."))
-    A(M.md_table(["l0 [m]", "water inside [kg/m]", "from t [s]", "mean heel (flooded hydrostatics) [deg]", "roll rms about the trend [deg]",
+    A(M.md_table(["l0 [m]", "start", "water inside [kg/m]", "from t [s]", "mean heel (flooded hydrostatics) [deg]", "roll rms about the trend [deg]",
                   "zero crossings", "T, first two cycles [s]", "T, all zero crossings [s]", "T, spectrum peak [s]", "dry hull's decay T (two cycles) [s]",
                   "shift of T", "wall [s]"], tab) + "\n")
     realisations(runs, res, A, S)

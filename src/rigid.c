@@ -206,26 +206,32 @@ void MpsRigidInit3(MpsRigid *r, PetscReal heel)
   r->euler[1] = r->euler[2] = 0;
 }
 
+/* Is a degree of freedom marked fixed still held in the step from t? */
+static inline PetscBool Held(const MpsRigid *r, PetscBool fixed, PetscReal t)
+{
+  return (PetscBool)(fixed && (r->release <= 0 || t < r->release));
+}
+
 /* Symplectic Euler of the first n coordinates of the centre of gravity under
  * fluid and contact force, gravity and the mooring (horizontal: all but the
  * last coordinate), with the artificial added mass. */
-static void Translate(MpsRigid *r, int n, const PetscReal g[3], PetscReal dt)
+static void Translate(MpsRigid *r, int n, const PetscReal g[3], PetscReal t, PetscReal dt)
 {
   const PetscReal ma = r->added_mass;
   for (int d = 0; d < n; d++) {
     const PetscReal moor = d < n - 1 ? -r->mooring * (r->G[d] - r->G0[d]) : 0;
-    const PetscReal a    = r->fix[d] ? 0 : (r->F[d] + r->Fc[d] + r->mass * g[d] + moor + ma * r->A[d]) / (r->mass + ma);
+    const PetscReal a    = Held(r, r->fix[d], t) ? 0 : (r->F[d] + r->Fc[d] + r->mass * g[d] + moor + ma * r->A[d]) / (r->mass + ma);
     r->A[d] = a;
     r->V[d] += dt * a;
     r->G[d] += dt * r->V[d];
   }
 }
 
-static void Advance3(MpsRigid *r, const PetscReal g[3], PetscReal dt)
+static void Advance3(MpsRigid *r, const PetscReal g[3], PetscReal t, PetscReal dt)
 {
   PetscReal R[9], Mb[3];
-  Translate(r, 3, g, dt);
-  if (r->fix_rotation) return;
+  Translate(r, 3, g, t, dt);
+  if (Held(r, r->fix_rotation, t)) return;
   const PetscReal M[3] = {r->Mv[0] + r->Mcv[0], r->Mv[1] + r->Mcv[1], r->Mv[2] + r->Mcv[2]};
   MpsQuaternionMatrix(r->q, R);
   MatTVec(R, M, Mb);
@@ -290,10 +296,10 @@ PetscErrorCode MpsRigidAdvance(MPI_Comm comm, PetscInt ng, MpsRigid *b, const Pe
   if (rank == 0)
     for (PetscInt k = 0; k < ng; k++) {
       MpsRigid *r = &b[k];
-      if (r->type == MPS_RIGID_FREE && r->dim == 3) Advance3(r, g, dt);
+      if (r->type == MPS_RIGID_FREE && r->dim == 3) Advance3(r, g, t, dt);
       else if (r->type == MPS_RIGID_FREE) {
-        Translate(r, 2, g, dt);
-        r->A[2] = r->fix[2] ? 0 : (r->M + r->Mc) / r->inertia; /* the added mass acts on translation only */
+        Translate(r, 2, g, t, dt);
+        r->A[2] = Held(r, r->fix[2], t) ? 0 : (r->M + r->Mc) / r->inertia; /* the added mass acts on translation only */
         r->omega += dt * r->A[2];
         r->theta += dt * r->omega;
       } else {

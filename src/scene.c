@@ -99,6 +99,7 @@ static const KeySpec schema[] = {
   {"bodies_#_velocity", T_REALS, "auto", NULL, "initial velocity [m/s] (auto: at rest)"},
   {"bodies_#_mooring", T_REAL, "0", NULL, "soft mooring: a linear spring pulling the centre of gravity horizontally towards its initial position [N/m, per metre of span in 2D]; 0 = none. Against the waves' mean drift, with the sway at the wave period nearly free when 2 pi sqrt(m / k) is well above it"},
   {"bodies_#_fix", T_STRING, "", NULL, "degrees of freedom held fixed: a comma list of x, z, roll (2D) or x, y, z, rotation (3D)"},
+  {"bodies_#_release", T_REAL, "0", NULL, "time [s] at which the degrees of freedom in 'fix' are let go (a hull held at a heel while it floods, then released); 0 = held for the whole run"},
   {"bodies_#_added_mass", T_REAL, "0", NULL, "artificial added mass of the stabilised coupling [kg] (per metre of span in 2D): (m + m_a) a = F + m g + m_a a_previous; for light bodies; 0 = plain explicit coupling"},
   {"bodies_#_opening_side", T_CHOICE, "none", "none|left|right", "damage opening: a gap in the shell on this side"},
   {"bodies_#_opening_bottom", T_REAL, "0", NULL, "height of the opening's lower edge above the body's bottom [m]"},
@@ -877,6 +878,10 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
       PetscCheck(nrot == 0 || nrot == 3, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': in 3D the rotation is held as a whole (roll, pitch, yaw together, or 'rotation')", file, key);
       b->fix_rotation = (PetscBool)(nrot == 3);
     }
+    PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_release", i));
+    PetscCall(GetReal(file, key, &b->release));
+    PetscCheck(b->release >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' must not be negative", file, key);
+    PetscCheck(b->release == 0 || b->fix[0] || b->fix[1] || b->fix[2] || b->fix_rotation, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': nothing to let go: give the degrees of freedom to hold in 'bodies_%" PetscInt_FMT "_fix'", file, key, i);
     PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_added_mass", i));
     PetscCall(GetReal(file, key, &b->added_mass));
     PetscCheck(b->added_mass >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' must not be negative", file, key);

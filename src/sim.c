@@ -171,6 +171,7 @@ static PetscErrorCode SetUpRigid(MpsSim *s)
       r->fix[d] = bs->fix[d];
     }
     r->theta = r->theta0 = bs->heel;
+    r->release            = bs->release;
     r->added_mass         = bs->added_mass;
     r->mooring            = bs->mooring;
     if (sc->dim == 3) {

@@ -58,6 +58,31 @@ static void test_restoring_moment(void **state)
   assert_real_equal(b.G[1], 1.0, 0); /* held degrees of freedom stay */
 }
 
+static void test_release(void **state)
+{
+  MpsRigid        b = Body();
+  const PetscReal g[3] = {0, -9.81, 0}, dt = 1e-3, tr = 0.2005; /* mid-step: the first free step starts at 0.201 */
+  const PetscInt  n = 500, m = n - 201;                          /* free steps */
+  (void)state;
+  b.V[0]    = 0;
+  b.fix[1]  = b.fix[2] = PETSC_TRUE;
+  b.release = tr;
+  b.M       = 0.3; /* a moment the held roll must not feel before tr */
+  for (PetscInt k = 0; k < n; k++) {
+    T(MpsRigidAdvance(PETSC_COMM_WORLD, 1, &b, g, k * dt, dt));
+    if (k < 201) {
+      assert_real_equal(b.G[1], 1.0, 0);
+      assert_real_equal(b.theta, 0.0, 0);
+    }
+  }
+  /* from rest: symplectic Euler's m steps, z0 - g dt^2 m (m + 1) / 2 (a step early or late misses by g dt^2 m),
+   * within its first-order error of the analytic free fall and spin-up */
+  const PetscReal s = m * dt;
+  assert_real_equal(b.G[1], 1.0 - 0.5 * 9.81 * dt * dt * m * (m + 1), 1e-12);
+  assert_real_equal(b.theta, 0.5 * 0.3 * dt * dt * m * (m + 1), 1e-12);
+  assert_real_equal(b.G[1], 1.0 - 0.5 * 9.81 * s * s, 0.5 * 9.81 * dt * s * 1.01);
+}
+
 static void test_mooring(void **state)
 {
   MpsRigid        b = Body();
@@ -191,6 +216,6 @@ static void test_roll_continuous_3d(void **state)
   assert_real_equal(b.euler[0], 1.5 * 2 * PETSC_PI, 1e-6);
 }
 
-static const struct CMUnitTest tests[] = {cmocka_unit_test(test_free_fall), cmocka_unit_test(test_torque_free), cmocka_unit_test(test_roll_continuous_3d), cmocka_unit_test(test_restoring_moment),
+static const struct CMUnitTest tests[] = {cmocka_unit_test(test_free_fall), cmocka_unit_test(test_torque_free), cmocka_unit_test(test_roll_continuous_3d), cmocka_unit_test(test_restoring_moment), cmocka_unit_test(test_release),
     cmocka_unit_test(test_mooring), cmocka_unit_test(test_prescribed), cmocka_unit_test(test_biesel)};
 MPS_TEST_MAIN(tests)
