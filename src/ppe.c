@@ -176,6 +176,7 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
   PetscCall(MatXAIJSetPreallocation(e->A, 1, dnz, onz, NULL, NULL));
   PetscCall(MatSetOption(e->A, MAT_SYMMETRIC, PETSC_TRUE));
   PetscCall(MatSetOption(e->A, MAT_SPD, PETSC_TRUE));
+  PetscCall(MatSetOption(e->A, MAT_SORTED_FULL, PETSC_TRUE)); /* each row whole and sorted in one call: AIJ copies it in */
   PetscCall(PetscFree2(dnz, onz));
   if (!e->b) PetscCall(MatCreateVecs(e->A, &e->p, &e->b));
   PetscCall(VecGetArray(e->b, &bb));
@@ -187,10 +188,10 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     PetscReal      diag = sc->compressibility * rdt2, bsurf = 0;
     if (P->gidx[i] < 0) continue;
     for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
-      const PetscInt j = nb->idx[q];
-      if (P->kind[j] != MPS_FLUID && P->kind[j] != MPS_WALL) continue;
-      const PetscReal a = MpsLaplacianCoefficient(k, PetscSqrtReal(MpsDist2(&P->x[3 * i], &P->x[3 * j])));
-      if (a <= 0) continue;
+      const PetscInt  j  = nb->idx[q];
+      const PetscReal d2 = MpsDist2(&P->x[3 * i], &P->x[3 * j]);
+      if ((P->kind[j] != MPS_FLUID && P->kind[j] != MPS_WALL) || d2 >= k->re_lap * k->re_lap) continue; /* the count's test: the row fills its preallocation exactly */
+      const PetscReal a = MpsLaplacianCoefficient(k, PetscSqrtReal(d2));
       diag += a;
       if (P->flag[i] == MPS_INNER && Unknown(P, j)) {
         cols[nc]   = P->gidx[j];
@@ -199,6 +200,7 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     }
     cols[0] = P->gidx[i];
     vals[0] = diag > 0 ? diag : 1; /* a Dirichlet row keeps its diagonal, the scale of its neighbours' (1: spray alone, no compressibility) */
+    PetscCall(PetscSortIntWithScalarArray(nc, cols, vals)); /* AIJ inserts a sorted row without shifting its entries */
     PetscCall(MatSetValues(e->A, 1, &P->gidx[i], nc, cols, vals, INSERT_VALUES));
     bb[r] = P->flag[i] == MPS_INNER ? Source(sc, k, nb, P, i, dt) + bsurf : vals[0] * SurfaceValue(sc, P, i);
     pp[r] = P->flag[i] == MPS_INNER ? P->p[i] : SurfaceValue(sc, P, i);
