@@ -14,7 +14,10 @@ loses height as e^(-delta s) with the distance s from the paddle and a
 reflected one, with its wavenumber and delta fitted; its height at the paddle
 is the generated height Biesel's transfer predicts. The case whose height
 wandered most (T = 1 s at 7.5 mm) runs twice more, its ramp-up 2 and 4 ms
-longer: the spread of single runs against their mean. Writes
+longer: the spread of single runs against their mean. The T = 1 s case at
+10 mm runs once more with each of a few other numerics (the collisions'
+restitution, shifting, the symmetric gradient): which of them takes the
+wave's height on its way from the paddle. Writes
 docs/wave_resolution.md and docs/img/wave_resolution.png; every number comes
 from the runs made here."""
 import concurrent.futures as cf
@@ -38,6 +41,10 @@ ARRAY = [round(x, 3) for x in np.arange(1.5, 2.701, 0.05)]  # x [m]: 1.5 .. 0.3 
 # more runs of the case whose height wandered most (session 21: -19.4 % on 1 rank, -3.5 % on 2), their
 # ramp-up 2 ms longer each (0.1 % of it): physically the same wave, another particle path
 REALISE, NREAL = (1.0, 0.0075), 2
+# the T = 1 s wave at 10 mm with other numerics, one run each: which of them takes the wave's height
+NUMERICS = (1.0, 0.01)
+VARIANTS = ((("collision_restitution", 0.6),), (("collision_restitution", 0.9),), (("shifting", 0.05),),
+            (("gradient", "symmetric"), ("shifting", 0.05)))
 
 
 def ramp(T, realisation):
@@ -112,23 +119,26 @@ def main():
     ap = M.study_parser(__doc__, "wave_resolution")
     ap.add_argument("--jobs", type=int, default=2)
     args = ap.parse_args()
-    plan = [(T, sp, 0) for sp in ((0.02,) if args.quick else SPACINGS) for T in ((1.0,) if args.quick else PERIODS)]
+    plan = [(T, sp, 0, ()) for sp in ((0.02,) if args.quick else SPACINGS) for T in ((1.0,) if args.quick else PERIODS)]
     if not args.quick:
-        plan += [REALISE + (i,) for i in range(1, NREAL + 1)]
+        plan += [REALISE + (i, ()) for i in range(1, NREAL + 1)] + [NUMERICS + (0, v) for v in VARIANTS]
 
     def one(r):
-        T, sp, i = r
-        out = os.path.join(args.workdir, f"wave_T{T:g}_{1000 * sp:g}mm" + (f"_r{i}" if i else ""))
+        T, sp, i, extra = r
+        out = os.path.join(args.workdir, f"wave_T{T:g}_{1000 * sp:g}mm" + (f"_r{i}" if i else "")
+                           + "".join(f"_{k}{v}" for k, v in extra))
         try:
-            return r, out, M.run_mps(VB.WAVE, out, 1, array_opts(sp, T, args.quick, i), reuse=args.reuse)
+            return r, out, M.run_mps(VB.WAVE, out, 1, {**array_opts(sp, T, args.quick, i), **dict(extra)},
+                                     reuse=args.reuse)
         except Exception as e:  # keep going: the report says which run failed
             M.log(f"run {out} failed: {e}")
             return r, out, None
 
     with cf.ThreadPoolExecutor(max_workers=args.jobs) as ex:
         done = list(ex.map(one, plan))
-    real = [d for d in done if d[0][2] or (d[0][:2] == REALISE and not args.quick)]
-    done = [(r[:2], out, s) for r, out, s in done if not r[2]]
+    real = [d for d in done if not d[0][3] and (d[0][2] or (d[0][:2] == REALISE and not args.quick))]
+    var = [d for d in done if d[0][3] or (d[0][:2] == NUMERICS and not d[0][2] and not args.quick)]
+    done = [(r[:2], out, s) for r, out, s in done if not r[2] and not r[3]]
     rows, pts, summ, fits = [], {}, [s for r, _, s in real if r[2] and s], []
     for (T, sp), out, s in sorted(done, key=lambda d: (d[0][0], -d[0][1])):
         if s is None:
@@ -192,7 +202,43 @@ def main():
         L.append("The array's first-harmonic heights (points) and the fit (lines); dashed: the target.\n\n"
                  "![the array and its fit](img/wave_array.png)\n")
     L += realisations_text(real)
+    L += numerics_text(var, real)
     M.write_doc(os.path.join(args.docs if not args.quick else args.workdir, "wave_resolution.md"), L)
+
+
+def numerics_text(var, real):
+    """The NUMERICS case with each of VARIANTS against the scene's numerics, beside the realisations' spread."""
+    got = [(r[3], out, s) for r, out, s in sorted(var, key=lambda d: len(d[0][3])) if s and s["status"] == "ok"]
+    if len(got) < 2:
+        return []
+    T, sp = NUMERICS
+    rows, moved = [], []
+    for extra, out, s in got:
+        a, f = VB.wave_analysis(out, T, "v"), array_fit(out, T)
+        if extra:
+            moved.append((", ".join(f"{k}: {v}" for k, v in extra), 100 * (f["Hconst"] - array_fit(got[0][1], T)["Hconst"]) / VB.WAVE_H))
+        rows.append([", ".join(f"`{k}: {v}`" for k, v in extra) or "the scene's", VB.height(f["H0"]), f"{f['delta']:.2f}",
+                     VB.height(f["Hconst"]), VB.height(a["HI"]), f"{f['resid']:.3f}", f"{s['wall_time_s']:.0f}"])
+    stopped = [", ".join(f"{k}: {v}" for k, v in r[3]) + f" ({s['status']} at t = {s.get('sim_time', float('nan')):.2f} s)"
+               for r, out, s in var if s and s["status"] != "ok"]
+    spread = [array_fit(out, REALISE[0])["Hconst"] for r, out, s in real if s and s["status"] == "ok"]
+    sd = 100 * np.std(spread, ddof=1) / VB.WAVE_H if len(spread) > 1 else float("nan")
+    beyond = [f"{n} ({d:+.1f})" for n, d in moved if abs(d) > 2 * sd]
+    return [f"## Other numerics at T = {T:g} s, {1000 * sp:g} mm\n",
+            "One run each with the key given on top of the scene's (corrected gradient, hydrostatic surface "
+            "value, collision distance 0.4 l0, restitution 0.2, no shifting): is the wave's loss on its way from the "
+            "paddle the collisions' (their restitution), the particles' disorder (shifting) or the pressure "
+            "gradient's (the symmetric one, far quieter in still water: docs/improved_mps.md)?"
+            + (f" Stopped: {'; '.join(stopped)}." if stopped else "") + "\n",
+            M.md_table(["numerics", "array: H at the paddle [m]", "delta [1/m]", "array, delta = 0: H_I [m]",
+                        "pair: H_I [m]", "resid", "wall [s]"], rows) + "\n",
+            "Against the scene's numerics the constant-height fit moves by "
+            + ", ".join(f"{d:+.1f} points ({n})" for n, d in moved) + ". One run is one realisation: "
+            + (f"at {1000 * REALISE[1]:g} mm the constant-height fit's spread over {len(spread)} realisations is "
+               f"{sd:.1f} % of the target (sd, above). Beyond twice that: "
+               + (", ".join(beyond) + ", lower; none keeps more of the wave by more than that." if beyond and
+                  all(d < 0 for n, d in moved if abs(d) > 2 * sd) else ", ".join(beyond) or "none") + "\n"
+               if len(spread) > 1 else "differences of a few per cent are within the realisations' spread.\n")]
 
 
 def realisations_text(real):
