@@ -206,17 +206,22 @@ def main():
     M.write_doc(os.path.join(args.docs if not args.quick else args.workdir, "wave_resolution.md"), L)
 
 
+def finished(runs, T):
+    """(tag, out, summary, the pair's analysis, the array fit) of the runs [(tag, out, summary)] that ran to the end."""
+    return [(tag, out, s, VB.wave_analysis(out, T, "v"), array_fit(out, T)) for tag, out, s in runs
+            if s and s["status"] == "ok"]
+
+
 def numerics_text(var, real):
     """The NUMERICS case with each of VARIANTS against the scene's numerics, beside the realisations' spread."""
-    got = [(r[3], out, s) for r, out, s in sorted(var, key=lambda d: len(d[0][3])) if s and s["status"] == "ok"]
+    got = finished([(r[3], out, s) for r, out, s in sorted(var, key=lambda d: len(d[0][3]))], NUMERICS[0])
     if len(got) < 2:
         return []
     T, sp = NUMERICS
     rows, moved = [], []
-    for extra, out, s in got:
-        a, f = VB.wave_analysis(out, T, "v"), array_fit(out, T)
+    for extra, out, s, a, f in got:
         if extra:
-            moved.append((", ".join(f"{k}: {v}" for k, v in extra), 100 * (f["Hconst"] - array_fit(got[0][1], T)["Hconst"]) / VB.WAVE_H))
+            moved.append((", ".join(f"{k}: {v}" for k, v in extra), 100 * (f["Hconst"] - got[0][4]["Hconst"]) / VB.WAVE_H))
         rows.append([", ".join(f"`{k}: {v}`" for k, v in extra) or "the scene's", VB.height(f["H0"]), f"{f['delta']:.2f}",
                      VB.height(f["Hconst"]), VB.height(a["HI"]), f"{f['resid']:.3f}", f"{s['wall_time_s']:.0f}"])
     stopped = [", ".join(f"{k}: {v}" for k, v in r[3]) + f" ({s['status']} at t = {s.get('sim_time', float('nan')):.2f} s)"
@@ -243,14 +248,13 @@ def numerics_text(var, real):
 
 def realisations_text(real):
     """The REALISE case's runs: each one's heights, then their mean and spread."""
-    got = [(r[2], out, s) for r, out, s in sorted(real) if s and s["status"] == "ok"]
+    got = finished([(r[2], out, s) for r, out, s in sorted(real)], REALISE[0])
     lost = [r[2] for r, out, s in sorted(real) if not (s and s["status"] == "ok")]
     if len(got) < 2:
         return []
     T, sp = REALISE
     rows, vals = [], []
-    for i, out, s in got:
-        a, f = VB.wave_analysis(out, T, "v"), array_fit(out, T)
+    for i, out, s, a, f in got:
         v = (f["H0"], f["Hconst"], f["Hmean"], a["HI"])
         vals.append(v)
         rows.append([str(i), f"{ramp(T, i):g}", *(VB.height(h) for h in v), f"{f['delta']:.2f}",
