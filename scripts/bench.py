@@ -48,10 +48,11 @@ def fluid_wall_count(outdir):
     return int(np.sum(k == 0)), int(np.sum(k == 1))
 
 
-def floor_once(args, ranks, n, pc, rep):
-    """One floor measurement (10 solves, minimum), cached under WORKDIR for --reuse."""
+def floor_once(args, ranks, n, pc, rep, variant):
+    """One floor measurement (10 solves, minimum), cached under WORKDIR for --reuse (one file per case's
+    variant: the variants that share a preconditioner measure their own floor)."""
     extra = ["-ppe_pc_type", "hypre"] if pc == "hypre" else []
-    cache = os.path.join(args.workdir, f"floor_n{n}_np{ranks}_{pc}_r{rep}.json")
+    cache = os.path.join(args.workdir, f"floor_n{n}_np{ranks}_{pc}" + (f"_{variant}" if variant != pc else "") + f"_r{rep}.json")
     if args.reuse and os.path.exists(cache):
         with open(cache) as f:
             old = json.load(f)
@@ -81,7 +82,7 @@ def run_once(args, label, spacing, ranks, pc, rep):
         M.log(f"warning: {tag} ended with status {s['status']}: {s.get('message')}")
     s["_fluid"], s["_wall"] = fluid_wall_count(out)
     s["_label"], s["_ranks"], s["_pc"], s["_spacing"] = label, ranks, pc or "gamg", spacing
-    return s, floor_once(args, ranks, s["_fluid"] + s["_wall"], VARIANTS[pc][1] if pc else "gamg", rep)
+    return s, floor_once(args, ranks, s["_fluid"] + s["_wall"], VARIANTS[pc][1] if pc else "gamg", rep, pc or "gamg")
 
 
 def best_of(runs):
@@ -462,8 +463,10 @@ def report(args, cases, hyp, floors, mach, path, img):
                  f"{fl['spmv_ns_per_nonzero']:.2f} ns per nonzero "
                  f"({fl['spmv_ns_per_nonzero'] / fs['spmv_ns_per_nonzero']:.2f}×, "
                  f"{fs['nonzeros'] * 12 / 2**20:.1f} → {fl['nonzeros'] * 12 / 2**20:.1f} MiB of values and column "
-                 "indices): what the memory hierarchy charges the solve's main kernel as the matrix outgrows the "
-                 "caches, the same for any solver built on it." if "spmv_ns_per_nonzero" in fs else ""))
+                 "indices): " + ("what the memory hierarchy charges the solve's main kernel as the matrix outgrows the "
+                                 "caches, the same for any solver built on it." if fl["spmv_ns_per_nonzero"] > 1.1 * fs["spmv_ns_per_nonzero"]
+                                 else "flat, so on this machine the caches do not make the growth between these sizes.")
+                 if "spmv_ns_per_nonzero" in fs else ""))
     if (large, 1) in by and (large, 2) in by:
         e = by[(large, 1)]["us_per_particle_step"] / (2 * by[(large, 2)]["us_per_particle_step"])
         fe = floors[(large, 1, "gamg")]["seconds"] / (2 * floors[(large, 2, "gamg")]["seconds"])

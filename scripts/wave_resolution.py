@@ -215,7 +215,7 @@ def finished(runs, T):
 def numerics_text(var, real):
     """The NUMERICS case with each of VARIANTS against the scene's numerics, beside the realisations' spread."""
     got = finished([(r[3], out, s) for r, out, s in sorted(var, key=lambda d: len(d[0][3]))], NUMERICS[0])
-    if len(got) < 2:
+    if len(got) < 2 or got[0][0]:   # the scene's own run is the reference
         return []
     T, sp = NUMERICS
     rows, moved = [], []
