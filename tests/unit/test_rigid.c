@@ -202,6 +202,28 @@ static void test_torque_free(void **state)
 }
 
 /* Roll past 180 degrees stays continuous in 3D too. */
+/* 3D: the rotation held until the release, then spun up about the body's x axis by a moment along it:
+ * L_x = M dt m and the roll M dt^2 m (m + 1) / 2 after m free steps, as the 2D integrator's */
+static void test_release_3d(void **state)
+{
+  const PetscReal g[3] = {0, 0, 0}, zero[3] = {0, 0, 0}, dt = 1e-3;
+  const PetscInt  n = 500, m = n - 201;
+  MpsRigid        b = Top(1, 2, 3, zero);
+  (void)state;
+  b.fix_rotation = PETSC_TRUE;
+  b.release      = 0.2005;
+  b.Mv[0]        = 0.3;
+  for (PetscInt k = 0; k < n; k++) {
+    T(MpsRigidAdvance(PETSC_COMM_WORLD, 1, &b, g, k * dt, dt));
+    if (k < 201) {
+      assert_real_equal(b.L[0], 0.0, 0);
+      assert_real_equal(b.q[0], 1.0, 0);
+    }
+  }
+  assert_real_equal(b.L[0], 0.3 * dt * m, 1e-12);
+  assert_real_equal(b.euler[0], 0.5 * 0.3 * dt * dt * m * (m + 1), 1e-9);
+}
+
 static void test_roll_continuous_3d(void **state)
 {
   const PetscReal g[3] = {0, 0, 0}, L[3] = {2 * PETSC_PI, 0, 0}, dt = 1e-3; /* one turn per second about x */
@@ -216,6 +238,6 @@ static void test_roll_continuous_3d(void **state)
   assert_real_equal(b.euler[0], 1.5 * 2 * PETSC_PI, 1e-6);
 }
 
-static const struct CMUnitTest tests[] = {cmocka_unit_test(test_free_fall), cmocka_unit_test(test_torque_free), cmocka_unit_test(test_roll_continuous_3d), cmocka_unit_test(test_restoring_moment), cmocka_unit_test(test_release),
+static const struct CMUnitTest tests[] = {cmocka_unit_test(test_free_fall), cmocka_unit_test(test_torque_free), cmocka_unit_test(test_roll_continuous_3d), cmocka_unit_test(test_restoring_moment), cmocka_unit_test(test_release), cmocka_unit_test(test_release_3d),
     cmocka_unit_test(test_mooring), cmocka_unit_test(test_prescribed), cmocka_unit_test(test_biesel)};
 MPS_TEST_MAIN(tests)
