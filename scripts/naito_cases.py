@@ -134,7 +134,7 @@ def plan(args):
         runs = [decay(0.005), decay_box(0.005)] + [case(c, 0.005) for c in "CEB"] + counts + [heel(0.005)] + [case(c, 0.01) for c in "ACD"] + \
             [old_step(0.005), old_step(0.005, True), case("C", 0.005, 10.0), flooded(0.005), flooded_held(0.005)] + \
             [sway_held(c, 0.005) for c in "CA"] + [moored(0.005)] + \
-            [realisation(r(0.005), i) for r in (decay_box, flooded) for i in range(1, REALISATIONS + 1)]
+            [realisation(r(0.005), i) for r in (decay_box, flooded, flooded_held) for i in range(1, REALISATIONS + 1)]
         if args.all_fine:
             runs += [case(c, 0.005) for c in "AD"]
     return [(k, s, os.path.join(args.workdir, k), o) for k, s, o in runs]
@@ -662,18 +662,18 @@ def flooded_measure(out, sp, release=0.0):
     return full, t0, flooded_period(ser["t"], ser["hull_roll"], t0)
 
 
-def realisations(runs, res, A, S, sp=0.005):
-    """The dry and the flooded decays over their realisations: each period's mean and spread, and the
-    flooded shift with the standard errors of the two means."""
+def realisations(runs, res, A, S, sp=0.005, key="flooded_E"):
+    """The dry and the flooded decays (key: the flooded run's) over their realisations: each period's mean and
+    spread, and the flooded shift with the standard errors of the two means."""
     rows, dry, wet, specs = [], [], [], []
     for i in range(REALISATIONS + 1):
         tag = f"_{sp:g}" + (f"_r{i}" if i else "")
         d = [(out, o) for k, _s, out, o in runs if k == "decaybox" + tag and res.get(k)]
-        f = [(out, o) for k, _s, out, o in runs if k == "flooded_E" + tag and res.get(k)]
+        f = [(out, o) for k, _s, out, o in runs if k == key + tag and res.get(k)]
         if not (d and f):
             continue
         a = V.roll_analysis(d[0][0], "hull")
-        full, t0, fp = flooded_measure(f[0][0], sp)
+        full, t0, fp = flooded_measure(f[0][0], sp, float(f[0][1].get("bodies_0_release", 0.0)))
         dry.append(a["T"])
         wet.append((fp["T_2c"], fp["T_zc"], fp["T_peak"]))
         specs.append(fp["spec"])
@@ -690,7 +690,7 @@ def realisations(runs, res, A, S, sp=0.005):
         return f"{np.mean(x):.3f} ± {np.std(x, ddof=1):.3f}"
     rows.append(["mean ± sd", "", ms(dry), "", "", "", *(ms(wet[:, j]) for j in range(3)), ""])
     A(f"*Realisations.* A run's particles follow one path of many: the dry decay (`decaybox_{sp:g}`) and the "
-      f"flooded one (`flooded_E_{sp:g}`) once more {REALISATIONS} times each, their initial heel 0.01°, 0.02°, ... "
+      f"flooded one (`{key}_{sp:g}`) once more {REALISATIONS} times each, their initial heel 0.01°, 0.02°, ... "
       "larger (by at most 0.3 % of it: the same physics; realisation 0 is the run above). The dry hull's period "
       "over its first two cycles and the flooded hull's three estimates; *other peaks*: the flooded spectrum's "
       "other local maxima at least 0.8 of its highest, where the peak's pick is fragile:\n")
@@ -711,7 +711,7 @@ def realisations(runs, res, A, S, sp=0.005):
       "fragile pick moves the peak): " + ", ".join(shifts) + f". The {n} flooded spectra averaged (each normalised "
       f"over 0.5-1.5 s) peak at **{tp:.3f} s**, half power between {t_lo:.3f} and {t_hi:.3f} s: **{rp:+.1f} %** "
       f"against the dry decays' mean ({rhi:+.1f} to {rlo:+.1f} % over the half-power band).\n")
-    S.append(f"Case E's hull flooded against dry, {n} realisations each (l0 = {sp:g} m): the averaged flooded spectrum "
+    S.append(f"Case E's hull flooded (`{key}`) against dry, {n} realisations each (l0 = {sp:g} m): the averaged flooded spectrum "
              f"peaks at {tp:.3f} s (half power {t_lo:.3f}-{t_hi:.3f} s), {rp:+.1f} % against the dry decays' "
              f"{ms(dry)} s; by each run's estimates, mean over mean: " + ", ".join(shifts) + ".")
 
@@ -734,8 +734,9 @@ def flooded_section(runs, res, A, S):
       "spectrum's peak, averaged over realisations (below), is the measure it hurts least. The dry hull's "
       "decay (decaybox above) is a clean one, measured over its first two cycles. "
       f"So the same hull is also held in roll at {FLOOD_HOLD:g}° (sway and heave free) while it floods and let go at "
-      f"{FLOOD_RELEASE:g} s (`bodies_0_release`): its free roll about the flooded heel starts some "
-      f"{abs(FLOOD_HOLD - FLOOD_HEEL):.0f}° further over, and is measured from its release.\n")
+      f"{FLOOD_RELEASE:g} s (`bodies_0_release`), {abs(FLOOD_HOLD - FLOOD_HEEL):.0f}° further over than the "
+      f"{FLOOD_HEEL:g}° the other run is let go at: its free roll starts further from the flooded heel, and is "
+      "measured from its release.\n")
     t_dec = V.roll_analysis(dec[0], "hull")["T"] if dec else float("nan")
     heel = min(NH.flooded("E"), key=lambda e: abs(e[0]))[0]
     tab = []
@@ -758,6 +759,7 @@ def flooded_section(runs, res, A, S):
                   "zero crossings", "T, first two cycles [s]", "T, all zero crossings [s]", "T, spectrum peak [s]", "dry hull's decay T (two cycles) [s]",
                   "shift of T", "wall [s]"], tab) + "\n")
     realisations(runs, res, A, S)
+    realisations(runs, res, A, S, key="flooded_E_held")
 
 
 def fig4(got, A):
