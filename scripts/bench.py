@@ -214,10 +214,12 @@ def growth_by_size(P, by, floors, every):
       "or with GAMG's work per unknown, it goes on.\n")
     rows, said = [], []
     for r in (1, 2):
+        steps = []
         for a, b in zip(every, every[1:]):
             if (a, r) not in by or (b, r) not in by:
                 continue
             ca, cb = by[(a, r)], by[(b, r)]
+            steps.append(f"{cb['us_per_particle_step'] / ca['us_per_particle_step']:.2f}× ({a} → {b})")
             fa, fb = floors[(a, r, "gamg")], floors[(b, r, "gamg")]
             sp = (F(fb["spmv_ns_per_nonzero"] / fa["spmv_ns_per_nonzero"], ".2f") + "×"
                   if "spmv_ns_per_nonzero" in fa and "spmv_ns_per_nonzero" in fb else "n/a")
@@ -228,10 +230,8 @@ def growth_by_size(P, by, floors, every):
                          F((fb["seconds"] / fb["unknowns"]) / (fa["seconds"] / fa["unknowns"]), ".2f") + "×",
                          f"{fa['its']} → {fb['its']}", sp,
                          f"{ca['_d']['mem_b'] / KIB:.2f} → {cb['_d']['mem_b'] / KIB:.2f}"])
-        steps = [(a, b, by[(b, r)]["us_per_particle_step"] / by[(a, r)]["us_per_particle_step"])
-                 for a, b in zip(every, every[1:]) if (a, r) in by and (b, r) in by]
         if steps:
-            said.append(f"{r} rank{'s' if r > 1 else ''}: " + ", then ".join(f"{g:.2f}× ({a} → {b})" for a, b, g in steps))
+            said.append(f"{r} rank{'s' if r > 1 else ''}: " + ", then ".join(steps))
     P(M.md_table(["ranks", "sizes", "particles", "µs/particle-step", "growth", "mean KSP its",
                   "floor solve per unknown", "floor its", "A x per nonzero", "memory [KiB/particle]"], rows))
     P("\nThe cost per particle-step grows " + "; ".join(said) + ".\n")

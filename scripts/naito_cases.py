@@ -102,10 +102,10 @@ def plan(args):
         return (f"flooded_E_{sp:g}", NAITO.format("E"), {"spacing": sp, "end_time": 0.2 if q else 8.0, "output_interval": 0.25,
                                                           "walls_4_motion": "none", "bodies_0_heel": FLOOD_HEEL})
 
-    def flooded_held(sp):
-        return (f"flooded_E_held_{sp:g}", NAITO.format("E"), {"spacing": sp, "end_time": 0.2 if q else 8.0, "output_interval": 0.25,
-                                                               "walls_4_motion": "none", "bodies_0_heel": FLOOD_HOLD,
-                                                               "bodies_0_fix": "roll", "bodies_0_release": 0.1 if q else FLOOD_RELEASE})
+    def flooded_held(sp):   # the same, held in roll at a larger heel while it floods, then let go
+        _key, scene, o = flooded(sp)
+        return (f"flooded_E_held_{sp:g}", scene, {**o, "bodies_0_heel": FLOOD_HOLD, "bodies_0_fix": "roll",
+                                                   "bodies_0_release": 0.1 if q else FLOOD_RELEASE})
 
     def sway_held(c, sp):   # the intact hull with its sway held (heave and roll free): no drift, no sway
         return (f"swayheld_{c}_{sp:g}", NAITO.format(c), {"spacing": sp, "end_time": 0.2 if q else args.end, "output_interval": 0.5,
@@ -742,9 +742,9 @@ def flooded_section(runs, res, A, S):
     tab = []
     for key, out, o in fl:
         sp = float(o["spacing"])
-        full, t0, fp = flooded_measure(out, sp, float(o.get("bodies_0_release", 0.0)))
-        Tm = min(fp["T_2c"], fp["T_zc"], fp["T_peak"]), max(fp["T_2c"], fp["T_zc"], fp["T_peak"])
         rel = float(o.get("bodies_0_release", 0.0))
+        full, t0, fp = flooded_measure(out, sp, rel)
+        Tm = min(fp["T_2c"], fp["T_zc"], fp["T_peak"]), max(fp["T_2c"], fp["T_zc"], fp["T_peak"])
         start = (f"held at {o['bodies_0_heel']:g}° (roll only) to {rel:g} s" if rel else f"let go at {o['bodies_0_heel']:g}°")
         tab.append([f"{sp:g}", start, f"{full:.2f}", f"{t0:.2f}", f"{fp['mean']:+.1f} ({heel:+.1f})", f"{fp['rms']:.1f}", fp["n"],
                     f"{fp['T_2c']:.3f}", f"{fp['T_zc']:.3f}", f"{fp['T_peak']:.3f} (Δf = {fp['df']:.2f} Hz)", f"{t_dec:.3f}",

@@ -206,6 +206,12 @@ def main():
     M.write_doc(os.path.join(args.docs if not args.quick else args.workdir, "wave_resolution.md"), L)
 
 
+def label(extra, code=False):
+    """The keys a variant sets, as text."""
+    q = "`" if code else ""
+    return ", ".join(f"{q}{k}: {v}{q}" for k, v in extra)
+
+
 def finished(runs, T):
     """(tag, out, summary, the pair's analysis, the array fit) of the runs [(tag, out, summary)] that ran to the end."""
     return [(tag, out, s, VB.wave_analysis(out, T, "v"), array_fit(out, T)) for tag, out, s in runs
@@ -221,10 +227,10 @@ def numerics_text(var, real):
     rows, moved = [], []
     for extra, out, s, a, f in got:
         if extra:
-            moved.append((", ".join(f"{k}: {v}" for k, v in extra), 100 * (f["Hconst"] - got[0][4]["Hconst"]) / VB.WAVE_H))
-        rows.append([", ".join(f"`{k}: {v}`" for k, v in extra) or "the scene's", VB.height(f["H0"]), f"{f['delta']:.2f}",
+            moved.append((label(extra), 100 * (f["Hconst"] - got[0][4]["Hconst"]) / VB.WAVE_H))
+        rows.append([label(extra, code=True) or "the scene's", VB.height(f["H0"]), f"{f['delta']:.2f}",
                      VB.height(f["Hconst"]), VB.height(a["HI"]), f"{f['resid']:.3f}", f"{s['wall_time_s']:.0f}"])
-    stopped = [", ".join(f"{k}: {v}" for k, v in r[3]) + f" ({s['status']} at t = {s.get('sim_time', float('nan')):.2f} s)"
+    stopped = [label(r[3]) + f" ({s['status']} at t = {s.get('sim_time', float('nan')):.2f} s)"
                for r, out, s in var if s and s["status"] != "ok"]
     spread = [array_fit(out, REALISE[0])["Hconst"] for r, out, s in real if s and s["status"] == "ok"]
     sd = 100 * np.std(spread, ddof=1) / VB.WAVE_H if len(spread) > 1 else float("nan")

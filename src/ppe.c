@@ -67,6 +67,14 @@ static inline PetscBool Unknown(const MpsParticles *P, PetscInt i)
   return (PetscBool)(P->gidx[i] >= 0 && P->flag[i] == MPS_INNER);
 }
 
+/* Is j inside i's Laplacian radius? One test for the preallocation's count and the fill, so that every row
+ * fills its preallocation exactly (the rows go in whole: MAT_SORTED_FULL). */
+static inline PetscBool InLaplacian(const MpsOperatorConstants *k, const MpsParticles *P, PetscInt i, PetscInt j, PetscReal *d2)
+{
+  *d2 = MpsDist2(&P->x[3 * i], &P->x[3 * j]);
+  return (PetscBool)(*d2 < k->re_lap * k->re_lap);
+}
+
 /* Keep the last preconditioner? Only while every rank has the rows it was
  * built for (no particle gone or arrived: arrivals carry gidx = -1), it is
  * younger than ppe_reuse steps and the last solve needed at most
@@ -159,7 +167,8 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     dnz[r] = 1;
     for (PetscInt q = nb->off[i]; q < nb->off[i + 1] && P->flag[i] == MPS_INNER; q++) { /* Dirichlet rows: the diagonal alone */
       const PetscInt j = nb->idx[q];
-      if (!Unknown(P, j) || MpsDist2(&P->x[3 * i], &P->x[3 * j]) >= k->re_lap * k->re_lap) continue;
+      PetscReal      d2;
+      if (!Unknown(P, j) || !InLaplacian(k, P, i, j, &d2)) continue;
       if (j < P->nown) dnz[r]++;
       else onz[r]++;
     }
@@ -188,9 +197,9 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     PetscReal      diag = sc->compressibility * rdt2, bsurf = 0;
     if (P->gidx[i] < 0) continue;
     for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
-      const PetscInt  j  = nb->idx[q];
-      const PetscReal d2 = MpsDist2(&P->x[3 * i], &P->x[3 * j]);
-      if ((P->kind[j] != MPS_FLUID && P->kind[j] != MPS_WALL) || d2 >= k->re_lap * k->re_lap) continue; /* the count's test: the row fills its preallocation exactly */
+      const PetscInt j = nb->idx[q];
+      PetscReal      d2;
+      if (!Row(P, j) || !InLaplacian(k, P, i, j, &d2)) continue;
       const PetscReal a = MpsLaplacianCoefficient(k, PetscSqrtReal(d2));
       diag += a;
       if (P->flag[i] == MPS_INNER && Unknown(P, j)) {
@@ -198,11 +207,12 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
         vals[nc++] = -a;
       } else if (P->flag[i] == MPS_INNER && sc->surface_hydrostatic) bsurf += a * P->p[j]; /* a known neighbour's value */
     }
+    if (diag <= 0) diag = 1; /* a Dirichlet row keeps its diagonal, the scale of its neighbours' (1: spray alone, no compressibility) */
     cols[0] = P->gidx[i];
-    vals[0] = diag > 0 ? diag : 1; /* a Dirichlet row keeps its diagonal, the scale of its neighbours' (1: spray alone, no compressibility) */
+    vals[0] = diag;
     PetscCall(PetscSortIntWithScalarArray(nc, cols, vals)); /* AIJ inserts a sorted row without shifting its entries */
     PetscCall(MatSetValues(e->A, 1, &P->gidx[i], nc, cols, vals, INSERT_VALUES));
-    bb[r] = P->flag[i] == MPS_INNER ? Source(sc, k, nb, P, i, dt) + bsurf : vals[0] * SurfaceValue(sc, P, i);
+    bb[r] = P->flag[i] == MPS_INNER ? Source(sc, k, nb, P, i, dt) + bsurf : diag * SurfaceValue(sc, P, i);
     pp[r] = P->flag[i] == MPS_INNER ? P->p[i] : SurfaceValue(sc, P, i);
   }
   PetscCall(PetscFree2(cols, vals));
