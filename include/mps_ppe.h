@@ -18,6 +18,8 @@ typedef struct {
   PetscInt           nlocal, nglobal, start; /* rows: all owned fluid and wall particles */
   PetscInt           age, its_fresh;         /* solves since the set-up; iterations of the first */
   PetscInt           nsetup;                 /* preconditioner set-ups so far */
+  PetscInt          *capd, *capo;            /* each row's room in A's diagonal and off-diagonal blocks */
+  PetscInt           nrefill;                /* assemblies into the arrays of the last preallocation */
   PetscInt           its;
   PetscReal          rnorm;
   KSPConvergedReason reason;

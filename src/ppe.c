@@ -49,6 +49,7 @@ PetscErrorCode MpsPPEDestroy(MpsPPE *e)
   PetscFunctionBegin;
   PetscCall(MpsPPEReset(e));
   PetscCall(MatDestroy(&e->A));
+  PetscCall(PetscFree2(e->capd, e->capo));
   PetscCall(VecDestroy(&e->b));
   PetscCall(VecDestroy(&e->p));
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -67,8 +68,8 @@ static inline PetscBool Unknown(const MpsParticles *P, PetscInt i)
   return (PetscBool)(P->gidx[i] >= 0 && P->flag[i] == MPS_INNER);
 }
 
-/* Is j inside i's Laplacian radius? One test for the preallocation's count and the fill, so that every row
- * fills its preallocation exactly (the rows go in whole: MAT_SORTED_FULL). */
+/* Is j inside i's Laplacian radius? One test for the preallocation's count and the fill, so that no row
+ * outgrows the room its count gave it (the rows go in whole: MAT_SORTED_FULL). */
 static inline PetscBool InLaplacian(const MpsOperatorConstants *k, const MpsParticles *P, PetscInt i, PetscInt j, PetscReal *d2)
 {
   *d2 = MpsDist2(&P->x[3 * i], &P->x[3 * j]);
@@ -126,6 +127,34 @@ static PetscReal Source(const MpsScene *sc, const MpsOperatorConstants *k, const
   return 0;
 }
 
+/* Room for each row's entries: while every row fits the last preallocation
+ * the matrix keeps its arrays (MatResetPreallocation), since arrays allocated
+ * anew each step (glibc maps them, MpsHeapSetUp) fault in page by page when
+ * first written: at 80k particles that was two thirds of the assembly. A new
+ * preallocation leaves PPE_SLACK spare entries per row for the steps after. */
+#define PPE_SLACK 4
+static PetscErrorCode Preallocate(MpsPPE *e, const PetscInt dnz[], const PetscInt onz[])
+{
+  PetscInt fits = e->capd != NULL;
+
+  PetscFunctionBegin;
+  for (PetscInt r = 0; fits && r < e->nlocal; r++) fits = dnz[r] <= e->capd[r] && onz[r] <= e->capo[r];
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, &fits, 1, MPIU_INT, MPI_MIN, e->comm)); /* one path on every rank */
+  if (fits) {
+    PetscCall(MatResetPreallocation(e->A));
+    e->nrefill++;
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  PetscCall(PetscFree2(e->capd, e->capo));
+  PetscCall(PetscMalloc2(e->nlocal + 1, &e->capd, e->nlocal + 1, &e->capo));
+  for (PetscInt r = 0; r < e->nlocal; r++) {
+    e->capd[r] = PetscMin(dnz[r] + PPE_SLACK, e->nlocal);
+    e->capo[r] = PetscMin(onz[r] + PPE_SLACK, e->nglobal - e->nlocal);
+  }
+  PetscCall(MatXAIJSetPreallocation(e->A, 1, e->capd, e->capo, NULL, NULL));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, MpsHalo *halo, PetscReal dt)
 {
   PetscInt    *dnz, *onz, *cols, maxrow = 1;
@@ -139,6 +168,7 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     PetscInt start = 0;
     PetscCall(MpsPPEReset(e)); /* first: it holds the last matrix and its GAMG hierarchy (the memory peak) */
     PetscCall(MatDestroy(&e->A));
+    PetscCall(PetscFree2(e->capd, e->capo));
     PetscCall(VecDestroy(&e->b));
     PetscCall(VecDestroy(&e->p));
     e->nlocal = 0;
@@ -165,10 +195,10 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     const PetscInt r = P->gidx[i] - e->start; /* particles are re-sorted each step; rows keep their numbers */
     if (P->gidx[i] < 0) continue;
     dnz[r] = 1;
-    for (PetscInt q = nb->off[i]; q < nb->off[i + 1] && P->flag[i] == MPS_INNER; q++) { /* Dirichlet rows: the diagonal alone */
+    for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) { /* every neighbour that is a row: an unknown now or once it, or i, leaves the surface */
       const PetscInt j = nb->idx[q];
       PetscReal      d2;
-      if (!Unknown(P, j) || !InLaplacian(k, P, i, j, &d2)) continue;
+      if (P->gidx[j] < 0 || !InLaplacian(k, P, i, j, &d2)) continue;
       if (j < P->nown) dnz[r]++;
       else onz[r]++;
     }
@@ -179,10 +209,9 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     PetscCall(MatSetSizes(e->A, e->nlocal, e->nlocal, e->nglobal, e->nglobal));
     PetscCall(MatSetType(e->A, MATAIJ));
   }
-  /* a kept preconditioner's matrix is refilled in place (its old arrays freed
-   * first), so that its finest level smooths with this step's operator and
-   * one matrix is held, not two */
-  PetscCall(MatXAIJSetPreallocation(e->A, 1, dnz, onz, NULL, NULL));
+  /* a kept preconditioner's matrix is refilled in place, so that its finest
+   * level smooths with this step's operator and one matrix is held, not two */
+  PetscCall(Preallocate(e, dnz, onz));
   PetscCall(MatSetOption(e->A, MAT_SYMMETRIC, PETSC_TRUE));
   PetscCall(MatSetOption(e->A, MAT_SPD, PETSC_TRUE));
   PetscCall(MatSetOption(e->A, MAT_SORTED_FULL, PETSC_TRUE)); /* each row whole and sorted in one call: AIJ copies it in */

@@ -1,7 +1,8 @@
 /* The assembled PPE matrix: symmetric, positive diagonal, diagonally
  * dominant, free-surface rows decoupled; the solve converges, also in a
- * closed tank; a kept preconditioner gives the fresh one's pressure
- * (1 and 2 ranks). */
+ * closed tank; a kept preconditioner gives the fresh one's pressure; a
+ * matrix refilled in its last preallocation's arrays, or preallocated anew
+ * when a row outgrows them, is the freshly assembled one (1 and 2 ranks). */
 #include "mps_test.h"
 #include "mps_sim.h"
 #include "mps_boundary.h"
@@ -128,6 +129,74 @@ static void test_kept_jacobi(void **state)
   KeptPreconditioner("jacobi");
 }
 
+/* Every fluid particle a little, and one on each rank by 1.5 l0: some pairs
+ * leave the Laplacian's radius, so the matrix's pattern changes. */
+static void MoveFluid(MpsSim *s, PetscRandom rnd)
+{
+  PetscBool far = PETSC_FALSE;
+  for (PetscInt i = 0; i < s->P.nown; i++) {
+    PetscReal d;
+    if (s->P.kind[i] != MPS_FLUID) continue;
+    T(PetscRandomGetValueReal(rnd, &d));
+    s->P.x[3 * i] += (far ? 0.02 * (d - 0.5) : 1.5) * s->scene.l0;
+    far = PETSC_TRUE;
+  }
+  T(MpsHaloRefreshVec(&s->halo, s->P.x));
+}
+
+static void AssembleStep(MpsSim *s)
+{
+  PetscReal rmin;
+  T(MpsNumberDensity(&s->k, &s->nb, &s->P, s->count, &rmin));
+  T(MpsFreeSurface(&s->k, &s->P, s->count, s->scene.surface_beta, s->scene.surface_count_ratio));
+  T(MpsHaloRefreshInt(&s->halo, s->P.flag));
+  T(MpsPPEAssemble(&s->ppe, &s->scene, &s->k, &s->nb, &s->P, &s->halo, 1e-3));
+}
+
+/* The matrix as it stands equals, entry for entry and in structure, the one
+ * a new preallocation assembles; then a solve, so that the next step keeps
+ * this preconditioner. */
+static void AssertSameAsFresh(MpsSim *s)
+{
+  Mat       kept;
+  PetscBool eq;
+  T(MatDuplicate(s->ppe.A, MAT_COPY_VALUES, &kept));
+  T(MpsPPEReset(&s->ppe));
+  T(MpsPPEAssemble(&s->ppe, &s->scene, &s->k, &s->nb, &s->P, &s->halo, 1e-3));
+  assert_true(s->ppe.A != kept);
+  T(MatEqual(kept, s->ppe.A, &eq));
+  assert_true(eq);
+  T(MatDestroy(&kept));
+  T(MpsPPESolve(&s->ppe, &s->scene, &s->P, &s->halo));
+  assert_true(s->ppe.reason > 0);
+}
+
+static void test_refill(void **state)
+{
+  MpsSim      s;
+  PetscRandom rnd;
+  (void)state;
+  T(PetscOptionsClear(NULL));
+  T(PetscOptionsSetValue(NULL, "-quiet", NULL));
+  T(MpsSimCreate(PETSC_COMM_WORLD, MPS_TEST_DATA "/tiny_tank.yaml", "test_ppe_out", PETSC_TRUE, NULL, &s));
+  T(PetscRandomCreate(PETSC_COMM_SELF, &rnd));
+  AssembleStep(&s);
+  T(MpsPPESolve(&s.ppe, &s.scene, &s.P, &s.halo));
+  assert_int_equal(s.ppe.nrefill, 0); /* a first matrix is preallocated */
+  MoveFluid(&s, rnd);
+  AssembleStep(&s);
+  assert_int_equal(s.ppe.nrefill, 1); /* the rows fit: the arrays are kept */
+  AssertSameAsFresh(&s);
+  MoveFluid(&s, rnd);
+  if (s.ppe.nlocal > 0) s.ppe.capd[0] = 0; /* one row (on each rank) outgrows its room */
+  AssembleStep(&s);
+  assert_int_equal(s.ppe.nrefill, 1); /* so every rank preallocates anew */
+  AssertSameAsFresh(&s);
+  T(PetscRandomDestroy(&rnd));
+  T(MpsSimDestroy(&s));
+  T(PetscOptionsClear(NULL));
+}
+
 static void test_open_tank(void **state)
 {
   (void)state;
@@ -142,7 +211,7 @@ static void test_closed_tank(void **state)
 
 int main(int argc, char **argv)
 {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_open_tank), cmocka_unit_test(test_closed_tank), cmocka_unit_test(test_kept_gamg), cmocka_unit_test(test_kept_hypre), cmocka_unit_test(test_kept_jacobi)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_open_tank), cmocka_unit_test(test_closed_tank), cmocka_unit_test(test_kept_gamg), cmocka_unit_test(test_kept_hypre), cmocka_unit_test(test_kept_jacobi), cmocka_unit_test(test_refill)};
   int failed, any;
   MpsH5BeforeInit(); /* it writes snapshots, as the solver does */
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
