@@ -98,15 +98,50 @@ static PetscErrorCode Exchange(MPI_Comm comm, int w, const int *count, const Pet
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* All of one owned particle's values, for the sort's moves in place. */
+typedef struct {
+  PetscReal  x[3], v[3], p, n, r0[3], nrm[3];
+  PetscInt   kind, flag, gidx, group;
+  PetscInt64 id;
+} Record;
+
+static void Get(const MpsParticles *P, PetscInt i, Record *r)
+{
+  for (int d = 0; d < 3; d++) r->x[d] = P->x[3 * i + d], r->v[d] = P->v[3 * i + d];
+  r->p    = P->p[i];
+  r->n    = P->n[i];
+  r->kind = P->kind[i];
+  r->flag = P->flag[i];
+  r->gidx = P->gidx[i];
+  r->id   = P->id[i];
+  if (!P->rigid) return;
+  r->group = P->group[i];
+  for (int d = 0; d < 3; d++) r->r0[d] = P->r0[3 * i + d], r->nrm[d] = P->nrm[3 * i + d];
+}
+
+static void Put(MpsParticles *P, PetscInt i, const Record *r)
+{
+  for (int d = 0; d < 3; d++) P->x[3 * i + d] = r->x[d], P->v[3 * i + d] = r->v[d];
+  P->p[i]    = r->p;
+  P->n[i]    = r->n;
+  P->kind[i] = r->kind;
+  P->flag[i] = r->flag;
+  P->gidx[i] = r->gidx;
+  P->id[i]   = r->id;
+  if (!P->rigid) return;
+  P->group[i] = r->group;
+  for (int d = 0; d < 3; d++) P->r0[3 * i + d] = r->r0[d], P->nrm[3 * i + d] = r->nrm[d];
+}
+
 /* Owned particles sorted by cell along the grid's Morton curve, then id:
- * cache locality, and an order that does not depend on the rank count. */
+ * cache locality, and an order that does not depend on the rank count. The
+ * particles move in place, cycle by cycle of the permutation: arrays of their
+ * size allocated each step would fault in page by page (MpsHeapSetUp maps
+ * them afresh), which at 80k particles was most of this phase. */
 static PetscErrorCode SortByCell(MpsParticles *P, const MpsGrid *g)
 {
   const PetscInt n = P->nown;
   PetscInt      *start, *perm, *cell;
-  PetscReal     *tr;
-  PetscInt      *ti;
-  PetscInt64    *tl;
 
   PetscFunctionBegin;
   if (n < 2) PetscFunctionReturn(PETSC_SUCCESS);
@@ -127,28 +162,22 @@ static PetscErrorCode SortByCell(MpsParticles *P, const MpsGrid *g)
     }
     perm[j] = pk;
   }
-  PetscCall(PetscMalloc3(3 * n, &tr, n, &ti, n, &tl));
-#define PERMUTE(arr, tmp, w) \
-  do { \
-    for (PetscInt i = 0; i < n; i++) \
-      for (int d = 0; d < (w); d++) tmp[(w) * i + d] = arr[(w) * perm[i] + d]; \
-    PetscCall(PetscArraycpy(arr, tmp, (w) * n)); \
-  } while (0)
-  PERMUTE(P->x, tr, 3);
-  PERMUTE(P->v, tr, 3);
-  PERMUTE(P->p, tr, 1);
-  PERMUTE(P->n, tr, 1);
-  PERMUTE(P->kind, ti, 1);
-  PERMUTE(P->flag, ti, 1);
-  PERMUTE(P->gidx, ti, 1);
-  PERMUTE(P->id, tl, 1);
-  if (P->rigid) {
-    PERMUTE(P->group, ti, 1);
-    PERMUTE(P->r0, tr, 3);
-    PERMUTE(P->nrm, tr, 3);
+  /* place j takes the particle at perm[j]; a place filled is marked -1 */
+  for (PetscInt i = 0; i < n; i++) {
+    Record   first, r;
+    PetscInt j = i;
+    if (perm[i] < 0) continue;
+    Get(P, i, &first);
+    while (perm[j] != i) {
+      const PetscInt k = perm[j];
+      Get(P, k, &r);
+      Put(P, j, &r);
+      perm[j] = -1;
+      j       = k;
+    }
+    Put(P, j, &first);
+    perm[j] = -1;
   }
-#undef PERMUTE
-  PetscCall(PetscFree3(tr, ti, tl));
   PetscCall(PetscFree2(perm, cell));
   PetscCall(PetscFree(start));
   PetscFunctionReturn(PETSC_SUCCESS);
