@@ -223,18 +223,27 @@ def growth_by_size(P, by, floors, every):
             fa, fb = floors[(a, r, "gamg")], floors[(b, r, "gamg")]
             sp = (F(fb["spmv_ns_per_nonzero"] / fa["spmv_ns_per_nonzero"], ".2f") + "×"
                   if "spmv_ns_per_nonzero" in fa and "spmv_ns_per_nonzero" in fb else "n/a")
+            nza, nzb = (c.get("ppe_nonzeros", 0) / c["particles"] for c in (ca, cb))
+            pernz = (F((cb["us_per_particle_step"] / nzb) / (ca["us_per_particle_step"] / nza), ".2f") + "×"
+                     if nza > 0 and nzb > 0 else "n/a")
             rows.append([r, f"{a} → {b}", f"{ca['particles']} → {cb['particles']}",
                          f"{ca['us_per_particle_step']:.2f} → {cb['us_per_particle_step']:.2f}",
                          F(cb["us_per_particle_step"] / ca["us_per_particle_step"], ".2f") + "×",
+                         f"{nza:.1f} → {nzb:.1f}" if nza > 0 and nzb > 0 else "n/a", pernz,
                          f"{ca['mean_ksp_its']:.1f} → {cb['mean_ksp_its']:.1f}",
                          F((fb["seconds"] / fb["unknowns"]) / (fa["seconds"] / fa["unknowns"]), ".2f") + "×",
                          f"{fa['its']} → {fb['its']}", sp,
                          f"{ca['_d']['mem_b'] / KIB:.2f} → {cb['_d']['mem_b'] / KIB:.2f}"])
         if steps:
             said.append(f"{r} rank{'s' if r > 1 else ''}: " + ", then ".join(steps))
-    P(M.md_table(["ranks", "sizes", "particles", "µs/particle-step", "growth", "mean KSP its",
-                  "floor solve per unknown", "floor its", "A x per nonzero", "memory [KiB/particle]"], rows))
+    P(M.md_table(["ranks", "sizes", "particles", "µs/particle-step", "growth", "PPE nonzeros per particle",
+                  "growth per nonzero", "mean KSP its", "floor solve per unknown", "floor its", "A x per nonzero",
+                  "memory [KiB/particle]"], rows))
     P("\nThe cost per particle-step grows " + "; ".join(said) + ".\n")
+    P("*PPE nonzeros per particle* is the last pressure matrix's nonzeros (summary.json `ppe_nonzeros`) over all "
+      "particles: wall and dummy particles, a larger share of a small tank, have short rows or none, so the "
+      "pressure system per particle grows with the size of the tank; *growth per nonzero* divides it out of "
+      "the cost per particle-step.\n")
 
 
 def before_after(P, before, by, label):

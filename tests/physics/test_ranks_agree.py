@@ -1,5 +1,7 @@
 """The dam break at 1 and 2 ranks: the front agrees within 1% of the column
-width at every output time, and the particle counts agree."""
+width at every output time, the particle counts agree, and so does the
+last pressure matrix (rows exactly, nonzeros within 1%); both runs refill
+a kept preconditioner's matrix in its arrays."""
 import os, sys
 import numpy as np
 from mpsrun import run, series, at_times, check
@@ -18,4 +20,12 @@ print(f"{len(due)} output times; max front difference {diff.max()/L*100:.3f}% of
 ok &= check(min(res[n][1]["t"][-1] for n in (1, 2)) >= 0.3, "both runs reach the end")
 ok &= check(diff.max() <= 0.01 * L, "front within 1% of the column width at every output time")
 ok &= check(res[1][0]["particles_final"] == res[2][0]["particles_final"], "same particle count")
+sm = [res[n][0] for n in (1, 2)]
+print("pressure matrix rows", [x["ppe_rows"] for x in sm], "nonzeros", [x["ppe_nonzeros"] for x in sm],
+      "refills", [x["ppe_refills"] for x in sm], "of", [x["steps"] for x in sm], "steps")
+ok &= check(sm[0]["ppe_rows"] == sm[1]["ppe_rows"] > 0, "same pressure matrix rows")
+ok &= check(sm[0]["ppe_nonzeros"] > 10 * sm[0]["ppe_rows"] and
+            abs(sm[0]["ppe_nonzeros"] - sm[1]["ppe_nonzeros"]) <= 0.01 * sm[0]["ppe_nonzeros"],
+            "pressure matrix nonzeros within 1%")
+ok &= check(all(x["ppe_refills"] > 0 for x in sm), "the matrix refilled in its arrays at both rank counts")
 sys.exit(0 if ok else 1)
