@@ -28,5 +28,8 @@ void           MpsPhaseReset(void);
  * each a little larger or smaller than the last) get their own mappings,
  * returned when freed: in the heap they rarely fit their predecessor's hole,
  * which stayed resident, and the peak resident set counted a second matrix
- * (80k dam break: 1.43 -> 1.18 KiB/particle). Call once after MPI is up. */
+ * (80k dam break: 1.43 -> 1.18 KiB/particle). The price: a new mapping
+ * faults in page by page when first written, so what is rebuilt every step
+ * keeps its storage (the pressure matrix between preconditioner set-ups, the
+ * cell sort in place). Call once after MPI is up. */
 void MpsHeapSetUp(void);

@@ -128,10 +128,10 @@ static PetscReal Source(const MpsScene *sc, const MpsOperatorConstants *k, const
 }
 
 /* Room for each row's entries: while every row fits the last preallocation
- * the matrix keeps its arrays (MatResetPreallocation), since arrays allocated
- * anew each step (glibc maps them, MpsHeapSetUp) fault in page by page when
- * first written: at 80k particles that was two thirds of the assembly. A new
- * preallocation leaves PPE_SLACK spare entries per row for the steps after. */
+ * the matrix keeps its arrays (MatResetPreallocation). Arrays this large,
+ * allocated anew, are mapped afresh (MpsHeapSetUp's threshold) and fault in
+ * page by page when first written: at 80k particles, more than half of the
+ * assembly. A new preallocation leaves PPE_SLACK spare entries per row. */
 #define PPE_SLACK 4
 static PetscErrorCode Preallocate(MpsPPE *e, const PetscInt dnz[], const PetscInt onz[])
 {
