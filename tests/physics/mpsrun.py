@@ -10,14 +10,19 @@ MPIEXEC = os.environ.get("MPS_MPIEXEC", "mpiexec")
 REF = os.path.join(ROOT, "tests", "data", "reference")
 
 
+last_stderr = ""  # what the last run() wrote on stderr (warnings)
+
+
 def run(scene, outdir, np_=2, *opts):
-    """Runs a scene; returns the summary."""
+    """Runs a scene; returns the summary (its stderr in last_stderr)."""
+    global last_stderr
     if os.path.isdir(outdir):
         shutil.rmtree(outdir)
     cmd = [MPIEXEC, "-n", str(np_), EXE, "-scene", os.path.join(ROOT, scene),
            "-output_dir", outdir, "-quiet"] + [str(o) for o in opts]
     print("$", " ".join(cmd), flush=True)
     r = subprocess.run(cmd, capture_output=True, text=True)
+    last_stderr = r.stderr
     sys.stdout.write(r.stdout[-2000:])
     sys.stderr.write(r.stderr[-2000:])
     if r.returncode != 0:

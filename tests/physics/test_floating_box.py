@@ -15,6 +15,8 @@ reads high at rest and its errors are not ordered in l0 (held -0.4 / +5.7 %,
 draft -3.0 / -5.6 % at 10 / 5 mm), which the gauge 'level' (the highest
 particle, raised 2-3 mm by the rough surface) used to hide; the test prints
 the errors against that level too.
+Run (a) is let go (bodies_0_release) only after its end: it stays held, and
+the run warns that it does.
 (c) held at 5 degrees of heel, the time-mean fluid moment about G against the
 wall-sided restoring moment -m g sin(theta) (GM + BM tan^2(theta)/2)
 (GM = 0.0417 m, a small difference of KB + BM and KG). Measured at 1 rank:
@@ -23,12 +25,13 @@ about 1.4 times the moment; +22 to +28 % before the keel corners carried
 both faces' area (tests/unit/test_geometry.c); checked here: 10 %."""
 import os, sys
 import numpy as np
+import mpsrun
 from mpsrun import run, series, check
 
 W = 0.2 * 0.1 * 500 * 9.81
 out = os.path.abspath("phys_box_fixed")
 s = run("input/floating_box_2d.yaml", out, 2, "-spacing", 0.005, "-end_time", 1.0, "-output_interval", 0.5,
-        "-bodies_0_fix", "x,z,roll")
+        "-bodies_0_fix", "x,z,roll", "-bodies_0_release", 2.0)  # let go after the end: held throughout, and said so
 ser = series(out)
 sel = ser["t"] >= 0.4
 fz, level = ser["box_fz"][sel].mean(), ser["level_eta"][sel].mean()
@@ -36,6 +39,10 @@ Fh = 1000 * 9.81 * 0.2 * (level - 0.15)
 print(f"held box, l0 = 0.005: mean vertical force {fz:.2f} N against {Fh:.2f} N for the level {1e3*level:.2f} mm"
       f" ({100*(fz/Fh-1):+.2f}%; against the weight {W:.2f} N: {100*(fz/W-1):+.2f}%), std {ser['box_fz'][sel].std():.1f} N")
 ok = check(s["status"] == "ok" and s["particles_lost"] == 0, "held box: run finished")
+ok &= check("warning" in mpsrun.last_stderr and "bodies_0_release = 2" in mpsrun.last_stderr
+            and "the body stays held for the whole run" in mpsrun.last_stderr,
+            "held box: a release after the end is warned of")
+ok &= check(np.all(ser["box_z"] == ser["box_z"][0]), "held box: held to the end")
 ok &= check(abs(fz / W - 1) < 0.02, f"held box: force within 2% of the weight ({100*(fz/W-1):+.2f}%)")
 
 out = os.path.abspath("phys_box_free")
