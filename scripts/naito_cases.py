@@ -556,15 +556,34 @@ def damaged_section(got, A, S):
             S.append(f"Case {c} at l0 = {sp:g} m: mean roll over the last 1.5 s {fw['settled']:+.1f}°, "
                      f"max |roll| {fw['maxabs']:.1f}°, compartment water {fw['end']:.2f} of {cap:.2f} kg/m "
                      f"(flooded hydrostatics: {pred[c][0]:+.1f}°).")
-    jw = RHO * NH.polar_moment(NH.shape(NH.COMPARTMENT), NH.COG["E"])
-    t_int = NH.roll_period(BOX_INERTIA, added_inertia(), BOX_MASS, BOX_GM)
-    t_fl = NH.roll_period(BOX_INERTIA, added_inertia(), BOX_MASS, pred["E"][1], jw)
+    est, t_int, jw, jc = flooded_estimates()
     A(f"- Case E's resonance after flooding: the flooded hydrostatics give a restoring slope of {pred['E'][1]:.4f} m "
-      f"per unit hull weight at {pred['E'][0]:+.1f}° (dry GM {BOX_GM} m) and, with the compartment's water as a rigid "
-      f"mass ({jw:.4f} kg m²/m about G, an upper bound of its inertia), a linear roll period of {t_fl:.2f} s against "
-      f"{t_int:.3f} s dry (same flat-plate added inertia): a shift to a higher frequency, as the paper says. "
+      f"per unit hull weight at {pred['E'][0]:+.1f}° (dry GM {BOX_GM} m). The linear roll period against "
+      f"{t_int:.3f} s dry (same flat-plate added inertia) depends on how much of the compartment's water turns with "
+      f"the hull: as a rigid mass ({jw:.4f} kg m²/m about G, an upper bound of its inertia) {est['rigid'][0]:.3f} s "
+      f"({100 * est['rigid'][1]:+.1f} %); carried with the compartment but not turning about its own centroid (its "
+      f"{jc:.4f} kg m²/m about G from the centroid's offset alone, as water that does not spin with its tank) "
+      f"{est['carried'][0]:.3f} s ({100 * est['carried'][1]:+.1f} %); with no inertia at all {est['none'][0]:.3f} s "
+      f"({100 * est['none'][1]:+.1f} %). Every one is a shift to a higher frequency, as the paper says. "
       + ("Measured below (Flooded hull in still water).\n" if IMG == "naito" else "Measured at 5 mm in naito2002.md (Flooded hull in still water).\n"))
     return flood
+
+
+def flooded_estimates():
+    """Case E's flooded linear roll period, by how much of the compartment's water turns with the hull: name ->
+    (period [s], shift against the dry hull's); the dry period; the water's inertia about G as a rigid mass and
+    from its centroid's offset alone."""
+    comp, g = NH.shape(NH.COMPARTMENT), NH.COG["E"]
+    a, cx, cz = NH.area_centroid(comp)
+    jw = RHO * NH.polar_moment(comp, g)
+    jc = RHO * a * ((cx - g[0]) ** 2 + (cz - g[1]) ** 2)
+    slope = min(NH.flooded("E"), key=lambda e: abs(e[0]))[1]
+    t_int = NH.roll_period(BOX_INERTIA, added_inertia(), BOX_MASS, BOX_GM)
+    est = {}
+    for name, j in (("rigid", jw), ("carried", jc), ("none", 0.0)):
+        t = NH.roll_period(BOX_INERTIA, added_inertia(), BOX_MASS, slope, j)
+        est[name] = (t, t / t_int - 1)
+    return est, t_int, jw, jc
 
 
 def sway_section(runs, res, A, S):
@@ -706,11 +725,14 @@ def realisations(runs, res, A, S, sp=0.005, key="flooded_E"):
         r = np.mean(wet[:, j]) / np.mean(dry)
         se = r * math.sqrt((np.std(wet[:, j], ddof=1) / np.mean(wet[:, j])) ** 2 / n + (np.std(dry, ddof=1) / np.mean(dry)) ** 2 / n)
         shifts.append(f"{name} {100 * (r - 1):+.1f} ± {100 * se:.1f} %")
+    est = flooded_estimates()[0]
     A(f"The flooded period against the dry one, mean over mean (± the standard errors of the {n} realisations' means, "
       "which leave out each estimator's bias: the wobble's extra crossings shorten the all-crossings one, a "
       "fragile pick moves the peak): " + ", ".join(shifts) + f". The {n} flooded spectra averaged (each normalised "
       f"over 0.5-1.5 s) peak at **{tp:.3f} s**, half power between {t_lo:.3f} and {t_hi:.3f} s: **{rp:+.1f} %** "
-      f"against the dry decays' mean ({rhi:+.1f} to {rlo:+.1f} % over the half-power band).\n")
+      f"against the dry decays' mean ({rhi:+.1f} to {rlo:+.1f} % over the half-power band). The linear estimates "
+      f"(above): {100 * est['rigid'][1]:+.1f} % with the water turning as a rigid mass, {100 * est['carried'][1]:+.1f} % "
+      f"with it carried but not spinning, {100 * est['none'][1]:+.1f} % with no water inertia.\n")
     S.append(f"Case E's hull flooded (`{key}`) against dry, {n} realisations each (l0 = {sp:g} m): the averaged flooded spectrum "
              f"peaks at {tp:.3f} s (half power {t_lo:.3f}-{t_hi:.3f} s), {rp:+.1f} % against the dry decays' "
              f"{ms(dry)} s; by each run's estimates, mean over mean: " + ", ".join(shifts) + ".")
