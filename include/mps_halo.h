@@ -16,6 +16,8 @@ typedef struct {
   PetscReal    lost_x[3], lost_v[3];
   PetscReal    slack;    /* how far [m] a particle may stray outside its rank's cells between full migrations (0: not at all) */
   PetscBT      border;   /* cells with another rank's cell within two cells: only their particles can be ghosts elsewhere */
+  PetscInt    *sort_start, *sort_perm, *sort_cell; /* the cell sort's scratch, kept between steps */
+  PetscInt     sort_cellcap, sort_cap;
 } MpsHalo;
 
 PetscErrorCode MpsHaloCreate(MPI_Comm, MpsHalo *);

@@ -24,8 +24,9 @@ PetscErrorCode MpsPhaseEnd(MpsPhase);
 double         MpsPhaseSeconds(MpsPhase);
 const char    *MpsPhaseName(MpsPhase);
 void           MpsPhaseReset(void);
-/* Large arrays (the pressure matrix, neighbour lists: rebuilt every step,
- * each a little larger or smaller than the last) get their own mappings,
+/* Large arrays (the pressure matrix at each preconditioner set-up, the
+ * neighbour lists when they outgrow their room: each a little larger or
+ * smaller than the last) get their own mappings,
  * returned when freed: in the heap they rarely fit their predecessor's hole,
  * which stayed resident, and the peak resident set counted a second matrix
  * (80k dam break: 1.43 -> 1.18 KiB/particle). The price: a new mapping

@@ -2,7 +2,9 @@
 #include "mps_compat.h"
 /* Particles as a struct of arrays: owned particles in [0, nown), read-only
  * ghost copies of other ranks' particles in [nown, nown + nghost). Vectors
- * are stored with three components whatever the dimension. */
+ * are stored with three components whatever the dimension. A new array
+ * here must also travel in halo.c: Pack/Unpack (migration, ghosts) and
+ * Get/Put (the cell sort). */
 #include <petscsys.h>
 
 typedef enum { MPS_FLUID = 0, MPS_WALL = 1, MPS_DUMMY = 2 } MpsKind;

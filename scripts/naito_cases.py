@@ -532,7 +532,7 @@ def cases_section(runs, res, A, S):
 
 def damaged_section(got, A, S):
     cap = NH.area_centroid(NH.shape(NH.COMPARTMENT))[0] * RHO
-    pred = {c: min(NH.flooded(c), key=lambda e: abs(e[0])) for c in DAMAGED}   # (heel [deg], slope [m], level)
+    pred = {c: flooded_equilibrium(c) for c in DAMAGED}
     flood = {}
     for c, desc in (("E", "damaged, normal KG; paper: heels over as water floods in, settles at a new equilibrium soon"),
                     ("B", "damaged, low KG; paper: the equilibrium hardly moves")):
@@ -569,6 +569,13 @@ def damaged_section(got, A, S):
     return flood
 
 
+@functools.lru_cache(maxsize=None)
+def flooded_equilibrium(case):
+    """The damaged hull's flooded equilibrium nearest upright: (heel [deg], restoring slope [m], level)."""
+    return min(NH.flooded(case), key=lambda e: abs(e[0]))
+
+
+@functools.lru_cache(maxsize=None)
 def flooded_estimates():
     """Case E's flooded linear roll period, by how much of the compartment's water turns with the hull: name ->
     (period [s], shift against the dry hull's); the dry period; the water's inertia about G as a rigid mass and
@@ -576,8 +583,8 @@ def flooded_estimates():
     comp, g = NH.shape(NH.COMPARTMENT), NH.COG["E"]
     a, cx, cz = NH.area_centroid(comp)
     jw = RHO * NH.polar_moment(comp, g)
-    jc = RHO * a * ((cx - g[0]) ** 2 + (cz - g[1]) ** 2)
-    slope = min(NH.flooded("E"), key=lambda e: abs(e[0]))[1]
+    jc = RHO * abs(a) * ((cx - g[0]) ** 2 + (cz - g[1]) ** 2)
+    slope = flooded_equilibrium("E")[1]
     t_int = NH.roll_period(BOX_INERTIA, added_inertia(), BOX_MASS, BOX_GM)
     est = {}
     for name, j in (("rigid", jw), ("carried", jc), ("none", 0.0)):
@@ -760,7 +767,7 @@ def flooded_section(runs, res, A, S):
       f"{FLOOD_HEEL:g}° the other run is let go at: its free roll starts further from the flooded heel, and is "
       "measured from its release.\n")
     t_dec = V.roll_analysis(dec[0], "hull")["T"] if dec else float("nan")
-    heel = min(NH.flooded("E"), key=lambda e: abs(e[0]))[0]
+    heel = flooded_equilibrium("E")[0]
     tab = []
     for key, out, o in fl:
         sp = float(o["spacing"])

@@ -21,6 +21,8 @@ PetscErrorCode MpsHaloDestroy(MpsHalo *h)
   PetscCall(PetscSFDestroy(&h->sf));
   PetscCall(PetscBTDestroy(&h->border));
   if (h->vec3 != MPI_DATATYPE_NULL && h->vec3) PetscCallMPI(MPI_Type_free(&h->vec3));
+  PetscCall(PetscFree(h->sort_start));
+  PetscCall(PetscFree2(h->sort_perm, h->sort_cell));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -137,16 +139,29 @@ static void Put(MpsParticles *P, PetscInt i, const Record *r)
  * cache locality, and an order that does not depend on the rank count. The
  * particles move in place, cycle by cycle of the permutation: arrays of their
  * size allocated each step would fault in page by page (MpsHeapSetUp maps
- * them afresh), which at 80k particles was most of this phase. */
-static PetscErrorCode SortByCell(MpsParticles *P, const MpsGrid *g)
+ * them afresh), which at 80k particles was most of this phase; for the same
+ * reason the permutation's scratch is kept from step to step. */
+static PetscErrorCode SortByCell(MpsHalo *h, MpsParticles *P, const MpsGrid *g)
 {
   const PetscInt n = P->nown;
   PetscInt      *start, *perm, *cell;
 
   PetscFunctionBegin;
   if (n < 2) PetscFunctionReturn(PETSC_SUCCESS);
-  PetscCall(PetscCalloc1(g->ncell + 1, &start));
-  PetscCall(PetscMalloc2(n, &perm, n, &cell));
+  if (g->ncell + 1 > h->sort_cellcap) {
+    h->sort_cellcap = g->ncell + 1;
+    PetscCall(PetscFree(h->sort_start));
+    PetscCall(PetscMalloc1(h->sort_cellcap, &h->sort_start));
+  }
+  if (n > h->sort_cap) {
+    h->sort_cap = n + n / 4;
+    PetscCall(PetscFree2(h->sort_perm, h->sort_cell));
+    PetscCall(PetscMalloc2(h->sort_cap, &h->sort_perm, h->sort_cap, &h->sort_cell));
+  }
+  start = h->sort_start;
+  perm  = h->sort_perm;
+  cell  = h->sort_cell;
+  PetscCall(PetscArrayzero(start, g->ncell + 1));
   for (PetscInt i = 0; i < n; i++) {
     cell[i] = g->sfc[MpsGridCell(g, &P->x[3 * i])];
     start[cell[i] + 1]++;
@@ -178,8 +193,6 @@ static PetscErrorCode SortByCell(MpsParticles *P, const MpsGrid *g)
     Put(P, j, &first);
     perm[j] = -1;
   }
-  PetscCall(PetscFree2(perm, cell));
-  PetscCall(PetscFree(start));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -288,7 +301,7 @@ PetscErrorCode MpsHaloMigrate(MpsHalo *h, MpsParticles *P, const MpsGrid *g, con
   PetscCall(MPIU_Allreduce(&lost, &lostall, 1, MPIU_INT, MPI_SUM, h->comm));
   if (lostall && !h->lost) PetscCall(FirstLost(h, firstlost, xv));
   h->lost += lostall;
-  PetscCall(SortByCell(P, g));
+  PetscCall(SortByCell(h, P, g));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

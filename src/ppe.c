@@ -131,9 +131,10 @@ static PetscReal Source(const MpsScene *sc, const MpsOperatorConstants *k, const
  * the matrix keeps its arrays (MatResetPreallocation). Arrays this large,
  * allocated anew, are mapped afresh (MpsHeapSetUp's threshold) and fault in
  * page by page when first written: at 80k particles, more than half of the
- * assembly. A new preallocation leaves PPE_SLACK spare entries per row. */
+ * assembly. A new preallocation leaves `slack` spare entries per row: PPE_SLACK
+ * when the matrix may outlive a step (ppe_reuse), none when it never does. */
 #define PPE_SLACK 4
-static PetscErrorCode Preallocate(MpsPPE *e, const PetscInt dnz[], const PetscInt onz[])
+static PetscErrorCode Preallocate(MpsPPE *e, const PetscInt dnz[], const PetscInt onz[], PetscInt slack)
 {
   PetscInt fits = e->capd != NULL;
 
@@ -143,15 +144,17 @@ static PetscErrorCode Preallocate(MpsPPE *e, const PetscInt dnz[], const PetscIn
   if (fits) {
     PetscCall(MatResetPreallocation(e->A));
     e->nrefill++;
-    PetscFunctionReturn(PETSC_SUCCESS);
+  } else {
+    PetscCall(PetscFree2(e->capd, e->capo));
+    PetscCall(PetscMalloc2(e->nlocal + 1, &e->capd, e->nlocal + 1, &e->capo));
+    for (PetscInt r = 0; r < e->nlocal; r++) {
+      e->capd[r] = PetscMin(dnz[r] + slack, e->nlocal);
+      e->capo[r] = PetscMin(onz[r] + slack, e->nglobal - e->nlocal);
+    }
+    PetscCall(MatXAIJSetPreallocation(e->A, 1, e->capd, e->capo, NULL, NULL));
   }
-  PetscCall(PetscFree2(e->capd, e->capo));
-  PetscCall(PetscMalloc2(e->nlocal + 1, &e->capd, e->nlocal + 1, &e->capo));
-  for (PetscInt r = 0; r < e->nlocal; r++) {
-    e->capd[r] = PetscMin(dnz[r] + PPE_SLACK, e->nlocal);
-    e->capo[r] = PetscMin(onz[r] + PPE_SLACK, e->nglobal - e->nlocal);
-  }
-  PetscCall(MatXAIJSetPreallocation(e->A, 1, e->capd, e->capo, NULL, NULL));
+  /* a row past its room is a bug in the count: stop, do not let AIJ grow the arrays */
+  PetscCall(MatSetOption(e->A, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_TRUE));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -211,7 +214,7 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
   }
   /* a kept preconditioner's matrix is refilled in place, so that its finest
    * level smooths with this step's operator and one matrix is held, not two */
-  PetscCall(Preallocate(e, dnz, onz));
+  PetscCall(Preallocate(e, dnz, onz, sc->ppe_reuse > 0 ? PPE_SLACK : 0));
   PetscCall(MatSetOption(e->A, MAT_SYMMETRIC, PETSC_TRUE));
   PetscCall(MatSetOption(e->A, MAT_SPD, PETSC_TRUE));
   PetscCall(MatSetOption(e->A, MAT_SORTED_FULL, PETSC_TRUE)); /* each row whole and sorted in one call: AIJ copies it in */

@@ -235,7 +235,7 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   PetscCall(MpsSceneFromOptions(file, &s->scene));
   const MpsScene *sc = &s->scene;
   for (PetscInt b = 0; b < sc->nbody; b++) /* valid (a restart may run on), but likely not what was meant */
-    if (sc->body[b].release > 0 && sc->body[b].release >= sc->end_time) PetscCall(PetscFPrintf(comm, PETSC_STDERR, "mpsfloat: warning: scene '%s': bodies_%" PetscInt_FMT "_release = %g s is not before end_time = %g s: the body stays held for the whole run\n", file, b, (double)sc->body[b].release, (double)sc->end_time));
+    if (sc->body[b].release > 0 && sc->body[b].release >= sc->end_time) PetscCall(PetscFPrintf(comm, PETSC_STDERR, "mpsfloat: warning: scene '%s': bodies_%" PetscInt_FMT "_release = %g s is not before end_time = %g s: the degrees of freedom in bodies_%" PetscInt_FMT "_fix stay held for the whole run\n", file, b, (double)sc->body[b].release, (double)sc->end_time, b));
   PetscCall(MpsOperatorConstantsSetUp(&s->k, sc->dim, sc->l0, sc->re_n * sc->l0, sc->re_lap * sc->l0, sc->hl));
 
   /* grid over the particles with room above the fluid for splashes */

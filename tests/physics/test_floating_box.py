@@ -40,7 +40,7 @@ print(f"held box, l0 = 0.005: mean vertical force {fz:.2f} N against {Fh:.2f} N 
       f" ({100*(fz/Fh-1):+.2f}%; against the weight {W:.2f} N: {100*(fz/W-1):+.2f}%), std {ser['box_fz'][sel].std():.1f} N")
 ok = check(s["status"] == "ok" and s["particles_lost"] == 0, "held box: run finished")
 ok &= check("warning" in mpsrun.last_stderr and "bodies_0_release = 2" in mpsrun.last_stderr
-            and "the body stays held for the whole run" in mpsrun.last_stderr,
+            and "bodies_0_fix stay held for the whole run" in mpsrun.last_stderr,
             "held box: a release after the end is warned of")
 ok &= check(np.all(ser["box_z"] == ser["box_z"][0]), "held box: held to the end")
 ok &= check(abs(fz / W - 1) < 0.02, f"held box: force within 2% of the weight ({100*(fz/W-1):+.2f}%)")

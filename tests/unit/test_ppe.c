@@ -129,19 +129,22 @@ static void test_kept_jacobi(void **state)
   KeptPreconditioner("jacobi");
 }
 
-/* Every fluid particle a little, and one on each rank by 1.5 l0: some pairs
- * leave the Laplacian's radius, so the matrix's pattern changes. */
-static void MoveFluid(MpsSim *s, PetscRandom rnd)
+/* One fluid particle on each rank, inside the water, by 1.5 l0, the
+ * neighbour lists built anew: pairs leave the Laplacian's radius and others
+ * enter it, so the matrix's pattern changes, by a few entries a row. (Only
+ * one: the lattice puts neighbours at exactly r_e, and small moves of all of
+ * them would take many across it at once; and not next to a wall, where a
+ * move of 1.5 l0 adds more rows to its own than any step would.) */
+static void MoveFluid(MpsSim *s)
 {
-  PetscBool far = PETSC_FALSE;
   for (PetscInt i = 0; i < s->P.nown; i++) {
-    PetscReal d;
-    if (s->P.kind[i] != MPS_FLUID) continue;
-    T(PetscRandomGetValueReal(rnd, &d));
-    s->P.x[3 * i] += (far ? 0.02 * (d - 0.5) : 1.5) * s->scene.l0;
-    far = PETSC_TRUE;
+    const PetscReal *x = &s->P.x[3 * i], l0 = s->scene.l0;
+    if (s->P.kind[i] != MPS_FLUID || x[0] < 5 * l0 || x[0] > 0.2 - 7 * l0 || x[1] < 5 * l0 || x[1] > 0.1 - 5 * l0) continue;
+    s->P.x[3 * i] += 1.5 * l0;
+    break;
   }
   T(MpsHaloRefreshVec(&s->halo, s->P.x));
+  T(MpsNeighboursBuild(&s->nb, s->scene.dim, &s->P, PetscMax(s->k.re_n, s->k.re_lap)));
 }
 
 static void AssembleStep(MpsSim *s)
@@ -174,25 +177,25 @@ static void AssertSameAsFresh(MpsSim *s)
 static void test_refill(void **state)
 {
   MpsSim      s;
-  PetscRandom rnd;
+  MatInfo     info;
   (void)state;
   T(PetscOptionsClear(NULL));
   T(PetscOptionsSetValue(NULL, "-quiet", NULL));
   T(MpsSimCreate(PETSC_COMM_WORLD, MPS_TEST_DATA "/tiny_tank.yaml", "test_ppe_out", PETSC_TRUE, NULL, &s));
-  T(PetscRandomCreate(PETSC_COMM_SELF, &rnd));
   AssembleStep(&s);
   T(MpsPPESolve(&s.ppe, &s.scene, &s.P, &s.halo));
   assert_int_equal(s.ppe.nrefill, 0); /* a first matrix is preallocated */
-  MoveFluid(&s, rnd);
+  MoveFluid(&s);
   AssembleStep(&s);
   assert_int_equal(s.ppe.nrefill, 1); /* the rows fit: the arrays are kept */
+  T(MatGetInfo(s.ppe.A, MAT_LOCAL, &info));
+  assert_true(info.mallocs == 0); /* and AIJ did not grow them */
   AssertSameAsFresh(&s);
-  MoveFluid(&s, rnd);
+  MoveFluid(&s);
   if (s.ppe.nlocal > 0) s.ppe.capd[0] = 0; /* one row (on each rank) outgrows its room */
   AssembleStep(&s);
   assert_int_equal(s.ppe.nrefill, 1); /* so every rank preallocates anew */
   AssertSameAsFresh(&s);
-  T(PetscRandomDestroy(&rnd));
   T(MpsSimDestroy(&s));
   T(PetscOptionsClear(NULL));
 }
