@@ -1,6 +1,7 @@
 /* Migration and ghost invariants (count, ids, mass, momentum), ghost
  * refresh through PetscSF and migration that lets particles stray a cell
- * (by up to halo_slack), at 1 and 2 ranks. */
+ * (by up to halo_slack), the cell sort carrying every field of a particle,
+ * at 1 and 2 ranks. */
 #include "mps_test.h"
 #include "mps_decomp.h"
 #include "mps_halo.h"
@@ -21,6 +22,27 @@ static void Reduce(const MpsParticles *P, PetscReal out[6])
   MPI_Allreduce(loc, out, 6, MPIU_REAL, MPI_SUM, PETSC_COMM_WORLD);
 }
 
+/* A 1 x 0.5 grid of 0.05 cells partitioned by METIS, and the same random
+ * particles X, V on every rank (rank r starts with ids = r mod size). */
+static void SetUp(MpsGrid *g, PetscInt **w, PetscInt **owner, PetscRandom *rnd)
+{
+  const PetscReal lo[3] = {0, 0, 0}, hi[3] = {1.0, 0.5, 0};
+  T(MpsGridSetUp(g, 2, lo, hi, 0.05));
+  T(PetscMalloc2(g->ncell, w, g->ncell, owner));
+  for (PetscInt c = 0; c < g->ncell; c++) (*w)[c] = 1;
+  T(MpsDecompPartition(PETSC_COMM_WORLD, g, *w, *owner));
+  T(PetscRandomCreate(PETSC_COMM_SELF, rnd));
+  T(PetscRandomSetSeed(*rnd, 99));
+  T(PetscRandomSeed(*rnd));
+  for (int i = 0; i < N; i++) {
+    for (int d = 0; d < 2; d++) T(PetscRandomGetValueReal(*rnd, &X[i][d]));
+    X[i][0] *= 0.999;
+    X[i][1] *= 0.499;
+    X[i][2] = 0;
+    for (int d = 0; d < 3; d++) T(PetscRandomGetValueReal(*rnd, &V[i][d]));
+  }
+}
+
 static void test_halo(void **state)
 {
   MpsGrid      g;
@@ -30,25 +52,10 @@ static void test_halo(void **state)
   PetscInt    *w, *owner;
   PetscRandom  rnd;
   PetscReal    s0[6], s1[6];
-  const PetscReal lo[3] = {0, 0, 0}, hi[3] = {1.0, 0.5, 0};
   (void)state;
   T(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
   T(MPI_Comm_size(PETSC_COMM_WORLD, &size));
-  T(MpsGridSetUp(&g, 2, lo, hi, 0.05));
-  T(PetscMalloc2(g.ncell, &w, g.ncell, &owner));
-  for (PetscInt c = 0; c < g.ncell; c++) w[c] = 1;
-  T(MpsDecompPartition(PETSC_COMM_WORLD, &g, w, owner));
-  /* the same random set on every rank; rank r starts with ids = r mod size */
-  T(PetscRandomCreate(PETSC_COMM_SELF, &rnd));
-  T(PetscRandomSetSeed(rnd, 99));
-  T(PetscRandomSeed(rnd));
-  for (int i = 0; i < N; i++) {
-    for (int d = 0; d < 2; d++) T(PetscRandomGetValueReal(rnd, &X[i][d]));
-    X[i][0] *= 0.999;
-    X[i][1] *= 0.499;
-    X[i][2] = 0;
-    for (int d = 0; d < 3; d++) T(PetscRandomGetValueReal(rnd, &V[i][d]));
-  }
+  SetUp(&g, &w, &owner, &rnd);
   T(MpsParticlesCreate(&P));
   for (int i = 0; i < N; i++)
     if (i % size == rank) T(MpsParticlesAppend(&P, X[i], V[i], MPS_FLUID, i));
@@ -269,5 +276,61 @@ static void test_morton(void **state)
   T(MpsGridDestroy(&g));
 }
 
-static const struct CMUnitTest tests[] = {cmocka_unit_test(test_halo), cmocka_unit_test(test_morton), cmocka_unit_test(test_empty_rank), cmocka_unit_test(test_lazy_migration)};
+/* Migration and the cell sort move every value of a particle with it:
+ * position, velocity, pressure, number density, kind and the rigid group's
+ * offset and normal. On one rank, a sort only, the surface flag and the
+ * pressure row move too (rows keep their numbers while a preconditioner is
+ * kept); where particles leave or arrive, a particle's flag and row are its
+ * own or reset, never another's. */
+static void test_sort_moves_all_fields(void **state)
+{
+  MpsGrid      g;
+  MpsHalo      h;
+  MpsParticles P;
+  PetscMPIInt  rank, size;
+  PetscInt    *w, *owner, total;
+  PetscRandom  rnd;
+  (void)state;
+  T(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  T(MPI_Comm_size(PETSC_COMM_WORLD, &size));
+  SetUp(&g, &w, &owner, &rnd);
+  T(MpsParticlesCreate(&P));
+  P.rigid = PETSC_TRUE;
+  for (int i = 0; i < N; i++) {
+    if (i % size != rank) continue;
+    const PetscReal r0[3] = {i, 2.0 * i, 3.0 * i}, nrm[3] = {-i, 0.5 * i, 0};
+    T(MpsParticlesAppend(&P, X[i], V[i], i % 2 ? MPS_WALL : MPS_FLUID, i));
+    P.p[P.nown - 1]    = 10.0 * i;
+    P.n[P.nown - 1]    = 20.0 * i;
+    P.flag[P.nown - 1] = i % 2;
+    P.gidx[P.nown - 1] = i;
+    MpsParticlesSetRigid(&P, P.nown - 1, i % 3, r0, nrm);
+  }
+  T(MpsHaloCreate(PETSC_COMM_WORLD, &h));
+  T(MpsHaloMigrate(&h, &P, &g, owner, PETSC_TRUE));
+  for (PetscInt k = 0; k < P.nown; k++) {
+    const PetscInt64 i = P.id[k];
+    for (int d = 0; d < 3; d++) {
+      assert_real_equal(P.x[3 * k + d], X[i][d], 0);
+      assert_real_equal(P.v[3 * k + d], V[i][d], 0);
+    }
+    assert_real_equal(P.p[k], 10.0 * i, 0);
+    assert_real_equal(P.n[k], 20.0 * i, 0);
+    assert_int_equal(P.kind[k], i % 2 ? MPS_WALL : MPS_FLUID);
+    assert_int_equal(P.group[k], i % 3);
+    assert_real_equal(P.r0[3 * k + 2], 3.0 * i, 0);
+    assert_real_equal(P.nrm[3 * k + 1], 0.5 * i, 0);
+    assert_true(P.flag[k] == i % 2 || (size > 1 && P.flag[k] == 0));
+    assert_true(P.gidx[k] == i || (size > 1 && P.gidx[k] == -1));
+  }
+  T(MPI_Allreduce(&P.nown, &total, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
+  assert_int_equal(total, N);
+  T(MpsHaloDestroy(&h));
+  T(MpsGridDestroy(&g));
+  T(MpsParticlesDestroy(&P));
+  T(PetscRandomDestroy(&rnd));
+  T(PetscFree2(w, owner));
+}
+
+static const struct CMUnitTest tests[] = {cmocka_unit_test(test_halo), cmocka_unit_test(test_morton), cmocka_unit_test(test_empty_rank), cmocka_unit_test(test_lazy_migration), cmocka_unit_test(test_sort_moves_all_fields)};
 MPS_TEST_MAIN(tests)
