@@ -158,10 +158,34 @@ static PetscErrorCode Preallocate(MpsPPE *e, const PetscInt dnz[], const PetscIn
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* One sorted row into A. MPIAIJ inserts entry by entry (16 ns an entry
+ * against SeqAIJ's 3.4 for a sorted row copied whole; 2D tank, 5 mm, 2
+ * ranks): the columns this rank owns, a contiguous run of the sorted row, go
+ * into the diagonal block Ad as a whole row of local numbers, the others
+ * through A. Ad is NULL on one rank (A is SeqAIJ). */
+static PetscErrorCode InsertRow(const MpsPPE *e, Mat Ad, PetscInt grow, PetscInt nc, PetscInt cols[], const PetscScalar vals[])
+{
+  PetscInt lo = 0, hi;
+
+  PetscFunctionBegin;
+  if (!Ad) {
+    PetscCall(MatSetValues(e->A, 1, &grow, nc, cols, vals, INSERT_VALUES));
+    PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  while (lo < nc && cols[lo] < e->start) lo++;
+  for (hi = lo; hi < nc && cols[hi] < e->start + e->nlocal; hi++) cols[hi] -= e->start;
+  const PetscInt lrow = grow - e->start;
+  PetscCall(MatSetValues(Ad, 1, &lrow, hi - lo, cols + lo, vals + lo, INSERT_VALUES));
+  if (lo > 0) PetscCall(MatSetValues(e->A, 1, &grow, lo, cols, vals, INSERT_VALUES));
+  if (hi < nc) PetscCall(MatSetValues(e->A, 1, &grow, nc - hi, cols + hi, vals + hi, INSERT_VALUES));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorConstants *k, const MpsNeighbours *nb, MpsParticles *P, MpsHalo *halo, PetscReal dt)
 {
   PetscInt    *dnz, *onz, *cols, maxrow = 1;
-  PetscBool   keep = PETSC_FALSE;
+  PetscBool   keep = PETSC_FALSE, mpi;
+  Mat          Ad = NULL;
   PetscReal  *vals, *bb, *pp;
   const PetscReal rdt2 = sc->rho / (dt * dt);
 
@@ -218,6 +242,11 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
   PetscCall(MatSetOption(e->A, MAT_SYMMETRIC, PETSC_TRUE));
   PetscCall(MatSetOption(e->A, MAT_SPD, PETSC_TRUE));
   PetscCall(MatSetOption(e->A, MAT_SORTED_FULL, PETSC_TRUE)); /* each row whole and sorted in one call: AIJ copies it in */
+  PetscCall(PetscObjectTypeCompare((PetscObject)e->A, MATMPIAIJ, &mpi));
+  if (mpi) { /* MPIAIJ ignores MAT_SORTED_FULL; its diagonal block takes it */
+    PetscCall(MatMPIAIJGetSeqAIJ(e->A, &Ad, NULL, NULL));
+    PetscCall(MatSetOption(Ad, MAT_SORTED_FULL, PETSC_TRUE));
+  }
   PetscCall(PetscFree2(dnz, onz));
   if (!e->b) PetscCall(MatCreateVecs(e->A, &e->p, &e->b));
   PetscCall(VecGetArray(e->b, &bb));
@@ -243,7 +272,7 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     cols[0] = P->gidx[i];
     vals[0] = diag;
     PetscCall(PetscSortIntWithScalarArray(nc, cols, vals)); /* AIJ inserts a sorted row without shifting its entries */
-    PetscCall(MatSetValues(e->A, 1, &P->gidx[i], nc, cols, vals, INSERT_VALUES));
+    PetscCall(InsertRow(e, Ad, P->gidx[i], nc, cols, vals));
     bb[r] = P->flag[i] == MPS_INNER ? Source(sc, k, nb, P, i, dt) + bsurf : diag * SurfaceValue(sc, P, i);
     pp[r] = P->flag[i] == MPS_INNER ? P->p[i] : SurfaceValue(sc, P, i);
   }
