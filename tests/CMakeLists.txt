@@ -33,7 +33,7 @@ endforeach()
 # Physics against references (Python with numpy and h5py).
 set(MPS_PHYS ${CMAKE_CURRENT_SOURCE_DIR}/physics)
 set(MPS_ENV "${MPS_MPI_ENV};MPS_EXE=$<TARGET_FILE:mpsfloat>;MPS_MPIEXEC=${MPIEXEC_EXECUTABLE};MPS_ROOT=${CMAKE_SOURCE_DIR};MPS_PYTHON=${MPS_PYTHON}")
-foreach(t hydrostatic pressure_numerics dam_break ranks_agree dam_break_3d stop_diagnosis body_ranks floating_box moving_walls restart plot time_step contact improved_mps body_3d scenes naito_hydrostatics mpiio_lock)
+foreach(t hydrostatic pressure_numerics dam_break ranks_agree dam_break_3d stop_diagnosis body_ranks floating_box moving_walls restart plot time_step contact improved_mps body_3d scenes naito_hydrostatics mpiio_lock ppe_floor)
   add_test(NAME physics_${t} COMMAND ${MPS_PYTHON} ${MPS_PHYS}/test_${t}.py)
   set_tests_properties(physics_${t} PROPERTIES ENVIRONMENT "${MPS_ENV}" LABELS "physics;mpi" PROCESSORS 2)
 endforeach()

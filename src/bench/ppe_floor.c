@@ -1,7 +1,8 @@
 /* mps_ppe_floor: the cost floor of one MPS pressure solve.
  *
- * Builds the MPS pressure matrix of a perfect square lattice (2D, spacing
- * l0 = 1) of nx x ny unknowns (default nx = round(sqrt(n)), ny = round(n/nx)): a_ij = w(r_ij) = re/r - 1 for r < re
+ * Builds the MPS pressure matrix of a perfect square (2D) or cubic (3D,
+ * -dim 3) lattice, spacing l0 = 1, of nx x ny (x nz) unknowns (default: as
+ * near a square or cube of n unknowns as rounding allows): a_ij = w(r_ij) = re/r - 1 for r < re
  * (re = -re, default 3.1 l0 like radius_lap), diagonal = sum of w over ALL
  * lattice neighbours, those outside the block included (they are Dirichlet
  * P = 0 and eliminated). Rows are numbered row-major and distributed over
@@ -12,7 +13,7 @@
  * included; repeated -repeat times, the minimum is reported. Any -ppe_
  * option overrides (e.g. -ppe_pc_type hypre).
  *
- *   mpiexec -n 2 mps_ppe_floor -n 20000 [-nx NX -ny NY] [-repeat 5] [-rhs ones|random]
+ *   mpiexec -n 2 mps_ppe_floor -n 20000 [-dim 3] [-nx NX -ny NY -nz NZ] [-repeat 5] [-rhs ones|random]
  *
  * Prints one line of JSON on rank 0; peak_rss_growth_bytes is the growth of the
  * peak resident set (ru_maxrss) from after PetscInitialize to the end, summed
@@ -38,70 +39,79 @@ static PetscReal W(PetscReal r, PetscReal re)
   return (r > 0 && r < re) ? re / r - 1.0 : 0.0;
 }
 
-static PetscErrorCode Assemble(PetscInt nx, PetscInt ny, PetscReal re, Mat *A)
+/* The lattice: m[0] x m[1] x m[2] points (m[2] = 1 in 2D), numbered x fastest. */
+static PetscErrorCode Assemble(PetscInt dim, const PetscInt m[3], PetscReal re, Mat *A)
 {
-  const PetscInt R = (PetscInt)PetscFloorReal(re);
-  PetscInt       lo, hi, nnb = 0, *di, *dj, *cols, *dnz, *onz, nlocal;
+  const PetscInt R = (PetscInt)PetscFloorReal(re), Rz = dim == 3 ? R : 0, S = (2 * R + 1) * (2 * R + 1) * (2 * Rz + 1);
+  const PetscInt N = m[0] * m[1] * m[2];
+  PetscInt       lo, hi, nnb = 0, (*off)[3], *cols, *dnz, *onz, nlocal;
   PetscReal     *w, *vals, diag = 0;
 
   PetscFunctionBegin;
   /* stencil of the lattice inside re */
-  PetscCall(PetscMalloc3((2 * R + 1) * (2 * R + 1), &di, (2 * R + 1) * (2 * R + 1), &dj, (2 * R + 1) * (2 * R + 1), &w));
-  for (PetscInt b = -R; b <= R; b++)
-    for (PetscInt a = -R; a <= R; a++) {
-      const PetscReal ww = W(PetscSqrtReal((PetscReal)(a * a + b * b)), re);
-      if (ww <= 0) continue;
-      di[nnb] = a;
-      dj[nnb] = b;
-      w[nnb]  = ww;
-      diag += ww;
-      nnb++;
-    }
+  PetscCall(PetscMalloc2(S, &off, S, &w));
+  for (PetscInt c = -Rz; c <= Rz; c++)
+    for (PetscInt b = -R; b <= R; b++)
+      for (PetscInt a = -R; a <= R; a++) {
+        const PetscReal ww = W(PetscSqrtReal((PetscReal)(a * a + b * b + c * c)), re);
+        if (ww <= 0) continue;
+        off[nnb][0] = a;
+        off[nnb][1] = b;
+        off[nnb][2] = c;
+        w[nnb]      = ww;
+        diag += ww;
+        nnb++;
+      }
   { /* contiguous blocks of rows, PETSc's default split */
-    PetscInt N = nx * ny;
+    PetscInt n = N;
     nlocal     = PETSC_DECIDE;
-    PetscCall(PetscSplitOwnership(PETSC_COMM_WORLD, &nlocal, &N));
+    PetscCall(PetscSplitOwnership(PETSC_COMM_WORLD, &nlocal, &n));
     PetscCallMPI(MPI_Scan(&nlocal, &hi, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
     lo = hi - nlocal;
   }
-  PetscCall(PetscCalloc2(nlocal + 1, &dnz, nlocal + 1, &onz));
-  for (PetscInt row = lo; row < hi; row++) {
-    const PetscInt i = row % nx, j = row / nx;
-    dnz[row - lo] = 1;
-    for (PetscInt q = 0; q < nnb; q++) {
-      const PetscInt ii = i + di[q], jj = j + dj[q];
-      if (ii < 0 || ii >= nx || jj < 0 || jj >= ny) continue;
-      const PetscInt col = jj * nx + ii;
-      if (col >= lo && col < hi) dnz[row - lo]++;
-      else onz[row - lo]++;
-    }
-  }
-  PetscCall(MatCreate(PETSC_COMM_WORLD, A));
-  PetscCall(MatSetSizes(*A, nlocal, nlocal, nx * ny, nx * ny));
-  PetscCall(MatSetType(*A, MATAIJ));
-  PetscCall(MatSeqAIJSetPreallocation(*A, 0, dnz));
-  PetscCall(MatMPIAIJSetPreallocation(*A, 0, dnz, 0, onz));
-  PetscCall(MatSetOption(*A, MAT_SYMMETRIC, PETSC_TRUE));
-  PetscCall(MatSetOption(*A, MAT_SPD, PETSC_TRUE));
-  PetscCall(PetscFree2(dnz, onz));
   PetscCall(PetscMalloc2(nnb + 1, &cols, nnb + 1, &vals));
-  for (PetscInt row = lo; row < hi; row++) {
-    const PetscInt i = row % nx, j = row / nx;
-    PetscInt       nc = 1;
-    cols[0] = row;
-    vals[0] = diag; /* neighbours outside the block are P = 0: eliminated */
-    for (PetscInt q = 0; q < nnb; q++) {
-      const PetscInt ii = i + di[q], jj = j + dj[q];
-      if (ii < 0 || ii >= nx || jj < 0 || jj >= ny) continue;
-      cols[nc]   = jj * nx + ii;
-      vals[nc++] = -w[q];
+  PetscCall(PetscCalloc2(nlocal + 1, &dnz, nlocal + 1, &onz));
+  /* pass 0 counts the row lengths, pass 1 inserts */
+  for (int pass = 0; pass < 2; pass++) {
+    if (pass == 1) {
+      PetscCall(MatCreate(PETSC_COMM_WORLD, A));
+      PetscCall(MatSetSizes(*A, nlocal, nlocal, N, N));
+      PetscCall(MatSetType(*A, MATAIJ));
+      PetscCall(MatSeqAIJSetPreallocation(*A, 0, dnz));
+      PetscCall(MatMPIAIJSetPreallocation(*A, 0, dnz, 0, onz));
+      PetscCall(MatSetOption(*A, MAT_SYMMETRIC, PETSC_TRUE));
+      PetscCall(MatSetOption(*A, MAT_SPD, PETSC_TRUE));
     }
-    PetscCall(MatSetValues(*A, 1, &row, nc, cols, vals, INSERT_VALUES));
+    for (PetscInt row = lo; row < hi; row++) {
+      const PetscInt p[3] = {row % m[0], (row / m[0]) % m[1], row / (m[0] * m[1])};
+      PetscInt       nc   = 1;
+      cols[0]             = row;
+      vals[0]             = diag; /* neighbours outside the block are P = 0: eliminated */
+      for (PetscInt q = 0; q < nnb; q++) {
+        PetscInt qq[3], inside = 1;
+        for (int d = 0; d < 3; d++) {
+          qq[d] = p[d] + off[q][d];
+          inside &= qq[d] >= 0 && qq[d] < m[d];
+        }
+        if (!inside) continue;
+        cols[nc]   = (qq[2] * m[1] + qq[1]) * m[0] + qq[0];
+        vals[nc++] = -w[q];
+      }
+      if (pass == 1) {
+        PetscCall(MatSetValues(*A, 1, &row, nc, cols, vals, INSERT_VALUES));
+        continue;
+      }
+      for (PetscInt k = 0; k < nc; k++) {
+        if (cols[k] >= lo && cols[k] < hi) dnz[row - lo]++;
+        else onz[row - lo]++;
+      }
+    }
   }
   PetscCall(MatAssemblyBegin(*A, MAT_FINAL_ASSEMBLY));
   PetscCall(MatAssemblyEnd(*A, MAT_FINAL_ASSEMBLY));
+  PetscCall(PetscFree2(dnz, onz));
   PetscCall(PetscFree2(cols, vals));
-  PetscCall(PetscFree3(di, dj, w));
+  PetscCall(PetscFree2(off, w));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -131,7 +141,7 @@ static PetscErrorCode SolveOnce(Mat A, Vec b, Vec x, PetscInt *its, PetscReal *r
 
 int main(int argc, char **argv)
 {
-  PetscInt           n = 20000, nx = 0, ny = 0, repeat = 5, its = 0, its_min = 0;
+  PetscInt           n = 20000, dim = 2, m[3] = {0, 0, 0}, repeat = 5, its = 0, its_min = 0;
   PetscReal          re = 3.1, rnorm = 0, bnorm;
   PetscBool          set;
   char               rhs[32] = "ones", pctype[64] = "";
@@ -147,22 +157,36 @@ int main(int argc, char **argv)
   PetscCallMPI(MPI_Comm_size(PETSC_COMM_WORLD, &size));
   PetscOptionsBegin(PETSC_COMM_WORLD, NULL, "PPE floor options", NULL);
   PetscCall(PetscOptionsInt("-n", "target number of unknowns (square lattice)", NULL, n, &n, NULL));
-  PetscCall(PetscOptionsInt("-nx", "lattice points along x (overrides -n)", NULL, nx, &nx, NULL));
-  PetscCall(PetscOptionsInt("-ny", "lattice points along y (overrides -n)", NULL, ny, &ny, NULL));
+  PetscCall(PetscOptionsInt("-dim", "2 (square lattice) or 3 (cubic)", NULL, dim, &dim, NULL));
+  PetscCall(PetscOptionsInt("-nx", "lattice points along x (overrides -n)", NULL, m[0], &m[0], NULL));
+  PetscCall(PetscOptionsInt("-ny", "lattice points along y (overrides -n)", NULL, m[1], &m[1], NULL));
+  PetscCall(PetscOptionsInt("-nz", "lattice points along z, 3D (overrides -n)", NULL, m[2], &m[2], NULL));
   PetscCall(PetscOptionsReal("-re", "influence radius of the Laplacian [l0]", NULL, re, &re, NULL));
   PetscCall(PetscOptionsInt("-repeat", "timed solves; the minimum is reported", NULL, repeat, &repeat, NULL));
   PetscCall(PetscOptionsString("-rhs", "right-hand side: ones or random (fixed seed)", NULL, rhs, rhs, sizeof(rhs), &set));
   PetscOptionsEnd();
-  if (nx <= 0 && ny <= 0) { /* nearly square, nx * ny as close to n as the rounding allows */
-    nx = PetscMax(1, (PetscInt)(PetscSqrtReal((PetscReal)n) + 0.5));
-    ny = PetscMax(1, (PetscInt)((PetscReal)n / nx + 0.5));
-  } else if (nx <= 0) nx = PetscMax(1, (PetscInt)((PetscReal)n / ny + 0.5));
-  else if (ny <= 0) ny = PetscMax(1, (PetscInt)((PetscReal)n / nx + 0.5));
+  PetscCheck(dim == 2 || dim == 3, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-dim must be 2 or 3, got %" PetscInt_FMT, dim);
+  PetscCheck(dim == 3 || m[2] <= 1, PETSC_COMM_WORLD, PETSC_ERR_ARG_WRONG, "-nz needs -dim 3");
+  if (dim == 2) m[2] = 1;
+  { /* the sides not given: equal, their product times the given ones as near n as rounding allows */
+    PetscInt  free = 0;
+    PetscReal rest = (PetscReal)n;
+    for (int d = 0; d < dim; d++) {
+      if (m[d] > 0) rest /= (PetscReal)m[d];
+      else free++;
+    }
+    for (int d = 0; d < dim; d++) {
+      if (m[d] > 0) continue;
+      m[d] = PetscMax(1, (PetscInt)(PetscPowReal(rest, 1.0 / free) + 0.5));
+      rest /= (PetscReal)m[d];
+      free--;
+    }
+  }
   PetscCheck(repeat >= 1, PETSC_COMM_WORLD, PETSC_ERR_ARG_OUTOFRANGE, "-repeat must be >= 1");
 
   PetscCallMPI(MPI_Barrier(PETSC_COMM_WORLD));
   t = MPI_Wtime();
-  PetscCall(Assemble(nx, ny, re, &A));
+  PetscCall(Assemble(dim, m, re, &A));
   PetscCallMPI(MPI_Barrier(PETSC_COMM_WORLD));
   tasm = MPI_Wtime() - t;
 
@@ -209,8 +233,8 @@ int main(int argc, char **argv)
   rss1 = MaxRssBytes() - rss0;
   PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &rss1, 1, MPI_DOUBLE, MPI_SUM, PETSC_COMM_WORLD));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "{\"peak_rss_growth_bytes\": %.0f, \"nonzeros\": %.0f, \"spmv_ns_per_nonzero\": %.4g, ", rss1, (double)info.nz_used, 1e9 * tspmv / PetscMax(1.0, (double)info.nz_used)));
-  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "\"unknowns\": %" PetscInt_FMT ", \"nx\": %" PetscInt_FMT ", \"ny\": %" PetscInt_FMT ", \"ranks\": %d, \"re\": %g, \"pc_type\": \"%s\", \"rhs\": \"%s\", \"its\": %" PetscInt_FMT ", \"converged_reason\": \"%s\", \"rel_residual\": %.3e, \"seconds\": %.6g, \"assembly_seconds\": %.6g, \"seconds_all\": [",
-                        nx * ny, nx, ny, (int)size, (double)re, pctype, rhs, its_min, KSPConvergedReasons[reason], (double)(bnorm > 0 ? rnorm / bnorm : rnorm), tmin, tasm));
+  PetscCall(PetscPrintf(PETSC_COMM_WORLD, "\"unknowns\": %" PetscInt_FMT ", \"dim\": %" PetscInt_FMT ", \"nx\": %" PetscInt_FMT ", \"ny\": %" PetscInt_FMT ", \"nz\": %" PetscInt_FMT ", \"ranks\": %d, \"re\": %g, \"pc_type\": \"%s\", \"rhs\": \"%s\", \"its\": %" PetscInt_FMT ", \"converged_reason\": \"%s\", \"rel_residual\": %.3e, \"seconds\": %.6g, \"assembly_seconds\": %.6g, \"seconds_all\": [",
+                        m[0] * m[1] * m[2], dim, m[0], m[1], m[2], (int)size, (double)re, pctype, rhs, its_min, KSPConvergedReasons[reason], (double)(bnorm > 0 ? rnorm / bnorm : rnorm), tmin, tasm));
   for (PetscInt k = 0; k < repeat; k++) PetscCall(PetscPrintf(PETSC_COMM_WORLD, "%s%.6g", k ? ", " : "", all[k]));
   PetscCall(PetscPrintf(PETSC_COMM_WORLD, "]}\n"));
   PetscCall(PetscFree(all));
