@@ -1,13 +1,23 @@
 #pragma once
 #include "mps_compat.h"
 /* Domain decomposition: the cells of the global grid partitioned with METIS
- * k-way, weighted by the work of the particles in them. */
+ * k-way, weighted by the work of the particles in them. Two loads are
+ * balanced at once (METIS's multi-constraint partition), because the phases
+ * that carry them each wait for the slowest rank: the particles' own work
+ * (neighbour search, number density, explicit step, halo) and the pressure
+ * rows' (assembly and solve, by their nonzeros). One load alone left the 3D
+ * dam break's fluid, whose rows are twice a wall's, mostly on one rank. */
 #include <petscsys.h>
 #include "mps_grid.h"
 
-/* Work weight of one particle of each kind (fluid heavier than dummy). */
-PetscInt MpsKindWeight(PetscInt kind);
+enum { MPS_NCON = 2 };
 
-/* Partitions the grid's cells given the global cell weights (identical on
- * every rank); rank 0 runs METIS with a fixed seed and broadcasts owner[]. */
+/* Work weights of one particle of a kind: w[0] its own work (fluid heavier
+ * than dummy), w[1] its pressure row (a wall row reaches about half the
+ * neighbours of a fluid row; dummy particles are no rows). */
+void MpsKindWeights(PetscInt kind, PetscInt w[MPS_NCON]);
+
+/* Partitions the grid's cells given the global cell weights weight[MPS_NCON
+ * c + j] (identical on every rank); rank 0 runs METIS with a fixed seed and
+ * broadcasts owner[]. */
 PetscErrorCode MpsDecompPartition(MPI_Comm, const MpsGrid *, const PetscInt weight[], PetscInt owner[]);

@@ -33,3 +33,6 @@ typedef struct {
 
 PetscErrorCode MpsNeighboursBuild(MpsNeighbours *, PetscInt dim, const MpsParticles *, PetscReal radius);
 PetscErrorCode MpsNeighboursDestroy(MpsNeighbours *);
+/* Frees the lists and the sort's per-particle scratch, keeping the rest:
+ * until the next MpsNeighboursBuild there are no neighbours to use. */
+PetscErrorCode MpsNeighboursRelease(MpsNeighbours *);

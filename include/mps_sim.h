@@ -14,7 +14,7 @@ typedef struct {
   MpsScene             scene;
   MpsOperatorConstants k;
   MpsGrid              grid;
-  PetscInt            *owner, *cellw; /* cell -> rank, cell weights */
+  PetscInt            *owner, *cellw; /* cell -> rank, cell weights (MPS_NCON per cell) */
   MpsParticles         P;
   MpsNeighbours        nb;
   MpsHalo              halo;

@@ -176,8 +176,9 @@ def report(args, rows, model, mach, cores):
          "Time per step is wall time over steps; phases are the per-rank maxima of the PETSc log events "
          "(`phases_s` of summary.json; `other` is the rest of the step: explicit step, number density, gradient, "
          "bodies, probes). Ghosts: the other ranks' particles each rank keeps within the halo (time mean over "
-         "steps): the communication volume of a halo refresh. Imbalance: max/mean of the kind-weighted owned "
-         "particles, at the start (the initial METIS partition of the cell grid), on average over the checks every "
+         "steps): the communication volume of a halo refresh. Imbalance: max/mean over the ranks of the owned "
+         "particles' weights, the larger of the two loads the partition balances (the particles' own work and "
+         "their pressure rows', docs/numerics.md), at the start (the initial METIS partition of the cell grid), on average over the checks every "
          "`rebalance_every` steps, the largest that triggered a repartition and the mean at the check after one. "
          "Snapshot MB/s: the collective HDF5 write of the snapshots (here the one at t = 0; all ranks write one "
          "file), bytes over the write time (item 5: the output cost must not grow with the rank count).\n"]

@@ -164,6 +164,15 @@ PetscErrorCode MpsNeighboursBuild(MpsNeighbours *nb, PetscInt dim, const MpsPart
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+PetscErrorCode MpsNeighboursRelease(MpsNeighbours *nb)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(nb->idx));
+  PetscCall(PetscFree2(nb->order, nb->pcell));
+  nb->cap = nb->pcap = nb->nrow = 0;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode MpsNeighboursDestroy(MpsNeighbours *nb)
 {
   PetscFunctionBegin;

@@ -48,7 +48,9 @@ static PetscErrorCode Visit(void *ctx, const PetscReal x[3], PetscInt kind, Pets
   PetscFunctionBegin;
   PetscCheck(cell >= 0, PETSC_COMM_SELF, PETSC_ERR_PLIB, "generated particle outside the grid");
   if (!g->keep) {
-    s->cellw[cell] += MpsKindWeight(kind);
+    PetscInt w[MPS_NCON];
+    MpsKindWeights(kind, w);
+    for (int j = 0; j < MPS_NCON; j++) s->cellw[MPS_NCON * cell + j] += w[j];
     s->nglobal0++;
   }
   else if (s->owner[cell] == s->rank) {
@@ -124,28 +126,38 @@ static PetscErrorCode BodyPressureFromFluid(MpsSim *s)
 static PetscErrorCode Repartition(MpsSim *s)
 {
   PetscFunctionBegin;
-  PetscCall(PetscArrayzero(s->cellw, s->grid.ncell));
+  PetscCall(PetscArrayzero(s->cellw, MPS_NCON * s->grid.ncell));
   for (PetscInt i = 0; i < s->P.nown; i++) {
     const PetscInt c = MpsGridCell(&s->grid, &s->P.x[3 * i]);
-    if (c >= 0) s->cellw[c] += MpsKindWeight(s->P.kind[i]);
+    PetscInt       w[MPS_NCON];
+    if (c < 0) continue;
+    MpsKindWeights(s->P.kind[i], w);
+    for (int j = 0; j < MPS_NCON; j++) s->cellw[MPS_NCON * c + j] += w[j];
   }
-  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, s->cellw, s->grid.ncell, MPIU_INT, MPI_SUM, s->comm));
+  PetscCall(MPIU_Allreduce(MPI_IN_PLACE, s->cellw, MPS_NCON * s->grid.ncell, MPIU_INT, MPI_SUM, s->comm));
   PetscCall(MpsDecompPartition(s->comm, &s->grid, s->cellw, s->owner));
   PetscCall(MpsHaloSetOwners(&s->halo, &s->grid, s->owner));
   PetscCall(MpsPPEReset(&s->ppe)); /* the rows move with the cells: a full migration and a new preconditioner */
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Load imbalance max/mean of the kind-weighted owned particles. */
+/* Load imbalance max/mean of the owned particles' weights, the larger of
+ * the two loads the partition balances. */
 static PetscErrorCode Imbalance(MpsSim *s, PetscReal *ratio)
 {
-  PetscReal w = 0, wmax, wsum;
+  PetscReal w[MPS_NCON] = {0}, wmax[MPS_NCON], wsum[MPS_NCON];
 
   PetscFunctionBegin;
-  for (PetscInt i = 0; i < s->P.nown; i++) w += MpsKindWeight(s->P.kind[i]);
-  PetscCall(MPIU_Allreduce(&w, &wmax, 1, MPIU_REAL, MPI_MAX, s->comm));
-  PetscCall(MPIU_Allreduce(&w, &wsum, 1, MPIU_REAL, MPI_SUM, s->comm));
-  *ratio = wsum > 0 ? wmax * s->size / wsum : 1;
+  for (PetscInt i = 0; i < s->P.nown; i++) {
+    PetscInt k[MPS_NCON];
+    MpsKindWeights(s->P.kind[i], k);
+    for (int j = 0; j < MPS_NCON; j++) w[j] += k[j];
+  }
+  PetscCall(MPIU_Allreduce(w, wmax, MPS_NCON, MPIU_REAL, MPI_MAX, s->comm));
+  PetscCall(MPIU_Allreduce(w, wsum, MPS_NCON, MPIU_REAL, MPI_SUM, s->comm));
+  *ratio = 1;
+  for (int j = 0; j < MPS_NCON; j++)
+    if (wsum[j] > 0) *ratio = PetscMax(*ratio, wmax[j] * s->size / wsum[j]);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -253,7 +265,7 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
     PetscCheck(lattice < 50 * maxp, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'spacing' = %g makes a lattice of %.3g points over the domain, far more than -max_particles %g", file, (double)sc->l0, (double)lattice, (double)maxp);
   }
   PetscCall(MpsGridSetUp(&s->grid, sc->dim, lo, hi, h));
-  PetscCall(PetscCalloc2(s->grid.ncell, &s->owner, s->grid.ncell, &s->cellw));
+  PetscCall(PetscCalloc2(s->grid.ncell, &s->owner, MPS_NCON * s->grid.ncell, &s->cellw));
 
   if (!s->quiet) PetscCall(PetscPrintf(comm, "mpsfloat: scene '%s' (%s), %" PetscInt_FMT "D, l0 = %g m; generating particles and partitioning %" PetscInt_FMT " cells over %d ranks\n", file, sc->name, sc->dim, (double)sc->l0, s->grid.ncell, s->size));
   PetscCall(MpsParticlesCreate(&s->P));
@@ -567,9 +579,20 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     PetscCall(MpsHaloRefreshInt(&s->halo, s->P.flag));
     PetscCall(MpsPPEAssemble(&s->ppe, sc, &s->k, &s->nb, &s->P, &s->halo, dt));
     PetscCall(MpsPhaseEnd(MPS_PH_ASSEMBLY));
+    /* A new GAMG hierarchy is the run's memory peak (the matrix, GAMG's copy of
+     * its graph and the coarse levels at once): the neighbour lists are let go
+     * for it and built again for the same positions, one search more every
+     * ppe_reuse steps or so. */
+    const PetscBool lean = MpsPPEWillSetUp(&s->ppe);
+    if (lean) PetscCall(MpsNeighboursRelease(&s->nb));
     PetscCall(MpsPhaseBegin(MPS_PH_SOLVE));
     PetscCall(MpsPPESolve(&s->ppe, sc, &s->P, &s->halo));
     PetscCall(MpsPhaseEnd(MPS_PH_SOLVE));
+    if (lean) {
+      PetscCall(MpsPhaseBegin(MPS_PH_NEIGHBOUR));
+      PetscCall(MpsNeighboursBuild(&s->nb, sc->dim, &s->P, PetscMax(s->k.re_n, s->k.re_lap)));
+      PetscCall(MpsPhaseEnd(MPS_PH_NEIGHBOUR));
+    }
     s->total_its += s->ppe.its;
     if (s->pbody) PetscCall(BodyPressureFromFluid(s)); /* at the positions the pressure was solved at */
     if (s->ppe.reason < 0) {

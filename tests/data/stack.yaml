@@ -7,7 +7,7 @@ end_time: 0.8
 output_interval: 0.4
 dt_max: 1.0e-3
 walls:
-  - {type: tank, min: [0, 0], max: [0.6, 0.3]}
+  - {type: tank, min: [0, 0], max: [0.6, 0.3], wall_layers: 2}   # one layer let a particle of the corner water through at 0.69-0.73 s
 fluid:
   - {min: [0.5, 0], max: [0.6, 0.05]}
 bodies:

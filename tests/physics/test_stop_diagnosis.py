@@ -98,7 +98,9 @@ with open(os.path.join("phys_stop_noisy_own_step", "series.csv")) as a, open(os.
 # layer and no dummy layer, so its middle row is empty, in the path of the
 # impact scene's surge: water goes into it. The leak check stops the run and
 # names the body; with the clamp on, the same run ends with every particle out.
-plate = ["-spacing", "0.016", "-end_time", "0.6", "-bodies_0_name", "plate", "-bodies_0_type", "box", "-bodies_0_min", "0.40,0",
+# When the first particle gets through depends on the order of the sums: at
+# 0.41-0.67 s over rank counts, partitions and plate widths, so 1 s of surge.
+plate = ["-spacing", "0.016", "-end_time", "1.0", "-bodies_0_name", "plate", "-bodies_0_type", "box", "-bodies_0_min", "0.40,0",
          "-bodies_0_max", "0.448,0.3", "-bodies_0_fix", "x,z,roll", "-bodies_0_density", "1000", "-bodies_0_dummy_layers", "0"]
 for clamp in ("off", "on"):
     out = os.path.abspath("phys_stop_body_leak_" + clamp)

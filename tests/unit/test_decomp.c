@@ -1,33 +1,90 @@
-/* METIS partition of the cell grid: complete, in range, balanced (1 and 2 ranks). */
+/* METIS partition of the cell grid: complete, in range, and each of the two
+ * loads balanced (1 and 2 ranks). */
 #include "mps_test.h"
 #include "mps_decomp.h"
 
-static void test_partition(void **state)
+/* Partitions a 40 x 24 cell grid with the loads load(cc, j) and checks the
+ * first nchk loads (as METIS sees them: 10 w + 1) within 10 % of even. */
+static void Check(PetscInt (*load)(const PetscInt cc[3], int j), int nchk)
 {
   MpsGrid     g;
   PetscMPIInt size;
-  PetscInt   *w, *owner, load[64] = {0}, total = 0;
+  PetscInt   *w, *owner;
+  PetscReal   part[64][MPS_NCON] = {{0}}, total[MPS_NCON] = {0};
   const PetscReal lo[3] = {0, 0, 0}, hi[3] = {1.0, 0.6, 0};
-  (void)state;
+
   T(MPI_Comm_size(PETSC_COMM_WORLD, &size));
   T(MpsGridSetUp(&g, 2, lo, hi, 0.025));
-  T(PetscMalloc2(g.ncell, &w, g.ncell, &owner));
-  for (PetscInt c = 0; c < g.ncell; c++) { /* a dam-break-like load: heavy lower-left block */
+  T(PetscMalloc2(MPS_NCON * g.ncell, &w, g.ncell, &owner));
+  for (PetscInt c = 0; c < g.ncell; c++) {
     PetscInt cc[3];
     MpsGridCellCoords(&g, c, cc);
-    w[c] = (cc[0] < 10 && cc[1] < 16) ? 40 : (cc[1] < 2 ? 10 : 0);
+    for (int j = 0; j < MPS_NCON; j++) w[MPS_NCON * c + j] = load(cc, j);
+    owner[c] = -1;
   }
-  for (PetscInt c = 0; c < g.ncell; c++) owner[c] = -1;
   T(MpsDecompPartition(PETSC_COMM_WORLD, &g, w, owner));
   for (PetscInt c = 0; c < g.ncell; c++) {
     assert_true(owner[c] >= 0 && owner[c] < size);
-    load[owner[c]] += 10 * w[c] + 1;
-    total += 10 * w[c] + 1;
+    for (int j = 0; j < MPS_NCON; j++) {
+      part[owner[c]][j] += 10 * w[MPS_NCON * c + j] + 1;
+      total[j] += 10 * w[MPS_NCON * c + j] + 1;
+    }
   }
-  for (PetscMPIInt r = 0; r < size; r++) assert_true(load[r] <= 1.1 * total / size);
+  for (PetscMPIInt r = 0; r < size; r++)
+    for (int j = 0; j < nchk; j++) assert_true(part[r][j] <= 1.1 * total[j] / size);
   T(PetscFree2(w, owner));
   T(MpsGridDestroy(&g));
 }
 
-static const struct CMUnitTest tests[] = {cmocka_unit_test(test_partition)};
+/* A dam-break-like load: a heavy lower-left block (fluid) and a bed (walls). */
+static PetscInt DamBreak(const PetscInt cc[3], int j)
+{
+  const PetscBool fluid = cc[0] < 10 && cc[1] < 16, bed = cc[1] < 2;
+  return j == 0 ? (fluid ? 40 : bed ? 10 : 0) : (fluid ? 20 : 0);
+}
+
+/* The two loads apart: particles' work all along the bed, pressure rows only
+ * in a block on the left, where one load alone would put the whole block on
+ * one rank. */
+static PetscInt Apart(const PetscInt cc[3], int j)
+{
+  return j == 0 ? (cc[1] < 6 ? 30 : 0) : (cc[0] < 12 && cc[1] >= 6 && cc[1] < 18 ? 25 : 0);
+}
+
+/* No pressure rows at all: METIS balances the first load alone. */
+static PetscInt NoRows(const PetscInt cc[3], int j)
+{
+  return j == 0 ? DamBreak(cc, 0) : 0;
+}
+
+static void test_dam_break(void **state)
+{
+  (void)state;
+  Check(DamBreak, MPS_NCON);
+}
+
+static void test_loads_apart(void **state)
+{
+  (void)state;
+  Check(Apart, MPS_NCON);
+}
+
+static void test_no_rows(void **state)
+{
+  (void)state;
+  Check(NoRows, 1);
+}
+
+static void test_kind_weights(void **state)
+{
+  PetscInt f[MPS_NCON], w[MPS_NCON], d[MPS_NCON];
+  (void)state;
+  MpsKindWeights(MPS_FLUID, f);
+  MpsKindWeights(MPS_WALL, w);
+  MpsKindWeights(MPS_DUMMY, d);
+  assert_true(f[0] > d[0] && w[0] > d[0] && d[0] > 0); /* every particle is searched and moved */
+  assert_true(f[1] == 2 * w[1] && d[1] == 0);         /* a wall row has half a fluid row's neighbours; dummies are no rows */
+}
+
+static const struct CMUnitTest tests[] = {cmocka_unit_test(test_dam_break), cmocka_unit_test(test_loads_apart), cmocka_unit_test(test_no_rows), cmocka_unit_test(test_kind_weights)};
 MPS_TEST_MAIN(tests)

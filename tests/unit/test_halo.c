@@ -28,8 +28,8 @@ static void SetUp(MpsGrid *g, PetscInt **w, PetscInt **owner, PetscRandom *rnd)
 {
   const PetscReal lo[3] = {0, 0, 0}, hi[3] = {1.0, 0.5, 0};
   T(MpsGridSetUp(g, 2, lo, hi, 0.05));
-  T(PetscMalloc2(g->ncell, w, g->ncell, owner));
-  for (PetscInt c = 0; c < g->ncell; c++) (*w)[c] = 1;
+  T(PetscMalloc2(MPS_NCON * g->ncell, w, g->ncell, owner));
+  for (PetscInt c = 0; c < MPS_NCON * g->ncell; c++) (*w)[c] = 1;
   T(MpsDecompPartition(PETSC_COMM_WORLD, g, *w, *owner));
   T(PetscRandomCreate(PETSC_COMM_SELF, rnd));
   T(PetscRandomSetSeed(*rnd, 99));

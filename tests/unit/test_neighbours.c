@@ -1,4 +1,5 @@
-/* Cell-list neighbour search against brute force; lattice generation. */
+/* Cell-list neighbour search against brute force, and again after its
+ * lists were released; lattice generation. */
 #include "mps_test.h"
 #include "mps_grid.h"
 #include "mps_geometry.h"
@@ -36,6 +37,20 @@ static void CheckAgainstBruteForce(PetscInt dim)
       assert_true(found);
     }
     assert_int_equal(nb.off[i + 1] - nb.off[i], brute);
+  }
+  { /* released (as for a GAMG set-up) and built again: the same lists, entry for entry */
+    PetscInt *off, *idx, nnz = nb.off[nown];
+    T(PetscMalloc2(nown + 1, &off, nnz, &idx));
+    T(PetscArraycpy(off, nb.off, nown + 1));
+    T(PetscArraycpy(idx, nb.idx, nnz));
+    T(MpsNeighboursRelease(&nb));
+    assert_null(nb.idx);
+    assert_int_equal(nb.nrow, 0);
+    T(MpsNeighboursBuild(&nb, dim, &P, radius));
+    assert_int_equal(nb.nrow, nown);
+    assert_memory_equal(nb.off, off, (nown + 1) * sizeof(PetscInt));
+    assert_memory_equal(nb.idx, idx, nnz * sizeof(PetscInt));
+    T(PetscFree2(off, idx));
   }
   P.nghost = 0;
   T(MpsNeighboursDestroy(&nb));
