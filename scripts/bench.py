@@ -211,11 +211,11 @@ def memory_fit(cases, ranks):
     return a, b
 
 
-def growth_by_size(P, by, floors, every):
+def growth_by_size(P, by, floors, every, title):
     """Cost per particle-step from each size to the next (each about 4x the particles), against the
     floor's cost per unknown and one bare A x per nonzero: does the growth level off beyond the caches?"""
     F = M.fmt
-    P(f"\n### Beyond the targets' sizes: {every[-1]}\n")
+    P(f"\n### {title}\n")
     P("From each size to the next. If the cost per particle-step grows only because the data outgrow the "
       "caches, the growth should stop once they are far out of them; if it grows with the solver's iterations "
       "or with GAMG's work per unknown, it goes on.\n")
@@ -501,7 +501,9 @@ def report(args, cases, hyp, floors, mach, path, img):
               f"KiB/particle ({fl['peak_rss_growth_bytes'] / fl['unknowns'] / KIB:.2f} KiB per unknown × fluid+wall / "
               "particles); the 2-rank figure sums two processes and also holds ghosts and halo buffers.")
     if args.beyond:
-        growth_by_size(P, by, floors, every)
+        growth_by_size(P, by, floors, every, f"Beyond the targets' sizes: {every[-1]}")
+    elif args.dim == 3:
+        growth_by_size(P, by, floors, every, "From size to size")
     P("\nPer case:\n")
     for l in every:
         for r in (1, 2):

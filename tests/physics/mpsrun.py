@@ -10,25 +10,22 @@ MPIEXEC = os.environ.get("MPS_MPIEXEC", "mpiexec")
 REF = os.path.join(ROOT, "tests", "data", "reference")
 
 
-last_stderr = ""  # what the last run() wrote on stderr (warnings)
-
-
 def run(scene, outdir, np_=2, *opts):
-    """Runs a scene; returns the summary (its stderr in last_stderr)."""
-    global last_stderr
+    """Runs a scene; returns the summary, with what the run wrote on stderr (warnings) under "_stderr"."""
     if os.path.isdir(outdir):
         shutil.rmtree(outdir)
     cmd = [MPIEXEC, "-n", str(np_), EXE, "-scene", os.path.join(ROOT, scene),
            "-output_dir", outdir, "-quiet"] + [str(o) for o in opts]
     print("$", " ".join(cmd), flush=True)
     r = subprocess.run(cmd, capture_output=True, text=True)
-    last_stderr = r.stderr
     sys.stdout.write(r.stdout[-2000:])
     sys.stderr.write(r.stderr[-2000:])
     if r.returncode != 0:
         raise SystemExit(f"FAIL: mpsfloat exited with {r.returncode}")
     with open(os.path.join(outdir, "summary.json")) as f:
-        return json.load(f)
+        s = json.load(f)
+    s["_stderr"] = r.stderr
+    return s
 
 
 def series(outdir):

@@ -25,7 +25,6 @@ about 1.4 times the moment; +22 to +28 % before the keel corners carried
 both faces' area (tests/unit/test_geometry.c); checked here: 10 %."""
 import os, sys
 import numpy as np
-import mpsrun
 from mpsrun import run, series, check
 
 W = 0.2 * 0.1 * 500 * 9.81
@@ -39,8 +38,8 @@ Fh = 1000 * 9.81 * 0.2 * (level - 0.15)
 print(f"held box, l0 = 0.005: mean vertical force {fz:.2f} N against {Fh:.2f} N for the level {1e3*level:.2f} mm"
       f" ({100*(fz/Fh-1):+.2f}%; against the weight {W:.2f} N: {100*(fz/W-1):+.2f}%), std {ser['box_fz'][sel].std():.1f} N")
 ok = check(s["status"] == "ok" and s["particles_lost"] == 0, "held box: run finished")
-ok &= check("warning" in mpsrun.last_stderr and "bodies_0_release = 2" in mpsrun.last_stderr
-            and "bodies_0_fix stay held for the whole run" in mpsrun.last_stderr,
+ok &= check("warning" in s["_stderr"] and "bodies_0_release = 2" in s["_stderr"]
+            and "bodies_0_fix stay held for the whole run" in s["_stderr"],
             "held box: a release after the end is warned of")
 ok &= check(np.all(ser["box_z"] == ser["box_z"][0]), "held box: held to the end")
 ok &= check(abs(fz / W - 1) < 0.02, f"held box: force within 2% of the weight ({100*(fz/W-1):+.2f}%)")
