@@ -1,7 +1,8 @@
 #pragma once
 #include "mps_compat.h"
 /* Domain decomposition: the cells of the global grid partitioned with METIS
- * k-way, weighted by the work of the particles in them. Two loads are
+ * (recursive bisection up to 8 parts, k-way beyond), weighted by the work of
+ * the particles in them. Two loads are
  * balanced at once (METIS's multi-constraint partition), because the phases
  * that carry them each wait for the slowest rank: the particles' own work
  * (neighbour search, number density, explicit step, halo) and the pressure

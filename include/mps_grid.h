@@ -24,7 +24,7 @@ void     MpsGridCellCoords(const MpsGrid *, PetscInt cell, PetscInt c[3]);
  * radius, self excluded). */
 typedef struct {
   PetscInt *off, *idx;
-  PetscInt  nrow, cap;
+  PetscInt  nrow, cap, hint; /* hint: entries of the lists last released, the next build's first room */
   PetscReal radius;
   /* scratch of the cell sort */
   PetscInt *cellstart, *order, *pcell;

@@ -39,7 +39,8 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *, const MpsScene *, const MpsOperatorConst
 PetscErrorCode MpsPPEReset(MpsPPE *);
 /* Would the preconditioner be kept at the next step, if the rows stay? */
 PetscBool      MpsPPEMayKeep(const MpsPPE *, const MpsScene *);
-/* Does the next solve build a new preconditioner (none is kept)? */
+/* Does the next solve build a new preconditioner (there are rows, and no
+ * preconditioner is kept; a kept one that fails is replaced inside the solve)? */
 PetscBool      MpsPPEWillSetUp(const MpsPPE *);
 /* Solves and scatters the pressure to the particles (ghosts refreshed). */
 PetscErrorCode MpsPPESolve(MpsPPE *, const MpsScene *, MpsParticles *, MpsHalo *);

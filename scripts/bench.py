@@ -317,7 +317,8 @@ def report(args, cases, hyp, floors, mach, path, img):
       "resident set (getrusage ru_maxrss), summed over ranks, from right after PetscInitialize to the end of "
       "the run — i.e. what the particles, neighbour lists, matrix, preconditioner and MPI buffers add on top of "
       "the libraries. The total peak RSS per particle (libraries included) is given too.\n"
-      "* Floor = `build/mps_ppe_floor -n N`: the MPS pressure matrix of a perfect square lattice (l0 = 1, "
+      f"* Floor = `build/mps_ppe_floor -n N{' -dim 3' if args.dim == 3 else ''}`: the MPS pressure matrix of a perfect "
+      f"{'cubic' if args.dim == 3 else 'square'} lattice (l0 = 1, "
       "r_e = 3.1 l0, a_ij = r_e/r − 1, diagonal = sum over all lattice neighbours, outside ones Dirichlet), "
       "rows in contiguous blocks over the ranks, and ONE solve as the solver makes it at a step that builds a "
       "new preconditioner: a fresh KSP configured as the solver's (`MpsPPECreateKSP`: "
@@ -481,7 +482,7 @@ def report(args, cases, hyp, floors, mach, path, img):
                  f"{fs['nonzeros'] * 12 / 2**20:.1f} → {fl['nonzeros'] * 12 / 2**20:.1f} MiB of values and column "
                  "indices): " + ("what the memory hierarchy charges the solve's main kernel as the matrix outgrows the "
                                  "caches, the same for any solver built on it." if fl["spmv_ns_per_nonzero"] > 1.1 * fs["spmv_ns_per_nonzero"]
-                                 else "flat, so on this machine the caches do not make the growth between these sizes.")
+                                 else "flat or falling, so on this machine the caches do not make the growth between these sizes.")
                  if "spmv_ns_per_nonzero" in fs else ""))
     if (large, 1) in by and (large, 2) in by:
         e = by[(large, 1)]["us_per_particle_step"] / (2 * by[(large, 2)]["us_per_particle_step"])
@@ -495,11 +496,15 @@ def report(args, cases, hyp, floors, mach, path, img):
     if (large, 1) in by:
         fl = floors[(large, 1, "gamg")]
         if "peak_rss_growth_bytes" in fl:
-            P(f"* Memory at {large}: {by[(large, 1)]['_d']['mem_b'] / KIB:.2f} KiB/particle on 1 rank, of which the "
-              f"pressure system alone (floor program: matrix, vectors, KSP, GAMG) accounts for about "
-              f"{fl['peak_rss_growth_bytes'] / fl['unknowns'] / KIB * (by[(large, 1)]['_fluid'] + by[(large, 1)]['_wall']) / by[(large, 1)]['particles']:.2f} "
-              f"KiB/particle ({fl['peak_rss_growth_bytes'] / fl['unknowns'] / KIB:.2f} KiB per unknown × fluid+wall / "
-              "particles); the 2-rank figure sums two processes and also holds ghosts and halo buffers.")
+            c = by[(large, 1)]
+            part = fl["peak_rss_growth_bytes"] / fl["unknowns"] / KIB * (c["_fluid"] + c["_wall"]) / c["particles"]
+            P(f"* Memory at {large}: {c['_d']['mem_b'] / KIB:.2f} KiB/particle on 1 rank; the floor program's "
+              f"pressure system with as many unknowns (matrix, vectors, KSP, GAMG) takes {part:.2f} KiB/particle "
+              f"({fl['peak_rss_growth_bytes'] / fl['unknowns'] / KIB:.2f} KiB per unknown × fluid+wall / particles)"
+              + (", more than the whole run, because every lattice row is a full interior row where the solver's "
+                 "wall rows reach about half as many neighbours and its free-surface rows none"
+                 if part > c["_d"]["mem_b"] / KIB else "")
+              + "; the 2-rank figure sums two processes and also holds ghosts and halo buffers.")
     if args.beyond:
         growth_by_size(P, by, floors, every, f"Beyond the targets' sizes: {every[-1]}")
     elif args.dim == 3:

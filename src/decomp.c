@@ -22,7 +22,7 @@ static PetscErrorCode PartitionOnRoot(const MpsGrid *g, const PetscInt weight[],
 
   PetscFunctionBegin;
   for (PetscInt c = 0; c < g->ncell; c++) rows += weight[MPS_NCON * c + 1];
-  if (!rows) ncon = 1; /* no pressure rows at all: METIS needs every load to be somewhere */
+  if (!rows) ncon = 1; /* no pressure rows: the second load would be the cells' 1 each, balancing empty cells */
   PetscCall(PetscMalloc4(nv + 1, &xadj, 2 * g->dim * nv, &adj, (size_t)ncon * nv, &vw, nv, &part));
   xadj[0] = 0;
   for (PetscInt c = 0; c < g->ncell; c++) {

@@ -132,8 +132,8 @@ PetscErrorCode MpsNeighboursBuild(MpsNeighbours *nb, PetscInt dim, const MpsPart
   nb->cellstart[0] = 0;
 
   PetscCall(PetscRealloc(sizeof(PetscInt) * (P->nown + 1), &nb->off));
-  if (nb->cap < 16 * P->nown + 16) {
-    nb->cap = 16 * P->nown + 16;
+  if (nb->cap < 16 * P->nown + 16) { /* after a release, room for what it let go and a little more, in one go */
+    nb->cap = PetscMax(16 * P->nown + 16, nb->hint + nb->hint / 16);
     PetscCall(PetscRealloc(sizeof(PetscInt) * nb->cap, &nb->idx));
   }
   nb->off[0] = 0;
@@ -167,6 +167,7 @@ PetscErrorCode MpsNeighboursBuild(MpsNeighbours *nb, PetscInt dim, const MpsPart
 PetscErrorCode MpsNeighboursRelease(MpsNeighbours *nb)
 {
   PetscFunctionBegin;
+  nb->hint = nb->nrow ? nb->off[nb->nrow] : 0;
   PetscCall(PetscFree(nb->idx));
   PetscCall(PetscFree2(nb->order, nb->pcell));
   nb->cap = nb->pcap = nb->nrow = 0;

@@ -76,15 +76,15 @@ static inline PetscBool InLaplacian(const MpsOperatorConstants *k, const MpsPart
   return (PetscBool)(*d2 < k->re_lap * k->re_lap);
 }
 
+PetscBool MpsPPEWillSetUp(const MpsPPE *e)
+{
+  return (PetscBool)(!e->ksp && e->nglobal > 0);
+}
+
 /* Keep the last preconditioner? Only while every rank has the rows it was
  * built for (no particle gone or arrived: arrivals carry gidx = -1), it is
  * younger than ppe_reuse steps and the last solve needed at most
  * ppe_reuse_growth times the iterations of the solve right after its set-up. */
-PetscBool MpsPPEWillSetUp(const MpsPPE *e)
-{
-  return (PetscBool)!e->ksp;
-}
-
 PetscBool MpsPPEMayKeep(const MpsPPE *e, const MpsScene *sc)
 {
   return (PetscBool)(e->ksp && e->age < sc->ppe_reuse && e->reason >= 0 && e->its <= sc->ppe_reuse_growth * e->its_fresh);

@@ -581,9 +581,11 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     PetscCall(MpsPhaseEnd(MPS_PH_ASSEMBLY));
     /* A new GAMG hierarchy is the run's memory peak (the matrix, GAMG's copy of
      * its graph and the coarse levels at once): the neighbour lists are let go
-     * for it and built again for the same positions, one search more every
-     * ppe_reuse steps or so. */
-    const PetscBool lean = MpsPPEWillSetUp(&s->ppe);
+     * for it and searched again after it, one search more every ppe_reuse steps
+     * or so (with ppe_reuse 0, one every step: not worth it). They come from the
+     * positions after the collision step: the same pairs within re_n, which
+     * the operators after the solve use, perhaps in another order. */
+    const PetscBool lean = (PetscBool)(sc->ppe_reuse > 0 && MpsPPEWillSetUp(&s->ppe));
     if (lean) PetscCall(MpsNeighboursRelease(&s->nb));
     PetscCall(MpsPhaseBegin(MPS_PH_SOLVE));
     PetscCall(MpsPPESolve(&s->ppe, sc, &s->P, &s->halo));

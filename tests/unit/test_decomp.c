@@ -1,5 +1,6 @@
 /* METIS partition of the cell grid: complete, in range, and each of the two
- * loads balanced (1 and 2 ranks). */
+ * loads balanced (run at 1 and 2 ranks; on 1 every cell is rank 0's, so the
+ * balance is tested at 2). */
 #include "mps_test.h"
 #include "mps_decomp.h"
 
@@ -51,7 +52,7 @@ static PetscInt Apart(const PetscInt cc[3], int j)
   return j == 0 ? (cc[1] < 6 ? 30 : 0) : (cc[0] < 12 && cc[1] >= 6 && cc[1] < 18 ? 25 : 0);
 }
 
-/* No pressure rows at all: METIS balances the first load alone. */
+/* No pressure rows at all: still a partition, the first load balanced. */
 static PetscInt NoRows(const PetscInt cc[3], int j)
 {
   return j == 0 ? DamBreak(cc, 0) : 0;
