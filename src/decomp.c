@@ -42,8 +42,8 @@ static PetscErrorCode PartitionOnRoot(const MpsGrid *g, const PetscInt weight[],
   options[METIS_OPTION_SEED]    = 42; /* deterministic partitions */
   options[METIS_OPTION_NUMBERING] = 0;
   /* On few parts recursive bisection balances both loads better than k-way
-   * (3D dam break at 117k, 2 ranks: the largest rank's pressure nonzeros 1.06
-   * times the mean, against 1.13); k-way is METIS's choice for many. */
+   * (3D dam break at 117k, 2 ranks: the larger load 1.03 times the mean,
+   * against 1.09); k-way is METIS's choice for many. */
   if (np <= 8) MpsMetisCall(METIS_PartGraphRecursive(&nv, &ncon, xadj, adj, vw, NULL, NULL, &np, NULL, NULL, options, &objval, part));
   else MpsMetisCall(METIS_PartGraphKway(&nv, &ncon, xadj, adj, vw, NULL, NULL, &np, NULL, NULL, options, &objval, part));
   for (PetscInt c = 0; c < g->ncell; c++) owner[c] = (PetscInt)part[c];

@@ -351,11 +351,14 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   PetscCall(MPIU_Allreduce(&n, &nfinal, 1, MPIU_INT64, MPI_SUM, s->comm));
   PetscInt64 nclamp;
   PetscCall(MPIU_Allreduce(&s->nclamp, &nclamp, 1, MPIU_INT64, MPI_SUM, s->comm));
-  double par[2] = {s->step ? s->ghost_sum / (double)s->step : 0.0, (double)s->P.nown}, pmax[2], psum[2];
-  PetscCall(MPIU_Allreduce(par, pmax, 2, MPI_DOUBLE, MPI_MAX, s->comm));
-  PetscCall(MPIU_Allreduce(par, psum, 2, MPI_DOUBLE, MPI_SUM, s->comm));
-  MatInfo ainfo = {0}; /* the last pressure matrix's size: its nonzeros per particle set the solve's cost */
+  MatInfo ainfo = {0}, linfo = {0}; /* the last pressure matrix's size: its nonzeros per particle set the solve's cost */
   if (s->ppe.A) PetscCall(MatGetInfo(s->ppe.A, MAT_GLOBAL_SUM, &ainfo));
+  if (s->ppe.A) PetscCall(MatGetInfo(s->ppe.A, MAT_LOCAL, &linfo));
+  /* ghosts, owned particles and the last matrix's nonzeros of each rank: the
+   * last is the load of the assembly and the solve, which the partition balances */
+  double par[3] = {s->step ? s->ghost_sum / (double)s->step : 0.0, (double)s->P.nown, linfo.nz_used}, pmax[3], psum[3];
+  PetscCall(MPIU_Allreduce(par, pmax, 3, MPI_DOUBLE, MPI_MAX, s->comm));
+  PetscCall(MPIU_Allreduce(par, psum, 3, MPI_DOUBLE, MPI_SUM, s->comm));
   if (s->rank) PetscFunctionReturn(PETSC_SUCCESS);
   PetscCallMPI(MPI_Get_library_version(mpiver, &len));
   for (int i = 0; i < len; i++)
@@ -373,7 +376,7 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   fprintf(fp, "  \"us_per_particle_step\": %.6g,\n  \"mean_ksp_its\": %.4g,\n  \"ppe_setups\": %d,\n  \"ppe_refills\": %d,\n  \"ppe_rows\": %lld,\n  \"ppe_nonzeros\": %.0f,\n  \"rebalances\": %d,\n", s->pstep ? 1e6 * wall / (double)s->pstep : 0.0, s->step ? (double)s->total_its / s->step : 0.0, (int)s->ppe.nsetup, (int)s->ppe.nrefill, (long long)s->ppe.nglobal, ainfo.nz_used, (int)s->nrebalance);
   fprintf(fp, "  \"wall_clamps\": %lld,\n", (long long)nclamp);
   if (s->scene.noise_limit > 0) fprintf(fp, "  \"pressure_noise\": {\"last\": %.4g, \"max_mean\": %.4g, \"t_max_mean\": %.6g, \"limit\": %g, \"zero_fraction_max_mean\": %.4g},\n", (double)s->noise, (double)s->noise_max, (double)s->noise_tmax, (double)s->scene.noise_limit, (double)s->zero_max);
-  fprintf(fp, "  \"parallel\": {\"ghosts_per_rank_mean\": %.6g, \"ghosts_per_rank_max\": %.6g, \"owned_per_rank_mean\": %.6g, \"owned_per_rank_max\": %.6g, \"imbalance_initial\": %.4g, \"imbalance_mean\": %.4g, \"imbalance_max\": %.4g, \"imbalance_trigger_max\": %.4g, \"imbalance_after_repartition\": %.4g, \"imbalance_checks\": %d},\n", psum[0] / s->size, pmax[0], psum[1] / s->size, pmax[1], (double)s->imb_first, s->imb_n ? (double)(s->imb_sum / s->imb_n) : 1.0, (double)s->imb_max, (double)s->imb_trigger, s->imb_after_n ? (double)(s->imb_after_sum / s->imb_after_n) : 0.0, (int)s->imb_n);
+  fprintf(fp, "  \"parallel\": {\"ghosts_per_rank_mean\": %.6g, \"ghosts_per_rank_max\": %.6g, \"owned_per_rank_mean\": %.6g, \"owned_per_rank_max\": %.6g, \"imbalance_initial\": %.4g, \"imbalance_mean\": %.4g, \"imbalance_max\": %.4g, \"imbalance_trigger_max\": %.4g, \"imbalance_after_repartition\": %.4g, \"imbalance_checks\": %d, \"ppe_nonzeros_imbalance\": %.4g},\n", psum[0] / s->size, pmax[0], psum[1] / s->size, pmax[1], (double)s->imb_first, s->imb_n ? (double)(s->imb_sum / s->imb_n) : 1.0, (double)s->imb_max, (double)s->imb_trigger, s->imb_after_n ? (double)(s->imb_after_sum / s->imb_after_n) : 0.0, (int)s->imb_n, psum[2] > 0 ? pmax[2] * s->size / psum[2] : 1.0);
   fprintf(fp, "  \"peak_rss_bytes\": %.0f,\n  \"baseline_rss_bytes\": %.0f,\n", rss_sum, rss0_sum);
   fprintf(fp, "  \"phases_s\": {\"neighbour_search\": %.6g, \"halo_migration\": %.6g, \"ppe_assembly\": %.6g, \"ppe_solve\": %.6g, \"output\": %.6g, \"other\": %.6g},\n", ph[MPS_PH_NEIGHBOUR], ph[MPS_PH_HALO], ph[MPS_PH_ASSEMBLY], ph[MPS_PH_SOLVE], ph[MPS_PH_OUTPUT], PetscMax(0.0, wall - named));
   fprintf(fp, "  \"phases_detail_s\": {");

@@ -28,4 +28,9 @@ ok &= check(sm[0]["ppe_nonzeros"] > 10 * sm[0]["ppe_rows"] and
             abs(sm[0]["ppe_nonzeros"] - sm[1]["ppe_nonzeros"]) <= 0.01 * sm[0]["ppe_nonzeros"],
             "pressure matrix nonzeros within 1%")
 ok &= check(all(x["ppe_refills"] > 0 for x in sm), "the matrix refilled in its arrays at both rank counts")
+imb = [x["parallel"]["ppe_nonzeros_imbalance"] for x in sm]
+print("largest rank's pressure nonzeros over the mean", imb)
+# 1372 particles in cells of 3.1 l0 are too coarse for a balance bar (1.33 at the end here); the
+# benchmarks measure the balance (README): this checks the figure is made
+ok &= check(imb[0] == 1 and 1 < imb[1] < 2, "the pressure matrix's nonzeros: one rank holds them all, on two each holds part")
 sys.exit(0 if ok else 1)
