@@ -141,6 +141,7 @@ def main():
                      owned_max=par.get("owned_per_rank_max", s["particles"]), imb0=par.get("imbalance_initial", 1.0),
                      imb_mean=par.get("imbalance_mean", 1.0) if par.get("imbalance_checks") else float("nan"), imb_trig=par.get("imbalance_trigger_max", 0.0),
                      imb_after=par.get("imbalance_after_repartition", 0.0), rebal=s.get("rebalances", 0),
+                     imb_nz=par.get("ppe_nonzeros_imbalance", float("nan")),
                      spacing=opts(P)["spacing"], ok=s["status"] == "ok" and s["particles_final"] == s["particles"])
             # time per step of the slowest rank, approximated by the owned maximum (phases are rank maxima)
             r["t_step_max"] = t_step
@@ -180,6 +181,8 @@ def report(args, rows, model, mach, cores):
          "particles' weights, the larger of the two loads the partition balances (the particles' own work and "
          "their pressure rows', docs/numerics.md), at the start (the initial METIS partition of the cell grid), on average over the checks every "
          "`rebalance_every` steps, the largest that triggered a repartition and the mean at the check after one. "
+         "PPE nonzeros max/mean: the largest rank's nonzeros of the last pressure matrix over the mean "
+         "(`ppe_nonzeros_imbalance`), the load of the assembly and the solve. "
          "Snapshot MB/s: the collective HDF5 write of the snapshots (here the one at t = 0; all ranks write one "
          "file), bytes over the write time (item 5: the output cost must not grow with the rank count).\n"]
     for kind in ("strong", "weak"):
@@ -197,12 +200,14 @@ def report(args, rows, model, mach, cores):
                        [grey(f"{1e3 * (r['ph']['output'] + r['ph']['other']):.1f}"), f"{r['its']:.1f}",
                         f"{r['ghosts_mean']:.0f}", f"{r['imb0']:.3f}", f"{r['imb_mean']:.3f}" if np.isfinite(r["imb_mean"]) else "–",
                         f"{r['imb_trig']:.3f}" if r["rebal"] else "–", f"{r['imb_after']:.3f}" if r["rebal"] else "–",
-                        r["rebal"], grey(f"{eff:.2f}") if r["P"] > 1 else "1",
+                        r["rebal"], f"{r['imb_nz']:.3f}" if np.isfinite(r["imb_nz"]) else "–",
+                        grey(f"{eff:.2f}") if r["P"] > 1 else "1",
                         grey(f"{r['s'].get('snapshot_MB_per_s', float('nan')):.0f}"),
                         ("ok" if r["ok"] else "FAILED") + ("" if r["timed"] or r["P"] > cores else " (load)")])
         L.append(M.md_table(["case", "d", "ranks", "particles", "l0 [m]", "steps", "ms/step", "neigh", "halo",
                              "assembly", "solve", "other", "KSP its", "ghosts/rank", "imb. start", "imb. mean",
-                             "imb. trigger", "imb. after", "repart.", "efficiency", "snapshot MB/s", "status"], tab) + "\n")
+                             "imb. trigger", "imb. after", "repart.", "PPE nonzeros max/mean", "efficiency",
+                             "snapshot MB/s", "status"], tab) + "\n")
         if kind == "strong":
             ag = [r for r in rows if r["kind"] == "strong" and "agree" in r]
             if ag:
