@@ -13,10 +13,10 @@
 
 enum { MPS_NCON = 2 };
 
-/* Work weights of one particle of a kind: w[0] its own work (fluid heavier
- * than dummy), w[1] its pressure row (a wall row reaches about half the
- * neighbours of a fluid row; dummy particles are no rows). */
-void MpsKindWeights(PetscInt kind, PetscInt w[MPS_NCON]);
+/* Adds the work weights of one particle of a kind to w: w[0] its own work
+ * (fluid heavier than dummy), w[1] its pressure row (a wall row reaches about
+ * half the neighbours of a fluid row; dummy particles are no rows). */
+void MpsKindWeightsAdd(PetscInt kind, PetscInt w[MPS_NCON]);
 
 /* Partitions the grid's cells given the global cell weights weight[MPS_NCON
  * c + j] (identical on every rank); rank 0 runs METIS with a fixed seed and

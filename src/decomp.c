@@ -8,10 +8,10 @@
     PetscCheck(_st == METIS_OK, PETSC_COMM_SELF, PETSC_ERR_LIB, "METIS failed with status %d in %s", _st, #call); \
   } while (0)
 
-void MpsKindWeights(PetscInt kind, PetscInt w[MPS_NCON])
+void MpsKindWeightsAdd(PetscInt kind, PetscInt w[MPS_NCON])
 {
-  w[0] = kind == MPS_FLUID ? 4 : kind == MPS_WALL ? 3 : 1;
-  w[1] = kind == MPS_FLUID ? 2 : kind == MPS_WALL ? 1 : 0;
+  w[0] += kind == MPS_FLUID ? 4 : kind == MPS_WALL ? 3 : 1;
+  w[1] += kind == MPS_FLUID ? 2 : kind == MPS_WALL ? 1 : 0;
 }
 
 static PetscErrorCode PartitionOnRoot(const MpsGrid *g, const PetscInt weight[], PetscInt nparts, PetscInt owner[])
@@ -44,8 +44,8 @@ static PetscErrorCode PartitionOnRoot(const MpsGrid *g, const PetscInt weight[],
   /* On few parts recursive bisection balances both loads better than k-way
    * (3D dam break at 117k, 2 ranks: the larger load 1.03 times the mean,
    * against 1.09); k-way is METIS's choice for many. */
-  if (np <= 8) MpsMetisCall(METIS_PartGraphRecursive(&nv, &ncon, xadj, adj, vw, NULL, NULL, &np, NULL, NULL, options, &objval, part));
-  else MpsMetisCall(METIS_PartGraphKway(&nv, &ncon, xadj, adj, vw, NULL, NULL, &np, NULL, NULL, options, &objval, part));
+  int (*partition)(idx_t *, idx_t *, idx_t *, idx_t *, idx_t *, idx_t *, idx_t *, idx_t *, real_t *, real_t *, idx_t *, idx_t *, idx_t *) = np <= 8 ? METIS_PartGraphRecursive : METIS_PartGraphKway;
+  MpsMetisCall(partition(&nv, &ncon, xadj, adj, vw, NULL, NULL, &np, NULL, NULL, options, &objval, part));
   for (PetscInt c = 0; c < g->ncell; c++) owner[c] = (PetscInt)part[c];
   PetscCall(PetscFree4(xadj, adj, vw, part));
   PetscFunctionReturn(PETSC_SUCCESS);

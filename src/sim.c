@@ -48,9 +48,7 @@ static PetscErrorCode Visit(void *ctx, const PetscReal x[3], PetscInt kind, Pets
   PetscFunctionBegin;
   PetscCheck(cell >= 0, PETSC_COMM_SELF, PETSC_ERR_PLIB, "generated particle outside the grid");
   if (!g->keep) {
-    PetscInt w[MPS_NCON];
-    MpsKindWeights(kind, w);
-    for (int j = 0; j < MPS_NCON; j++) s->cellw[MPS_NCON * cell + j] += w[j];
+    MpsKindWeightsAdd(kind, &s->cellw[MPS_NCON * cell]);
     s->nglobal0++;
   }
   else if (s->owner[cell] == s->rank) {
@@ -85,6 +83,15 @@ static PetscErrorCode EnsureScratch(MpsSim *s)
 }
 
 /* Migration, ghosts and neighbour lists at the current positions. */
+static PetscErrorCode SearchNeighbours(MpsSim *s)
+{
+  PetscFunctionBegin;
+  PetscCall(MpsPhaseBegin(MPS_PH_NEIGHBOUR));
+  PetscCall(MpsNeighboursBuild(&s->nb, s->scene.dim, &s->P, PetscMax(s->k.re_n, s->k.re_lap)));
+  PetscCall(MpsPhaseEnd(MPS_PH_NEIGHBOUR));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode Rebuild(MpsSim *s)
 {
   PetscFunctionBegin;
@@ -92,9 +99,7 @@ static PetscErrorCode Rebuild(MpsSim *s)
   PetscCall(MpsHaloMigrate(&s->halo, &s->P, &s->grid, s->owner, (PetscBool)!MpsPPEMayKeep(&s->ppe, &s->scene)));
   PetscCall(MpsHaloBuildGhosts(&s->halo, &s->P, &s->grid, s->owner));
   PetscCall(MpsPhaseEnd(MPS_PH_HALO));
-  PetscCall(MpsPhaseBegin(MPS_PH_NEIGHBOUR));
-  PetscCall(MpsNeighboursBuild(&s->nb, s->scene.dim, &s->P, PetscMax(s->k.re_n, s->k.re_lap)));
-  PetscCall(MpsPhaseEnd(MPS_PH_NEIGHBOUR));
+  PetscCall(SearchNeighbours(s));
   PetscCall(EnsureScratch(s));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -129,10 +134,7 @@ static PetscErrorCode Repartition(MpsSim *s)
   PetscCall(PetscArrayzero(s->cellw, MPS_NCON * s->grid.ncell));
   for (PetscInt i = 0; i < s->P.nown; i++) {
     const PetscInt c = MpsGridCell(&s->grid, &s->P.x[3 * i]);
-    PetscInt       w[MPS_NCON];
-    if (c < 0) continue;
-    MpsKindWeights(s->P.kind[i], w);
-    for (int j = 0; j < MPS_NCON; j++) s->cellw[MPS_NCON * c + j] += w[j];
+    if (c >= 0) MpsKindWeightsAdd(s->P.kind[i], &s->cellw[MPS_NCON * c]);
   }
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, s->cellw, MPS_NCON * s->grid.ncell, MPIU_INT, MPI_SUM, s->comm));
   PetscCall(MpsDecompPartition(s->comm, &s->grid, s->cellw, s->owner));
@@ -145,14 +147,12 @@ static PetscErrorCode Repartition(MpsSim *s)
  * the two loads the partition balances. */
 static PetscErrorCode Imbalance(MpsSim *s, PetscReal *ratio)
 {
-  PetscReal w[MPS_NCON] = {0}, wmax[MPS_NCON], wsum[MPS_NCON];
+  PetscInt  wi[MPS_NCON] = {0};
+  PetscReal w[MPS_NCON], wmax[MPS_NCON], wsum[MPS_NCON];
 
   PetscFunctionBegin;
-  for (PetscInt i = 0; i < s->P.nown; i++) {
-    PetscInt k[MPS_NCON];
-    MpsKindWeights(s->P.kind[i], k);
-    for (int j = 0; j < MPS_NCON; j++) w[j] += k[j];
-  }
+  for (PetscInt i = 0; i < s->P.nown; i++) MpsKindWeightsAdd(s->P.kind[i], wi);
+  for (int j = 0; j < MPS_NCON; j++) w[j] = (PetscReal)wi[j];
   PetscCall(MPIU_Allreduce(w, wmax, MPS_NCON, MPIU_REAL, MPI_MAX, s->comm));
   PetscCall(MPIU_Allreduce(w, wsum, MPS_NCON, MPIU_REAL, MPI_SUM, s->comm));
   *ratio = 1;
@@ -352,8 +352,10 @@ static PetscErrorCode WriteSummary(MpsSim *s, double wall, double setup, double 
   PetscInt64 nclamp;
   PetscCall(MPIU_Allreduce(&s->nclamp, &nclamp, 1, MPIU_INT64, MPI_SUM, s->comm));
   MatInfo ainfo = {0}, linfo = {0}; /* the last pressure matrix's size: its nonzeros per particle set the solve's cost */
-  if (s->ppe.A) PetscCall(MatGetInfo(s->ppe.A, MAT_GLOBAL_SUM, &ainfo));
-  if (s->ppe.A) PetscCall(MatGetInfo(s->ppe.A, MAT_LOCAL, &linfo));
+  if (s->ppe.A) {
+    PetscCall(MatGetInfo(s->ppe.A, MAT_GLOBAL_SUM, &ainfo));
+    PetscCall(MatGetInfo(s->ppe.A, MAT_LOCAL, &linfo));
+  }
   /* ghosts, owned particles and the last matrix's nonzeros of each rank: the
    * last is the load of the assembly and the solve, which the partition balances */
   double par[3] = {s->step ? s->ghost_sum / (double)s->step : 0.0, (double)s->P.nown, linfo.nz_used}, pmax[3], psum[3];
@@ -593,11 +595,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     PetscCall(MpsPhaseBegin(MPS_PH_SOLVE));
     PetscCall(MpsPPESolve(&s->ppe, sc, &s->P, &s->halo));
     PetscCall(MpsPhaseEnd(MPS_PH_SOLVE));
-    if (lean) {
-      PetscCall(MpsPhaseBegin(MPS_PH_NEIGHBOUR));
-      PetscCall(MpsNeighboursBuild(&s->nb, sc->dim, &s->P, PetscMax(s->k.re_n, s->k.re_lap)));
-      PetscCall(MpsPhaseEnd(MPS_PH_NEIGHBOUR));
-    }
+    if (lean) PetscCall(SearchNeighbours(s));
     s->total_its += s->ppe.its;
     if (s->pbody) PetscCall(BodyPressureFromFluid(s)); /* at the positions the pressure was solved at */
     if (s->ppe.reason < 0) {

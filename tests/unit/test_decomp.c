@@ -78,11 +78,11 @@ static void test_no_rows(void **state)
 
 static void test_kind_weights(void **state)
 {
-  PetscInt f[MPS_NCON], w[MPS_NCON], d[MPS_NCON];
+  PetscInt f[MPS_NCON] = {0}, w[MPS_NCON] = {0}, d[MPS_NCON] = {0};
   (void)state;
-  MpsKindWeights(MPS_FLUID, f);
-  MpsKindWeights(MPS_WALL, w);
-  MpsKindWeights(MPS_DUMMY, d);
+  MpsKindWeightsAdd(MPS_FLUID, f);
+  MpsKindWeightsAdd(MPS_WALL, w);
+  MpsKindWeightsAdd(MPS_DUMMY, d);
   assert_true(f[0] > d[0] && w[0] > d[0] && d[0] > 0); /* every particle is searched and moved */
   assert_true(f[1] == 2 * w[1] && d[1] == 0);         /* a wall row has half a fluid row's neighbours; dummies are no rows */
 }
