@@ -1,6 +1,6 @@
 # Naito & Sueyoshi (2002), Case A: reconstruction (docs/naito2002_reconstruction.md).
 # 2D tank, l0 = 2.5 mm, water depth h = 0.2 m; piston wave maker at the RIGHT wall
-# (Biesel stroke 0.045 m for H = 0.06 m, T = 0.8 s: kh = 1.415, wavelength 0.888 m;
+# (Biesel stroke 0.073 m for H = 0.06 m, T = 1.2 s: kh = 0.825, wavelength 1.524 m;
 # H chosen so that Case C can roll past 30 deg: docs/naito2002_reconstruction.md);
 # stair-like beach + two blocks (plain walls) at the LEFT as the absorber, no damping zone.
 # Hull: B = 0.15 m (60 l0), D = 0.1 m, a box section with round bilges (radius 0.03 m, six chords
@@ -8,8 +8,9 @@
 # outline), mass 7.0976 kg/m (draft 0.05 m), intact;
 # KG = 0.0512 m (the section's centroid: cog auto), I_G = m (0.35 B)^2 = 0.01956 kg m^2/m;
 # GM = KB + BM - KG = 0.0260 + 0.0396 - KG = 0.0145 m; with the added inertia pi rho (B/2)^4/16 = 0.00621
-# the linear roll period (intact) is 1.005 s, measured 0.96 s (Case C's period): A's waves are
-# shorter, off the resonance.
+# the linear roll period (intact) is 1.005 s, measured 0.95 s from 10 deg and 0.87-0.88 s from
+# 30-40 deg; in the tank's waves the hull rolls most at 0.75-0.8 s (Case C's period): A's waves
+# are longer, off the resonance (docs/roll_response.md; until session 28 A had 0.8 s).
 name: naito2002_caseA
 description: Naito & Sueyoshi 2002 Case A (reconstruction)
 dimension: 2
@@ -49,7 +50,7 @@ walls:
     max: [1.0000, 0.34]
     motion: piston
     wave_height: 0.06
-    period: 0.8
+    period: 1.2
     depth: 0.2
 fluid:
   - {min: [0.08, 0.15], max: [0.16, 0.2]}

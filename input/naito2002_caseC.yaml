@@ -1,6 +1,6 @@
 # Naito & Sueyoshi (2002), Case C: reconstruction (docs/naito2002_reconstruction.md).
 # 2D tank, l0 = 2.5 mm, water depth h = 0.2 m; piston wave maker at the RIGHT wall
-# (Biesel stroke 0.056 m for H = 0.06 m, T = 0.96 s: kh = 1.094, wavelength 1.149 m;
+# (Biesel stroke 0.045 m for H = 0.06 m, T = 0.8 s: kh = 1.415, wavelength 0.888 m;
 # H chosen so that Case C can roll past 30 deg: docs/naito2002_reconstruction.md);
 # stair-like beach + two blocks (plain walls) at the LEFT as the absorber, no damping zone.
 # Hull: B = 0.15 m (60 l0), D = 0.1 m, a box section with round bilges (radius 0.03 m, six chords
@@ -8,8 +8,10 @@
 # outline), mass 7.0976 kg/m (draft 0.05 m), intact;
 # KG = 0.0512 m (the section's centroid: cog auto), I_G = m (0.35 B)^2 = 0.01956 kg m^2/m;
 # GM = KB + BM - KG = 0.0260 + 0.0396 - KG = 0.0145 m; with the added inertia pi rho (B/2)^4/16 = 0.00621
-# the linear roll period (intact) is 1.005 s; the free decay of this hull at l0 = 5 mm
-# (input/naito2002_roll_decay.yaml, docs/naito2002.md) rolls with 0.96 s: the wave period.
+# the linear roll period (intact) is 1.005 s, and a free decay from 10 deg at l0 = 5 mm takes
+# 0.95 s; from 30-40 deg it takes 0.87-0.88 s, the righting arm stiffening with the heel, and in
+# these waves the hull rolls most at 0.75-0.8 s: the wave period (docs/roll_response.md; until
+# session 28 it was 0.96 s, the 10 deg decay's, and Case A at 0.8 s rolled further than C).
 # (The box hull with square bilges of sessions 2-12 rolled with 0.98 s and, damped by its
 # bilge vortices, never past 27 deg at any period from 0.75 to 1.3 s.)
 name: naito2002_caseC
@@ -51,7 +53,7 @@ walls:
     max: [1.0000, 0.34]
     motion: piston
     wave_height: 0.06
-    period: 0.96
+    period: 0.8
     depth: 0.2
 fluid:
   - {min: [0.08, 0.15], max: [0.16, 0.2]}

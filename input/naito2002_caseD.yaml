@@ -8,7 +8,7 @@
 # outline), mass 7.0976 kg/m (draft 0.05 m), intact;
 # KG = 0.03 m (cog z = 0.180), I_G = m (0.35 B)^2 = 0.01956 kg m^2/m;
 # GM = KB + BM - KG = 0.0260 + 0.0396 - KG = 0.0357 m; with the added inertia pi rho (B/2)^4/16 = 0.00621
-# the linear roll period (intact) is 0.640 s.
+# the linear roll period (intact) is 0.640 s: in Case C's waves (0.8 s) D is off the resonance.
 name: naito2002_caseD
 description: Naito & Sueyoshi 2002 Case D (reconstruction)
 dimension: 2

@@ -4,7 +4,8 @@
 # (the centroid), I_G = 0.019563 kg m^2/m, released at 10 degrees of heel in
 # water 0.2 m deep (the Naito tank's depth) with damping zones at both ends,
 # so that no reflected wave comes back: it measures the natural roll period
-# that Case C's wave period is meant to match. Linear theory: GM = 0.0145 m;
+# (from 10 degrees; from 30-40 degrees it is shorter, docs/roll_response.md,
+# which sets Case C's wave period). Linear theory: GM = 0.0145 m;
 # with the flat-plate added inertia pi rho (B/2)^4/16 = 0.00621 kg m^2/m the
 # period is 1.005 s (0.876 s without). Standard MPS pressure, as the cases.
 name: naito2002_roll_decay

@@ -54,7 +54,7 @@ BOX_DECAY = {"bodies_0_type": "box", "bodies_0_min": "0.725,0.15", "bodies_0_max
 DOCS = os.path.join(M.ROOT, "docs")
 IMG = "naito"   # prefix of the report's images; naito_paper for --paper
 HEEL = 10.0   # deg, the decays' initial heel and the held case's
-WAVE_H, DEPTH = 0.06, 0.2   # the cases' target wave height and water depth [m]
+DEPTH = 0.2   # the cases' water depth [m]
 FLOOD_HEEL = -20.0   # deg, initial heel of the flooded decay: the opening (right side) under water
 # the same hull held in roll at a larger heel while it floods, let go at the time given: its free roll about the
 # flooded heel (about -21 deg) starts some 14 deg away, where the one let go at FLOOD_HEEL rolls 1-2 deg about it
@@ -167,6 +167,19 @@ def scene_number(path, key):
 
 def scene_period(path):
     return scene_number(path, "period")
+
+
+def wave_height(c):
+    """The wave height Case c's scene asks for [m]."""
+    return scene_number(NAITO.format(c), "wave_height")
+
+
+def heights_text():
+    """The cases' wave heights, grouped: 'H = 0.06 m in Cases A, B, C, D and E'."""
+    by = {}
+    for c in CASES:
+        by.setdefault(wave_height(c), []).append(c)
+    return "H = " + ", ".join(f"{h:g} m in {cases_text(cs)}" for h, cs in sorted(by.items(), reverse=True))
 
 
 def flood_water(out, case, sp):
@@ -297,9 +310,11 @@ def decay_section(runs, res, A, S):
       "cases). Period from the zero crossings of the first two cycles "
       "(and of all), damping ratio ζ from the mean decrement of the first four half cycles, as in bodies.md (b). "
       f"Linear estimate with the flat-plate added inertia π ρ (B/2)⁴/16 = {added_inertia():.5f} kg m²/m: "
-      f"**{t_est:.3f} s**; Case C's wave period: **{t_c:g} s**, the period of a first run of this decay at 5 mm "
-      "(0.960 s over its first two cycles, before the wall clamp covered bodies; four realisations at 5 mm and collision distance 0.5, 1 and 2 "
-      "ranks with and without the clamp, give 0.913-0.960 s and ζ 0.042-0.099: naito2002_reconstruction.md, "
+      f"**{t_est:.3f} s**; Case C's wave period: **{t_c:g} s**, where the hull rolls most in the tank's waves "
+      "(docs/roll_response.md, which also releases this decay from 30° and 40°: the righting arm stiffens with the heel, "
+      "and the hull rolling 30-45° in waves resonates at a shorter period than this 10° decay; until session 28 Case C "
+      "had 0.96 s, a first run of this decay). Four realisations of this decay at 5 mm and collision distance 0.5, 1 and 2 "
+      "ranks with and without the wall clamp gave 0.913-0.960 s and ζ 0.042-0.099 (naito2002_reconstruction.md, "
       "session 14). *Bottom pressure / hydrostatic*: the pressure field's health, the median "
       "of p / (ρ g (h − z)) over the fluid within 5 cm of the bottom, mean ± rms spread over the snapshots from "
       "t = 0.2 s (**unsteady** where it is off by more than 15 %), and the solver's pressure noise (series `p_noise`: "
@@ -401,22 +416,23 @@ def harmonics_section(got, A, t0=2.5):
             ser = M.read_series(out)
             up, down, roll = (abs(V.first_harmonic(ser["t"], ser[g] - (DEPTH if g != "hull_roll" else 0), T, t0, ser["t"][-1])[0])
                               for g in ("up_eta", "down_eta", "hull_roll"))
-            tab.append([c, f"{sp:g}", f"{t[-1]:.3g}", f"{T:g}", f"{k * WAVE_H / 2:.3f}", f"{up:.4f}", f"{down:.4f}", f"{roll:.1f}",
+            tab.append([c, f"{sp:g}", f"{t[-1]:.3g}", f"{T:g}", f"{wave_height(c):g}", f"{k * wave_height(c) / 2:.3f}", f"{up:.4f}", f"{down:.4f}", f"{roll:.1f}",
                         f"{math.radians(roll) / (k * up):.2f}"])
     if not tab:
         return
     A(f"First harmonics at the wave period from t = {t0:g} s to each run's end (the intact cases): the wave "
-      f"asked for has amplitude H/2 = {WAVE_H / 2:g} m; the gauges see incident and reflected waves together "
+      "asked for has amplitude H/2; the gauges see incident and reflected waves together "
       "(`up` between hull and paddle, `down` between blocks and hull); the roll per unit wave slope at `up`, "
       "roll / (k a_up), is 1/(2ζ) at a linear resonance, "
       "and about 1 well below it.\n")
-    A(M.md_table(["case", "l0 [m]", "t_end [s]", "period [s]", "k H/2", "a_up [m]", "a_down [m]", "roll, 1st harmonic [deg]",
+    A(M.md_table(["case", "l0 [m]", "t_end [s]", "period [s]", "H asked [m]", "k H/2", "a_up [m]", "a_down [m]", "roll, 1st harmonic [deg]",
                   "roll / (k a_up)"], tab) + "\n")
-    up = {(r[0], r[1]): float(r[5]) for r in tab}
+    up = {(r[0], r[1]): float(r[6]) for r in tab}
     if ("A", "0.005") in up and ("C", "0.005") in up:
         A(f"At l0 = 5 mm the wave at `up` is {up[('C', '0.005')] / up[('A', '0.005')]:.2f} of Case A's in Case C: in this "
-          "short tank (the paddle 0.17 m from the hull, the beach's reflection coming back) the wave the hull meets "
-          "depends on the period as well as on the height asked for.\n")
+          "short tank (the paddle 0.17 m from the hull, the beach's and the hull's reflections coming back) the wave "
+          "the hull meets depends on the period as well as on the height asked for; docs/roll_response.md measures "
+          "the wave at the hull's place in the tank without it.\n")
 
 
 def cases_section(runs, res, A, S):
@@ -427,12 +443,14 @@ def cases_section(runs, res, A, S):
     if IMG == "naito":
         A("The scenes are written for l0 = 2.5 mm (the paper's resolution; about 30k particles, hours for a few "
           "seconds on this machine's 2 cores); the runs here are at 5 mm (all cases; the damaged hull's 1.5 cm walls "
-          f"are 3 particles) and 1 cm (A, C, D; the intact hull's 3 cm bilge radius is then 3 particles). At 1 cm the waves (H = {WAVE_H:g} m) "
-          f"are {WAVE_H / 0.01:g} l0 high, at 5 mm {WAVE_H / 0.005:g} l0. The paper's 2.5 mm, in a tank with taller walls: docs/naito2002_paper_cd04.md (collision distance 0.4, as here; "
+          f"are 3 particles) and 1 cm (A, C, D; the intact hull's 3 cm bilge radius is then 3 particles). The waves: {heights_text()}; "
+          f"at 1 cm they are {min(map(wave_height, CASES)) / 0.01:g}-{max(map(wave_height, CASES)) / 0.01:g} l0 high, "
+          f"at 5 mm {min(map(wave_height, CASES)) / 0.005:g}-{max(map(wave_height, CASES)) / 0.005:g} l0. The paper's 2.5 mm, in a tank with taller walls: docs/naito2002_paper_cd04.md (collision distance 0.4, as here; "
           "session 20) and docs/naito2002_paper.md (0.5).\n")
     else:
         taller = [c for c in sorted(got) if got[c][0][4].get("walls_0_max") == f"1.08,{TALLER_TANK:g}"]
-        A(f"The scenes at the paper's l0 = 2.5 mm (waves H = {WAVE_H / PAPER_SP:g} l0 high, the hull's breadth 60 l0), in the "
+        A(f"The scenes at the paper's l0 = 2.5 mm (waves {heights_text()}, up to {max(map(wave_height, CASES)) / PAPER_SP:g} l0 high; "
+          "the hull's breadth 60 l0), in the "
           f"tank with {TALL_TANK:g} m walls" + (f" ({TALLER_TANK:g} m for {cases_text(taller)})" if taller else "") + ".\n")
     tab = []
     for c in CASES:
@@ -452,7 +470,7 @@ def cases_section(runs, res, A, S):
     if swing:
         A(f"Bottom pressure off hydrostatic by more than 15 % over the snapshots ({', '.join(swing)}), while the "
           "particle-scale noise stays near 1 ρ g l0 in the same runs. Under the waves' own pressure (H = "
-          f"{WAVE_H:g} m: ± {100 * 0.5 * WAVE_H / DEPTH / math.cosh(V.wavenumber(0.8, DEPTH) * DEPTH):.0f} % of the "
+          f"{wave_height('E'):g} m: ± {100 * 0.5 * wave_height('E') / DEPTH / math.cosh(V.wavenumber(0.8, DEPTH) * DEPTH):.0f} % of the "
           "bed's hydrostatic at T = 0.8 s) the median should stay within a few per cent. At the low snapshots "
           f"(medians down to {min(b[2] for b in bad):.2f}) up to {100 * max(b[3] for b in bad):.0f} % of the fluid "
           "sits at zero pressure (negative, clamped), against a few per cent in a calm tank. The hull's force column "
@@ -473,7 +491,8 @@ def cases_section(runs, res, A, S):
         late = t > 0.5 * t[-1]
         others = [(o, float(np.max(np.abs(r[2]))), r[5]) for o in "AD" for r in got.get(o, []) if r[0] == sp]
         mx = float(np.max(np.abs(th)))
-        A(f"- **Case C** (wave period {scene_period(NAITO.format('C')):g} s at the hull's natural roll period; paper: "
+        A(f"- **Case C** (wave period {scene_period(NAITO.format('C')):g} s at the hull's resonance in these waves, "
+          "docs/roll_response.md; paper: "
           f"roll over 30°), l0 = {sp:g} m, {t[-1]:.3g} s: max |roll| {mx:.1f}°, half range in the second half "
           f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}°"
           + (" (" + ", ".join(f"Case {o} {v:.1f}°" + ("" if so["status"] == "ok" else f" until it stopped ({so['status']}) at "
@@ -486,16 +505,16 @@ def cases_section(runs, res, A, S):
             zeta = V.roll_analysis(dec[0][2], "hull")["zeta"]
             tc = scene_period(NAITO.format("C"))
             k = V.wavenumber(tc, DEPTH)
-            lin = math.degrees(k * WAVE_H / 2 / (2 * zeta))
+            lin = math.degrees(k * wave_height("C") / 2 / (2 * zeta))
             ser = M.read_series(out)
             win = ser["t"] > 0.5 * ser["t"][-1]
             per = max(1, int(round(tc / np.median(np.diff(ser["t"][win])))))   # samples per wave period
             up = ser["up_eta"][win]
             h_up = float(np.mean([np.ptp(up[i:i + per]) for i in range(0, up.size - per + 1, per)]))
             A(f"  Linear resonance with the wave slope as the excitation, φ = (k H/2) / (2ζ) with ζ = {zeta:.3f} from the "
-              f"decay at the same spacing and H = {WAVE_H} m: {lin:.0f}°; the run reached {mx / lin:.2f} of that "
+              f"decay at the same spacing and H = {wave_height('C'):g} m: {lin:.0f}°; the run reached {mx / lin:.2f} of that "
               f"(gauge `up`, between hull and paddle, incident and reflected together: crest to trough {h_up:.4f} m per "
-              f"period over the second half). Scaled linearly, 30° would need H ≈ {WAVE_H * 30 / mx:.3f} m (the paper "
+              f"period over the second half). Scaled linearly, 30° would need H ≈ {wave_height('C') * 30 / mx:.3f} m (the paper "
               "gives no height) or less damping.")
         S.append(f"Case C at l0 = {sp:g} m, {t[-1]:.3g} s: max |roll| {mx:.1f}° (paper: over 30°).")
     for c in "AD":   # an intact case that stopped itself: how far it got, and why
