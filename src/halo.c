@@ -100,40 +100,31 @@ static PetscErrorCode Exchange(MPI_Comm comm, int w, const int *count, const Pet
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* All of one owned particle's values, for the sort's moves in place. */
+/* All of one owned particle's values, for the sort's moves in place: type,
+ * array and values per particle of every field, the rigid ones apart. */
+#define OWN_FIELDS(X) X(PetscReal, x, 3) X(PetscReal, v, 3) X(PetscReal, p, 1) X(PetscReal, n, 1) X(PetscInt, kind, 1) X(PetscInt, flag, 1) X(PetscInt, gidx, 1) X(PetscInt64, id, 1)
+#define RIGID_FIELDS(X) X(PetscInt, group, 1) X(PetscReal, r0, 3) X(PetscReal, nrm, 3)
+#define FIELD(T, f, k) T f[k];
 typedef struct {
-  PetscReal  x[3], v[3], p, n, r0[3], nrm[3];
-  PetscInt   kind, flag, gidx, group;
-  PetscInt64 id;
+  OWN_FIELDS(FIELD) RIGID_FIELDS(FIELD)
 } Record;
+#undef FIELD
 
+#define GET(T, f, k) memcpy(r->f, &P->f[(k) * i], sizeof r->f);
 static void Get(const MpsParticles *P, PetscInt i, Record *r)
 {
-  for (int d = 0; d < 3; d++) r->x[d] = P->x[3 * i + d], r->v[d] = P->v[3 * i + d];
-  r->p    = P->p[i];
-  r->n    = P->n[i];
-  r->kind = P->kind[i];
-  r->flag = P->flag[i];
-  r->gidx = P->gidx[i];
-  r->id   = P->id[i];
-  if (!P->rigid) return;
-  r->group = P->group[i];
-  for (int d = 0; d < 3; d++) r->r0[d] = P->r0[3 * i + d], r->nrm[d] = P->nrm[3 * i + d];
+  OWN_FIELDS(GET)
+  if (P->rigid) { RIGID_FIELDS(GET) }
 }
+#undef GET
 
+#define PUT(T, f, k) memcpy(&P->f[(k) * i], r->f, sizeof r->f);
 static void Put(MpsParticles *P, PetscInt i, const Record *r)
 {
-  for (int d = 0; d < 3; d++) P->x[3 * i + d] = r->x[d], P->v[3 * i + d] = r->v[d];
-  P->p[i]    = r->p;
-  P->n[i]    = r->n;
-  P->kind[i] = r->kind;
-  P->flag[i] = r->flag;
-  P->gidx[i] = r->gidx;
-  P->id[i]   = r->id;
-  if (!P->rigid) return;
-  P->group[i] = r->group;
-  for (int d = 0; d < 3; d++) P->r0[3 * i + d] = r->r0[d], P->nrm[3 * i + d] = r->nrm[d];
+  OWN_FIELDS(PUT)
+  if (P->rigid) { RIGID_FIELDS(PUT) }
 }
+#undef PUT
 
 /* Owned particles sorted by cell along the grid's Morton curve, then id:
  * cache locality, and an order that does not depend on the rank count. The
