@@ -227,6 +227,20 @@ def roll_period(inertia, added, mass, slope, water_inertia=0.0):
     return 2 * math.pi * math.sqrt((inertia + added + water_inertia) / (mass * 9.81 * slope))
 
 
+def amplitude_period(hull, mass, g, inertia, amp_deg, n=121):
+    """Period [s] of I theta'' + m g GZ(theta) = 0 released at rest from amp_deg (no damping): GZ from
+    heeling_arm (the hull intact), I the roll inertia with any added inertia. Tends to roll_period with GM
+    the upright slope as the amplitude goes to zero."""
+    amp = math.radians(amp_deg)
+    th = np.linspace(0, amp, n)
+    gz = np.array([-heeling_arm(hull, [], mass, g, p)[0] for p in th])
+    pot = mass * 9.81 * np.concatenate([[0], np.cumsum(0.5 * (gz[1:] + gz[:-1]) * np.diff(th))])
+    m = 400   # theta = amp sin u: the integrand stays finite at the turning point
+    u = (np.arange(m) + 0.5) * (math.pi / 2) / m
+    dv = pot[-1] - np.interp(amp * np.sin(u), th, pot)
+    return float(4 * np.sum(amp * np.cos(u) / np.sqrt(2 * dv / inertia)) * (math.pi / 2) / m)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--hull", default=HULL, help="outline box x0,z0,x1,z1 [m]")

@@ -111,20 +111,13 @@ def measure(out, T, a_hull):
             "drift": float(s["hull_x"][-1] - s["hull_x"][0])}
 
 
-def backbone_period(amp_deg, kg=None):
-    """Period [s] of I theta'' + m g GZ(theta) = 0 released from amp_deg: the intact hull's hydrostatic
-    righting arm, I = I_G + the flat-plate added inertia, no damping."""
+def backbone_period(amp_deg):
+    """Period [s] of the intact hull's undamped roll released from amp_deg: its hydrostatic righting arm,
+    I = I_G + the flat-plate added inertia."""
     hull = NH.round_bilge_hull()
-    h = NH.intact_hydrostatics(kg=kg)
-    g = (0.735, min(z for _, z in hull) + h["kg"])
-    amp = math.radians(amp_deg)
-    th = np.linspace(0, amp, 121)
-    gz = np.array([-NH.heeling_arm(hull, [], h["mass"], g, p)[0] for p in th])
-    pot = h["mass"] * 9.81 * np.concatenate([[0], np.cumsum(0.5 * (gz[1:] + gz[:-1]) * np.diff(th))])
-    inertia = h["inertia"] + NC.added_inertia()
-    u = (np.arange(400) + 0.5) * (math.pi / 2) / 400   # theta = amp sin u: no singularity at the turning point
-    dv = pot[-1] - np.interp(amp * np.sin(u), th, pot)
-    return float(4 * np.sum(amp * np.cos(u) / np.sqrt(2 * dv / inertia)) * (math.pi / 2) / 400)
+    h = NH.intact_hydrostatics()
+    return NH.amplitude_period(hull, h["mass"], (0.735, min(z for _, z in hull) + h["kg"]),
+                               h["inertia"] + NC.added_inertia(), amp_deg)
 
 
 HEAD = ["run", "T [s]", "max \\|roll\\| [deg]", "roll, 1st harmonic [deg]", "a_up [m]", "a at the hull, empty tank [m]",

@@ -4,7 +4,9 @@ the polar moment of a square; a flooded compartment on the centreline keeps
 the hull upright, and the reported flooded equilibria have no moment left.
 The intact round-bilge hull: without bilges it is the box, its area is the
 arcs' within the chords' error, its GM is the upright slope of the righting
-arm, and the scenes of Cases A, C, D and the decay carry its outline and mass."""
+arm, and the scenes of Cases A, C, D and the decay carry its outline and mass.
+The roll period at a finite amplitude: the linear one at 1 deg, the wall-sided
+box's (integrated here) at 25 deg."""
 import math, os, re, sys
 from mpsrun import ROOT, check
 
@@ -61,4 +63,37 @@ for name, x0 in (("caseA", 0.66), ("caseC", 0.66), ("caseD", 0.66), ("roll_decay
     inertia = float(re.search(r"^    inertia: (.*)$", text, re.M).group(1))
     ok &= check(v == want and abs(mass - h["mass"]) < 1e-4 and abs(inertia - h["inertia"]) < 1e-6,
                 f"input/naito2002_{name}.yaml: the round-bilge hull, mass {mass}, inertia {inertia}")
+
+# amplitude_period (scripts/roll_response's decays): at 1 deg the linear period with GM the upright slope;
+# for the box hull (wall-sided up to 33.7 deg, where the deck edge meets the water) at 25 deg the period of
+# the wall-sided oscillator integrated here by RK4, its first return to rest after half a period
+I = 0.02
+t_lin = NH.roll_period(I, 0.0, h["mass"], h["gm"])
+t_1 = NH.amplitude_period(rb, h["mass"], (0.735, 0.15 + h["kg"]), I, 1.0)
+ok &= check(abs(t_1 / t_lin - 1) < 0.003, f"round bilges at 1 deg: period {t_1:.4f} s against the linear {t_lin:.4f} s")
+g, kg = (0.735, 0.20), 0.05
+gm = d / 2 + B * B / (12 * d) - kg
+
+
+def accel(th):   # I th'' = -m g sin th (GM + BM tan^2 th / 2)
+    return -m * 9.81 * math.sin(th) * (gm + B * B / (24 * d) * math.tan(th) ** 2) / I
+
+
+th, om, t, dt = math.radians(25), 0.0, 0.0, 1e-5
+while True:
+    k1 = (om, accel(th))
+    k2 = (om + dt / 2 * k1[1], accel(th + dt / 2 * k1[0]))
+    k3 = (om + dt / 2 * k2[1], accel(th + dt / 2 * k2[0]))
+    k4 = (om + dt * k3[1], accel(th + dt * k3[0]))
+    om_new = om + dt / 6 * (k1[1] + 2 * k2[1] + 2 * k3[1] + k4[1])
+    th += dt / 6 * (k1[0] + 2 * k2[0] + 2 * k3[0] + k4[0])
+    t += dt
+    if om < 0 <= om_new:   # at rest on the far side: half a period
+        t_rk = 2 * (t - dt * om_new / (om_new - om))
+        break
+    om = om_new
+t_box = NH.amplitude_period(hull, m, g, I, 25.0)
+ok &= check(abs(t_box / t_rk - 1) < 0.003 and t_rk < NH.roll_period(I, 0.0, m, gm),
+            f"box at 25 deg: period {t_box:.4f} s against the wall-sided oscillator's {t_rk:.4f} s "
+            f"(linear {NH.roll_period(I, 0.0, m, gm):.4f} s: it stiffens)")
 sys.exit(0 if ok else 1)
