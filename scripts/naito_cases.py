@@ -174,6 +174,17 @@ def wave_height(c):
     return scene_number(NAITO.format(c), "wave_height")
 
 
+def bed_swing(c):
+    """Linear theory's pressure swing at the bed under Case c's waves, over the bed's hydrostatic pressure."""
+    return 0.5 * wave_height(c) / DEPTH / math.cosh(V.wavenumber(scene_period(NAITO.format(c)), DEPTH) * DEPTH)
+
+
+def l0_range(sp):
+    """The cases' wave heights in spacings of sp: '12' or '8-12'."""
+    lo, hi = (f(map(wave_height, CASES)) / sp for f in (min, max))
+    return f"{lo:g}" if lo == hi else f"{lo:g}-{hi:g}"
+
+
 def heights_text():
     """The cases' wave heights, grouped: 'H = 0.06 m in Cases A, B, C, D and E'."""
     by = {}
@@ -311,9 +322,8 @@ def decay_section(runs, res, A, S):
       "(and of all), damping ratio ζ from the mean decrement of the first four half cycles, as in bodies.md (b). "
       f"Linear estimate with the flat-plate added inertia π ρ (B/2)⁴/16 = {added_inertia():.5f} kg m²/m: "
       f"**{t_est:.3f} s**; Case C's wave period: **{t_c:g} s**, where the hull rolls most in the tank's waves "
-      "(docs/roll_response.md, which also releases this decay from 30° and 40°: the righting arm stiffens with the heel, "
-      "and the hull rolling 30-45° in waves resonates at a shorter period than this 10° decay; until session 28 Case C "
-      "had 0.96 s, a first run of this decay). Four realisations of this decay at 5 mm and collision distance 0.5, 1 and 2 "
+      "(docs/roll_response.md, which also releases this decay from 30° and 40°, where the hull rolls a little faster, "
+      "as its wall-sided righting arm predicts; until session 28 Case C had 0.96 s, a first run of this decay). Four realisations of this decay at 5 mm and collision distance 0.5, 1 and 2 "
       "ranks with and without the wall clamp gave 0.913-0.960 s and ζ 0.042-0.099 (naito2002_reconstruction.md, "
       "session 14). *Bottom pressure / hydrostatic*: the pressure field's health, the median "
       "of p / (ρ g (h − z)) over the fluid within 5 cm of the bottom, mean ± rms spread over the snapshots from "
@@ -444,8 +454,7 @@ def cases_section(runs, res, A, S):
         A("The scenes are written for l0 = 2.5 mm (the paper's resolution; about 30k particles, hours for a few "
           "seconds on this machine's 2 cores); the runs here are at 5 mm (all cases; the damaged hull's 1.5 cm walls "
           f"are 3 particles) and 1 cm (A, C, D; the intact hull's 3 cm bilge radius is then 3 particles). The waves: {heights_text()}; "
-          f"at 1 cm they are {min(map(wave_height, CASES)) / 0.01:g}-{max(map(wave_height, CASES)) / 0.01:g} l0 high, "
-          f"at 5 mm {min(map(wave_height, CASES)) / 0.005:g}-{max(map(wave_height, CASES)) / 0.005:g} l0. The paper's 2.5 mm, in a tank with taller walls: docs/naito2002_paper_cd04.md (collision distance 0.4, as here; "
+          f"at 1 cm they are {l0_range(0.01)} l0 high, at 5 mm {l0_range(0.005)} l0. The paper's 2.5 mm, in a tank with taller walls: docs/naito2002_paper_cd04.md (collision distance 0.4, as here; "
           "session 20) and docs/naito2002_paper.md (0.5).\n")
     else:
         taller = [c for c in sorted(got) if got[c][0][4].get("walls_0_max") == f"1.08,{TALLER_TANK:g}"]
@@ -469,9 +478,9 @@ def cases_section(runs, res, A, S):
     allp = [bottom_pressure(out) for c in CASES for *_, out, _o, _s in got.get(c, [])]
     if swing:
         A(f"Bottom pressure off hydrostatic by more than 15 % over the snapshots ({', '.join(swing)}), while the "
-          "particle-scale noise stays near 1 ρ g l0 in the same runs. Under the waves' own pressure (H = "
-          f"{wave_height('E'):g} m: ± {100 * 0.5 * wave_height('E') / DEPTH / math.cosh(V.wavenumber(0.8, DEPTH) * DEPTH):.0f} % of the "
-          "bed's hydrostatic at T = 0.8 s) the median should stay within a few per cent. At the low snapshots "
+          "particle-scale noise stays near 1 ρ g l0 in the same runs. Under the waves' own pressure (at most "
+          f"± {100 * max(bed_swing(c) for c in CASES):.0f} % of the bed's hydrostatic, linear theory for each case's "
+          "height and period) the median should stay within a few per cent. At the low snapshots "
           f"(medians down to {min(b[2] for b in bad):.2f}) up to {100 * max(b[3] for b in bad):.0f} % of the fluid "
           "sits at zero pressure (negative, clamped), against a few per cent in a calm tank. The hull's force column "
           "shows what the snapshots catch: where the step-to-step jump of the force comes near its spread, the pressure "
@@ -491,7 +500,7 @@ def cases_section(runs, res, A, S):
         late = t > 0.5 * t[-1]
         others = [(o, float(np.max(np.abs(r[2]))), r[5]) for o in "AD" for r in got.get(o, []) if r[0] == sp]
         mx = float(np.max(np.abs(th)))
-        A(f"- **Case C** (wave period {scene_period(NAITO.format('C')):g} s at the hull's resonance in these waves, "
+        A(f"- **Case C** (wave period {scene_period(NAITO.format('C')):g} s, where the hull rolls most in these waves, "
           "docs/roll_response.md; paper: "
           f"roll over 30°), l0 = {sp:g} m, {t[-1]:.3g} s: max |roll| {mx:.1f}°, half range in the second half "
           f"{0.5 * (np.max(th[late]) - np.min(th[late])):.1f}°"
@@ -511,11 +520,10 @@ def cases_section(runs, res, A, S):
             per = max(1, int(round(tc / np.median(np.diff(ser["t"][win])))))   # samples per wave period
             up = ser["up_eta"][win]
             h_up = float(np.mean([np.ptp(up[i:i + per]) for i in range(0, up.size - per + 1, per)]))
-            A(f"  Linear resonance with the wave slope as the excitation, φ = (k H/2) / (2ζ) with ζ = {zeta:.3f} from the "
-              f"decay at the same spacing and H = {wave_height('C'):g} m: {lin:.0f}°; the run reached {mx / lin:.2f} of that "
-              f"(gauge `up`, between hull and paddle, incident and reflected together: crest to trough {h_up:.4f} m per "
-              f"period over the second half). Scaled linearly, 30° would need H ≈ {wave_height('C') * 30 / mx:.3f} m (the paper "
-              "gives no height) or less damping.")
+            A(f"  An upper bound, a linear resonance at this period with the wave slope as the excitation, "
+              f"φ = (k H/2) / (2ζ) with ζ = {zeta:.3f} from the decay at the same spacing and H = {wave_height('C'):g} m: "
+              f"{lin:.0f}°; the run reached {mx / lin:.2f} of that (gauge `up`, between hull and paddle, incident and "
+              f"reflected together: crest to trough {h_up:.4f} m per period over the second half).")
         S.append(f"Case C at l0 = {sp:g} m, {t[-1]:.3g} s: max |roll| {mx:.1f}° (paper: over 30°).")
     for c in "AD":   # an intact case that stopped itself: how far it got, and why
         for sp, t, th, out, opts, s in got.get(c, []):

@@ -2,12 +2,14 @@
 """The intact Naito hull's roll against the wave period in the reconstructed
 tank, which sets the wave periods of Cases A, C and D (docs/roll_response.md).
 
-The paper's Case C rolls past 30 degrees because its wave period is near the
-roll resonance. Until session 28 the scenes gave Case C the period of a free
-decay from 10 degrees (0.96 s), and Case A, off it at 0.8 s, rolled further
-than C. At 30-45 degrees of roll the hull is no longer the linear oscillator
-of a 10-degree decay: its righting arm stiffens as the deck edge nears the
-water, and its period shortens. This script measures that and the response:
+The paper's Case C rolls past 30 degrees, "very large", because its wave
+period is near the roll resonance. Until session 28 the scenes gave Case C
+the period of a free decay from 10 degrees (0.96 s), and Case A, at 0.8 s,
+rolled further than C. At 30-45 degrees of roll the hull is no longer the
+linear oscillator of a 10-degree decay: its wall-sided righting arm stiffens
+with the heel (GM + BM tan^2 / 2) until the deck edge meets the water. This
+script measures the period against the amplitude and the roll against the
+wave period:
   - free decays of the intact hull from 10, 30 and 40 degrees at l0 = 5 mm
     (input/naito2002_roll_decay.yaml), against the period of the undamped
     hydrostatic oscillator I theta'' + m g GZ(theta) = 0 at that amplitude
@@ -41,7 +43,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 C_SCENE = NC.NAITO.format("C")
-H_ASKED = 0.06          # [m] the cases' wave height
+H_ASKED = NC.wave_height("C")   # [m] the tanks' wave height, Case C's
 PERIODS = [0.7, 0.75, 0.8, 0.85, 0.9, 0.96, 1.05, 1.15, 1.3]
 FINE_PERIODS = [0.8, 0.96, 1.2]
 HEELS = [10, 30, 40]    # [deg] the decays' release
@@ -195,9 +197,11 @@ def main():
          f"{M.revisions_note(list(res.values()))} Two 1-rank runs at a time.\n",
          "The intact round-bilge hull of Cases A, C and D (docs/naito2002_reconstruction.md: KG "
          f"{NC._INTACT['kg']:.4f} m, GM {NC.GM:.4f} m, freeboard 0.05 m, so the deck edge reaches the still water "
-         "at about 34°). The paper's Case C rolls past 30° because its wave period is near the roll resonance.\n",
+         "at about 34°). The paper's Case C rolls past 30°, \"very large\", because its wave period is near the roll "
+         "resonance.\n",
          "## The roll period against the amplitude\n",
-         f"Free decays at l0 = 5 mm (`{NC.DECAY}`, damping zones at both ends, 3 s), period from the first two "
+         f"Free decays at l0 = 5 mm (`{NC.DECAY}`, damping zones at both ends, {decays[0][2]['end_time']:g} s; one run "
+         "each: four realisations of the 10° decay spread over 0.913-0.960 s in session 14), period from the first two "
          "cycles and from all zero crossings, ζ from the first four half cycles (as docs/naito2002.md); against "
          "the period of the undamped oscillator I θ'' + m g GZ(θ) = 0 released from the same heel, with the "
          "hull's hydrostatic righting arm (`scripts/naito_hydrostatics.py`) and the flat-plate added inertia:\n",
@@ -207,14 +211,16 @@ def main():
                       f"{s['wall_time_s']:.0f}", s["status"]] for h, a, tb, s, _ in dec]) + "\n",
          f"Released from {dec[-1][0]:g}° the hull rolls with {dec[-1][1]['T']:.3f} s against {dec[0][1]['T']:.3f} s "
          f"from {dec[0][0]:g}° ({100 * (dec[-1][1]['T'] / dec[0][1]['T'] - 1):+.0f} %); the hydrostatic oscillator "
-         f"gives {dec[-1][2]:.3f} against {dec[0][2]:.3f} s ({100 * (dec[-1][2] / dec[0][2] - 1):+.0f} %): the righting "
-         "arm stiffens with the heel, and a hull that rolls 30-45° in waves resonates at a shorter period than a "
-         "10° decay shows.\n",
+         f"gives {dec[-1][2]:.3f} against {dec[0][2]:.3f} s ({100 * (dec[-1][2] / dec[0][2] - 1):+.0f} %). Over all "
+         f"zero crossings the runs give {dec[-1][1]['T_all']:.3f} against {dec[0][1]['T_all']:.3f} s "
+         f"({100 * (dec[-1][1]['T_all'] / dec[0][1]['T_all'] - 1):+.0f} %): the large-heel decays roll faster, by less "
+         "than the undamped oscillator says, and one run each does not measure the difference well.\n",
          f"## Roll in waves, H = {H_ASKED:g} m asked\n",
          "Case C's tank with the period overridden; `a_up` is the first harmonic at the gauge between hull and "
          "paddle (incident and reflected together, with the hull there); a is the mean first-harmonic amplitude "
          "at x = " + ", ".join(f"{x:g}" for x in HULL_STATIONS) + " m in the same tank without the hull (the wave "
-         f"the hull is put into); harmonics over whole periods from t = {T0:g} s to the end (6 s). roll / (k a) is "
+         f"the hull is put into); harmonics over whole periods from t = {T0:g} s to the end "
+         f"({sweep_runs[0][0][2]['end_time']:g} s). roll / (k a) is "
          "1/(2ζ) at a linear resonance and about 1 far below it.\n",
          M.md_table(HEAD, [row(k, T, m, s) for T, m, s, k in sweep + fine]) + "\n",
          f"With Case D's KG (0.03 m, GM {NC.GM + NC._INTACT['kg'] - 0.03:.4f} m) at 0.8 s, 5 mm: max |roll| "
@@ -224,19 +230,22 @@ def main():
          "## The cases' periods\n",
          f"- At 1 cm the hull rolls most at T = {peak[0]:g} s (max |roll| {peak[1]['max']:.1f}°); at 5 mm "
          + ", ".join(f"{p[0]:g} s {p[1]['max']:.1f}°" for p in fine) + ".\n",
-         "- Per unit wave slope at the hull's place the response is broad: at 5 mm "
-         + ", ".join(f"{p[1]['gain']:.2f} at {p[0]:g} s" for p in fine)
-         + f"; at 1 cm it peaks at {gain_peak[0]:g} s ({gain_peak[1]['gain']:.2f}) and is "
-         + ", ".join(f"{p[1]['gain']:.2f} at {p[0]:g} s" for p in sweep if p[0] in (0.75, 0.8, 0.85, 0.9)) + ". "
-         f"The decays from {dec[1][0]:g}° and {dec[2][0]:g}° ({dec[1][1]['T']:.3f} and {dec[2][1]['T']:.3f} s) lie inside "
-         "that band: at these amplitudes the resonance is wide, and single 6 s runs, one realisation each, do not "
-         "place its peak closer. At the same height the shorter waves are steeper at the hull (k a "
+         "- Per unit wave slope at the hull's place the response is largest at "
+         f"{gain_peak[0]:g} s at 1 cm ({gain_peak[1]['gain']:.2f}; "
+         + ", ".join(f"{p[1]['gain']:.2f} at {p[0]:g} s" for p in sweep if p[0] in (0.75, 0.8, 0.85, 0.9))
+         + ") and at 5 mm " + ", ".join(f"{p[1]['gain']:.2f} at {p[0]:g} s" for p in fine) + ": "
+         "the response is broad over 0.75-0.96 s, with a dip between, and the decays from "
+         f"{dec[1][0]:g}° and {dec[2][0]:g}° ({dec[1][1]['T']:.3f} and {dec[2][1]['T']:.3f} s) put the hull's period at "
+         "those heels inside that band. At the same height the shorter waves are steeper at the hull (k a "
          + ", ".join(f"{p[1]['slope']:.3f} at {p[0]:g} s" for p in fine) + " at 5 mm), so the hull rolls most at "
-         f"{max(fine, key=lambda p: p[1]['max'])[0]:g} s.\n",
+         f"{max(fine, key=lambda p: p[1]['max'])[0]:g} s. Each point is one run: where two periods differ by a few "
+         "tenths per unit slope, the runs do not rank them.\n",
          f"- The scenes: Case C {periods['C']:g} s, Case A {periods['A']:g} s, Case D {periods['D']:g} s (KG 0.03 m). "
          + ("Case C's period is where the hull rolls most at 5 mm. " if max(fine, key=lambda p: p[1]["max"])[0] == periods["C"]
             else "**Case C's period is not where the hull rolls most at 5 mm.** ")
-         + "Until session 28 Case C had 0.96 s, the 10° decay's period, and Case A 0.8 s.\n"]
+         + "C is chosen by what the paper shows of it, the largest roll; per unit slope 0.96 s would have done as well "
+         "at 5 mm, but the cases share one height, and at 0.96 s the hull rolls less than at 0.8 s. Until session 28 "
+         "Case C had 0.96 s, the 10° decay's period, and Case A 0.8 s.\n"]
     L.append("## Runs\n")
     L.append(M.runs_table([{"key": k, "s": s} for k, s in res.items()]))
     M.write_doc(os.path.join(args.docs, "roll_response.md"), L)

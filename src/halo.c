@@ -1,5 +1,7 @@
 #include "mps_halo.h"
 
+#include <string.h>
+
 /* Packed particle record: x[3] v[3] p n kind id, then group r0[3] nrm[3] for
  * migrating particles of scenes with rigid groups; ghosts carry the base
  * record and their owner's index. */
@@ -110,7 +112,9 @@ typedef struct {
 } Record;
 #undef FIELD
 
-#define GET(T, f, k) memcpy(r->f, &P->f[(k) * i], sizeof r->f);
+#define GET(T, f, k) \
+  _Static_assert(sizeof(T) == sizeof *P->f, "the field list's type of " #f); \
+  memcpy(r->f, &P->f[(k) * i], sizeof r->f);
 static void Get(const MpsParticles *P, PetscInt i, Record *r)
 {
   OWN_FIELDS(GET)

@@ -80,7 +80,8 @@ def accel(th):   # I th'' = -m g sin th (GM + BM tan^2 th / 2)
 
 
 th, om, t, dt = math.radians(25), 0.0, 0.0, 1e-5
-while True:
+t_rk = float("nan")   # stays so if no return to rest within 2 s
+while t < 2.0:
     k1 = (om, accel(th))
     k2 = (om + dt / 2 * k1[1], accel(th + dt / 2 * k1[0]))
     k3 = (om + dt / 2 * k2[1], accel(th + dt / 2 * k2[0]))
@@ -93,6 +94,10 @@ while True:
         break
     om = om_new
 t_box = NH.amplitude_period(hull, m, g, I, 25.0)
+# the round-bilge hull, past its bilge's emergence and the deck edge's immersion (about 34 deg): the period
+# roll_response compares its decays with still falls with the amplitude, as the wall-sided arm's does
+t_rb = [NH.amplitude_period(rb, h["mass"], (0.735, 0.15 + h["kg"]), I, a) for a in (10, 30, 40)]
+ok &= check(t_rb[0] > t_rb[1] > t_rb[2], "round bilges: period at 10, 30, 40 deg " + ", ".join(f"{x:.4f}" for x in t_rb) + " s")
 ok &= check(abs(t_box / t_rk - 1) < 0.003 and t_rk < NH.roll_period(I, 0.0, m, gm),
             f"box at 25 deg: period {t_box:.4f} s against the wall-sided oscillator's {t_rk:.4f} s "
             f"(linear {NH.roll_period(I, 0.0, m, gm):.4f} s: it stiffens)")
