@@ -430,7 +430,7 @@ def harmonics_section(got, A, t0=2.5):
                         f"{math.radians(roll) / (k * up):.2f}"])
     if not tab:
         return
-    A(f"First harmonics at the wave period from t = {t0:g} s to each run's end (the intact cases): the wave "
+    A(f"\nFirst harmonics at the wave period from t = {t0:g} s to each run's end (the intact cases): the wave "
       "asked for has amplitude H/2; the gauges see incident and reflected waves together "
       "(`up` between hull and paddle, `down` between blocks and hull); the roll per unit wave slope at `up`, "
       "roll / (k a_up), is 1/(2ζ) at a linear resonance, "

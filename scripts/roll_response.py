@@ -15,7 +15,7 @@ wave period:
     hydrostatic oscillator I theta'' + m g GZ(theta) = 0 at that amplitude
     (GZ of scripts/naito_hydrostatics.py, flat-plate added inertia);
   - the roll in waves against the wave period, H = 0.06 m asked, at
-    l0 = 1 cm (and at three periods at 5 mm), in Case C's tank with the
+    l0 = 1 cm (and at five periods at 5 mm), in Case C's tank with the
     period overridden (-walls_4_period);
   - the same tank without the hull, with gauges across the hull's place
     (its sides and centre): the wave slope k a there, the excitation, so
@@ -45,7 +45,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 C_SCENE = NC.NAITO.format("C")
 H_ASKED = NC.wave_height("C")   # [m] the tanks' wave height, Case C's
 PERIODS = [0.7, 0.75, 0.8, 0.85, 0.9, 0.96, 1.05, 1.15, 1.3]
-FINE_PERIODS = [0.8, 0.96, 1.2]
+FINE_PERIODS = [0.75, 0.8, 0.85, 0.96, 1.2]
 HEELS = [10, 30, 40]    # [deg] the decays' release
 T0 = 2.5                # [s] harmonics from here (after the paddle's ramp) to the end
 KG_LOW = "0.735,0.18"   # Case D's centre of gravity (KG 0.03 m)
