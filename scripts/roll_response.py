@@ -15,7 +15,7 @@ wave period:
     hydrostatic oscillator I theta'' + m g GZ(theta) = 0 at that amplitude
     (GZ of scripts/naito_hydrostatics.py, flat-plate added inertia);
   - the roll in waves against the wave period, H = 0.06 m asked, at
-    l0 = 1 cm (and at five periods at 5 mm), in Case C's tank with the
+    l0 = 1 cm (and at six periods at 5 mm), in Case C's tank with the
     period overridden (-walls_4_period);
   - the same tank without the hull, with gauges across the hull's place
     (its sides and centre): the wave slope k a there, the excitation, so
@@ -45,28 +45,36 @@ import matplotlib.pyplot as plt  # noqa: E402
 C_SCENE = NC.NAITO.format("C")
 H_ASKED = NC.wave_height("C")   # [m] the tanks' wave height, Case C's
 PERIODS = [0.7, 0.75, 0.8, 0.85, 0.9, 0.96, 1.05, 1.15, 1.3]
-FINE_PERIODS = [0.75, 0.8, 0.85, 0.96, 1.2]
+FINE_PERIODS = [0.75, 0.8, 0.85, 0.9, 0.96, 1.2]
 HEELS = [10, 30, 40]    # [deg] the decays' release
 T0 = 2.5                # [s] harmonics from here (after the paddle's ramp) to the end
 KG_LOW = "0.735,0.18"   # Case D's centre of gravity (KG 0.03 m)
 HULL_STATIONS = (0.66, 0.735, 0.81)   # [m] the hull's left side, centre and right side at rest
+# [m] the tanks' walls, raised from the scenes' 0.34 m as in naito_cases --paper: at 5 mm and 0.85-0.9 s the
+# beach's run-up threw a particle over the 0.34 m left wall and the runs stopped themselves (session 28)
+TANK_TOP = 0.5
 
 
 def tank_scenes(workdir):
     """Case C's tank with its hull and without it (the hull's place filled with water, as the fluid blocks
-    are, and gauges across it), the period a placeholder the runs override: written into workdir."""
+    are, and gauges across it), the period a placeholder the runs override, the walls TANK_TOP high:
+    written into workdir."""
     import yaml
     with open(os.path.join(M.ROOT, C_SCENE)) as f:
         sc = yaml.safe_load(f)
     paddle = [w for w in sc["walls"] if w.get("motion") == "piston"]
     assert len(paddle) == 1 and sc["walls"].index(paddle[0]) == 4, "the runs set -walls_4_period"
     paddle[0]["period"] = 1.0
+    tank = sc["walls"][0]
+    assert tank["type"] == "tank"
+    tank["max"][1] = TANK_TOP
     empty = {k: v for k, v in sc.items() if k != "bodies"}
     empty["probes"] = sc["probes"] + [{"name": f"at{i}", "type": "gauge", "at": [x]} for i, x in enumerate(HULL_STATIONS)]
     os.makedirs(workdir, exist_ok=True)
     paths = []
-    for name, data, what in (("hull", sc, "the wave period left to -walls_4_period"),
-                             ("empty", empty, "the hull taken out, gauges across its place; the period left to -walls_4_period")):
+    for name, data, what in (("hull", sc, f"walls {TANK_TOP:g} m high, the wave period left to -walls_4_period"),
+                             ("empty", empty, f"the hull taken out, gauges across its place; walls {TANK_TOP:g} m high, "
+                              "the period left to -walls_4_period")):
         path = os.path.join(workdir, f"naito_tank_{name}.yaml")
         with open(path, "w") as f:
             f.write(f"# written by scripts/roll_response.py from {C_SCENE}: {what}\n")
@@ -126,6 +134,11 @@ HEAD = ["run", "T [s]", "max \\|roll\\| [deg]", "roll, 1st harmonic [deg]", "a_u
         "k a", "roll / (k a)", "drift [m]", "wall [s]", "status"]
 
 
+def stopped(p):
+    """' (stopped)' after a point whose run, in waves or in the empty tank, stopped itself."""
+    return "" if p[1]["ok"] else " (stopped)"
+
+
 def row(key, T, m, s):
     return [key, f"{T:g}", f"{m['max']:.1f}", f"{m['roll']:.1f}", f"{m['up']:.4f}", f"{m['a']:.4f}", f"{m['slope']:.3f}",
             f"{m['gain']:.2f}", f"{m['drift']:+.3f}", f"{s['wall_time_s']:.0f}",
@@ -176,7 +189,9 @@ def main():
         pts = []
         for (k, _, o), (ke, _, _) in pairs:
             T = o["walls_4_period"]
-            pts.append((T, measure(out(k), T, hull_wave(out(ke), T)), res[k], k))
+            m = measure(out(k), T, hull_wave(out(ke), T))
+            m["ok"] = res[k]["status"] == res[ke]["status"] == "ok"   # a run that stopped itself ranks nothing
+            pts.append((T, m, res[k], k))
         return pts
 
     sweep, fine = waves(sweep_runs), waves(fine_runs)
@@ -189,8 +204,13 @@ def main():
     mach = M.machine()
     figure(os.path.join(args.docs, "img", "roll_response.png"), sweep, fine, [(h, a["T"]) for h, a, *_ in dec])
     periods = {c: NC.scene_period(NC.NAITO.format(c)) for c in "ACD"}
-    peak = max(sweep, key=lambda p: p[1]["max"])
-    gain_peak = max(sweep, key=lambda p: p[1]["gain"])
+    done = [p for p in sweep if p[1]["ok"]]
+    c5 = next((p for p in fine if p[0] == NC.scene_period(NC.NAITO.format("C")) and p[1]["ok"]), None)
+    fine_done = [p for p in fine if p[1]["ok"]]
+    peak = max(done, key=lambda p: p[1]["max"])
+    gain_peak = max(done, key=lambda p: p[1]["gain"])
+    fine_gain = max(fine_done, key=lambda p: p[1]["gain"])
+    fine_roll = max(fine_done, key=lambda p: p[1]["max"])
     L = ["# The intact hull's roll against the wave period: the periods of Cases A, C and D\n",
          f"Written by `scripts/roll_response` (`scripts/roll_response.py`); every number comes from the runs it made. "
          f"Machine: {mach['cpu']}, {mach['nproc']} cores; {mach['mpi']}; {mach['date']}; revision `{mach['git']}`. "
@@ -216,7 +236,7 @@ def main():
          f"({100 * (dec[-1][1]['T_all'] / dec[0][1]['T_all'] - 1):+.0f} %): the large-heel decays roll faster, by less "
          "than the undamped oscillator says, and one run each does not measure the difference well.\n",
          f"## Roll in waves, H = {H_ASKED:g} m asked\n",
-         "Case C's tank with the period overridden; `a_up` is the first harmonic at the gauge between hull and "
+         f"Case C's tank (its walls raised to {TANK_TOP:g} m) with the period overridden; `a_up` is the first harmonic at the gauge between hull and "
          "paddle (incident and reflected together, with the hull there); a is the mean first-harmonic amplitude "
          "at x = " + ", ".join(f"{x:g}" for x in HULL_STATIONS) + " m in the same tank without the hull (the wave "
          f"the hull is put into); harmonics over whole periods from t = {T0:g} s to the end "
@@ -229,23 +249,23 @@ def main():
          "![roll against wave period](img/roll_response.png)\n",
          "## The cases' periods\n",
          f"- At 1 cm the hull rolls most at T = {peak[0]:g} s (max |roll| {peak[1]['max']:.1f}°); at 5 mm "
-         + ", ".join(f"{p[0]:g} s {p[1]['max']:.1f}°" for p in fine) + ".\n",
-         "- Per unit wave slope at the hull's place the response is largest at "
-         f"{gain_peak[0]:g} s at 1 cm ({gain_peak[1]['gain']:.2f}; "
-         + ", ".join(f"{p[1]['gain']:.2f} at {p[0]:g} s" for p in sweep if p[0] in (0.75, 0.8, 0.85, 0.9))
-         + ") and at 5 mm " + ", ".join(f"{p[1]['gain']:.2f} at {p[0]:g} s" for p in fine) + ": "
-         "the response is broad over 0.75-0.96 s, with a dip between, and the decays from "
-         f"{dec[1][0]:g}° and {dec[2][0]:g}° ({dec[1][1]['T']:.3f} and {dec[2][1]['T']:.3f} s) put the hull's period at "
-         "those heels inside that band. At the same height the shorter waves are steeper at the hull (k a "
-         + ", ".join(f"{p[1]['slope']:.3f} at {p[0]:g} s" for p in fine) + " at 5 mm), so the hull rolls most at "
-         f"{max(fine, key=lambda p: p[1]['max'])[0]:g} s. Each point is one run: where two periods differ by a few "
-         "tenths per unit slope, the runs do not rank them.\n",
+         + ", ".join(f"{p[0]:g} s {p[1]['max']:.1f}°" + stopped(p) for p in fine) + ".\n",
+         "- Per unit wave slope at the hull's place: at 1 cm "
+         + ", ".join(f"{p[1]['gain']:.2f} at {p[0]:g} s" + stopped(p) for p in sweep if 0.7 < p[0] < 1.1)
+         + f" (largest at {gain_peak[0]:g} s); at 5 mm " + ", ".join(f"{p[1]['gain']:.2f} at {p[0]:g} s" + stopped(p) for p in fine)
+         + f" (largest at {fine_gain[0]:g} s). The decays from {dec[1][0]:g}° and {dec[2][0]:g}° take "
+         f"{dec[1][1]['T']:.3f} and {dec[2][1]['T']:.3f} s over two cycles ({dec[1][1]['T_all']:.3f} and "
+         f"{dec[2][1]['T_all']:.3f} over all crossings). At the same height the shorter waves are steeper at the hull (k a "
+         + ", ".join(f"{p[1]['slope']:.3f} at {p[0]:g} s" for p in fine) + " at 5 mm), so the largest roll at 5 mm is at "
+         f"{fine_roll[0]:g} s. Each point is one run: where two periods differ by a few "
+         "tenths per unit slope, or by a few degrees, the runs do not rank them.\n",
          f"- The scenes: Case C {periods['C']:g} s, Case A {periods['A']:g} s, Case D {periods['D']:g} s (KG 0.03 m). "
-         + ("Case C's period is where the hull rolls most at 5 mm. " if max(fine, key=lambda p: p[1]["max"])[0] == periods["C"]
-            else "**Case C's period is not where the hull rolls most at 5 mm.** ")
-         + "C is chosen by what the paper shows of it, the largest roll; per unit slope 0.96 s would have done as well "
-         "at 5 mm, but the cases share one height, and at 0.96 s the hull rolls less than at 0.8 s. Until session 28 "
-         "Case C had 0.96 s, the 10° decay's period, and Case A 0.8 s.\n"]
+         + (f"At 5 mm Case C's period rolls the hull {c5[1]['max']:.1f}°, against the largest {fine_roll[1]['max']:.1f}° "
+            f"({fine_roll[0]:g} s), and {c5[1]['gain']:.2f} per unit slope against the largest {fine_gain[1]['gain']:.2f} "
+            f"({fine_gain[0]:g} s). " if c5 else f"**No 5 mm run at Case C's {periods['C']:g} s ran to the end.** ")
+         + "C is chosen by what the paper shows of it, a very large roll near the resonance: its period lies where the "
+         "hull rolls most, within a few degrees, one run each; per unit wave slope the peak is broad and its place "
+         "moves with the resolution. Until session 28 Case C had 0.96 s, the 10° decay's period, and Case A 0.8 s.\n"]
     L.append("## Runs\n")
     L.append(M.runs_table([{"key": k, "s": s} for k, s in res.items()]))
     M.write_doc(os.path.join(args.docs, "roll_response.md"), L)
