@@ -158,9 +158,9 @@ def added_inertia():
     return math.pi * RHO * (BREADTH / 2) ** 4 / 16
 
 
+@functools.lru_cache(maxsize=None)   # the tables and texts ask for the same few values many times
 def scene_number(path, key):
     """The first value of `key:` in a Naito scene (the wave maker's `period`, the `collision_distance`)."""
-    import re
     with open(os.path.join(M.ROOT, path)) as f:
         return float(re.search(r"^\s*" + key + r":\s*([0-9.eE+-]+)", f.read(), re.M).group(1))
 

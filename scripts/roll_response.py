@@ -125,9 +125,8 @@ def backbone_period(amp_deg):
     """Period [s] of the intact hull's undamped roll released from amp_deg: its hydrostatic righting arm,
     I = I_G + the flat-plate added inertia."""
     hull = NH.round_bilge_hull()
-    h = NH.intact_hydrostatics()
-    return NH.amplitude_period(hull, h["mass"], (0.735, min(z for _, z in hull) + h["kg"]),
-                               h["inertia"] + NC.added_inertia(), amp_deg)
+    return NH.amplitude_period(hull, NC.MASS, (0.735, min(z for _, z in hull) + NC._INTACT["kg"]),
+                               NC.INERTIA + NC.added_inertia(), amp_deg)
 
 
 HEAD = ["run", "T [s]", "max \\|roll\\| [deg]", "roll, 1st harmonic [deg]", "a_up [m]", "a at the hull, empty tank [m]",

@@ -82,7 +82,7 @@ static PetscErrorCode EnsureScratch(MpsSim *s)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Migration, ghosts and neighbour lists at the current positions. */
+/* Neighbour lists at the current positions, timed as their phase. */
 static PetscErrorCode SearchNeighbours(MpsSim *s)
 {
   PetscFunctionBegin;
@@ -92,6 +92,7 @@ static PetscErrorCode SearchNeighbours(MpsSim *s)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* Migration, ghosts and neighbour lists at the current positions. */
 static PetscErrorCode Rebuild(MpsSim *s)
 {
   PetscFunctionBegin;
