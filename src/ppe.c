@@ -279,7 +279,10 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     PetscCall(PetscSortIntWithScalarArray(nc, cols, vals)); /* AIJ inserts a sorted row without shifting its entries */
     PetscCall(InsertRow(e, Ad, P->gidx[i], nc, cols, vals));
     bb[r] = P->flag[i] == MPS_INNER ? Source(sc, k, nb, P, i, dt) + bsurf : diag * SurfaceValue(sc, P, i);
-    pp[r] = P->flag[i] == MPS_INNER ? P->p[i] : SurfaceValue(sc, P, i);
+    /* warm start; while the rows keep their numbers an unknown starts from the
+     * last solve's own value, which P->p holds clamped (80k dam break: 10.0
+     * instead of 10.4 iterations per solve) */
+    if (!keep || P->flag[i] != MPS_INNER) pp[r] = P->flag[i] == MPS_INNER ? P->p[i] : SurfaceValue(sc, P, i);
   }
   PetscCall(PetscFree2(cols, vals));
   PetscCall(VecRestoreArray(e->b, &bb));
