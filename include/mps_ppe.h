@@ -2,7 +2,8 @@
 #include "mps_compat.h"
 /* The pressure Poisson equation: a global MPIAIJ matrix (rows = owned
  * fluid and wall particles), solved with KSP under the options prefix ppe_
- * (default CG + GAMG), warm started from the particles' previous pressure.
+ * (default CG + GAMG), warm started from the last solve (the particles'
+ * pressure after the rows are numbered anew).
  * The GAMG hierarchy is kept for up to ppe_reuse steps while the row set
  * stays and the iterations do not grow past ppe_reuse_growth times. */
 #include <petscksp.h>
