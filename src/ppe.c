@@ -115,6 +115,12 @@ static inline PetscReal SurfaceValue(const MpsScene *sc, const MpsParticles *P, 
   return sc->surface_hydrostatic ? P->p[i] : 0;
 }
 
+/* The particles' own value for row i's initial guess. */
+static inline PetscReal Guess(const MpsScene *sc, const MpsParticles *P, PetscInt i)
+{
+  return P->flag[i] == MPS_INNER ? P->p[i] : SurfaceValue(sc, P, i);
+}
+
 static PetscReal Source(const MpsScene *sc, const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, PetscInt i, PetscReal dt)
 {
   const PetscReal rdt2 = sc->rho / (dt * dt), dn = (P->n[i] - k->n0) / k->n0;
@@ -282,7 +288,7 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     /* warm start; while the rows keep their numbers an unknown starts from the
      * last solve's own value, which P->p holds clamped (80k dam break: 10.0
      * instead of 10.4 iterations per solve) */
-    if (!keep || P->flag[i] != MPS_INNER) pp[r] = P->flag[i] == MPS_INNER ? P->p[i] : SurfaceValue(sc, P, i);
+    if (!keep || P->flag[i] != MPS_INNER) pp[r] = Guess(sc, P, i);
   }
   PetscCall(PetscFree2(cols, vals));
   PetscCall(VecRestoreArray(e->b, &bb));
@@ -317,6 +323,19 @@ static PetscErrorCode SolveWithPreconditioner(MpsPPE *e, PetscBool fresh)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* Every row's guess from the particles (P->p is still the last step's). */
+static PetscErrorCode GuessFromParticles(MpsPPE *e, const MpsScene *sc, const MpsParticles *P)
+{
+  PetscReal *pp;
+
+  PetscFunctionBegin;
+  PetscCall(VecGetArray(e->p, &pp));
+  for (PetscInt i = 0; i < P->nown; i++)
+    if (P->gidx[i] >= 0) pp[P->gidx[i] - e->start] = Guess(sc, P, i);
+  PetscCall(VecRestoreArray(e->p, &pp));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 PetscErrorCode MpsPPESolve(MpsPPE *e, const MpsScene *sc, MpsParticles *P, MpsHalo *halo)
 {
   const PetscReal *pp;
@@ -329,7 +348,10 @@ PetscErrorCode MpsPPESolve(MpsPPE *e, const MpsScene *sc, MpsParticles *P, MpsHa
     if (e->ksp) { /* kept: the operator is this step's, the preconditioner the old one's */
       PetscCall(SolveWithPreconditioner(e, PETSC_FALSE));
       e->age++;
-      if (e->reason < 0) PetscCall(MpsPPEReset(e)); /* try once more with a fresh one */
+      if (e->reason < 0) { /* try once more with a fresh one, from the particles' pressure: the failed iterate may hold NaN */
+        PetscCall(MpsPPEReset(e));
+        PetscCall(GuessFromParticles(e, sc, P));
+      }
     }
     if (!e->ksp) { /* GAMG in PETSc 3.18 cannot be reset to other sizes: a new hierarchy is a new KSP */
       PetscCall(MpsPPECreateKSP(e->comm, &e->ksp));

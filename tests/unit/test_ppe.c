@@ -1,6 +1,7 @@
 /* The assembled PPE matrix: symmetric, positive diagonal, diagonally
  * dominant, free-surface rows decoupled; the solve converges, also in a
- * closed tank; a kept preconditioner gives the fresh one's pressure; a
+ * closed tank; a kept preconditioner gives the fresh one's pressure, and
+ * one whose solve fails is replaced and the solve tried again; a
  * matrix refilled in its last preallocation's arrays, or preallocated anew
  * when a row outgrows them, is the freshly assembled one (1 and 2 ranks). */
 #include "mps_test.h"
@@ -105,6 +106,36 @@ static void KeptPreconditioner(const char *pc)
   assert_true(err < 1e-6 * pmax);
   T(VecDestroy(&kept));
   T(PetscRandomDestroy(&rnd));
+  T(MpsSimDestroy(&s));
+  T(PetscOptionsClear(NULL));
+}
+
+/* A kept preconditioner's solve that fails (here: its guess is NaN, as a
+ * diverged iterate can be) is tried again with a fresh one, from the
+ * particles' pressure, not from the failed iterate. */
+static void test_kept_fails(void **state)
+{
+  MpsSim    s;
+  PetscReal rmin;
+  (void)state;
+  T(PetscOptionsClear(NULL));
+  T(PetscOptionsSetValue(NULL, "-quiet", NULL));
+  T(MpsSimCreate(PETSC_COMM_WORLD, MPS_TEST_DATA "/tiny_tank.yaml", "test_ppe_out", PETSC_TRUE, NULL, &s));
+  for (int step = 0; step < 2; step++) {
+    T(MpsNumberDensity(&s.k, &s.nb, &s.P, s.count, &rmin));
+    T(MpsFreeSurface(&s.k, &s.P, s.count, s.scene.surface_beta, s.scene.surface_count_ratio));
+    T(MpsHaloRefreshInt(&s.halo, s.P.flag));
+    T(MpsPPEAssemble(&s.ppe, &s.scene, &s.k, &s.nb, &s.P, &s.halo, 1e-3));
+    if (step) {
+      assert_non_null(s.ppe.ksp); /* kept */
+      T(VecSet(s.ppe.p, NAN));
+    }
+    T(MpsPPESolve(&s.ppe, &s.scene, &s.P, &s.halo));
+    assert_true(s.ppe.reason > 0);
+  }
+  assert_int_equal(s.ppe.nsetup, 2); /* the retry's */
+  assert_int_equal(s.ppe.age, 0);
+  for (PetscInt i = 0; i < s.P.nown; i++) assert_false(PetscIsInfOrNanReal(s.P.p[i]));
   T(MpsSimDestroy(&s));
   T(PetscOptionsClear(NULL));
 }
@@ -214,7 +245,7 @@ static void test_closed_tank(void **state)
 
 int main(int argc, char **argv)
 {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_open_tank), cmocka_unit_test(test_closed_tank), cmocka_unit_test(test_kept_gamg), cmocka_unit_test(test_kept_hypre), cmocka_unit_test(test_kept_jacobi), cmocka_unit_test(test_refill)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_open_tank), cmocka_unit_test(test_closed_tank), cmocka_unit_test(test_kept_gamg), cmocka_unit_test(test_kept_hypre), cmocka_unit_test(test_kept_jacobi), cmocka_unit_test(test_kept_fails), cmocka_unit_test(test_refill)};
   int failed, any;
   MpsH5BeforeInit(); /* it writes snapshots, as the solver does */
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
