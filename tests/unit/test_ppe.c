@@ -110,36 +110,6 @@ static void KeptPreconditioner(const char *pc)
   T(PetscOptionsClear(NULL));
 }
 
-/* A kept preconditioner's solve that fails (here: its guess is NaN, as a
- * diverged iterate can be) is tried again with a fresh one, from the
- * particles' pressure, not from the failed iterate. */
-static void test_kept_fails(void **state)
-{
-  MpsSim    s;
-  PetscReal rmin;
-  (void)state;
-  T(PetscOptionsClear(NULL));
-  T(PetscOptionsSetValue(NULL, "-quiet", NULL));
-  T(MpsSimCreate(PETSC_COMM_WORLD, MPS_TEST_DATA "/tiny_tank.yaml", "test_ppe_out", PETSC_TRUE, NULL, &s));
-  for (int step = 0; step < 2; step++) {
-    T(MpsNumberDensity(&s.k, &s.nb, &s.P, s.count, &rmin));
-    T(MpsFreeSurface(&s.k, &s.P, s.count, s.scene.surface_beta, s.scene.surface_count_ratio));
-    T(MpsHaloRefreshInt(&s.halo, s.P.flag));
-    T(MpsPPEAssemble(&s.ppe, &s.scene, &s.k, &s.nb, &s.P, &s.halo, 1e-3));
-    if (step) {
-      assert_non_null(s.ppe.ksp); /* kept */
-      T(VecSet(s.ppe.p, NAN));
-    }
-    T(MpsPPESolve(&s.ppe, &s.scene, &s.P, &s.halo));
-    assert_true(s.ppe.reason > 0);
-  }
-  assert_int_equal(s.ppe.nsetup, 2); /* the retry's */
-  assert_int_equal(s.ppe.age, 0);
-  for (PetscInt i = 0; i < s.P.nown; i++) assert_false(PetscIsInfOrNanReal(s.P.p[i]));
-  T(MpsSimDestroy(&s));
-  T(PetscOptionsClear(NULL));
-}
-
 static void test_kept_gamg(void **state)
 {
   (void)state;
@@ -178,6 +148,13 @@ static void MoveFluid(MpsSim *s)
   T(MpsNeighboursBuild(&s->nb, s->scene.dim, &s->P, PetscMax(s->k.re_n, s->k.re_lap)));
 }
 
+static void TinyTank(MpsSim *s)
+{
+  T(PetscOptionsClear(NULL));
+  T(PetscOptionsSetValue(NULL, "-quiet", NULL));
+  T(MpsSimCreate(PETSC_COMM_WORLD, MPS_TEST_DATA "/tiny_tank.yaml", "test_ppe_out", PETSC_TRUE, NULL, s));
+}
+
 static void AssembleStep(MpsSim *s)
 {
   PetscReal rmin;
@@ -205,14 +182,36 @@ static void AssertSameAsFresh(MpsSim *s)
   assert_true(s->ppe.reason > 0);
 }
 
+/* A kept preconditioner's solve that fails (here: its guess is NaN, as a
+ * diverged iterate can be) is tried again with a fresh one, from the
+ * particles' pressure, not from the failed iterate. */
+static void test_kept_fails(void **state)
+{
+  MpsSim s;
+  (void)state;
+  TinyTank(&s);
+  for (int step = 0; step < 2; step++) {
+    AssembleStep(&s);
+    if (step) {
+      assert_non_null(s.ppe.ksp); /* kept */
+      T(VecSet(s.ppe.p, NAN));
+    }
+    T(MpsPPESolve(&s.ppe, &s.scene, &s.P, &s.halo));
+    assert_true(s.ppe.reason > 0);
+  }
+  assert_int_equal(s.ppe.nsetup, 2); /* the retry's */
+  assert_int_equal(s.ppe.age, 0);
+  for (PetscInt i = 0; i < s.P.nown; i++) assert_false(PetscIsInfOrNanReal(s.P.p[i]));
+  T(MpsSimDestroy(&s));
+  T(PetscOptionsClear(NULL));
+}
+
 static void test_refill(void **state)
 {
   MpsSim      s;
   MatInfo     info;
   (void)state;
-  T(PetscOptionsClear(NULL));
-  T(PetscOptionsSetValue(NULL, "-quiet", NULL));
-  T(MpsSimCreate(PETSC_COMM_WORLD, MPS_TEST_DATA "/tiny_tank.yaml", "test_ppe_out", PETSC_TRUE, NULL, &s));
+  TinyTank(&s);
   AssembleStep(&s);
   T(MpsPPESolve(&s.ppe, &s.scene, &s.P, &s.halo));
   assert_int_equal(s.ppe.nrefill, 0); /* a first matrix is preallocated */
