@@ -65,19 +65,26 @@ static double RssBytes(void)
   return 1024.0 * (double)u.ru_maxrss;
 }
 
+/* Frees the scratch until the next EnsureScratch (nothing in it outlives a step's phase). */
+static PetscErrorCode ReleaseScratch(MpsSim *s)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscFree(s->scratch));
+  PetscCall(PetscFree(s->count));
+  PetscCall(PetscFree(s->pbody));
+  s->scratch_cap = 0;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode EnsureScratch(MpsSim *s)
 {
   PetscFunctionBegin;
   if (s->P.nown + 1 > s->scratch_cap) {
+    PetscCall(ReleaseScratch(s));
     s->scratch_cap = s->P.nown + s->P.nown / 4 + 16;
-    PetscCall(PetscFree(s->scratch));
-    PetscCall(PetscFree(s->count));
     PetscCall(PetscMalloc1(3 * s->scratch_cap, &s->scratch));
     PetscCall(PetscMalloc1(s->scratch_cap, &s->count));
-    if (s->scene.body_pressure_fluid && s->ngroup) {
-      PetscCall(PetscFree(s->pbody));
-      PetscCall(PetscMalloc1(s->scratch_cap, &s->pbody));
-    }
+    if (s->scene.body_pressure_fluid && s->ngroup) PetscCall(PetscMalloc1(s->scratch_cap, &s->pbody));
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -586,17 +593,25 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     PetscCall(MpsPPEAssemble(&s->ppe, sc, &s->k, &s->nb, &s->P, &s->halo, dt));
     PetscCall(MpsPhaseEnd(MPS_PH_ASSEMBLY));
     /* A new GAMG hierarchy is the run's memory peak (the matrix, GAMG's copy of
-     * its graph and the coarse levels at once): the neighbour lists are let go
-     * for it and searched again after it, one search more every ppe_reuse steps
-     * or so (with ppe_reuse 0, one every step: not worth it). They come from the
-     * positions after the collision step: the same pairs within re_n, which
-     * the operators after the solve use, perhaps in another order. */
+     * its graph and the coarse levels at once): the neighbour lists and the
+     * scratch are let go for it, the lists searched again after it, one search
+     * more every ppe_reuse steps or so (with ppe_reuse 0, one every step: not
+     * worth it). They come from the positions after the collision step: the
+     * same pairs within re_n, which the operators after the solve use, perhaps
+     * in another order. (Letting the scratch go too: 80k dam break, 1 rank,
+     * 1.19 -> 1.11-1.14 KiB per particle over three runs.) */
     const PetscBool lean = (PetscBool)(sc->ppe_reuse > 0 && MpsPPEWillSetUp(&s->ppe));
-    if (lean) PetscCall(MpsNeighboursRelease(&s->nb));
+    if (lean) {
+      PetscCall(MpsNeighboursRelease(&s->nb));
+      PetscCall(ReleaseScratch(s));
+    }
     PetscCall(MpsPhaseBegin(MPS_PH_SOLVE));
     PetscCall(MpsPPESolve(&s->ppe, sc, &s->P, &s->halo));
     PetscCall(MpsPhaseEnd(MPS_PH_SOLVE));
-    if (lean) PetscCall(SearchNeighbours(s));
+    if (lean) {
+      PetscCall(SearchNeighbours(s));
+      PetscCall(EnsureScratch(s));
+    }
     s->total_its += s->ppe.its;
     if (s->pbody) PetscCall(BodyPressureFromFluid(s)); /* at the positions the pressure was solved at */
     if (s->ppe.reason < 0) {
@@ -725,9 +740,7 @@ PetscErrorCode MpsSimDestroy(MpsSim *s)
   PetscCall(MpsGridDestroy(&s->grid));
   PetscCall(MpsParticlesDestroy(&s->P));
   PetscCall(PetscFree2(s->owner, s->cellw));
-  PetscCall(PetscFree(s->scratch));
-  PetscCall(PetscFree(s->pbody));
-  PetscCall(PetscFree(s->count));
+  PetscCall(ReleaseScratch(s));
   PetscCall(PetscFree(s->rigid));
   PetscCall(MpsSceneDestroy(&s->scene));
   PetscFunctionReturn(PETSC_SUCCESS);
