@@ -65,7 +65,7 @@ static double RssBytes(void)
   return 1024.0 * (double)u.ru_maxrss;
 }
 
-/* Frees the scratch until the next EnsureScratch (nothing in it outlives a step's phase). */
+/* Frees the scratch until the next EnsureScratch (nothing in it is read across the solve). */
 static PetscErrorCode ReleaseScratch(MpsSim *s)
 {
   PetscFunctionBegin;
@@ -596,10 +596,10 @@ PetscErrorCode MpsSimRun(MpsSim *s)
      * its graph and the coarse levels at once): the neighbour lists and the
      * scratch are let go for it, the lists searched again after it, one search
      * more every ppe_reuse steps or so (with ppe_reuse 0, one every step: not
-     * worth it). They come from the positions after the collision step: the
-     * same pairs within re_n, which the operators after the solve use, perhaps
-     * in another order. (Letting the scratch go too: 80k dam break, 1 rank,
-     * 1.19 -> 1.11-1.14 KiB per particle over three runs.) */
+     * worth it). The lists come from the positions after the collision step:
+     * the same pairs within re_n, which the operators after the solve use,
+     * perhaps in another order. (Letting the scratch go too: 80k dam break,
+     * 1 rank, 1.19 -> 1.11-1.14 KiB per particle over three runs.) */
     const PetscBool lean = (PetscBool)(sc->ppe_reuse > 0 && MpsPPEWillSetUp(&s->ppe));
     if (lean) {
       PetscCall(MpsNeighboursRelease(&s->nb));
