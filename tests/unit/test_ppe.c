@@ -1,7 +1,8 @@
 /* The assembled PPE matrix: symmetric, positive diagonal, diagonally
  * dominant, free-surface rows decoupled; the solve converges, also in a
- * closed tank; a kept preconditioner gives the fresh one's pressure, and
- * one whose solve fails is replaced and the solve tried again; a
+ * closed tank; a kept preconditioner gives the fresh one's pressure, its
+ * solves start from the last solution, and one whose solve fails is
+ * replaced and the solve tried again; a
  * matrix refilled in its last preallocation's arrays, or preallocated anew
  * when a row outgrows them, is the freshly assembled one (1 and 2 ranks). */
 #include "mps_test.h"
@@ -206,6 +207,42 @@ static void test_kept_fails(void **state)
   T(PetscOptionsClear(NULL));
 }
 
+/* While the preconditioner is kept, an unknown's initial guess is the last
+ * solve's own value (negative ones too), not the particles' pressure. */
+static void test_warm_start(void **state)
+{
+  MpsSim             s;
+  Vec                last;
+  const PetscScalar *la, *pa;
+  PetscInt           nonzero = 0, differ = 0;
+  (void)state;
+  TinyTank(&s);
+  AssembleStep(&s);
+  T(MpsPPESolve(&s.ppe, &s.scene, &s.P, &s.halo));
+  assert_true(s.ppe.reason > 0);
+  T(VecDuplicate(s.ppe.p, &last));
+  T(VecCopy(s.ppe.p, last));
+  for (PetscInt i = 0; i < s.P.nown; i++) s.P.p[i] = 0;
+  AssembleStep(&s);
+  assert_non_null(s.ppe.ksp); /* kept */
+  T(VecGetArrayRead(last, &la));
+  T(VecGetArrayRead(s.ppe.p, &pa));
+  for (PetscInt i = 0; i < s.P.nown; i++) {
+    const PetscInt r = s.P.gidx[i] - s.ppe.start;
+    if (s.P.gidx[i] < 0 || s.P.flag[i] != MPS_INNER) continue;
+    if (pa[r] != la[r]) differ++;
+    if (la[r] != 0) nonzero++;
+  }
+  T(VecRestoreArrayRead(s.ppe.p, &pa));
+  T(VecRestoreArrayRead(last, &la));
+  assert_int_equal(MPI_Allreduce(MPI_IN_PLACE, &nonzero, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD), MPI_SUCCESS);
+  assert_int_equal(differ, 0);
+  assert_true(nonzero > 0); /* the guess is not the particles' zeros */
+  T(VecDestroy(&last));
+  T(MpsSimDestroy(&s));
+  T(PetscOptionsClear(NULL));
+}
+
 static void test_refill(void **state)
 {
   MpsSim      s;
@@ -244,7 +281,7 @@ static void test_closed_tank(void **state)
 
 int main(int argc, char **argv)
 {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_open_tank), cmocka_unit_test(test_closed_tank), cmocka_unit_test(test_kept_gamg), cmocka_unit_test(test_kept_hypre), cmocka_unit_test(test_kept_jacobi), cmocka_unit_test(test_kept_fails), cmocka_unit_test(test_refill)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_open_tank), cmocka_unit_test(test_closed_tank), cmocka_unit_test(test_kept_gamg), cmocka_unit_test(test_kept_hypre), cmocka_unit_test(test_kept_jacobi), cmocka_unit_test(test_kept_fails), cmocka_unit_test(test_warm_start), cmocka_unit_test(test_refill)};
   int failed, any;
   MpsH5BeforeInit(); /* it writes snapshots, as the solver does */
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
