@@ -13,9 +13,12 @@
 
 enum { MPS_NCON = 2 };
 
-/* Adds the work weights of one particle of a kind to w: w[0] its own work
- * (fluid heavier than dummy), w[1] its pressure row (a wall row reaches about
- * half the neighbours of a fluid row; dummy particles are no rows). */
+/* Adds the modelled work weights of one particle of a kind to w: w[0] its
+ * own work (fluid heavier than dummy), w[1] its pressure row (a wall row
+ * reaches about half the neighbours of a fluid row; dummy particles are no
+ * rows). Once a pressure matrix exists, the solver weighs a row by its
+ * nonzeros there instead (the scales need not match: METIS balances each
+ * load on its own). */
 void MpsKindWeightsAdd(PetscInt kind, PetscInt w[MPS_NCON]);
 
 /* Partitions the grid's cells given the global cell weights weight[MPS_NCON

@@ -43,5 +43,8 @@ PetscBool      MpsPPEMayKeep(const MpsPPE *, const MpsScene *);
 /* Does the next solve build a new preconditioner (there are rows, and no
  * preconditioner is kept; a kept one that fails is replaced inside the solve)? */
 PetscBool      MpsPPEWillSetUp(const MpsPPE *);
+/* len[r] = the nonzeros of local row r of the last assembled matrix
+ * (len holds e->nlocal entries); the load of row r's assembly and solve. */
+PetscErrorCode MpsPPERowLengths(const MpsPPE *, PetscInt len[]);
 /* Solves and scatters the pressure to the particles (ghosts refreshed). */
 PetscErrorCode MpsPPESolve(MpsPPE *, const MpsScene *, MpsParticles *, MpsHalo *);

@@ -10,19 +10,22 @@
 
 void MpsKindWeightsAdd(PetscInt kind, PetscInt w[MPS_NCON])
 {
-  w[0] += kind == MPS_FLUID ? 4 : kind == MPS_WALL ? 3 : 1;
-  w[1] += kind == MPS_FLUID ? 2 : kind == MPS_WALL ? 1 : 0;
+  w[0] += kind == MPS_FLUID ? 40 : kind == MPS_WALL ? 30 : 10;
+  w[1] += kind == MPS_FLUID ? 20 : kind == MPS_WALL ? 10 : 0;
 }
 
 static PetscErrorCode PartitionOnRoot(const MpsGrid *g, const PetscInt weight[], PetscInt nparts, PetscInt owner[])
 {
   idx_t   nv = (idx_t)g->ncell, ncon = MPS_NCON, np = (idx_t)nparts, objval, options[METIS_NOPTIONS];
   idx_t  *xadj, *adj, *vw, *part;
-  PetscInt nn = 0, rows = 0;
+  PetscInt nn = 0;
+  PetscInt64 sum[MPS_NCON] = {0}, div[MPS_NCON];
 
   PetscFunctionBegin;
-  for (PetscInt c = 0; c < g->ncell; c++) rows += weight[MPS_NCON * c + 1];
-  if (!rows) ncon = 1; /* no pressure rows: the second load would be the cells' 1 each, balancing empty cells */
+  for (PetscInt c = 0; c < g->ncell; c++)
+    for (PetscInt j = 0; j < MPS_NCON; j++) sum[j] += weight[MPS_NCON * c + j];
+  if (!sum[1]) ncon = 1; /* no pressure rows: the second load would be the cells' 1 each, balancing empty cells */
+  for (PetscInt j = 0; j < MPS_NCON; j++) div[j] = 1 + sum[j] / (IDX_MAX / 4); /* METIS's 32-bit weights must not sum past its range */
   PetscCall(PetscMalloc4(nv + 1, &xadj, 2 * g->dim * nv, &adj, (size_t)ncon * nv, &vw, nv, &part));
   xadj[0] = 0;
   for (PetscInt c = 0; c < g->ncell; c++) {
@@ -36,7 +39,7 @@ static PetscErrorCode PartitionOnRoot(const MpsGrid *g, const PetscInt weight[],
         adj[nn++] = (idx_t)((q[2] * g->nc[1] + q[1]) * g->nc[0] + q[0]);
       }
     xadj[c + 1] = (idx_t)nn;
-    for (idx_t j = 0; j < ncon; j++) vw[ncon * c + j] = (idx_t)(10 * weight[MPS_NCON * c + j] + 1); /* empty cells (headroom) cost little */
+    for (idx_t j = 0; j < ncon; j++) vw[ncon * c + j] = (idx_t)(weight[MPS_NCON * c + j] / div[j] + 1); /* empty cells (headroom) cost little */
   }
   MpsMetisCall(METIS_SetDefaultOptions(options));
   options[METIS_OPTION_SEED]    = 42; /* deterministic partitions */

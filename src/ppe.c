@@ -169,6 +169,27 @@ static PetscErrorCode Preallocate(MpsPPE *e, const PetscInt dnz[], const PetscIn
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+PetscErrorCode MpsPPERowLengths(const MpsPPE *e, PetscInt len[])
+{
+  Mat       blocks[2] = {e->A, NULL};
+  PetscBool mpi;
+
+  PetscFunctionBegin;
+  PetscCall(PetscArrayzero(len, e->nlocal));
+  PetscCall(PetscObjectTypeCompare((PetscObject)e->A, MATMPIAIJ, &mpi));
+  if (mpi) PetscCall(MatMPIAIJGetSeqAIJ(e->A, &blocks[0], &blocks[1], NULL)); /* owned columns, then the others */
+  for (int b = 0; b < 2 && blocks[b]; b++) {
+    const PetscInt *ia, *ja;
+    PetscInt        n;
+    PetscBool       done;
+    PetscCall(MatGetRowIJ(blocks[b], 0, PETSC_FALSE, PETSC_FALSE, &n, &ia, &ja, &done));
+    PetscCheck(done && n == e->nlocal, e->comm, PETSC_ERR_PLIB, "the pressure matrix's row structure is not at hand");
+    for (PetscInt r = 0; r < n; r++) len[r] += ia[r + 1] - ia[r];
+    PetscCall(MatRestoreRowIJ(blocks[b], 0, PETSC_FALSE, PETSC_FALSE, &n, &ia, &ja, &done));
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* One sorted row into A. MPIAIJ inserts entry by entry (16 ns an entry
  * against SeqAIJ's 3.4 for a sorted row copied whole; 2D tank, 5 mm, 2
  * ranks): the columns this rank owns, a contiguous run of the sorted row, go

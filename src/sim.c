@@ -136,14 +136,45 @@ static PetscErrorCode BodyPressureFromFluid(MpsSim *s)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* The owned particles' loads, summed into tot and (cellw not NULL) into
+ * their cells: the kinds' model, except that once a pressure matrix exists
+ * a row's load is its nonzeros in it (the last step's rows: no particle has
+ * moved rank since), so that a free-surface row, one entry, weighs little. */
+static PetscErrorCode Loads(MpsSim *s, PetscInt cellw[], PetscInt tot[MPS_NCON])
+{
+  PetscInt *len = NULL;
+
+  PetscFunctionBegin;
+  if (s->ppe.A) {
+    PetscCall(PetscMalloc1(s->ppe.nlocal + 1, &len));
+    PetscCall(MpsPPERowLengths(&s->ppe, len));
+  }
+  for (PetscInt i = 0; i < s->P.nown; i++) {
+    PetscInt       w[MPS_NCON] = {0};
+    const PetscInt r           = s->P.gidx[i] - s->ppe.start;
+    MpsKindWeightsAdd(s->P.kind[i], w);
+    if (len && s->P.gidx[i] >= 0) {
+      PetscCheck(r < s->ppe.nlocal, PETSC_COMM_SELF, PETSC_ERR_PLIB, "particle %" PetscInt_FMT "'s pressure row %" PetscInt_FMT " is not this rank's", i, s->P.gidx[i]);
+      w[1] = len[r];
+    }
+    for (int j = 0; j < MPS_NCON; j++) tot[j] += w[j];
+    if (cellw) {
+      const PetscInt c = MpsGridCell(&s->grid, &s->P.x[3 * i]);
+      if (c >= 0)
+        for (int j = 0; j < MPS_NCON; j++) cellw[MPS_NCON * c + j] += w[j];
+    }
+  }
+  PetscCall(PetscFree(len));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode Repartition(MpsSim *s)
 {
+  PetscInt tot[MPS_NCON] = {0};
+
   PetscFunctionBegin;
   PetscCall(PetscArrayzero(s->cellw, MPS_NCON * s->grid.ncell));
-  for (PetscInt i = 0; i < s->P.nown; i++) {
-    const PetscInt c = MpsGridCell(&s->grid, &s->P.x[3 * i]);
-    if (c >= 0) MpsKindWeightsAdd(s->P.kind[i], &s->cellw[MPS_NCON * c]);
-  }
+  PetscCall(Loads(s, s->cellw, tot));
   PetscCall(MPIU_Allreduce(MPI_IN_PLACE, s->cellw, MPS_NCON * s->grid.ncell, MPIU_INT, MPI_SUM, s->comm));
   PetscCall(MpsDecompPartition(s->comm, &s->grid, s->cellw, s->owner));
   PetscCall(MpsHaloSetOwners(&s->halo, &s->grid, s->owner));
@@ -151,15 +182,15 @@ static PetscErrorCode Repartition(MpsSim *s)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Load imbalance max/mean of the owned particles' weights, the larger of
- * the two loads the partition balances. */
+/* Load imbalance max/mean of the owned particles' loads (Loads), the larger
+ * of the two loads the partition balances. */
 static PetscErrorCode Imbalance(MpsSim *s, PetscReal *ratio)
 {
   PetscInt  wi[MPS_NCON] = {0};
   PetscReal w[MPS_NCON], wmax[MPS_NCON], wsum[MPS_NCON];
 
   PetscFunctionBegin;
-  for (PetscInt i = 0; i < s->P.nown; i++) MpsKindWeightsAdd(s->P.kind[i], wi);
+  PetscCall(Loads(s, NULL, wi));
   for (int j = 0; j < MPS_NCON; j++) w[j] = (PetscReal)wi[j];
   PetscCall(MPIU_Allreduce(w, wmax, MPS_NCON, MPIU_REAL, MPI_MAX, s->comm));
   PetscCall(MPIU_Allreduce(w, wsum, MPS_NCON, MPIU_REAL, MPI_SUM, s->comm));
@@ -549,9 +580,7 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     PetscCall(MpsOutputSnapshot(&s->out, sc, &s->P, s->t));
   }
   PetscCall(MpsPhaseEnd(MPS_PH_OUTPUT));
-  s->imb_first = 1;
-  if (s->size > 1) PetscCall(Imbalance(s, &s->imb_first)); /* of the initial METIS partition */
-  s->imb_max = s->imb_first;
+  s->imb_first = s->imb_max = 1;
   MpsPhaseReset();
   t0 = MPI_Wtime();
   while (s->t < sc->end_time * (1 - 1e-12)) {
@@ -666,9 +695,11 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     s->pstep += ncur;
 
     PetscCall(MpsPhaseBegin(MPS_PH_HALO));
-    if (s->size > 1 && s->step % sc->rebalance_every == 0) {
-      PetscReal ratio;
+    /* checked after the first step too: the initial partition's pressure loads are a model until the first matrix */
+    if (s->size > 1 && (s->step % sc->rebalance_every == 0 || s->step == 1)) {
+      PetscReal ratio = 1;
       PetscCall(Imbalance(s, &ratio));
+      if (!s->imb_n) s->imb_first = ratio; /* this run's first check */
       s->imb_max = PetscMax(s->imb_max, ratio);
       s->imb_sum += ratio;
       s->imb_n++;

@@ -1,7 +1,8 @@
 """The dam break at 1 and 2 ranks: the front agrees within 1% of the column
 width at every output time, the particle counts agree, and so does the
 last pressure matrix (rows exactly, nonzeros within 1%); both runs refill
-a kept preconditioner's matrix in its arrays."""
+a kept preconditioner's matrix in its arrays; on 2 ranks the partition
+balances the matrix's nonzeros within the rebalance threshold."""
 import os, sys
 import numpy as np
 from mpsrun import run, series, at_times, check
@@ -30,7 +31,9 @@ ok &= check(sm[0]["ppe_nonzeros"] > 10 * sm[0]["ppe_rows"] and
 ok &= check(all(x["ppe_refills"] > 0 for x in sm), "the matrix refilled in its arrays at both rank counts")
 imb = [x["parallel"]["ppe_nonzeros_imbalance"] for x in sm]
 print("largest rank's pressure nonzeros over the mean", imb)
-# 1372 particles in cells of 3.1 l0 are too coarse for a balance bar (1.33 at the end here); the
-# benchmarks measure the balance (README): this checks the figure is made
-ok &= check(imb[0] == 1 and 1 < imb[1] < 2, "the pressure matrix's nonzeros: one rank holds them all, on two each holds part")
+# the partition weighs each pressure row by its nonzeros in the last matrix (a free-surface row has
+# one): with the kinds' model for weights (fluid 2, wall 1) the largest rank held 1.33 times the mean
+# at the end here, with the rows' own lengths 1.15, within the scene's rebalance_threshold of 1.2
+ok &= check(imb[0] == 1 and 1 < imb[1] <= 1.2,
+            "the pressure matrix's nonzeros: one rank holds them all, on two the larger part within 1.2 of the mean")
 sys.exit(0 if ok else 1)

@@ -1,11 +1,11 @@
 /* METIS partition of the cell grid: complete, in range, and each of the two
- * loads balanced (run at 1 and 2 ranks; on 1 every cell is rank 0's, so the
+ * loads balanced, also loads past METIS's 32-bit range (run at 1 and 2 ranks; on 1 every cell is rank 0's, so the
  * balance is tested at 2). */
 #include "mps_test.h"
 #include "mps_decomp.h"
 
 /* Partitions a 40 x 24 cell grid with the loads load(cc, j) and checks the
- * first nchk loads (as METIS sees them: 10 w + 1) within 10 % of even. */
+ * first nchk loads (as METIS sees them: w + 1) within 10 % of even. */
 static void Check(PetscInt (*load)(const PetscInt cc[3], int j), int nchk)
 {
   MpsGrid     g;
@@ -27,8 +27,8 @@ static void Check(PetscInt (*load)(const PetscInt cc[3], int j), int nchk)
   for (PetscInt c = 0; c < g.ncell; c++) {
     assert_true(owner[c] >= 0 && owner[c] < size);
     for (int j = 0; j < MPS_NCON; j++) {
-      part[owner[c]][j] += 10 * w[MPS_NCON * c + j] + 1;
-      total[j] += 10 * w[MPS_NCON * c + j] + 1;
+      part[owner[c]][j] += w[MPS_NCON * c + j] + 1;
+      total[j] += w[MPS_NCON * c + j] + 1;
     }
   }
   for (PetscMPIInt r = 0; r < size; r++)
@@ -41,7 +41,7 @@ static void Check(PetscInt (*load)(const PetscInt cc[3], int j), int nchk)
 static PetscInt DamBreak(const PetscInt cc[3], int j)
 {
   const PetscBool fluid = cc[0] < 10 && cc[1] < 16, bed = cc[1] < 2;
-  return j == 0 ? (fluid ? 40 : bed ? 10 : 0) : (fluid ? 20 : 0);
+  return j == 0 ? (fluid ? 400 : bed ? 100 : 0) : (fluid ? 200 : 0);
 }
 
 /* The two loads apart: particles' work all along the bed, pressure rows only
@@ -49,7 +49,14 @@ static PetscInt DamBreak(const PetscInt cc[3], int j)
  * one rank. */
 static PetscInt Apart(const PetscInt cc[3], int j)
 {
-  return j == 0 ? (cc[1] < 6 ? 30 : 0) : (cc[0] < 12 && cc[1] >= 6 && cc[1] < 18 ? 25 : 0);
+  return j == 0 ? (cc[1] < 6 ? 300 : 0) : (cc[0] < 12 && cc[1] >= 6 && cc[1] < 18 ? 250 : 0);
+}
+
+/* Loads whose sums pass METIS's 32-bit range (a large run weighed by its
+ * rows' nonzeros): scaled down before METIS sees them, still balanced. */
+static PetscInt Heavy(const PetscInt cc[3], int j)
+{
+  return 400000 * DamBreak(cc, j);
 }
 
 /* No pressure rows at all: still a partition, the first load balanced. */
@@ -70,6 +77,12 @@ static void test_loads_apart(void **state)
   Check(Apart, MPS_NCON);
 }
 
+static void test_heavy_loads(void **state)
+{
+  (void)state;
+  Check(Heavy, MPS_NCON);
+}
+
 static void test_no_rows(void **state)
 {
   (void)state;
@@ -87,5 +100,5 @@ static void test_kind_weights(void **state)
   assert_true(f[1] == 2 * w[1] && d[1] == 0);         /* a wall row has half a fluid row's neighbours; dummies are no rows */
 }
 
-static const struct CMUnitTest tests[] = {cmocka_unit_test(test_dam_break), cmocka_unit_test(test_loads_apart), cmocka_unit_test(test_no_rows), cmocka_unit_test(test_kind_weights)};
+static const struct CMUnitTest tests[] = {cmocka_unit_test(test_dam_break), cmocka_unit_test(test_loads_apart), cmocka_unit_test(test_heavy_loads), cmocka_unit_test(test_no_rows), cmocka_unit_test(test_kind_weights)};
 MPS_TEST_MAIN(tests)

@@ -1,5 +1,6 @@
 /* The assembled PPE matrix: symmetric, positive diagonal, diagonally
- * dominant, free-surface rows decoupled; the solve converges, also in a
+ * dominant, free-surface rows decoupled, each row's length as the
+ * partition reads it; the solve converges, also in a
  * closed tank; a kept preconditioner gives the fresh one's pressure, its
  * solves start from the last solution, and one whose solve fails is
  * replaced and the solve tried again; a
@@ -39,6 +40,17 @@ static void Check(const char *scene, PetscBool closed)
     T(MatRestoreRow(s.ppe.A, s.P.gidx[i], &ncols, NULL, NULL));
   }
   T(MPI_Allreduce(&ndir, &ndirall, 1, MPIU_INT, MPI_SUM, PETSC_COMM_WORLD));
+  {  /* the rows' lengths the partition weighs them by: each row's nonzeros */
+    PetscInt *len, ncols;
+    T(PetscMalloc1(s.ppe.nlocal + 1, &len));
+    T(MpsPPERowLengths(&s.ppe, len));
+    for (PetscInt r = 0; r < s.ppe.nlocal; r++) {
+      T(MatGetRow(s.ppe.A, s.ppe.start + r, &ncols, NULL, NULL));
+      assert_int_equal(len[r], ncols);
+      T(MatRestoreRow(s.ppe.A, s.ppe.start + r, &ncols, NULL, NULL));
+    }
+    T(PetscFree(len));
+  }
   if (closed) assert_int_equal(ndirall, 0);
   else assert_true(ndirall > 0);
   /* A 1 >= 0 row by row: diagonal dominance, the ground of CG's SPD requirement */
