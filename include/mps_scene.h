@@ -110,6 +110,10 @@ typedef struct {
 PetscErrorCode MpsSceneLoad(const char file[]);
 /* Resolves and validates the options into a scene. */
 PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *);
+/* After every option has been read: an option that is no scene key but
+ * close to one (-end_tme) is an error, not ignored. PETSc's own options,
+ * not yet read then, pass. */
+PetscErrorCode MpsSceneCheckOptions(const char file[]);
 PetscErrorCode MpsSceneDestroy(MpsScene *);
 static inline const char *MpsGradientName(MpsGradientType t)
 {

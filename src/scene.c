@@ -191,24 +191,28 @@ static PetscBool ParseReal(const char *s, PetscReal *v)
 
 static PetscErrorCode CheckValue(const char *file, size_t line, const KeySpec *spec, const char *key, const char *val)
 {
+  char at[64]; /* where the value came from: a line of the scene, or (line 0) the command line */
+
   PetscFunctionBegin;
+  if (line) PetscCall(PetscSNPrintf(at, sizeof(at), ", line %zu", line));
+  else PetscCall(PetscStrncpy(at, " (command line)", sizeof(at)));
   switch (spec->type) {
   case T_INT: {
     char *end;
     errno = 0;
     long v = strtol(val, &end, 10);
     (void)v;
-    PetscCheck(end != val && !*end && !errno, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' expects an integer, got '%s'", file, line, key, val);
+    PetscCheck(end != val && !*end && !errno, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s'%s: key '%s' expects an integer, got '%s'", file, at, key, val);
   } break;
   case T_REAL: {
     PetscReal v;
-    PetscCheck(ParseReal(val, &v), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' expects a number, got '%s'", file, line, key, val);
+    PetscCheck(ParseReal(val, &v), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s'%s: key '%s' expects a number, got '%s'", file, at, key, val);
   } break;
   case T_BOOL: {
     const char *ok[] = {"true", "false", "yes", "no", "1", "0", "on", "off"};
     PetscBool   good = PETSC_FALSE;
     for (int i = 0; i < 8; i++) good = good || !strcasecmp(val, ok[i]);
-    PetscCheck(good, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' expects true or false, got '%s'", file, line, key, val);
+    PetscCheck(good, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s'%s: key '%s' expects true or false, got '%s'", file, at, key, val);
   } break;
   case T_CHOICE: {
     char        buf[256];
@@ -220,15 +224,15 @@ static PetscErrorCode CheckValue(const char *file, size_t line, const KeySpec *s
       c += n + (c[n] == '|');
     }
     PetscCall(PetscStrncpy(buf, spec->choices, sizeof(buf)));
-    PetscCheck(good, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' must be one of %s, got '%s'", file, line, key, buf, val);
+    PetscCheck(good, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s'%s: key '%s' must be one of %s, got '%s'", file, at, key, buf, val);
   } break;
   case T_REALS: {
     char  buf[8192], *save, *tok;
     PetscCall(PetscStrncpy(buf, val, sizeof(buf)));
-    PetscCheck(buf[0], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' expects a list of numbers, got an empty value", file, line, key);
+    PetscCheck(buf[0], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s'%s: key '%s' expects a list of numbers, got an empty value", file, at, key);
     for (tok = strtok_r(buf, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
       PetscReal v;
-      PetscCheck(ParseReal(tok, &v), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' expects a list of numbers, got '%s'", file, line, key, val);
+      PetscCheck(ParseReal(tok, &v), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s'%s: key '%s' expects a list of numbers, got '%s'", file, at, key, val);
     }
   } break;
   case T_STRING: break;
@@ -394,7 +398,7 @@ static PetscErrorCode GetString(const char *file, const char *key, char *val, si
   if (!set) {
     PetscCheck(s->def, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': missing required key '%s' (%s)", file, key, s->help);
     PetscCall(PetscStrncpy(val, s->def, len));
-  }
+  } else if (s->type == T_CHOICE || s->type == T_INT) PetscCall(CheckValue(file, 0, s, key, val)); /* a command-line value: the scene's were checked as read */
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -464,15 +468,46 @@ static PetscReal PolygonArea2(const PetscReal *v, PetscInt n)
   return a;
 }
 
-static PetscErrorCode CountEntries(const char *list, const char *field, PetscInt *n)
+/* The first key of the schema's list_#_* that entry idx of list has, or "" (any key: an entry's
+ * own fields are all in the schema, so this is every key the entry can have). */
+static PetscErrorCode EntryKey(const char *list, PetscInt idx, char *key, size_t len)
 {
+  char   pre[64];
+  size_t np;
+
+  PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(pre, sizeof(pre), "%s_#_", list));
+  np = strlen(pre);
+  for (int i = 0; i < nschema; i++) {
+    PetscBool set;
+    if (strncmp(schema[i].key, pre, np)) continue;
+    PetscCall(PetscSNPrintf(key, len, "%s_%" PetscInt_FMT "_%s", list, idx, schema[i].key + np));
+    PetscCall(Has(key, &set));
+    if (set) PetscFunctionReturn(PETSC_SUCCESS);
+  }
+  key[0] = 0;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* The entries of list, numbered 0, 1, ... while each has its field. An
+ * entry without it, or one past a gap (from the command line), would be left
+ * out in silence: an error. */
+static PetscErrorCode CountEntries(const char *file, const char *list, const char *field, PetscInt *n)
+{
+  char key[160];
+
   PetscFunctionBegin;
   for (*n = 0;; (*n)++) {
-    char      key[128];
     PetscBool set;
     PetscCall(PetscSNPrintf(key, sizeof(key), "%s_%" PetscInt_FMT "_%s", list, *n, field));
     PetscCall(Has(key, &set));
     if (!set) break;
+  }
+  PetscCall(EntryKey(list, *n, key, sizeof(key)));
+  PetscCheck(!key[0], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': entry %" PetscInt_FMT " of '%s' has no '%s' (it has '%s')", file, *n, list, field, key);
+  for (PetscInt i = *n + 1; i <= *n + 64; i++) {
+    PetscCall(EntryKey(list, i, key, sizeof(key)));
+    PetscCheck(!key[0], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' belongs to entry %" PetscInt_FMT " of '%s', which has %" PetscInt_FMT " entr%s (numbered from 0, without gaps)", file, key, i, list, *n, *n == 1 ? "y" : "ies");
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -515,7 +550,13 @@ static PetscErrorCode ReadSeries(const char *file, const char *key, PetscReal un
     char   extra;
     lineno++;
     if (line[strspn(line, " \t\r\n")] == 0 || line[strspn(line, " \t")] == '#') continue;
-    if (sscanf(line, " %lf , %lf %c", &a, &b, &extra) != 2) {
+    const int got = sscanf(line, " %lf , %lf %c", &a, &b, &extra);
+    if (got == 2 && !(isfinite(a) && isfinite(b))) {
+      fclose(fp);
+      PetscCall(PetscFree2(t, q));
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': '%s', line %zu: 't, q' must be finite numbers", file, key, path, lineno);
+    }
+    if (got != 2) {
       if (n == 0 && !strpbrk(line, "0123456789")) continue; /* a header */
       fclose(fp);
       PetscCall(PetscFree2(t, q));
@@ -684,12 +725,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
   PetscCheck(s->contact_friction >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'contact_friction' must not be negative", file);
   PetscCheck(s->max_density_ratio > 1, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'max_density_ratio' must exceed 1", file);
 
-  PetscCall(CountEntries("fluid", "min", &s->nfluid));
-  {
-    PetscInt nmax;
-    PetscCall(CountEntries("fluid", "max", &nmax));
-    if (nmax > s->nfluid) s->nfluid = nmax;
-  }
+  PetscCall(CountEntries(file, "fluid", "min", &s->nfluid));
   PetscCheck(s->nfluid > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': missing required key 'fluid' (a list of blocks with min and max)", file);
   PetscCall(PetscCalloc1(s->nfluid, &s->fluid));
   for (PetscInt i = 0; i < s->nfluid; i++) {
@@ -697,7 +733,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscCall(GetBox(file, key, s->dim, s->fluid[i].min, s->fluid[i].max));
   }
 
-  PetscCall(CountEntries("walls", "type", &s->nsolid));
+  PetscCall(CountEntries(file, "walls", "type", &s->nsolid));
   PetscCheck(s->nsolid > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': missing required key 'walls' (a list with at least a tank)", file);
   PetscCheck(s->nsolid <= 64, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'walls' has %" PetscInt_FMT " entries, at most 64 are supported", file, s->nsolid);
   PetscCall(PetscCalloc1(s->nsolid, &s->solid));
@@ -763,6 +799,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
       PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_depth", i));
       PetscCall(GetReal(file, key, &h));
       PetscCall(CheckPositive(file, key, h));
+      PetscCheck(s->g[s->dim - 1] < 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'walls_%" PetscInt_FMT "_motion' is a piston, whose stroke needs gravity pointing down the last axis (key 'gravity')", file, i);
       w->amplitude = 0.5 * MpsPistonStroke(H, w->period, h, PetscAbsReal(s->g[s->dim - 1]), NULL);
     }
   hinge:
@@ -774,7 +811,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     } else PetscCall(GetReals(file, key, s->dim, w->hinge, 3, NULL));
   }
 
-  PetscCall(CountEntries("bodies", "name", &s->nbody));
+  PetscCall(CountEntries(file, "bodies", "name", &s->nbody));
   PetscCheck(s->nbody <= 64, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'bodies' has %" PetscInt_FMT " entries, at most 64 are supported", file, s->nbody);
   PetscCall(PetscCalloc1(s->nbody + 1, &s->body));
   for (PetscInt i = 0; i < s->nbody; i++) {
@@ -782,6 +819,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscReal    dens;
     PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_name", i));
     PetscCall(GetString(file, key, b->name, sizeof(b->name)));
+    for (PetscInt j = 0; j < i; j++) PetscCheck(strcmp(b->name, s->body[j].name), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': body name '%s' used twice (it prefixes the body's series columns)", file, key, b->name);
     PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_type", i));
     PetscCall(GetString(file, key, buf, sizeof(buf)));
     b->type = !strcmp(buf, "box") ? MPS_SOLID_BOX : MPS_SOLID_POLYGON;
@@ -891,7 +929,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscCheck(!b->opening_side || (b->shell && (b->type == MPS_SOLID_BOX || s->dim == 3) && b->opening_size > 0), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': an opening needs a shell (a box, or a 3D polygon) and a positive opening_size", file, key);
   }
 
-  PetscCall(CountEntries("damping", "from", &s->ndamping));
+  PetscCall(CountEntries(file, "damping", "from", &s->ndamping));
   PetscCall(PetscCalloc1(s->ndamping + 1, &s->damping));
   for (PetscInt i = 0; i < s->ndamping; i++) {
     PetscCall(PetscSNPrintf(key, sizeof(key), "damping_%" PetscInt_FMT "_from", i));
@@ -904,7 +942,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscCall(CheckPositive(file, key, s->damping[i].rate));
   }
 
-  PetscCall(CountEntries("probes", "name", &s->nprobe));
+  PetscCall(CountEntries(file, "probes", "name", &s->nprobe));
   PetscCall(PetscCalloc1(s->nprobe + 1, &s->probe));
   for (PetscInt i = 0; i < s->nprobe; i++) {
     MpsProbe *p = &s->probe[i];
@@ -929,6 +967,23 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscCheck(p->width == 0 || p->width >= s->l0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' must be 0 or at least the spacing %g (a narrower window sees single particles)", file, key, (double)s->l0);
   }
   s->wall_clamp = (PetscBool)(!strcmp(clamp, "on") || (!strcmp(clamp, "auto") && (s->dim == 3 || HasSlopedWall(s))));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsSceneCheckOptions(const char file[])
+{
+  PetscInt n;
+  char   **names, **values, bad[128] = "", sug[128] = "";
+
+  PetscFunctionBegin;
+  PetscCall(PetscOptionsLeftGet(NULL, &n, &names, &values));
+  for (PetscInt i = 0; i < n && !bad[0]; i++) {
+    if (FindSpec(names[i])) continue; /* a scene key this scene does not read (an entry's field that does not apply) */
+    Suggest(names[i], sug, sizeof(sug));
+    if (sug[0]) PetscCall(PetscStrncpy(bad, names[i], sizeof(bad))); /* else not like a scene key: PETSc's own (-ppe_ksp_type, ...), read later */
+  }
+  PetscCall(PetscOptionsLeftRestore(NULL, &n, &names, &values));
+  PetscCheck(!bad[0], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': option '-%s' is no scene key (did you mean '-%s'?)", file, bad, sug);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -298,6 +298,7 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   }
   PetscReal maxp = 2e8; /* guard against a spacing typo that would fill memory */
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-max_particles", &maxp, NULL));
+  PetscCheck(maxp > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "option -max_particles must be positive, got %g", (double)maxp);
   {
     PetscReal lattice = 1;
     for (PetscInt d = 0; d < sc->dim; d++) lattice *= (hi[d] - lo[d]) / sc->l0;
@@ -318,7 +319,9 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-checkpoint_every", &s->ckpt_every, NULL));
   s->ckpt_keep = 2;
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-checkpoint_keep", &s->ckpt_keep, NULL));
-  PetscCheck(s->ckpt_keep >= 1 && s->ckpt_keep <= 8, PETSC_COMM_SELF, PETSC_ERR_USER, "option -checkpoint_keep must lie in [1, 8]");
+  PetscCheck(s->ckpt_keep >= 1 && s->ckpt_keep <= 8, PETSC_COMM_SELF, PETSC_ERR_USER, "option -checkpoint_keep must lie in [1, 8], got %" PetscInt_FMT, s->ckpt_keep);
+  PetscCheck(s->ckpt_every >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "option -checkpoint_every must not be negative, got %g", (double)s->ckpt_every);
+  PetscCall(MpsSceneCheckOptions(file));
   s->t_out  = sc->output_interval;
   s->t_ckpt = s->ckpt_every;
   PetscCall(MpsHaloCreate(comm, &s->halo));

@@ -1,6 +1,6 @@
 #!/bin/bash
 # Runs mpsfloat on one kind of bad input (a .case file) and checks: non-zero
-# exit, a message naming the file/key/reason (EXPECT), and an earlier output
+# exit (1: a diagnosed error, not a crash), a message naming the file/key/reason (EXPECT), and an earlier output
 # directory left exactly as it was.
 set -u
 case_file="$1"
@@ -28,7 +28,7 @@ rc=$?
 msg=$(grep -h "mpsfloat: error" "$work/stderr" "$work/stdout" | head -1)
 echo "exit $rc: $msg"
 fail=0
-[ "$rc" -ne 0 ] || { echo "FAIL: exit status 0"; fail=1; }
+[ "$rc" -eq 1 ] || { echo "FAIL: exit status $rc, not 1 (a diagnosed error)"; fail=1; }
 case "$msg" in *"$EXPECT"*) ;; *) echo "FAIL: message lacks '$EXPECT'"; fail=1 ;; esac
 if [ "${NAMES_FILE:-1}" = 1 ]; then
   case "$msg" in *"$SCENE"*) ;; *) echo "FAIL: message does not name the scene file"; fail=1 ;; esac
