@@ -1,5 +1,6 @@
 #include <ctype.h>
 #include <errno.h>
+#include <sys/stat.h>
 #include <yaml.h>
 #include "mps_scene.h"
 #include "mps_rigid.h"
@@ -340,6 +341,11 @@ PetscErrorCode MpsSceneLoad(const char file[])
   PetscErrorCode  ierr;
 
   PetscFunctionBegin;
+  {
+    struct stat st;
+    PetscCheck(!stat(file, &st), PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot read scene file '%s': %s", file, strerror(errno));
+    PetscCheck(S_ISREG(st.st_mode), PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot read scene file '%s': not a regular file", file);
+  }
   fp = fopen(file, "rb");
   PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot read scene file '%s': %s", file, strerror(errno));
   PetscCheck(yaml_parser_initialize(&parser), PETSC_COMM_SELF, PETSC_ERR_MEM, "libyaml: cannot initialise a parser");
@@ -936,7 +942,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscCall(GetReal(file, key, &s->damping[i].from));
     PetscCall(PetscSNPrintf(key, sizeof(key), "damping_%" PetscInt_FMT "_to", i));
     PetscCall(GetReal(file, key, &s->damping[i].to));
-    PetscCheck(s->damping[i].to != s->damping[i].from, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': damping zone %" PetscInt_FMT ": 'from' and 'to' must differ", file, i);
+    PetscCheck(s->damping[i].to != s->damping[i].from, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': keys 'damping_%" PetscInt_FMT "_from' and 'damping_%" PetscInt_FMT "_to' must differ (the zone's ramp runs from one to the other)", file, i, i);
     PetscCall(PetscSNPrintf(key, sizeof(key), "damping_%" PetscInt_FMT "_rate", i));
     PetscCall(GetReal(file, key, &s->damping[i].rate));
     PetscCall(CheckPositive(file, key, s->damping[i].rate));

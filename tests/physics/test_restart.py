@@ -64,7 +64,9 @@ cases = [("missing", os.path.abspath("no_such_checkpoint.h5"), [], "cannot read 
          ("truncated", trunc, [], "checkpoint"),
          ("not a checkpoint", os.path.join(d, "snap_00001.h5"), [], "is not an mpsfloat checkpoint"),
          ("another spacing", good, ["-spacing", "0.004"], "does not match the scene: key 'spacing'"),
-         ("another dimension", good, ["-scene", os.path.join(ROOT, "input/dam_break_3d.yaml")], "was written for scene")]
+         ("another scene", good, ["-scene", os.path.join(ROOT, "input/dam_break_3d.yaml")], "was written for scene"),
+         ("another tank", good, ["-walls_0_max", "0.8,0.6"], "does not match the scene: the number of cells"),
+         ("another water column", good, ["-fluid_0_max", "0.146,0.3"], "does not match the scene: the particle count")]
 for what, path, extra, expect in cases:
     r = mps(1, "-output_dir", d, "-end_time", 0.2, "-restart", path, *extra, expect=1)
     msg = next((l for l in r.stderr.splitlines() if "mpsfloat: error" in l), "")
