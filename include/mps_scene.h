@@ -111,9 +111,11 @@ PetscErrorCode MpsSceneLoad(const char file[]);
 /* Resolves and validates the options into a scene. */
 PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *);
 /* After every option has been read: an option that is no scene key but
- * close to one (-end_tme) is an error, not ignored. PETSc's own options,
- * not yet read then, pass. */
-PetscErrorCode MpsSceneCheckOptions(const char file[]);
+ * close to one (-end_tme, one edit per 8 characters) is an error, not
+ * ignored, and so is a key of a list entry the scene does not have
+ * (-walls_5_type with two walls). PETSc's own options, not yet read then,
+ * pass. */
+PetscErrorCode MpsSceneCheckOptions(const char file[], const MpsScene *);
 PetscErrorCode MpsSceneDestroy(MpsScene *);
 static inline const char *MpsGradientName(MpsGradientType t)
 {

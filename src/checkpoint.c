@@ -97,7 +97,8 @@ PetscErrorCode MpsCheckpointWrite(MpsSim *s)
 static PetscErrorCode Match(const char *path, const char *what, double inckpt, double now)
 {
   PetscFunctionBegin;
-  PetscCheck(inckpt == now, PETSC_COMM_SELF, PETSC_ERR_USER, "checkpoint '%s' does not match the scene: %s is %g in the checkpoint and %g now", path, what, inckpt, now);
+  const int digits = PetscAbsReal(inckpt - now) > 1e-9 * PetscMax(PetscAbsReal(inckpt), PetscAbsReal(now)) ? 10 : 17; /* as many as tell them apart */
+  PetscCheck(inckpt == now, PETSC_COMM_SELF, PETSC_ERR_USER, "checkpoint '%s' does not match the scene: %s is %.*g in the checkpoint and %.*g now", path, what, digits, inckpt, digits, now);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -175,6 +175,7 @@ PetscErrorCode MpsPPERowLengths(const MpsPPE *e, PetscInt len[])
   PetscBool mpi;
 
   PetscFunctionBegin;
+  PetscCheck(e->A, PETSC_COMM_SELF, PETSC_ERR_ARG_WRONGSTATE, "no pressure matrix assembled yet");
   PetscCall(PetscArrayzero(len, e->nlocal));
   PetscCall(PetscObjectTypeCompare((PetscObject)e->A, MATMPIAIJ, &mpi));
   if (mpi) PetscCall(MatMPIAIJGetSeqAIJ(e->A, &blocks[0], &blocks[1], NULL)); /* owned columns, then the others */
@@ -183,7 +184,7 @@ PetscErrorCode MpsPPERowLengths(const MpsPPE *e, PetscInt len[])
     PetscInt        n;
     PetscBool       done;
     PetscCall(MatGetRowIJ(blocks[b], 0, PETSC_FALSE, PETSC_FALSE, &n, &ia, &ja, &done));
-    PetscCheck(done && n == e->nlocal, e->comm, PETSC_ERR_PLIB, "the pressure matrix's row structure is not at hand");
+    PetscCheck(done && n == e->nlocal, PETSC_COMM_SELF, PETSC_ERR_PLIB, "the pressure matrix's row structure is not at hand");
     for (PetscInt r = 0; r < n; r++) len[r] += ia[r + 1] - ia[r];
     PetscCall(MatRestoreRowIJ(blocks[b], 0, PETSC_FALSE, PETSC_FALSE, &n, &ia, &ja, &done));
   }

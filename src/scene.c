@@ -196,14 +196,13 @@ static PetscErrorCode CheckValue(const char *file, size_t line, const KeySpec *s
 
   PetscFunctionBegin;
   if (line) PetscCall(PetscSNPrintf(at, sizeof(at), ", line %zu", line));
-  else PetscCall(PetscStrncpy(at, " (command line)", sizeof(at)));
+  else PetscCall(PetscSNPrintf(at, sizeof(at), " (option -%.40s)", key));
   switch (spec->type) {
   case T_INT: {
     char *end;
     errno = 0;
     long v = strtol(val, &end, 10);
-    (void)v;
-    PetscCheck(end != val && !*end && !errno, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s'%s: key '%s' expects an integer, got '%s'", file, at, key, val);
+    PetscCheck(end != val && !*end && !errno && v >= PETSC_MIN_INT && v <= PETSC_MAX_INT, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s'%s: key '%s' expects an integer (at most %d digits' worth), got '%s'", file, at, key, (int)sizeof(PetscInt) == 4 ? 9 : 18, val);
   } break;
   case T_REAL: {
     PetscReal v;
@@ -344,7 +343,7 @@ PetscErrorCode MpsSceneLoad(const char file[])
   {
     struct stat st;
     PetscCheck(!stat(file, &st), PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot read scene file '%s': %s", file, strerror(errno));
-    PetscCheck(S_ISREG(st.st_mode), PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot read scene file '%s': not a regular file", file);
+    PetscCheck(!S_ISDIR(st.st_mode), PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot read scene file '%s': a directory", file);
   }
   fp = fopen(file, "rb");
   PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot read scene file '%s': %s", file, strerror(errno));
@@ -422,8 +421,9 @@ static PetscErrorCode GetInt(const char *file, const char *key, PetscInt *v)
   char  buf[256], *end;
   PetscFunctionBegin;
   PetscCall(GetString(file, key, buf, sizeof(buf)));
+  errno  = 0;
   long l = strtol(buf, &end, 10);
-  PetscCheck(end != buf && !*end, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' expects an integer, got '%s'", file, key, buf);
+  PetscCheck(end != buf && !*end && !errno && l >= PETSC_MIN_INT && l <= PETSC_MAX_INT, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' expects an integer, got '%s'", file, key, buf);
   *v = (PetscInt)l;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -496,8 +496,8 @@ static PetscErrorCode EntryKey(const char *list, PetscInt idx, char *key, size_t
 }
 
 /* The entries of list, numbered 0, 1, ... while each has its field. An
- * entry without it, or one past a gap (from the command line), would be left
- * out in silence: an error. */
+ * entry without it would be left out in silence: an error (one past a gap,
+ * from the command line: MpsSceneCheckOptions). */
 static PetscErrorCode CountEntries(const char *file, const char *list, const char *field, PetscInt *n)
 {
   char key[160];
@@ -511,10 +511,6 @@ static PetscErrorCode CountEntries(const char *file, const char *list, const cha
   }
   PetscCall(EntryKey(list, *n, key, sizeof(key)));
   PetscCheck(!key[0], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': entry %" PetscInt_FMT " of '%s' has no '%s' (it has '%s')", file, *n, list, field, key);
-  for (PetscInt i = *n + 1; i <= *n + 64; i++) {
-    PetscCall(EntryKey(list, i, key, sizeof(key)));
-    PetscCheck(!key[0], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' belongs to entry %" PetscInt_FMT " of '%s', which has %" PetscInt_FMT " entr%s (numbered from 0, without gaps)", file, key, i, list, *n, *n == 1 ? "y" : "ies");
-  }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -976,19 +972,39 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscErrorCode MpsSceneCheckOptions(const char file[])
+/* The entry index of a list key (walls_5_type: "walls", 5), or -1. */
+static PetscInt EntryIndex(const char *key, char *list, size_t len)
 {
-  PetscInt n;
-  char   **names, **values, bad[128] = "", sug[128] = "";
+  const char *u = strchr(key, '_');
+  if (!u || !isdigit((unsigned char)u[1])) return -1;
+  PetscCallAbort(PETSC_COMM_SELF, PetscStrncpy(list, key, PetscMin(len, (size_t)(u - key + 1))));
+  return (PetscInt)strtol(u + 1, NULL, 10);
+}
+
+PetscErrorCode MpsSceneCheckOptions(const char file[], const MpsScene *sc)
+{
+  PetscInt n, idx = -1, count = 0;
+  char   **names, **values, bad[128] = "", sug[128] = "", list[32] = "";
 
   PetscFunctionBegin;
   PetscCall(PetscOptionsLeftGet(NULL, &n, &names, &values));
   for (PetscInt i = 0; i < n && !bad[0]; i++) {
-    if (FindSpec(names[i])) continue; /* a scene key this scene does not read (an entry's field that does not apply) */
-    Suggest(names[i], sug, sizeof(sug));
-    if (sug[0]) PetscCall(PetscStrncpy(bad, names[i], sizeof(bad))); /* else not like a scene key: PETSc's own (-ppe_ksp_type, ...), read later */
+    if (FindSpec(names[i])) { /* a scene key this scene does not read: a field that does not apply, or an entry the list lacks */
+      const struct { const char *name; PetscInt n; } lists[] = {{"fluid", sc->nfluid}, {"walls", sc->nsolid}, {"bodies", sc->nbody}, {"damping", sc->ndamping}, {"probes", sc->nprobe}};
+      idx = EntryIndex(names[i], list, sizeof(list));
+      for (size_t l = 0; idx >= 0 && l < sizeof(lists) / sizeof(lists[0]); l++)
+        if (!strcmp(list, lists[l].name) && idx >= lists[l].n) {
+          count = lists[l].n;
+          PetscCall(PetscStrncpy(bad, names[i], sizeof(bad)));
+        }
+      continue;
+    }
+    Suggest(names[i], sug, sizeof(sug)); /* a typo: within one edit per 8 characters; else PETSc's own (-ppe_ksp_type, -nox), read later */
+    if (sug[0] && EditDistance(names[i], sug) <= 1 + (int)strlen(names[i]) / 8) PetscCall(PetscStrncpy(bad, names[i], sizeof(bad)));
+    else sug[0] = 0;
   }
   PetscCall(PetscOptionsLeftRestore(NULL, &n, &names, &values));
+  PetscCheck(!bad[0] || sug[0], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' belongs to entry %" PetscInt_FMT " of '%s', which has %" PetscInt_FMT " entr%s (numbered from 0, without gaps)", file, bad, idx, list, count, count == 1 ? "y" : "ies");
   PetscCheck(!bad[0], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': option '-%s' is no scene key (did you mean '-%s'?)", file, bad, sug);
   PetscFunctionReturn(PETSC_SUCCESS);
 }

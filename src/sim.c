@@ -140,7 +140,7 @@ static PetscErrorCode BodyPressureFromFluid(MpsSim *s)
  * their cells: the kinds' model, except that once a pressure matrix exists
  * a row's load is its nonzeros in it (the last step's rows: no particle has
  * moved rank since), so that a free-surface row, one entry, weighs little. */
-static PetscErrorCode Loads(MpsSim *s, PetscInt cellw[], PetscInt tot[MPS_NCON])
+static PetscErrorCode Loads(MpsSim *s, PetscInt cellw[], PetscInt64 tot[MPS_NCON])
 {
   PetscInt *len = NULL;
 
@@ -154,7 +154,7 @@ static PetscErrorCode Loads(MpsSim *s, PetscInt cellw[], PetscInt tot[MPS_NCON])
     const PetscInt r           = s->P.gidx[i] - s->ppe.start;
     MpsKindWeightsAdd(s->P.kind[i], w);
     if (len && s->P.gidx[i] >= 0) {
-      PetscCheck(r < s->ppe.nlocal, PETSC_COMM_SELF, PETSC_ERR_PLIB, "particle %" PetscInt_FMT "'s pressure row %" PetscInt_FMT " is not this rank's", i, s->P.gidx[i]);
+      PetscCheck(r >= 0 && r < s->ppe.nlocal, PETSC_COMM_SELF, PETSC_ERR_PLIB, "particle %" PetscInt_FMT "'s pressure row %" PetscInt_FMT " is not this rank's", i, s->P.gidx[i]);
       w[1] = len[r];
     }
     for (int j = 0; j < MPS_NCON; j++) tot[j] += w[j];
@@ -170,7 +170,7 @@ static PetscErrorCode Loads(MpsSim *s, PetscInt cellw[], PetscInt tot[MPS_NCON])
 
 static PetscErrorCode Repartition(MpsSim *s)
 {
-  PetscInt tot[MPS_NCON] = {0};
+  PetscInt64 tot[MPS_NCON] = {0};
 
   PetscFunctionBegin;
   PetscCall(PetscArrayzero(s->cellw, MPS_NCON * s->grid.ncell));
@@ -186,8 +186,8 @@ static PetscErrorCode Repartition(MpsSim *s)
  * of the two loads the partition balances. */
 static PetscErrorCode Imbalance(MpsSim *s, PetscReal *ratio)
 {
-  PetscInt  wi[MPS_NCON] = {0};
-  PetscReal w[MPS_NCON], wmax[MPS_NCON], wsum[MPS_NCON];
+  PetscInt64 wi[MPS_NCON] = {0};
+  PetscReal  w[MPS_NCON], wmax[MPS_NCON], wsum[MPS_NCON];
 
   PetscFunctionBegin;
   PetscCall(Loads(s, NULL, wi));
@@ -321,7 +321,7 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   PetscCall(PetscOptionsGetInt(NULL, NULL, "-checkpoint_keep", &s->ckpt_keep, NULL));
   PetscCheck(s->ckpt_keep >= 1 && s->ckpt_keep <= 8, PETSC_COMM_SELF, PETSC_ERR_USER, "option -checkpoint_keep must lie in [1, 8], got %" PetscInt_FMT, s->ckpt_keep);
   PetscCheck(s->ckpt_every >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "option -checkpoint_every must not be negative, got %g", (double)s->ckpt_every);
-  PetscCall(MpsSceneCheckOptions(file));
+  PetscCall(MpsSceneCheckOptions(file, sc));
   s->t_out  = sc->output_interval;
   s->t_ckpt = s->ckpt_every;
   PetscCall(MpsHaloCreate(comm, &s->halo));
@@ -698,8 +698,8 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     s->pstep += ncur;
 
     PetscCall(MpsPhaseBegin(MPS_PH_HALO));
-    /* checked after the first step too: the initial partition's pressure loads are a model until the first matrix */
-    if (s->size > 1 && (s->step % sc->rebalance_every == 0 || s->step == 1)) {
+    /* checked after the first step too, and after a restart's repartition: the pressure loads are a model until the first matrix */
+    if (s->size > 1 && (s->step % sc->rebalance_every == 0 || s->step == 1 || (s->restarted && !s->same_partition && !s->imb_n))) {
       PetscReal ratio = 1;
       PetscCall(Imbalance(s, &ratio));
       if (!s->imb_n) s->imb_first = ratio; /* this run's first check */

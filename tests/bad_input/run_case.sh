@@ -1,6 +1,6 @@
 #!/bin/bash
 # Runs mpsfloat on one kind of bad input (a .case file) and checks: non-zero
-# exit (1: a diagnosed error, not a crash), a message naming the file/key/reason (EXPECT), and an earlier output
+# exit (1, as for a diagnosed error), a message naming the file/key/reason (EXPECT), and an earlier output
 # directory left exactly as it was.
 set -u
 case_file="$1"

@@ -5,7 +5,8 @@
 #include "mps_decomp.h"
 
 /* Partitions a 40 x 24 cell grid with the loads load(cc, j) and checks the
- * first nchk loads (as METIS sees them: w + 1) within 10 % of even. */
+ * first nchk loads (as METIS sees them: w + 1, w divided down only past
+ * its 32-bit range) within 10 % of even. */
 static void Check(PetscInt (*load)(const PetscInt cc[3], int j), int nchk)
 {
   MpsGrid     g;
