@@ -16,10 +16,8 @@ this script, and from scripts/naito_hydrostatics.py.
 
 The damaged hull's walls between sea and compartment are 1.5 cm, three
 particles at l0 = 5 mm: Cases B and E run at 5 mm only. The five cases at
-the paper's 2.5 mm are `--paper`: docs/naito2002_paper_cd04.md was made
-with `--collision-distance 0.4`, the scenes' value now, and
-docs/naito2002_paper.md without it in session 20, when the scenes set 0.5
-(`--paper` would now make it at 0.4).
+the paper's 2.5 mm are `--paper` (docs/naito2002_paper.md, at the scenes'
+collision distance; session 30 ran it with `--cases CEABD --taller ABCDE`).
 """
 import argparse
 import functools
@@ -454,8 +452,7 @@ def cases_section(runs, res, A, S):
         A("The scenes are written for l0 = 2.5 mm (the paper's resolution; about 30k particles, hours for a few "
           "seconds on this machine's 2 cores); the runs here are at 5 mm (all cases; the damaged hull's 1.5 cm walls "
           f"are 3 particles) and 1 cm (A, C, D; the intact hull's 3 cm bilge radius is then 3 particles). The waves: {heights_text()}; "
-          f"at 1 cm they are {l0_range(0.01)} l0 high, at 5 mm {l0_range(0.005)} l0. The paper's 2.5 mm, in a tank with taller walls: docs/naito2002_paper_cd04.md (collision distance 0.4, as here; "
-          "session 20) and docs/naito2002_paper.md (0.5).\n")
+          f"at 1 cm they are {l0_range(0.01)} l0 high, at 5 mm {l0_range(0.005)} l0. The paper's 2.5 mm, in a tank with taller walls: docs/naito2002_paper.md.\n")
     else:
         taller = [c for c in sorted(got) if got[c][0][4].get("walls_0_max") == f"1.08,{TALLER_TANK:g}"]
         A(f"The scenes at the paper's l0 = 2.5 mm (waves {heights_text()}, up to {max(map(wave_height, CASES)) / PAPER_SP:g} l0 high; "
