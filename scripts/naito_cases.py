@@ -457,7 +457,8 @@ def cases_section(runs, res, A, S):
         taller = [c for c in sorted(got) if got[c][0][4].get("walls_0_max") == f"1.08,{TALLER_TANK:g}"]
         A(f"The scenes at the paper's l0 = 2.5 mm (waves {heights_text()}, up to {max(map(wave_height, CASES)) / PAPER_SP:g} l0 high; "
           "the hull's breadth 60 l0), in the "
-          f"tank with {TALL_TANK:g} m walls" + (f" ({TALLER_TANK:g} m for {cases_text(taller)})" if taller else "") + ".\n")
+          + (f"tank with {TALLER_TANK:g} m walls.\n" if len(taller) == len(got) else
+             f"tank with {TALL_TANK:g} m walls" + (f" ({TALLER_TANK:g} m for {cases_text(taller)})" if taller else "") + ".\n"))
     tab = []
     for c in CASES:
         for sp, t, th, out, opts, s in got.get(c, []):
@@ -863,7 +864,8 @@ def report(args, runs, res):
       "What the paper gives and what was reconstructed: [naito2002_reconstruction.md](naito2002_reconstruction.md)"
       + ("; the same cases at 5 mm and 1 cm, with the decays and the other studies: [naito2002.md](naito2002.md).\n" if args.paper else ".\n"))
     if args.paper:
-        A(f"The tank's walls are raised from the scenes' 0.34 m to {TALL_TANK:g} m (`-walls_0_max 1.08,{TALL_TANK:g}`; the piston "
+        top = TALLER_TANK if set(args.cases) <= set(args.taller) else TALL_TANK   # every case in the taller tank
+        A(f"The tank's walls are raised from the scenes' 0.34 m to {top:g} m (`-walls_0_max 1.08,{top:g}`; the piston "
           "keeps its 0.34 m): at 2.5 mm the run-up on the beach went over the 0.34 m left wall in Cases A and E, and a "
           "particle that leaves the domain stops the run (naito2002_reconstruction.md, 'Manual runs, session 15'). Case B's "
           f"walls are {TALLER_TANK:g} m: at 0.5 m a thin jet of its run-up climbed the left wall past 0.51 m and left the "
