@@ -202,7 +202,7 @@ static PetscErrorCode CheckValue(const char *file, size_t line, const KeySpec *s
     char *end;
     errno = 0;
     long v = strtol(val, &end, 10);
-    PetscCheck(end != val && !*end && !errno && v >= PETSC_MIN_INT && v <= PETSC_MAX_INT, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s'%s: key '%s' expects an integer (at most %d digits' worth), got '%s'", file, at, key, (int)sizeof(PetscInt) == 4 ? 9 : 18, val);
+    PetscCheck(end != val && !*end && !errno && v >= PETSC_MIN_INT && v <= PETSC_MAX_INT, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s'%s: key '%s' expects an integer of magnitude at most %" PetscInt_FMT ", got '%s'", file, at, key, (PetscInt)PETSC_MAX_INT, val);
   } break;
   case T_REAL: {
     PetscReal v;
