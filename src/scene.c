@@ -340,13 +340,14 @@ PetscErrorCode MpsSceneLoad(const char file[])
   PetscErrorCode  ierr;
 
   PetscFunctionBegin;
-  {
-    struct stat st;
-    PetscCheck(!stat(file, &st), PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot read scene file '%s': %s", file, strerror(errno));
-    PetscCheck(!S_ISDIR(st.st_mode), PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot read scene file '%s': a directory", file);
-  }
   fp = fopen(file, "rb");
   PetscCheck(fp, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot read scene file '%s': %s", file, strerror(errno));
+  {
+    struct stat st;
+    const PetscBool dir = (PetscBool)(!fstat(fileno(fp), &st) && S_ISDIR(st.st_mode)); /* opens, but reads nothing */
+    if (dir) fclose(fp);
+    PetscCheck(!dir, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot read scene file '%s': a directory", file);
+  }
   PetscCheck(yaml_parser_initialize(&parser), PETSC_COMM_SELF, PETSC_ERR_MEM, "libyaml: cannot initialise a parser");
   yaml_parser_set_input_file(&parser, fp);
   if (!yaml_parser_load(&parser, &doc)) {
@@ -418,13 +419,10 @@ static PetscErrorCode GetReal(const char *file, const char *key, PetscReal *v)
 
 static PetscErrorCode GetInt(const char *file, const char *key, PetscInt *v)
 {
-  char  buf[256], *end;
+  char buf[256];
   PetscFunctionBegin;
   PetscCall(GetString(file, key, buf, sizeof(buf)));
-  errno  = 0;
-  long l = strtol(buf, &end, 10);
-  PetscCheck(end != buf && !*end && !errno && l >= PETSC_MIN_INT && l <= PETSC_MAX_INT, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' expects an integer, got '%s'", file, key, buf);
-  *v = (PetscInt)l;
+  *v = (PetscInt)strtol(buf, NULL, 10); /* GetString checked it (CheckValue) */
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -985,12 +983,15 @@ PetscErrorCode MpsSceneCheckOptions(const char file[], const MpsScene *sc)
 {
   PetscInt n, idx = -1, count = 0;
   char   **names, **values, bad[128] = "", sug[128] = "", list[32] = "";
+  const struct {
+    const char *name;
+    PetscInt    n;
+  } lists[] = {{"fluid", sc->nfluid}, {"walls", sc->nsolid}, {"bodies", sc->nbody}, {"damping", sc->ndamping}, {"probes", sc->nprobe}};
 
   PetscFunctionBegin;
   PetscCall(PetscOptionsLeftGet(NULL, &n, &names, &values));
   for (PetscInt i = 0; i < n && !bad[0]; i++) {
     if (FindSpec(names[i])) { /* a scene key this scene does not read: a field that does not apply, or an entry the list lacks */
-      const struct { const char *name; PetscInt n; } lists[] = {{"fluid", sc->nfluid}, {"walls", sc->nsolid}, {"bodies", sc->nbody}, {"damping", sc->ndamping}, {"probes", sc->nprobe}};
       idx = EntryIndex(names[i], list, sizeof(list));
       for (size_t l = 0; idx >= 0 && l < sizeof(lists) / sizeof(lists[0]); l++)
         if (!strcmp(list, lists[l].name) && idx >= lists[l].n) {
