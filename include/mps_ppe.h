@@ -7,6 +7,9 @@
  * The GAMG hierarchy is kept for up to ppe_reuse steps while the row set
  * stays and the iterations do not grow past ppe_reuse_growth times. */
 #include <petscksp.h>
+/* GAMG aggregates on the matrix itself instead of a copy (ppe.c); written
+ * against PETSc 3.18's MatCreateGraph, whose signature later releases change */
+#define MPS_PPE_SHARED_GRAPH (PETSC_VERSION_GE(3, 18, 0) && PETSC_VERSION_LT(3, 19, 0))
 #include "mps_halo.h"
 #include "mps_operators.h"
 #include "mps_scene.h"
@@ -27,6 +30,9 @@ typedef struct {
 } MpsPPE;
 
 PetscErrorCode MpsPPECreate(MPI_Comm, MpsPPE *);
+/* Lets GAMG aggregate on a structurally symmetric AIJ matrix A itself, not
+ * on a copy (MPS_PPE_SHARED_GRAPH; elsewhere nothing changes). After MatSetType. */
+PetscErrorCode MpsPPEShareGraph(Mat A);
 /* The pressure solver as the solver and the floor benchmark use it: prefix
  * ppe_, CG, GAMG, rtol 1e-8 on the unpreconditioned residual, warm start;
  * -ppe_ options override. */

@@ -1,6 +1,42 @@
 #include "mps_ppe.h"
 #include "mps_kernel.h"
 #include "mps_boundary.h"
+#if MPS_PPE_SHARED_GRAPH
+  #include <petsc/private/matimpl.h> /* Mat's creategraph operation, set on the pressure matrix */
+
+/* GAMG aggregates on a graph it makes from the matrix (MatCreateGraph): in
+ * PETSc 3.18 a scaled copy, made while the matrix lives, so that each new
+ * hierarchy held the matrix twice, the run's memory peak. Aggregation (MIS)
+ * reads only the graph's pattern, which is the matrix's own; the scaled
+ * values serve a threshold that drops weak couplings (-ppe_pc_gamg_threshold,
+ * off by default: -1; 0 drops stored zeros, which these matrices, every
+ * coupling a positive weight, do not hold), and only for one is the copy made. */
+static PetscErrorCode GraphIsMatrix(Mat A, PetscBool symmetrize, PetscBool scale, PetscReal filter, Mat *G)
+{
+  PetscFunctionBegin;
+  if (filter > 0) {
+    PetscErrorCode (*copy)(Mat, PetscBool, PetscBool, PetscReal, Mat *) = NULL;
+    PetscCall(PetscObjectQueryFunction((PetscObject)A, "MpsCreateGraphCopy_C", &copy));
+    PetscCall((*copy)(A, symmetrize, scale, filter, G));
+  } else { /* the pattern is symmetric: no need to symmetrize */
+    PetscCall(PetscObjectReference((PetscObject)A));
+    *G = A;
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+#endif
+
+PetscErrorCode MpsPPEShareGraph(Mat A)
+{
+  PetscFunctionBegin;
+#if MPS_PPE_SHARED_GRAPH
+  PetscCall(PetscObjectComposeFunction((PetscObject)A, "MpsCreateGraphCopy_C", A->ops->creategraph));
+  A->ops->creategraph = GraphIsMatrix;
+#else
+  (void)A;
+#endif
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
 
 PetscErrorCode MpsPPECreateKSP(MPI_Comm comm, KSP *ksp)
 {
@@ -268,6 +304,7 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     PetscCall(MatCreate(e->comm, &e->A));
     PetscCall(MatSetSizes(e->A, e->nlocal, e->nlocal, e->nglobal, e->nglobal));
     PetscCall(MatSetType(e->A, MATAIJ));
+    PetscCall(MpsPPEShareGraph(e->A));
   }
   /* a kept preconditioner's matrix is refilled in place, so that its finest
    * level smooths with this step's operator and one matrix is held, not two */

@@ -624,8 +624,8 @@ PetscErrorCode MpsSimRun(MpsSim *s)
     PetscCall(MpsHaloRefreshInt(&s->halo, s->P.flag));
     PetscCall(MpsPPEAssemble(&s->ppe, sc, &s->k, &s->nb, &s->P, &s->halo, dt));
     PetscCall(MpsPhaseEnd(MPS_PH_ASSEMBLY));
-    /* A new GAMG hierarchy is the run's memory peak (the matrix, GAMG's copy of
-     * its graph and the coarse levels at once): the neighbour lists and the
+    /* A new GAMG hierarchy is the run's memory peak (the matrix, the
+     * prolongator and the coarse levels at once): the neighbour lists and the
      * scratch are let go for it, the lists searched again after it, one search
      * more every ppe_reuse steps or so (with ppe_reuse 0, one every step: not
      * worth it). The lists come from the positions after the collision step:

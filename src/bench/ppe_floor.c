@@ -77,6 +77,7 @@ static PetscErrorCode Assemble(PetscInt dim, const PetscInt m[3], PetscReal re, 
       PetscCall(MatCreate(PETSC_COMM_WORLD, A));
       PetscCall(MatSetSizes(*A, nlocal, nlocal, N, N));
       PetscCall(MatSetType(*A, MATAIJ));
+      PetscCall(MpsPPEShareGraph(*A)); /* as the solver's matrix */
       PetscCall(MatSeqAIJSetPreallocation(*A, 0, dnz));
       PetscCall(MatMPIAIJSetPreallocation(*A, 0, dnz, 0, onz));
       PetscCall(MatSetOption(*A, MAT_SYMMETRIC, PETSC_TRUE));

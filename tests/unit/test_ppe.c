@@ -5,7 +5,9 @@
  * solves start from the last solution, and one whose solve fails is
  * replaced and the solve tried again; a
  * matrix refilled in its last preallocation's arrays, or preallocated anew
- * when a row outgrows them, is the freshly assembled one (1 and 2 ranks). */
+ * when a row outgrows them, is the freshly assembled one; GAMG aggregates on
+ * the matrix itself, not a copy, to the same preconditioner as on the copy
+ * it makes when a threshold needs the values (1 and 2 ranks). */
 #include "mps_test.h"
 #include "mps_sim.h"
 #include "mps_boundary.h"
@@ -279,6 +281,49 @@ static void test_refill(void **state)
   T(PetscOptionsClear(NULL));
 }
 
+/* The pressure matrix is its own aggregation graph (no copy) unless a
+ * threshold drops couplings by value; a threshold that drops none (1e-10:
+ * the weakest scaled coupling here is far above it) builds on the copy the
+ * same preconditioner: the same iterations, the same pressure. */
+static void test_graph(void **state)
+{
+  MpsSim    s;
+  Mat       G;
+  Vec       shared;
+  PetscInt  its;
+  PetscReal err, pmax;
+  (void)state;
+  TinyTank(&s);
+  AssembleStep(&s);
+  T(MatCreateGraph(s.ppe.A, PETSC_TRUE, PETSC_TRUE, -1, &G));
+  if (MPS_PPE_SHARED_GRAPH) assert_ptr_equal(G, s.ppe.A);
+  T(MatDestroy(&G));
+  T(MatCreateGraph(s.ppe.A, PETSC_TRUE, PETSC_TRUE, 1e-10, &G));
+  assert_true(G != s.ppe.A);
+  T(MatDestroy(&G));
+  for (PetscInt i = 0; i < s.P.nown; i++) s.P.p[i] = 0;
+  T(MpsPPESolve(&s.ppe, &s.scene, &s.P, &s.halo));
+  assert_true(s.ppe.reason > 0);
+  its = s.ppe.its;
+  T(VecDuplicate(s.ppe.p, &shared));
+  T(VecCopy(s.ppe.p, shared));
+  T(PetscOptionsSetValue(NULL, "-ppe_pc_gamg_threshold", "1e-10"));
+  for (PetscInt i = 0; i < s.P.nown; i++) s.P.p[i] = 0;
+  T(MpsPPEReset(&s.ppe));
+  T(MpsPPEAssemble(&s.ppe, &s.scene, &s.k, &s.nb, &s.P, &s.halo, 1e-3));
+  T(MpsPPESolve(&s.ppe, &s.scene, &s.P, &s.halo));
+  assert_true(s.ppe.reason > 0);
+  assert_int_equal(s.ppe.its, its);
+  T(VecNorm(s.ppe.p, NORM_INFINITY, &pmax));
+  T(VecAXPY(shared, -1.0, s.ppe.p));
+  T(VecNorm(shared, NORM_INFINITY, &err));
+  assert_true(pmax > 0);
+  assert_true(err <= 1e-12 * pmax);
+  T(VecDestroy(&shared));
+  T(MpsSimDestroy(&s));
+  T(PetscOptionsClear(NULL));
+}
+
 static void test_open_tank(void **state)
 {
   (void)state;
@@ -293,7 +338,7 @@ static void test_closed_tank(void **state)
 
 int main(int argc, char **argv)
 {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_open_tank), cmocka_unit_test(test_closed_tank), cmocka_unit_test(test_kept_gamg), cmocka_unit_test(test_kept_hypre), cmocka_unit_test(test_kept_jacobi), cmocka_unit_test(test_kept_fails), cmocka_unit_test(test_warm_start), cmocka_unit_test(test_refill)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_open_tank), cmocka_unit_test(test_closed_tank), cmocka_unit_test(test_kept_gamg), cmocka_unit_test(test_kept_hypre), cmocka_unit_test(test_kept_jacobi), cmocka_unit_test(test_kept_fails), cmocka_unit_test(test_warm_start), cmocka_unit_test(test_refill), cmocka_unit_test(test_graph)};
   int failed, any;
   MpsH5BeforeInit(); /* it writes snapshots, as the solver does */
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
