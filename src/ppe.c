@@ -4,24 +4,43 @@
 #if MPS_PPE_SHARED_GRAPH
   #include <petsc/private/matimpl.h> /* Mat's creategraph operation, set on the pressure matrix */
 
-/* GAMG aggregates on a graph it makes from the matrix (MatCreateGraph): in
- * PETSc 3.18 a scaled copy, made while the matrix lives, so that each new
- * hierarchy held the matrix twice, the run's memory peak. Aggregation (MIS)
- * reads only the graph's pattern, which is the matrix's own; the scaled
- * values serve a threshold that drops weak couplings (-ppe_pc_gamg_threshold,
- * off by default: -1; 0 drops stored zeros, which these matrices, every
- * coupling a positive weight, do not hold), and only for one is the copy made. */
+/* GAMG aggregates on a graph it makes from each level's matrix
+ * (MatCreateGraph): in PETSc 3.18 a scaled copy, made while the matrix
+ * lives, so that each new hierarchy held the finest matrix twice, the run's
+ * memory peak. MIS aggregation reads only the graph's pattern, which is the
+ * matrix's own (structurally symmetric); the scaled values serve a
+ * threshold (-ppe_pc_gamg_threshold >= 0; off by default: -1), and then
+ * the copy is made. */
 static PetscErrorCode GraphIsMatrix(Mat A, PetscBool symmetrize, PetscBool scale, PetscReal filter, Mat *G)
 {
   PetscFunctionBegin;
-  if (filter > 0) {
+  if (filter >= 0) {
     PetscErrorCode (*copy)(Mat, PetscBool, PetscBool, PetscReal, Mat *) = NULL;
     PetscCall(PetscObjectQueryFunction((PetscObject)A, "MpsCreateGraphCopy_C", &copy));
+    PetscCheck(copy, PetscObjectComm((PetscObject)A), PETSC_ERR_PLIB, "the matrix's own graph operation was not kept");
     PetscCall((*copy)(A, symmetrize, scale, filter, G));
-  } else { /* the pattern is symmetric: no need to symmetrize */
+  } else {
     PetscCall(PetscObjectReference((PetscObject)A));
     *G = A;
   }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+/* Coarsenings that read the graph's values or copy it anyway: heavy-edge
+ * matching (-ppe_mat_coarsen_type hem), MIS-k and aggressive levels (MIS-2). */
+static PetscErrorCode GraphValuesRead(PetscBool *values)
+{
+  PetscInt  levels = 0;
+  char      type[64] = "";
+  PetscBool set, mis = PETSC_TRUE;
+
+  PetscFunctionBegin;
+  PetscCall(PetscOptionsGetInt(NULL, "ppe_", "-pc_gamg_aggressive_coarsening", &levels, &set));
+  if (!set) PetscCall(PetscOptionsGetInt(NULL, "ppe_", "-pc_gamg_square_graph", &levels, NULL));
+  PetscCall(PetscOptionsGetString(NULL, "ppe_", "-mat_coarsen_type", type, sizeof(type), &set));
+  if (!set) PetscCall(PetscOptionsGetString(NULL, NULL, "-mat_coarsen_type", type, sizeof(type), NULL));
+  if (type[0]) PetscCall(PetscStrcmp(type, MATCOARSENMIS, &mis));
+  *values = (PetscBool)(levels > 0 || !mis);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 #endif
@@ -30,8 +49,12 @@ PetscErrorCode MpsPPEShareGraph(Mat A)
 {
   PetscFunctionBegin;
 #if MPS_PPE_SHARED_GRAPH
-  PetscCall(PetscObjectComposeFunction((PetscObject)A, "MpsCreateGraphCopy_C", A->ops->creategraph));
-  A->ops->creategraph = GraphIsMatrix;
+  PetscBool values = PETSC_TRUE;
+  PetscCall(GraphValuesRead(&values));
+  if (!values) {
+    PetscCall(PetscObjectComposeFunction((PetscObject)A, "MpsCreateGraphCopy_C", A->ops->creategraph));
+    A->ops->creategraph = GraphIsMatrix;
+  }
 #else
   (void)A;
 #endif
@@ -54,7 +77,7 @@ PetscErrorCode MpsPPECreateKSP(MPI_Comm comm, KSP *ksp)
   PetscCall(KSPSetFromOptions(*ksp));
   {
     /* the MPS stencil (~30 neighbours in 2D) is wide already: aggregating on it
-     * without squaring the graph took 12.7 instead of 19 iterations and 1.45
+     * without aggressive coarsening (MIS-2; PETSc's default 1 level) took 12.7 instead of 19 iterations and 1.45
      * instead of 1.78 KiB/particle, 11 % less time (80k dam break, 1 rank).
      * Set after the options (before them it is overwritten), unless given. */
     PetscBool given, alias;

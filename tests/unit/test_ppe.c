@@ -282,32 +282,41 @@ static void test_refill(void **state)
 }
 
 /* The pressure matrix is its own aggregation graph (no copy) unless a
- * threshold drops couplings by value; a threshold that drops none (1e-10:
- * the weakest scaled coupling here is far above it) builds on the copy the
- * same preconditioner: the same iterations, the same pressure. */
+ * threshold drops couplings by value; a threshold on the finest level that
+ * drops none (1e-10: the weakest scaled coupling here is far above it) builds
+ * on the copy the same preconditioner: the same iterations, the same
+ * pressure. With aggressive coarsening GAMG gets the copy. */
 static void test_graph(void **state)
 {
   MpsSim    s;
-  Mat       G;
   Vec       shared;
   PetscInt  its;
   PetscReal err, pmax;
   (void)state;
   TinyTank(&s);
   AssembleStep(&s);
-  T(MatCreateGraph(s.ppe.A, PETSC_TRUE, PETSC_TRUE, -1, &G));
-  if (MPS_PPE_SHARED_GRAPH) assert_ptr_equal(G, s.ppe.A);
-  T(MatDestroy(&G));
-  T(MatCreateGraph(s.ppe.A, PETSC_TRUE, PETSC_TRUE, 1e-10, &G));
-  assert_true(G != s.ppe.A);
-  T(MatDestroy(&G));
+#if MPS_PPE_SHARED_GRAPH
+  {
+    Mat     G;
+    MatInfo ia, ig;
+    T(MatCreateGraph(s.ppe.A, PETSC_TRUE, PETSC_TRUE, -1, &G));
+    assert_ptr_equal(G, s.ppe.A);
+    T(MatDestroy(&G));
+    T(MatCreateGraph(s.ppe.A, PETSC_TRUE, PETSC_TRUE, 1e-10, &G));
+    assert_true(G != s.ppe.A);
+    T(MatGetInfo(s.ppe.A, MAT_GLOBAL_SUM, &ia));
+    T(MatGetInfo(G, MAT_GLOBAL_SUM, &ig));
+    assert_true(ig.nz_used == ia.nz_used); /* it drops nothing */
+    T(MatDestroy(&G));
+  }
+#endif
   for (PetscInt i = 0; i < s.P.nown; i++) s.P.p[i] = 0;
   T(MpsPPESolve(&s.ppe, &s.scene, &s.P, &s.halo));
   assert_true(s.ppe.reason > 0);
   its = s.ppe.its;
   T(VecDuplicate(s.ppe.p, &shared));
   T(VecCopy(s.ppe.p, shared));
-  T(PetscOptionsSetValue(NULL, "-ppe_pc_gamg_threshold", "1e-10"));
+  T(PetscOptionsSetValue(NULL, "-ppe_pc_gamg_threshold", "1e-10,-1,-1,-1,-1,-1,-1,-1"));
   for (PetscInt i = 0; i < s.P.nown; i++) s.P.p[i] = 0;
   T(MpsPPEReset(&s.ppe));
   T(MpsPPEAssemble(&s.ppe, &s.scene, &s.k, &s.nb, &s.P, &s.halo, 1e-3));
@@ -321,6 +330,18 @@ static void test_graph(void **state)
   assert_true(err <= 1e-12 * pmax);
   T(VecDestroy(&shared));
   T(MpsSimDestroy(&s));
+#if MPS_PPE_SHARED_GRAPH
+  {
+    Mat G;
+    TinyTank(&s);
+    T(PetscOptionsSetValue(NULL, "-ppe_pc_gamg_aggressive_coarsening", "1"));
+    AssembleStep(&s);
+    T(MatCreateGraph(s.ppe.A, PETSC_TRUE, PETSC_TRUE, -1, &G));
+    assert_true(G != s.ppe.A);
+    T(MatDestroy(&G));
+    T(MpsSimDestroy(&s));
+  }
+#endif
   T(PetscOptionsClear(NULL));
 }
 
