@@ -3,7 +3,7 @@
 particles on 1 and 2 ranks, against the cost floor of one CG+GAMG pressure
 solve on a perfect lattice with the same number of unknowns
 (build/mps_ppe_floor), plus GAMG against hypre (BoomerAMG) at 20k, the
-solver before it kept GAMG set-ups (ppe_reuse 0, squared graph) at 80k and,
+solver before it kept GAMG set-ups (ppe_reuse 0, aggressive coarsening) at 80k and,
 given --before-build, another build (an earlier revision) at 80k; then one
 size beyond the targets' (320k, run once) to see whether the cost per
 particle-step levels off once the matrix is out of cache. Writes
@@ -34,7 +34,7 @@ CASES = {2: {"scene": "input/dam_break_2d.yaml", "what": "K&O 1996 dam break, in
 PHASES = ["neighbour_search", "halo_migration", "ppe_assembly", "ppe_solve", "output", "other"]
 KIB = 1024.0
 # Variants of the default (GAMG, set-up kept for up to ppe_reuse steps): name -> options, floor PC
-# "gamg-before": the solver as it was before it kept set-ups (a new one every step, squared graph)
+# "gamg-before": the solver as it was before it kept set-ups (a new one every step, aggressive coarsening)
 # "build-before": the default options with the executable of --before-build
 VARIANTS = {"hypre": ({"ppe_pc_type": "hypre"}, "hypre"),
             "gamg-before": ({"ppe_reuse": 0, "ppe_pc_gamg_aggressive_coarsening": 1}, "gamg"),
@@ -322,7 +322,7 @@ def report(args, cases, hyp, floors, mach, path, img):
       "r_e = 3.1 l0, a_ij = r_e/r − 1, diagonal = sum over all lattice neighbours, outside ones Dirichlet), "
       "rows in contiguous blocks over the ranks, and ONE solve as the solver makes it at a step that builds a "
       "new preconditioner: a fresh KSP configured as the solver's (`MpsPPECreateKSP`: "
-      "CG, GAMG on the unsquared graph, rtol 1e-8, unpreconditioned norm), set-up included, zero initial guess, right-hand side of "
+      "CG, GAMG without aggressive coarsening and aggregating on the matrix itself, rtol 1e-8, unpreconditioned norm), set-up included, zero initial guess, right-hand side of "
       "ones; minimum of 10 repetitions, measured right after each run of the case (so under the same machine state) and the smallest of those kept. **N = the number of fluid + wall particles at t = 0** (read from "
       "snap_00000.h5): the solver's rows (free-surface particles are decoupled Dirichlet rows; dummy particles "
       f"are no rows). The lattice is {CASES[args.dim]['lattice']}.\n"
@@ -386,12 +386,12 @@ def report(args, cases, hyp, floors, mach, path, img):
     fresh = [c for c in hyp if c["_pc"] == "gamg-before"]
     if fresh:
         fl = fresh[0]["_label"]
-        P(f"\n### Before and after: GAMG set-up kept, graph not squared, at {fl}\n")
+        P(f"\n### Before and after: GAMG set-up kept, no aggressive coarsening, at {fl}\n")
         P("The default keeps the GAMG hierarchy for up to `ppe_reuse` = 10 steps (while the rows stay on their "
           "ranks and a solve needs at most `ppe_reuse_growth` = 1.5 times the iterations of the first one) and "
-          "aggregates on the matrix graph itself; `gamg-before` is the same run with `-ppe_reuse 0 "
+          "aggregates without aggressive coarsening; `gamg-before` is the same run with `-ppe_reuse 0 "
           "-ppe_pc_gamg_aggressive_coarsening 1`, i.e. the solver before these two changes (a new hierarchy every "
-          "step, PETSc's default squared graph). Both solve to the same tolerance.\n")
+          "step, PETSc's default one level of aggressive coarsening, MIS-2 in 3.18). Both solve to the same tolerance.\n")
         before_after(P, fresh, by, fl)
     older = [c for c in hyp if c["_pc"] == "build-before"]
     if older:
