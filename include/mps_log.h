@@ -24,12 +24,14 @@ PetscErrorCode MpsPhaseEnd(MpsPhase);
 double         MpsPhaseSeconds(MpsPhase);
 const char    *MpsPhaseName(MpsPhase);
 void           MpsPhaseReset(void);
-/* Large arrays (the pressure matrix at each preconditioner set-up, the
- * neighbour lists when they outgrow their room: each a little larger or
- * smaller than the last) get their own mappings,
+/* Arrays of 256 KiB or more (the pressure matrix at each preconditioner
+ * set-up, the neighbour lists when they outgrow their room: each a little
+ * larger or smaller than the last; the matrix's per-row arrays and the
+ * preallocation's counts) get their own mappings,
  * returned when freed: in the heap they rarely fit their predecessor's hole,
  * which stayed resident, and the peak resident set counted a second matrix
- * (80k dam break: 1.43 -> 1.18 KiB/particle). The price: a new mapping
+ * (80k dam break: 1.43 -> 1.18 KiB/particle; 1 MiB -> 256 KiB threshold
+ * 1.009 -> 0.989). The price: a new mapping
  * faults in page by page when first written, so what is rebuilt every step
  * keeps its storage (the pressure matrix between preconditioner set-ups, the
  * cell sort in place). Call once after MPI is up. */

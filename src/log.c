@@ -43,7 +43,7 @@ void        MpsPhaseReset(void)
 void MpsHeapSetUp(void)
 {
 #if defined(__GLIBC__)
-  mallopt(M_MMAP_THRESHOLD, 1 << 20); /* fixed: no dynamic threshold that grows past our arrays */
+  mallopt(M_MMAP_THRESHOLD, 1 << 18); /* fixed: no dynamic threshold that grows past our arrays */
   mallopt(M_MMAP_MAX, 1 << 20);
   mallopt(M_TRIM_THRESHOLD, 1 << 22);
 #endif
