@@ -20,7 +20,7 @@ function(mps_mpi_test name)
   endforeach()
 endfunction()
 
-foreach(t test_operators test_neighbours test_scene test_boundary test_geometry)
+foreach(t test_operators test_neighbours test_scene test_boundary test_geometry test_heap)
   mps_unit(${t})
   add_test(NAME ${t} COMMAND ${t})
   set_tests_properties(${t} PROPERTIES LABELS "unit")
