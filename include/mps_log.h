@@ -27,7 +27,8 @@ void           MpsPhaseReset(void);
 /* Arrays of 256 KiB or more (the pressure matrix at each preconditioner
  * set-up, the neighbour lists when they outgrow their room: each a little
  * larger or smaller than the last; the matrix's per-row arrays and the
- * preallocation's counts) get their own mappings,
+ * preallocation's counts) get their own mappings (where the heap's free
+ * space cannot hold them: glibc's rule),
  * returned when freed: in the heap they rarely fit their predecessor's hole,
  * which stayed resident, and the peak resident set counted a second matrix
  * (80k dam break: 1.43 -> 1.18 KiB/particle; 1 MiB -> 256 KiB threshold

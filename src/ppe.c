@@ -1,6 +1,16 @@
 #include "mps_ppe.h"
 #include "mps_kernel.h"
 #include "mps_boundary.h"
+/* GAMG's aggressive coarsening levels as given (-ppe_pc_gamg_aggressive_coarsening,
+ * or its deprecated alias -ppe_pc_gamg_square_graph); *given false: PETSc's default. */
+static PetscErrorCode AggressiveLevels(PetscInt *levels, PetscBool *given)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscOptionsGetInt(NULL, "ppe_", "-pc_gamg_aggressive_coarsening", levels, given));
+  if (!*given) PetscCall(PetscOptionsGetInt(NULL, "ppe_", "-pc_gamg_square_graph", levels, given));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 #if MPS_PPE_SHARED_GRAPH
   #include <petsc/private/matimpl.h> /* Mat's creategraph operation, set on the pressure matrix */
 
@@ -35,8 +45,7 @@ static PetscErrorCode GraphValuesRead(PetscBool *values)
   PetscBool set, mis = PETSC_TRUE;
 
   PetscFunctionBegin;
-  PetscCall(PetscOptionsGetInt(NULL, "ppe_", "-pc_gamg_aggressive_coarsening", &levels, &set));
-  if (!set) PetscCall(PetscOptionsGetInt(NULL, "ppe_", "-pc_gamg_square_graph", &levels, NULL));
+  PetscCall(AggressiveLevels(&levels, &set));
   PetscCall(PetscOptionsGetString(NULL, "ppe_", "-mat_coarsen_type", type, sizeof(type), &set));
   if (!set) PetscCall(PetscOptionsGetString(NULL, NULL, "-mat_coarsen_type", type, sizeof(type), NULL));
   if (type[0]) PetscCall(PetscStrcmp(type, MATCOARSENMIS, &mis));
@@ -80,10 +89,10 @@ PetscErrorCode MpsPPECreateKSP(MPI_Comm comm, KSP *ksp)
      * without aggressive coarsening (MIS-2; PETSc's default 1 level) took 12.7 instead of 19 iterations and 1.45
      * instead of 1.78 KiB/particle, 11 % less time (80k dam break, 1 rank).
      * Set after the options (before them it is overwritten), unless given. */
-    PetscBool given, alias;
-    PetscCall(PetscOptionsHasName(NULL, "ppe_", "-pc_gamg_aggressive_coarsening", &given));
-    PetscCall(PetscOptionsHasName(NULL, "ppe_", "-pc_gamg_square_graph", &alias));
-    if (!given && !alias) PetscCall(PCGAMGSetAggressiveLevels(pc, 0));
+    PetscInt  levels;
+    PetscBool given;
+    PetscCall(AggressiveLevels(&levels, &given));
+    if (!given) PetscCall(PCGAMGSetAggressiveLevels(pc, 0));
   }
   PetscFunctionReturn(PETSC_SUCCESS);
 }
