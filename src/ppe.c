@@ -75,6 +75,15 @@ PetscErrorCode MpsPPECreateKSP(MPI_Comm comm, KSP *ksp)
   PC pc;
 
   PetscFunctionBegin;
+  { /* GAMG's Galerkin products keep their intermediate data on each coarse
+     * matrix for a numeric product again on the same pattern, which a kept
+     * hierarchy never asks for (PCSetReusePreconditioner) and a new one is
+     * made from scratch: freed inside the set-up it stays out of its peak
+     * (80k 2D dam break, 2 ranks: 1.60 -> 1.39 KiB/particle). Unless given. */
+    PetscBool given;
+    PetscCall(PetscOptionsHasName(NULL, NULL, "-mat_product_clear", &given));
+    if (!given) PetscCall(PetscOptionsSetValue(NULL, "-mat_product_clear", "true"));
+  }
   PetscCall(KSPCreate(comm, ksp));
   PetscCall(KSPSetOptionsPrefix(*ksp, "ppe_"));
   PetscCall(KSPSetType(*ksp, KSPCG));

@@ -7,7 +7,8 @@
  * matrix refilled in its last preallocation's arrays, or preallocated anew
  * when a row outgrows them, is the freshly assembled one; GAMG aggregates on
  * the matrix itself, not a copy, to the same preconditioner as on the copy
- * it makes when a threshold needs the values (1 and 2 ranks). */
+ * it makes when a threshold needs the values; its coarse matrices keep no
+ * product data (1 and 2 ranks). */
 #include "mps_test.h"
 #include "mps_sim.h"
 #include "mps_boundary.h"
@@ -345,6 +346,45 @@ static void test_graph(void **state)
   T(PetscOptionsClear(NULL));
 }
 
+/* GAMG's coarse matrices keep no Galerkin product data once set up
+ * (-mat_product_clear, set by MpsPPECreateKSP), unless the option says otherwise. */
+static void Products(PetscBool cleared)
+{
+  MpsSim   s;
+  PC       pc;
+  PetscInt nl;
+  T(PetscOptionsClear(NULL));
+  T(PetscOptionsSetValue(NULL, "-quiet", NULL));
+  T(PetscOptionsSetValue(NULL, "-spacing", "0.0025")); /* three levels: one between the matrix and the coarsest */
+  if (!cleared) T(PetscOptionsSetValue(NULL, "-mat_product_clear", "false"));
+  T(MpsSimCreate(PETSC_COMM_WORLD, MPS_TEST_DATA "/tiny_tank.yaml", "test_ppe_out", PETSC_TRUE, NULL, &s));
+  AssembleStep(&s);
+  T(MpsPPESolve(&s.ppe, &s.scene, &s.P, &s.halo));
+  assert_true(s.ppe.reason > 0);
+  T(KSPGetPC(s.ppe.ksp, &pc));
+  T(PCMGGetLevels(pc, &nl));
+  assert_true(nl >= 3);
+  for (PetscInt l = 0; l < nl - 1; l++) { /* 0 the coarsest, nl - 1 the pressure matrix */
+    KSP            smoother;
+    Mat            Ac;
+    MatProductType type;
+    T(PCMGGetSmoother(pc, l, &smoother));
+    T(KSPGetOperators(smoother, &Ac, NULL));
+    T(MatProductGetType(Ac, &type));
+    if (cleared) assert_int_equal(type, MATPRODUCT_UNSPECIFIED);
+    else if (l == nl - 2) assert_int_equal(type, MATPRODUCT_PtAP); /* the level right below the matrix: a product on every rank count */
+  }
+  T(MpsSimDestroy(&s));
+  T(PetscOptionsClear(NULL));
+}
+
+static void test_products(void **state)
+{
+  (void)state;
+  Products(PETSC_TRUE);
+  Products(PETSC_FALSE);
+}
+
 static void test_open_tank(void **state)
 {
   (void)state;
@@ -359,7 +399,7 @@ static void test_closed_tank(void **state)
 
 int main(int argc, char **argv)
 {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_open_tank), cmocka_unit_test(test_closed_tank), cmocka_unit_test(test_kept_gamg), cmocka_unit_test(test_kept_hypre), cmocka_unit_test(test_kept_jacobi), cmocka_unit_test(test_kept_fails), cmocka_unit_test(test_warm_start), cmocka_unit_test(test_refill), cmocka_unit_test(test_graph)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_open_tank), cmocka_unit_test(test_closed_tank), cmocka_unit_test(test_kept_gamg), cmocka_unit_test(test_kept_hypre), cmocka_unit_test(test_kept_jacobi), cmocka_unit_test(test_kept_fails), cmocka_unit_test(test_warm_start), cmocka_unit_test(test_refill), cmocka_unit_test(test_graph), cmocka_unit_test(test_products)};
   int failed, any;
   MpsH5BeforeInit(); /* it writes snapshots, as the solver does */
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
