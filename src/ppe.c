@@ -268,6 +268,22 @@ PetscErrorCode MpsPPERowLengths(const MpsPPE *e, PetscInt len[])
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* Sorts a row by column, values along (insertion: fewer moves than a quicksort on these rows). */
+static inline void SortRow(PetscInt n, PetscInt cols[], PetscScalar vals[])
+{
+  for (PetscInt a = 1; a < n; a++) {
+    const PetscInt    c = cols[a];
+    const PetscScalar v = vals[a];
+    PetscInt          b = a;
+    for (; b > 0 && cols[b - 1] > c; b--) {
+      cols[b] = cols[b - 1];
+      vals[b] = vals[b - 1];
+    }
+    cols[b] = c;
+    vals[b] = v;
+  }
+}
+
 /* One sorted row into A. MPIAIJ inserts entry by entry (16 ns an entry
  * against SeqAIJ's 3.4 for a sorted row copied whole; 2D tank, 5 mm, 2
  * ranks): the columns this rank owns, a contiguous run of the sorted row, go
@@ -382,7 +398,7 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
     if (diag <= 0) diag = 1; /* a Dirichlet row keeps its diagonal, the scale of its neighbours' (1: spray alone, no compressibility) */
     cols[0] = P->gidx[i];
     vals[0] = diag;
-    PetscCall(PetscSortIntWithScalarArray(nc, cols, vals)); /* AIJ inserts a sorted row without shifting its entries */
+    SortRow(nc, cols, vals); /* AIJ inserts a sorted row without shifting its entries */
     PetscCall(InsertRow(e, Ad, P->gidx[i], nc, cols, vals));
     bb[r] = P->flag[i] == MPS_INNER ? Source(sc, k, nb, P, i, dt) + bsurf : diag * SurfaceValue(sc, P, i);
     /* warm start; while the rows keep their numbers an unknown starts from the

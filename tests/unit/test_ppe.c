@@ -1,6 +1,6 @@
 /* The assembled PPE matrix: symmetric, positive diagonal, diagonally
  * dominant, free-surface rows decoupled, each row's length as the
- * partition reads it; the solve converges, also in a
+ * partition reads it and its columns sorted; the solve converges, also in a
  * closed tank; a kept preconditioner gives the fresh one's pressure, its
  * solves start from the last solution, and one whose solve fails is
  * replaced and the solve tried again; a
@@ -48,9 +48,11 @@ static void Check(const char *scene, PetscBool closed)
     T(PetscMalloc1(s.ppe.nlocal + 1, &len));
     T(MpsPPERowLengths(&s.ppe, len));
     for (PetscInt r = 0; r < s.ppe.nlocal; r++) {
-      T(MatGetRow(s.ppe.A, s.ppe.start + r, &ncols, NULL, NULL));
+      const PetscInt *cols;
+      T(MatGetRow(s.ppe.A, s.ppe.start + r, &ncols, &cols, NULL));
       assert_int_equal(len[r], ncols);
-      T(MatRestoreRow(s.ppe.A, s.ppe.start + r, &ncols, NULL, NULL));
+      for (PetscInt c = 1; c < ncols; c++) assert_true(cols[c - 1] < cols[c]); /* stored sorted, as AIJ's row-whole insertion assumes */
+      T(MatRestoreRow(s.ppe.A, s.ppe.start + r, &ncols, &cols, NULL));
     }
     T(PetscFree(len));
   }
