@@ -37,6 +37,9 @@ PetscErrorCode MpsPPEShareGraph(Mat A);
  * ppe_, CG, GAMG, rtol 1e-8 on the unpreconditioned residual, warm start;
  * -ppe_ options override. */
 PetscErrorCode MpsPPECreateKSP(MPI_Comm, KSP *);
+/* KSPSetUp of a new solver, its Galerkin products freeing their intermediate
+ * data as they finish (-mat_product_clear for the set-up alone, unless given). */
+PetscErrorCode MpsPPESetUp(KSP);
 PetscErrorCode MpsPPEDestroy(MpsPPE *);
 /* Numbers the rows (owned fluid and wall particles; those on the free
  * surface are Dirichlet rows) unless the last preconditioner is kept, shares

@@ -75,15 +75,6 @@ PetscErrorCode MpsPPECreateKSP(MPI_Comm comm, KSP *ksp)
   PC pc;
 
   PetscFunctionBegin;
-  { /* GAMG's Galerkin products keep their intermediate data on each coarse
-     * matrix for a numeric product again on the same pattern, which a kept
-     * hierarchy never asks for (PCSetReusePreconditioner) and a new one is
-     * made from scratch: freed inside the set-up it stays out of its peak
-     * (80k 2D dam break, 2 ranks: 1.60 -> 1.39 KiB/particle). Unless given. */
-    PetscBool given;
-    PetscCall(PetscOptionsHasName(NULL, NULL, "-mat_product_clear", &given));
-    if (!given) PetscCall(PetscOptionsSetValue(NULL, "-mat_product_clear", "true"));
-  }
   PetscCall(KSPCreate(comm, ksp));
   PetscCall(KSPSetOptionsPrefix(*ksp, "ppe_"));
   PetscCall(KSPSetType(*ksp, KSPCG));
@@ -103,6 +94,24 @@ PetscErrorCode MpsPPECreateKSP(MPI_Comm comm, KSP *ksp)
     PetscCall(AggressiveLevels(&levels, &given));
     if (!given) PetscCall(PCGAMGSetAggressiveLevels(pc, 0));
   }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+PetscErrorCode MpsPPESetUp(KSP ksp)
+{
+  PetscBool given;
+
+  PetscFunctionBegin;
+  /* GAMG's Galerkin products keep their intermediate data on each result
+   * for a numeric product again on the same pattern, which a kept hierarchy
+   * never asks for (PCSetReusePreconditioner) and a new one starts from
+   * scratch: freed inside the set-up it stays out of its peak (80k 2D dam
+   * break, 2 ranks: 1.60 -> 1.39 KiB/particle). Only for the set-up, so that
+   * no later product, checkpoint or -options_left sees the option. */
+  PetscCall(PetscOptionsHasName(NULL, NULL, "-mat_product_clear", &given));
+  if (!given) PetscCall(PetscOptionsSetValue(NULL, "-mat_product_clear", "true"));
+  PetscCall(KSPSetUp(ksp));
+  if (!given) PetscCall(PetscOptionsClearValue(NULL, "-mat_product_clear"));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -269,11 +278,11 @@ PetscErrorCode MpsPPERowLengths(const MpsPPE *e, PetscInt len[])
 }
 
 /* Sorts a row by column, values along (insertion: fewer moves than a quicksort on these rows). */
-static inline void SortRow(PetscInt n, PetscInt cols[], PetscScalar vals[])
+static inline void SortRow(PetscInt n, PetscInt cols[], PetscReal vals[])
 {
   for (PetscInt a = 1; a < n; a++) {
     const PetscInt    c = cols[a];
-    const PetscScalar v = vals[a];
+    const PetscReal   v = vals[a];
     PetscInt          b = a;
     for (; b > 0 && cols[b - 1] > c; b--) {
       cols[b] = cols[b - 1];
@@ -426,6 +435,7 @@ static PetscErrorCode SolveWithPreconditioner(MpsPPE *e, PetscBool fresh)
   PetscCall(KSPGetPC(e->ksp, &pc));
   PetscCall(PCSetReusePreconditioner(pc, (PetscBool)!fresh));
   PetscCall(KSPSetOperators(e->ksp, e->A, e->A));
+  if (fresh) PetscCall(MpsPPESetUp(e->ksp));
   PetscCall(PetscObjectTypeCompareAny((PetscObject)pc, &multigrid, PCGAMG, PCMG, ""));
   if (!fresh && multigrid) { /* other preconditioners (hypre's copy, Jacobi's diagonal) stay as they were built */
     PetscInt nl;

@@ -129,7 +129,7 @@ static PetscErrorCode SolveOnce(Mat A, Vec b, Vec x, PetscInt *its, PetscReal *r
   PetscCall(KSPSetInitialGuessNonzero(ksp, PETSC_FALSE));
   PetscCall(KSPGetPC(ksp, &pc));
   PetscCall(KSPSetOperators(ksp, A, A));
-  PetscCall(KSPSetUp(ksp));
+  PetscCall(MpsPPESetUp(ksp));
   PetscCall(KSPSolve(ksp, b, x));
   PetscCall(KSPGetIterationNumber(ksp, its));
   PetscCall(KSPGetResidualNorm(ksp, rnorm));

@@ -349,12 +349,13 @@ static void test_graph(void **state)
 }
 
 /* GAMG's coarse matrices keep no Galerkin product data once set up
- * (-mat_product_clear, set by MpsPPECreateKSP), unless the option says otherwise. */
+ * (MpsPPESetUp: -mat_product_clear for the set-up alone), unless the option
+ * says otherwise. */
 static void Products(PetscBool cleared)
 {
   MpsSim   s;
   PC       pc;
-  PetscInt nl;
+  PetscInt nl, nptap = 0;
   T(PetscOptionsClear(NULL));
   T(PetscOptionsSetValue(NULL, "-quiet", NULL));
   T(PetscOptionsSetValue(NULL, "-spacing", "0.0025")); /* three levels: one between the matrix and the coarsest */
@@ -374,7 +375,13 @@ static void Products(PetscBool cleared)
     T(KSPGetOperators(smoother, &Ac, NULL));
     T(MatProductGetType(Ac, &type));
     if (cleared) assert_int_equal(type, MATPRODUCT_UNSPECIFIED);
-    else if (l == nl - 2) assert_int_equal(type, MATPRODUCT_PtAP); /* the level right below the matrix: a product on every rank count */
+    nptap += type == MATPRODUCT_PtAP;
+  }
+  if (!cleared) assert_true(nptap > 0); /* the level below the matrix, unless GAMG moved it to fewer ranks */
+  else {
+    PetscBool left;
+    T(PetscOptionsHasName(NULL, NULL, "-mat_product_clear", &left));
+    assert_false(left); /* set for the set-up alone */
   }
   T(MpsSimDestroy(&s));
   T(PetscOptionsClear(NULL));
