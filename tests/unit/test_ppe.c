@@ -166,11 +166,18 @@ static void MoveFluid(MpsSim *s)
   T(MpsNeighboursBuild(&s->nb, s->scene.dim, &s->P, PetscMax(s->k.re_n, s->k.re_lap)));
 }
 
-static void TinyTank(MpsSim *s)
+/* The tiny tank at its own spacing, or at `spacing` (an option value) */
+static void TinyTankAt(MpsSim *s, const char *spacing)
 {
   T(PetscOptionsClear(NULL));
   T(PetscOptionsSetValue(NULL, "-quiet", NULL));
+  if (spacing) T(PetscOptionsSetValue(NULL, "-spacing", spacing));
   T(MpsSimCreate(PETSC_COMM_WORLD, MPS_TEST_DATA "/tiny_tank.yaml", "test_ppe_out", PETSC_TRUE, NULL, s));
+}
+
+static void TinyTank(MpsSim *s)
+{
+  TinyTankAt(s, NULL);
 }
 
 static void AssembleStep(MpsSim *s)
@@ -356,11 +363,8 @@ static void Products(PetscBool cleared)
   MpsSim   s;
   PC       pc;
   PetscInt nl, nptap = 0;
-  T(PetscOptionsClear(NULL));
-  T(PetscOptionsSetValue(NULL, "-quiet", NULL));
-  T(PetscOptionsSetValue(NULL, "-spacing", "0.0025")); /* three levels: one between the matrix and the coarsest */
-  if (!cleared) T(PetscOptionsSetValue(NULL, "-mat_product_clear", "false"));
-  T(MpsSimCreate(PETSC_COMM_WORLD, MPS_TEST_DATA "/tiny_tank.yaml", "test_ppe_out", PETSC_TRUE, NULL, &s));
+  TinyTankAt(&s, "0.0025"); /* three levels: one between the matrix and the coarsest */
+  if (!cleared) T(PetscOptionsSetValue(NULL, "-mat_product_clear", "false")); /* read at the set-up */
   AssembleStep(&s);
   T(MpsPPESolve(&s.ppe, &s.scene, &s.P, &s.halo));
   assert_true(s.ppe.reason > 0);
