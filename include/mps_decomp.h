@@ -21,6 +21,11 @@ enum { MPS_NCON = 2 };
  * load on its own). */
 void MpsKindWeightsAdd(PetscInt kind, PetscInt w[MPS_NCON]);
 
+/* The partition itself, on one process: owner[c] in [0, nparts) for every
+ * cell. METIS sees only the cells with particles; each empty cell goes to
+ * the part of the nearest occupied one. */
+PetscErrorCode MpsDecompPartitionCells(const MpsGrid *, const PetscInt weight[], PetscInt nparts, PetscInt owner[]);
+
 /* Partitions the grid's cells given the global cell weights weight[MPS_NCON
  * c + j] (identical on every rank); rank 0 runs METIS with a fixed seed and
  * broadcasts owner[]. */

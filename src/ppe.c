@@ -378,6 +378,13 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
   PetscCall(MatSetOption(e->A, MAT_SYMMETRIC, PETSC_TRUE));
   PetscCall(MatSetOption(e->A, MAT_SPD, PETSC_TRUE));
   PetscCall(MatSetOption(e->A, MAT_SORTED_FULL, PETSC_TRUE)); /* each row whole and sorted in one call: AIJ copies it in */
+  /* No I-nodes (groups of consecutive rows with one pattern): a matrix
+   * refilled in place kept the groups of an earlier pattern, and its product
+   * read entries that its rows no longer hold (a small cluster's Dirichlet
+   * row came out 4e7 where its one entry times the guess was 0, and the
+   * solve diverged). MPS rows rarely share a pattern, so there is little to
+   * group anyway. */
+  PetscCall(MatSetOption(e->A, MAT_USE_INODES, PETSC_FALSE));
   PetscCall(PetscObjectTypeCompare((PetscObject)e->A, MATMPIAIJ, &mpi));
   if (mpi) { /* MPIAIJ ignores MAT_SORTED_FULL; its diagonal block takes it */
     PetscCall(MatMPIAIJGetSeqAIJ(e->A, &Ad, NULL, NULL));

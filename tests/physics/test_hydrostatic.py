@@ -1,13 +1,19 @@
 """Hydrostatic tank: after settling, the time-averaged pressure of interior
 particles matches rho g (H - y) within 3% RMS of rho g H, and the time mean of
 a bottom probe is within 3%. Standard MPS pressure is noisy from step to step
-(printed too), which is why the comparison uses averages over t in [1, 2] s."""
+(printed too), which is why the comparison uses averages over t in [1, 2] s,
+of a snapshot at every step. The whole tank's pressure swings by about 11 %
+of hydrostatic, so the mean of every tenth step (0.02 s) moved by up to 2 %
+of rho g H between runs of the same physics: the RMS read 0.70 % (1 rank),
+2.58 and 3.72 % (2 ranks, two partitions), and at every step 1.98, 1.96 and
+1.82 %; the bottom probe's mean at those snapshots 2907-3020 Pa, over every
+step 2950-2961 Pa."""
 import os, sys
 import numpy as np
 from mpsrun import run, series, snapshots, check
 
 out = os.path.abspath("phys_hydrostatic")
-s = run("input/hydrostatic_2d.yaml", out, 2, "-end_time", 2.0, "-output_interval", 0.02)
+s = run("input/hydrostatic_2d.yaml", out, 2, "-end_time", 2.0, "-output_interval", 0.002)  # the scene's dt_max
 rho, g, H, l0 = 1000.0, 9.81, 0.3, 0.01
 acc = {}
 inst = []
