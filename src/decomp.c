@@ -68,7 +68,9 @@ PetscErrorCode MpsDecompPartitionCells(const MpsGrid *g, const PetscInt weight[]
    * (3D dam break at 117k, 2 ranks: the larger load 1.03 times the mean,
    * against 1.09); k-way is METIS's choice for many. */
   int (*partition)(idx_t *, idx_t *, idx_t *, idx_t *, idx_t *, idx_t *, idx_t *, idx_t *, real_t *, real_t *, idx_t *, idx_t *, idx_t *) = np <= 8 ? METIS_PartGraphRecursive : METIS_PartGraphKway;
-  if (nv >= np) MpsMetisCall(partition(&nv, &ncon, xadj, adj, vw, NULL, NULL, &np, NULL, NULL, options, &objval, part));
+  if (np == 1)
+    for (idx_t v = 0; v < nv; v++) part[v] = 0;
+  else if (nv >= np) MpsMetisCall(partition(&nv, &ncon, xadj, adj, vw, NULL, NULL, &np, NULL, NULL, options, &objval, part));
   else
     for (idx_t v = 0; v < nv; v++) part[v] = v; /* fewer occupied cells than parts: one each */
   for (PetscInt c = 0; c < g->ncell; c++) {
@@ -101,8 +103,8 @@ PetscErrorCode MpsDecompPartition(MPI_Comm comm, const MpsGrid *g, const PetscIn
   PetscFunctionBegin;
   PetscCallMPI(MPI_Comm_size(comm, &size));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  if (size == 1 || g->ncell < size) {
-    for (PetscInt c = 0; c < g->ncell; c++) owner[c] = c % size;
+  if (size == 1) {
+    for (PetscInt c = 0; c < g->ncell; c++) owner[c] = 0;
     PetscFunctionReturn(PETSC_SUCCESS);
   }
   if (rank == 0) PetscCall(MpsDecompPartitionCells(g, weight, size, owner));

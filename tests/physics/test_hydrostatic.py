@@ -2,12 +2,13 @@
 particles matches rho g (H - y) within 3% RMS of rho g H, and the time mean of
 a bottom probe is within 3%. Standard MPS pressure is noisy from step to step
 (printed too), which is why the comparison uses averages over t in [1, 2] s,
-of a snapshot at every step. The whole tank's pressure swings by about 11 %
-of hydrostatic, so the mean of every tenth step (0.02 s) moved by up to 2 %
-of rho g H between runs of the same physics: the RMS read 0.70 % (1 rank),
-2.58 and 3.72 % (2 ranks, two partitions), and at every step 1.98, 1.96 and
-1.82 %; the bottom probe's mean at those snapshots 2907-3020 Pa, over every
-step 2950-2961 Pa."""
+of a snapshot at every step (while dt is the scene's dt_max). The whole
+tank's pressure swings by about 11 % of hydrostatic, so the mean of every
+tenth step (0.02 s, the snapshots until session 33) moved by up to 2 % of
+rho g H between runs of the same physics: the RMS read 0.70 % (1 rank),
+2.58 and 3.72 % (2 ranks, two partitions), and from every step 1.98, 1.96
+and 1.82 %. The bottom probe's series has every step anyway (2950-2961 Pa
+in those runs; sampled at the 0.02 s snapshots it would read 2907-3020 Pa)."""
 import os, sys
 import numpy as np
 from mpsrun import run, series, snapshots, check

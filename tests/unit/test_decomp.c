@@ -6,8 +6,8 @@
 #include "mps_decomp.h"
 
 /* Partitions a 40 x 24 cell grid with the loads load(cc, j) and checks the
- * first nchk loads (as METIS sees them: w + 1, w divided down only past
- * its 32-bit range) within 10 % of even. */
+ * first nchk loads (as METIS sees them: w + 1 for a cell with particles, w
+ * divided down only past its 32-bit range) within 10 % of even. */
 static void Check(PetscInt (*load)(const PetscInt cc[3], int j), int nchk)
 {
   MpsGrid     g;
@@ -27,8 +27,9 @@ static void Check(PetscInt (*load)(const PetscInt cc[3], int j), int nchk)
   }
   T(MpsDecompPartition(PETSC_COMM_WORLD, &g, w, owner));
   for (PetscInt c = 0; c < g.ncell; c++) {
+    const PetscBool occupied = (PetscBool)(w[MPS_NCON * c] || w[MPS_NCON * c + 1]);
     assert_true(owner[c] >= 0 && owner[c] < size);
-    for (int j = 0; j < MPS_NCON; j++) {
+    for (int j = 0; j < MPS_NCON && occupied; j++) {
       part[owner[c]][j] += w[MPS_NCON * c + j] + 1;
       total[j] += w[MPS_NCON * c + j] + 1;
     }

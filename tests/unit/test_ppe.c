@@ -291,6 +291,95 @@ static void test_refill(void **state)
   T(PetscOptionsClear(NULL));
 }
 
+/* The matrix's product equals that of its own rows (copied row by row into
+ * a new matrix). */
+static void AssertProductOfRows(Mat A)
+{
+  Mat         B;
+  Vec         x, y, z;
+  PetscRandom rnd;
+  PetscInt    rs, re;
+  PetscReal   err, ref;
+
+  T(MatGetOwnershipRange(A, &rs, &re));
+  T(MatCreate(PETSC_COMM_WORLD, &B));
+  T(MatSetSizes(B, re - rs, re - rs, PETSC_DETERMINE, PETSC_DETERMINE));
+  T(MatSetType(B, MATAIJ));
+  T(MatXAIJSetPreallocation(B, 1, NULL, NULL, NULL, NULL));
+  T(MatSetOption(B, MAT_NEW_NONZERO_ALLOCATION_ERR, PETSC_FALSE));
+  for (PetscInt i = rs; i < re; i++) {
+    PetscInt           nc;
+    const PetscInt    *c;
+    const PetscScalar *v;
+    T(MatGetRow(A, i, &nc, &c, &v));
+    T(MatSetValues(B, 1, &i, nc, c, v, INSERT_VALUES));
+    T(MatRestoreRow(A, i, &nc, &c, &v));
+  }
+  T(MatAssemblyBegin(B, MAT_FINAL_ASSEMBLY));
+  T(MatAssemblyEnd(B, MAT_FINAL_ASSEMBLY));
+  T(MatCreateVecs(A, &x, &y));
+  T(VecDuplicate(y, &z));
+  T(PetscRandomCreate(PETSC_COMM_WORLD, &rnd));
+  T(VecSetRandom(x, rnd));
+  T(MatMult(A, x, y));
+  T(MatMult(B, x, z));
+  T(VecNorm(z, NORM_INFINITY, &ref));
+  T(VecAXPY(y, -1.0, z));
+  T(VecNorm(y, NORM_INFINITY, &err));
+  assert_true(err <= 1e-12 * ref);
+  T(PetscRandomDestroy(&rnd));
+  T(VecDestroy(&x));
+  T(VecDestroy(&y));
+  T(VecDestroy(&z));
+  T(MatDestroy(&B));
+}
+
+/* The droplets' water lifted into clusters of five above its tank, each
+ * cluster's rows unknowns: consecutive rows with one pattern, which PETSc's
+ * AIJ groups as I-nodes (it does where they save a fifth of the rows). At
+ * the next step the clusters are Dirichlet rows again, a diagonal each, and
+ * the matrix is refilled in place. Its product must still be its rows':
+ * with I-nodes the groups of the earlier pattern outlived the refill (rows
+ * inserted sorted and whole do not count as a new pattern) and the product
+ * read entries the rows no longer held. */
+static void test_refill_product(void **state)
+{
+  MpsSim      s;
+  PetscMPIInt rank;
+  PetscReal   rmin;
+  PetscInt    n = 0;
+  (void)state;
+  T(PetscOptionsClear(NULL));
+  T(PetscOptionsSetValue(NULL, "-quiet", NULL));
+  T(MpsSimCreate(PETSC_COMM_WORLD, MPS_TEST_DATA "/droplets.yaml", "test_ppe_out", PETSC_TRUE, NULL, &s));
+  T(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
+  for (PetscInt i = 0; i < s.P.nown; i++) {
+    const PetscReal d[5][2] = {{0, 0}, {0.8, 0}, {-0.8, 0}, {0, 0.8}, {0, -0.8}}, l0 = s.scene.l0;
+    const PetscInt  c = n / 5;
+    if (s.P.kind[i] != MPS_FLUID || c >= 4) continue;
+    /* 6 l0 apart, each rank's in its own row, 5 l0 and more above the walls */
+    s.P.x[3 * i]     = -0.04 + 0.06 * c + d[n % 5][0] * l0;
+    s.P.x[3 * i + 1] = 0.11 + 0.06 * rank + d[n % 5][1] * l0;
+    n++;
+  }
+  assert_true(n >= 10); /* two clusters at least on each rank */
+  T(MpsHaloRefreshVec(&s.halo, s.P.x));
+  T(MpsNeighboursBuild(&s.nb, s.scene.dim, &s.P, PetscMax(s.k.re_n, s.k.re_lap)));
+  T(MpsNumberDensity(&s.k, &s.nb, &s.P, s.count, &rmin));
+  T(MpsFreeSurface(&s.k, &s.P, s.count, s.scene.surface_beta, s.scene.surface_count_ratio));
+  for (PetscInt i = 0; i < s.P.nown; i++)
+    if (s.P.kind[i] == MPS_FLUID && s.P.x[3 * i + 1] > 0.09) s.P.flag[i] = MPS_INNER;
+  T(MpsHaloRefreshInt(&s.halo, s.P.flag));
+  T(MpsPPEAssemble(&s.ppe, &s.scene, &s.k, &s.nb, &s.P, &s.halo, 1e-3));
+  AssertProductOfRows(s.ppe.A);
+  T(MpsPPESolve(&s.ppe, &s.scene, &s.P, &s.halo)); /* the rows keep their numbers */
+  AssembleStep(&s);                                 /* the clusters on the surface */
+  assert_int_equal(s.ppe.nrefill, 1);
+  AssertProductOfRows(s.ppe.A);
+  T(MpsSimDestroy(&s));
+  T(PetscOptionsClear(NULL));
+}
+
 /* The pressure matrix is its own aggregation graph (no copy) unless a
  * threshold drops couplings by value; a threshold on the finest level that
  * drops none (1e-10: the weakest scaled coupling here is far above it) builds
@@ -412,7 +501,7 @@ static void test_closed_tank(void **state)
 
 int main(int argc, char **argv)
 {
-  const struct CMUnitTest tests[] = {cmocka_unit_test(test_open_tank), cmocka_unit_test(test_closed_tank), cmocka_unit_test(test_kept_gamg), cmocka_unit_test(test_kept_hypre), cmocka_unit_test(test_kept_jacobi), cmocka_unit_test(test_kept_fails), cmocka_unit_test(test_warm_start), cmocka_unit_test(test_refill), cmocka_unit_test(test_graph), cmocka_unit_test(test_products)};
+  const struct CMUnitTest tests[] = {cmocka_unit_test(test_open_tank), cmocka_unit_test(test_closed_tank), cmocka_unit_test(test_kept_gamg), cmocka_unit_test(test_kept_hypre), cmocka_unit_test(test_kept_jacobi), cmocka_unit_test(test_kept_fails), cmocka_unit_test(test_warm_start), cmocka_unit_test(test_refill), cmocka_unit_test(test_refill_product), cmocka_unit_test(test_graph), cmocka_unit_test(test_products)};
   int failed, any;
   MpsH5BeforeInit(); /* it writes snapshots, as the solver does */
   if (PetscInitialize(&argc, &argv, NULL, NULL)) return 1;
