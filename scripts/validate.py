@@ -388,7 +388,9 @@ def report(args, dam, hyd, mach, path, imgrel):
     h0 = hyd[0]
     P("## 2. Hydrostatic tank\n")
     P(f"Scene `{HYD_SCENE}`: water H = {h0['H']:g} m deep at rest in a tank, ν = 1e-6 m²/s, runs to "
-      f"t = {args.hyd_end:g} s with snapshots every {args.hyd_interval:g} s, `-spacing` "
+      f"t = {args.hyd_end:g} s with snapshots every {args.hyd_interval:g} s (every step while dt is the scene's "
+      "dt_max: the whole tank's pressure swings by 10 % of hydrostatic and more (the std/ref column below), and until session 33 a mean over "
+      "the snapshots of every tenth step moved (a) by up to 2 % of ρgH between runs of the same physics), `-spacing` "
       f"{spacings(hyd)}, {args.ranks} ranks. Standard MPS pressure is noisy, "
       f"so the errors use time averages over the settled window t ∈ [{args.window[0]:g}, {args.window[1]:g}] s:\n")
     P(f"* **(a)** per-particle time average of the pressure (and of the position) of each fluid particle over "
@@ -468,7 +470,9 @@ def main():
         args.dam_end, args.hyd_end, args.hyd_interval, args.window = 0.3, 1.0, 0.02, (0.5, 1.0)
     else:
         dam_sp, hyd_sp = [0.008, 0.004, 0.002], [0.02, 0.01, 0.005]
-        args.dam_end, args.hyd_end, args.hyd_interval, args.window = 0.3, 2.0, 0.02, (1.0, 2.0)
+        # a snapshot every step (the scene's dt_max): the tank's pressure swings by 10 % of hydrostatic
+        # and more, and a mean of every tenth step moved by up to 2 % of rho g H between runs
+        args.dam_end, args.hyd_end, args.hyd_interval, args.window = 0.3, 2.0, 0.002, (1.0, 2.0)
     args.workdir = os.path.abspath(args.workdir or os.path.join(M.ROOT, "out", "validate_quick" if args.quick else "validate"))
     docs = os.path.abspath(args.docs or (os.path.join(args.workdir, "docs") if args.quick else os.path.join(M.ROOT, "docs")))
     os.makedirs(os.path.join(docs, "img"), exist_ok=True)
