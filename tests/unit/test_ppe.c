@@ -15,6 +15,16 @@
 #include "mps_log.h"
 #include "mps_h5.h"
 
+/* A simulation of `scene` with the options cleared but -quiet and, if
+ * given, one more. */
+static void Sim(MpsSim *s, const char *scene, const char *opt, const char *value)
+{
+  T(PetscOptionsClear(NULL));
+  T(PetscOptionsSetValue(NULL, "-quiet", NULL));
+  if (opt) T(PetscOptionsSetValue(NULL, opt, value));
+  T(MpsSimCreate(PETSC_COMM_WORLD, scene, "test_ppe_out", PETSC_TRUE, NULL, s));
+}
+
 static void Check(const char *scene, PetscBool closed)
 {
   MpsSim    s;
@@ -23,9 +33,7 @@ static void Check(const char *scene, PetscBool closed)
   PetscInt  ncand = 0, nall, ndir = 0, ndirall;
   const PetscReal *ra;
 
-  T(PetscOptionsClear(NULL));
-  T(PetscOptionsSetValue(NULL, "-quiet", NULL));
-  T(MpsSimCreate(PETSC_COMM_WORLD, scene, "test_ppe_out", PETSC_TRUE, NULL, &s));
+  Sim(&s, scene, NULL, NULL);
   T(MpsFreeSurface(&s.k, &s.P, s.count, s.scene.surface_beta, s.scene.surface_count_ratio));
   T(MpsHaloRefreshInt(&s.halo, s.P.flag));
   T(MpsPPEAssemble(&s.ppe, &s.scene, &s.k, &s.nb, &s.P, &s.halo, 1e-3));
@@ -83,10 +91,7 @@ static void KeptPreconditioner(const char *pc)
   Vec         kept;
   Mat         first = NULL;
   PetscRandom rnd;
-  T(PetscOptionsClear(NULL));
-  T(PetscOptionsSetValue(NULL, "-quiet", NULL));
-  if (pc) T(PetscOptionsSetValue(NULL, "-ppe_pc_type", pc));
-  T(MpsSimCreate(PETSC_COMM_WORLD, MPS_TEST_DATA "/tiny_tank.yaml", "test_ppe_out", PETSC_TRUE, NULL, &s));
+  Sim(&s, MPS_TEST_DATA "/tiny_tank.yaml", pc ? "-ppe_pc_type" : NULL, pc);
   assert_true(s.scene.ppe_reuse > 0); /* the default */
   T(PetscRandomCreate(PETSC_COMM_SELF, &rnd));
   for (int step = 0; step < 2; step++) {
@@ -169,10 +174,7 @@ static void MoveFluid(MpsSim *s)
 /* The tiny tank at its own spacing, or at `spacing` (an option value) */
 static void TinyTankAt(MpsSim *s, const char *spacing)
 {
-  T(PetscOptionsClear(NULL));
-  T(PetscOptionsSetValue(NULL, "-quiet", NULL));
-  if (spacing) T(PetscOptionsSetValue(NULL, "-spacing", spacing));
-  T(MpsSimCreate(PETSC_COMM_WORLD, MPS_TEST_DATA "/tiny_tank.yaml", "test_ppe_out", PETSC_TRUE, NULL, s));
+  Sim(s, MPS_TEST_DATA "/tiny_tank.yaml", spacing ? "-spacing" : NULL, spacing);
 }
 
 static void TinyTank(MpsSim *s)
@@ -180,11 +182,17 @@ static void TinyTank(MpsSim *s)
   TinyTankAt(s, NULL);
 }
 
-static void AssembleStep(MpsSim *s)
+/* Number density and the free surface at the current positions. */
+static void SurfaceFlags(MpsSim *s)
 {
   PetscReal rmin;
   T(MpsNumberDensity(&s->k, &s->nb, &s->P, s->count, &rmin));
   T(MpsFreeSurface(&s->k, &s->P, s->count, s->scene.surface_beta, s->scene.surface_count_ratio));
+}
+
+static void AssembleStep(MpsSim *s)
+{
+  SurfaceFlags(s);
   T(MpsHaloRefreshInt(&s->halo, s->P.flag));
   T(MpsPPEAssemble(&s->ppe, &s->scene, &s->k, &s->nb, &s->P, &s->halo, 1e-3));
 }
@@ -346,12 +354,9 @@ static void test_refill_product(void **state)
 {
   MpsSim      s;
   PetscMPIInt rank;
-  PetscReal   rmin;
   PetscInt    n = 0;
   (void)state;
-  T(PetscOptionsClear(NULL));
-  T(PetscOptionsSetValue(NULL, "-quiet", NULL));
-  T(MpsSimCreate(PETSC_COMM_WORLD, MPS_TEST_DATA "/droplets.yaml", "test_ppe_out", PETSC_TRUE, NULL, &s));
+  Sim(&s, MPS_TEST_DATA "/droplets.yaml", NULL, NULL);
   T(MPI_Comm_rank(PETSC_COMM_WORLD, &rank));
   for (PetscInt i = 0; i < s.P.nown; i++) {
     const PetscReal d[5][2] = {{0, 0}, {0.8, 0}, {-0.8, 0}, {0, 0.8}, {0, -0.8}}, l0 = s.scene.l0;
@@ -365,8 +370,7 @@ static void test_refill_product(void **state)
   assert_true(n >= 10); /* two clusters at least on each rank */
   T(MpsHaloRefreshVec(&s.halo, s.P.x));
   T(MpsNeighboursBuild(&s.nb, s.scene.dim, &s.P, PetscMax(s.k.re_n, s.k.re_lap)));
-  T(MpsNumberDensity(&s.k, &s.nb, &s.P, s.count, &rmin));
-  T(MpsFreeSurface(&s.k, &s.P, s.count, s.scene.surface_beta, s.scene.surface_count_ratio));
+  SurfaceFlags(&s);
   for (PetscInt i = 0; i < s.P.nown; i++)
     if (s.P.kind[i] == MPS_FLUID && s.P.x[3 * i + 1] > 0.09) s.P.flag[i] = MPS_INNER;
   T(MpsHaloRefreshInt(&s.halo, s.P.flag));
