@@ -12,12 +12,8 @@ PetscErrorCode MpsFreeSurface(const MpsOperatorConstants *, MpsParticles *, cons
  * hydrostatic): the particle's centre lies l0/2 inside the water, so its
  * pressure is rho (g . n) l0/2 with n the inward unit normal, -sum_j (x_i -
  * x_j) w_ij normalised over the non-dummy neighbours; 0 where gravity points
- * out of the water (a jet's underside, spray) or no normal is defined.
- * depth: l0/2 becomes h = l0 (1/2 + t), t = (n_i - n_top)/(n_second - n_top)
- * clamped to [0, 1], the n of a flat lattice's top and second rows
- * (k->n_row): under a rough surface the second row is flagged too, and at
- * l0/2 it would pull the pressure below down by rho g l0. */
-PetscReal MpsSurfacePressureHydrostatic(const MpsOperatorConstants *, const MpsNeighbours *, const MpsParticles *, PetscReal rho, const PetscReal g[3], PetscBool depth, PetscInt i);
+ * out of the water (a jet's underside, spray) or no normal is defined. */
+PetscReal MpsSurfacePressureHydrostatic(const MpsOperatorConstants *, const MpsNeighbours *, const MpsParticles *, PetscReal rho, const PetscReal g[3], PetscInt i);
 
 /* Leak detection: fluid particles deeper inside a wall's or a solid body's
  * geometry than its wall layers (wall_layers l0: behind the particles that

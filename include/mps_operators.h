@@ -12,7 +12,6 @@ typedef struct {
   PetscReal n0, lambda0;      /* n0 at re_n; lambda0 at re_lap */
   PetscReal n0_lap;           /* n0 at re_lap (Laplacian normalisation) */
   PetscInt  count0;           /* neighbours of a full particle inside re_n */
-  PetscReal n_row[2];         /* n at re_n of the top and second rows under a flat lattice surface */
   PetscBool hl;               /* higher-order Laplacian in the PPE */
   PetscReal c_lap;            /* PPE Laplacian: a_ij = c_lap w(r) (standard) or c_lap re/r^3 (hl) */
 } MpsOperatorConstants;

@@ -85,7 +85,6 @@ typedef struct {
   MpsGradientType gradient;
   PetscBool     hl;                     /* higher-order Laplacian */
   PetscBool     surface_hydrostatic;    /* free-surface particles at the hydrostatic pressure of their half spacing */
-  PetscBool     surface_depth;          /* ... or of their depth as their number density tells it (implies surface_hydrostatic) */
   PetscBool     body_pressure_fluid;    /* rigid surfaces take their pressure from the fluid next to them */
   PetscBool     wall_clamp;             /* fluid that crossed a wall's surface is put back on it */
   PetscReal     shifting;  /* particle shifting coefficient, 0 = off */

@@ -13,11 +13,9 @@ dt_max: 1.0e-3
 pressure_noise_limit: 3
 # Pressure numerics for water near rest (docs/pressure_bias.md): the
 # corrected gradient and the hydrostatic free-surface value read the
-# pressure at rest to 0.3 % where standard MPS reads 2-4 % high. depth:
-# the waves the box makes roughen the surface, and a flagged particle of
-# the second row gets its own depth, not half a spacing (docs/numerics.md).
+# pressure at rest to 0.3 % where standard MPS reads 2-4 % high.
 gradient: corrected
-surface_pressure: depth
+surface_pressure: hydrostatic
 walls:
   - {type: tank, min: [0, 0], max: [0.8, 0.4]}
 fluid:

@@ -12,9 +12,9 @@ PetscErrorCode MpsFreeSurface(const MpsOperatorConstants *k, MpsParticles *P, co
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-PetscReal MpsSurfacePressureHydrostatic(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, PetscReal rho, const PetscReal g[3], PetscBool depth, PetscInt i)
+PetscReal MpsSurfacePressureHydrostatic(const MpsOperatorConstants *k, const MpsNeighbours *nb, const MpsParticles *P, PetscReal rho, const PetscReal g[3], PetscInt i)
 {
-  PetscReal s[3] = {0, 0, 0}, len, gn = 0, h = 0.5;
+  PetscReal s[3] = {0, 0, 0}, len, gn = 0;
   for (PetscInt q = nb->off[i]; q < nb->off[i + 1]; q++) {
     const PetscInt j = nb->idx[q];
     if (P->kind[j] == MPS_DUMMY) continue;
@@ -24,8 +24,7 @@ PetscReal MpsSurfacePressureHydrostatic(const MpsOperatorConstants *k, const Mps
   len = PetscSqrtReal(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
   if (!(len > 0)) return 0;
   for (int d = 0; d < 3; d++) gn += g[d] * s[d] / len;
-  if (depth) h += PetscClipInterval((P->n[i] - k->n_row[0]) / (k->n_row[1] - k->n_row[0]), 0, 1);
-  return h * rho * k->l0 * PetscMax(gn, 0);
+  return 0.5 * rho * k->l0 * PetscMax(gn, 0);
 }
 
 /* A wall, or a solid body, as the leak check and the clamp see it: its exact

@@ -23,20 +23,6 @@ PetscErrorCode MpsLatticeConstants(PetscInt dim, PetscReal l0, PetscReal re, Pet
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-/* Number density at re of a particle in row `row` (0: the top) under a
- * lattice's flat surface: the lattice less its neighbours more than `row`
- * spacings above along the last axis. */
-static PetscReal LatticeRowDensity(PetscInt dim, PetscReal l0, PetscReal re, PetscInt row)
-{
-  const PetscInt m = (PetscInt)PetscCeilReal(re / l0) + 1, mz = dim > 2 ? m : 0;
-  PetscReal      s = 0;
-  for (PetscInt k = -mz; k <= mz; k++)
-    for (PetscInt j = -m; j <= m; j++)
-      for (PetscInt i = -m; i <= m; i++)
-        if ((dim > 2 ? k : j) <= row) s += MpsKernelW(l0 * PetscSqrtReal((PetscReal)(i * i + j * j + k * k)), re);
-  return s;
-}
-
 /* sum over the lattice inside re of r^2 re/r^3 = re/r (the hl normalisation) */
 static PetscReal LatticeSumHL(PetscInt dim, PetscReal l0, PetscReal re)
 {
@@ -61,7 +47,6 @@ PetscErrorCode MpsOperatorConstantsSetUp(MpsOperatorConstants *k, PetscInt dim, 
   k->hl     = hl;
   PetscCall(MpsLatticeConstants(dim, l0, re_n, &k->n0, NULL, &k->count0));
   PetscCall(MpsLatticeConstants(dim, l0, re_lap, &k->n0_lap, &k->lambda0, NULL));
-  for (PetscInt row = 0; row < 2; row++) k->n_row[row] = LatticeRowDensity(dim, l0, re_n, row);
   /* both exact for phi = x^2 on the lattice: sum_j a_ij r_x^2 = 2 */
   k->c_lap = hl ? 2.0 * dim / LatticeSumHL(dim, l0, re_lap) : 2.0 * dim / (k->lambda0 * k->n0_lap);
   PetscFunctionReturn(PETSC_SUCCESS);

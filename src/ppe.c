@@ -348,7 +348,7 @@ PetscErrorCode MpsPPEAssemble(MpsPPE *e, const MpsScene *sc, const MpsOperatorCo
   PetscCall(MpsHaloRefreshInt(halo, P->gidx)); /* the ghosts are new each step */
   if (sc->surface_hydrostatic) { /* the surface values enter their neighbours' right-hand sides, ghosts' too */
     for (PetscInt i = 0; i < P->nown; i++)
-      if (P->flag[i] != MPS_INNER) P->p[i] = P->kind[i] == MPS_FLUID ? MpsSurfacePressureHydrostatic(k, nb, P, sc->rho, sc->g, sc->surface_depth, i) : 0;
+      if (P->flag[i] != MPS_INNER) P->p[i] = P->kind[i] == MPS_FLUID ? MpsSurfacePressureHydrostatic(k, nb, P, sc->rho, sc->g, i) : 0;
     PetscCall(MpsHaloRefreshReal(halo, P->p));
   }
 

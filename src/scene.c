@@ -47,7 +47,7 @@ static const KeySpec schema[] = {
   {"source_relaxation_dt", T_REAL, "0", NULL, "standard source: the step [s] source_relaxation applies at; a shorter step scales the factor by dt/source_relaxation_dt, so that the number-density error relaxes at a fixed rate per unit time, not per step, and a step shortened by a splash raises the pressure noise as 1/dt, not 1/dt^2 (docs/numerics.md); 0 = the factor at every step"},
   {"mixed_gamma", T_REAL, "0.01", NULL, "weight of the number-density term in the mixed source"},
   {"gradient", T_CHOICE, "standard", "standard|symmetric|corrected", "pressure gradient: standard (K&O 1996, P_j - min P), symmetric (P_i + P_j: momentum-conserving, in the spirit of Khayyer & Gotoh's CMPS 2008) or corrected (the standard one times the inverse of the neighbourhood's moment matrix: exact for a linear P on any neighbourhood, Khayyer & Gotoh 2011; docs/pressure_bias.md)"},
-  {"surface_pressure", T_CHOICE, "zero", "zero|hydrostatic|depth", "Dirichlet value of free-surface fluid particles: zero (K&O 1996); hydrostatic: the pressure of the half spacing between the particle and the surface, rho g.n l0/2 with n the surface's inward normal (0 where gravity points out of the water; docs/pressure_bias.md); depth: rho g.n h, h from l0/2 (n* of a flat lattice's top row) to 3 l0/2 (its second row's), interpolated in n*, so that a particle flagged under a rough surface is given its depth (docs/numerics.md)"},
+  {"surface_pressure", T_CHOICE, "zero", "zero|hydrostatic", "Dirichlet value of free-surface fluid particles: zero (K&O 1996), or the hydrostatic pressure of the half spacing between the particle and the surface, rho g.n l0/2 with n the surface's inward normal (0 where gravity points out of the water; docs/pressure_bias.md)"},
   {"laplacian", T_CHOICE, "standard", "standard|hl", "PPE Laplacian: standard (K&O 1996) or higher-order (hl, Khayyer & Gotoh 2010)"},
   {"body_pressure", T_CHOICE, "fluid", "fluid|wall", "pressure on rigid surfaces for their force: taken from the fluid next to them and moved hydrostatically to the surface (fluid; docs/bodies.md), or the wall particles' own PPE pressure (wall, the paper's eq. 10 as printed)"},
   {"shifting", T_REAL, "0", NULL, "particle shifting coefficient C of inner fluid (Xu et al. 2009; 0 = off)"},
@@ -689,9 +689,8 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
   else if (!strcmp(buf, "corrected")) s->gradient = MPS_GRADIENT_CORRECTED;
   else SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'gradient' must be one of standard|symmetric|corrected, got '%s'", file, buf);
   PetscCall(GetString(file, "surface_pressure", buf, sizeof(buf)));
-  s->surface_depth       = (PetscBool)!strcmp(buf, "depth");
-  s->surface_hydrostatic = (PetscBool)(s->surface_depth || !strcmp(buf, "hydrostatic"));
-  PetscCheck(s->surface_hydrostatic || !strcmp(buf, "zero"), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'surface_pressure' must be one of zero|hydrostatic|depth, got '%s'", file, buf);
+  s->surface_hydrostatic = (PetscBool)!strcmp(buf, "hydrostatic");
+  PetscCheck(s->surface_hydrostatic || !strcmp(buf, "zero"), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'surface_pressure' must be zero or hydrostatic, got '%s'", file, buf);
   PetscCall(GetString(file, "laplacian", buf, sizeof(buf)));
   s->hl = (PetscBool)!strcmp(buf, "hl");
   PetscCheck(s->hl || !strcmp(buf, "standard"), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'laplacian' must be standard or hl, got '%s'", file, buf);

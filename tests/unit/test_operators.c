@@ -386,8 +386,7 @@ static void CheckImproved(PetscInt dim)
  * linear field at a corner (the neighbourhood's minimum is the particle's
  * own value), jittered or not, where the standard one is far off; the
  * standard one where the moment matrix is singular (a line). And the
- * hydrostatic surface pressure on the faces of a block of water, at the
- * half spacing and at the depth its number density gives. */
+ * hydrostatic surface pressure on the faces of a block of water. */
 static void CheckCorrected(PetscInt dim)
 {
   const PetscReal      l0 = 0.01, a[3] = {3.0, 2.5, dim > 2 ? 2.0 : 0}, g[3] = {0, dim == 2 ? -9.81 : 0, dim == 3 ? -9.81 : 0};
@@ -428,28 +427,18 @@ static void CheckCorrected(PetscInt dim)
     assert_true(PetscAbsReal(gs[0] - a[0]) > 0.2 * a[0]);
     if (!jitter) { /* hydrostatic surface pressure: rho g l0/2 on top, 0 at the bottom and on the sides */
       const PetscReal top[3] = {(m / 2) * l0, dim == 2 ? (m - 1) * l0 : (m / 2) * l0, dim == 3 ? (m - 1) * l0 : 0};
-      PetscInt        itop = -1, isecond = -1, ibot = -1, iside = -1;
+      PetscInt        itop = -1, ibot = -1, iside = -1;
       for (PetscInt i = 0; i < P.nown; i++) {
         PetscBool mid = PETSC_TRUE;
         for (PetscInt d = 0; d < up; d++) mid = (PetscBool)(mid && PetscAbsReal(P.x[3 * i + d] - top[d]) < 1e-9);
         if (mid && PetscAbsReal(P.x[3 * i + up] - top[up]) < 1e-9) itop = i;
-        if (mid && PetscAbsReal(P.x[3 * i + up] - top[up] + l0) < 1e-9) isecond = i;
         if (mid && PetscAbsReal(P.x[3 * i + up]) < 1e-9) ibot = i;
         if (PetscAbsReal(P.x[3 * i]) < 1e-9 && PetscAbsReal(P.x[3 * i + up] - top[up] / 2) < 0.6 * l0 && (dim == 2 || PetscAbsReal(P.x[3 * i + 1] - top[1]) < 1e-9)) iside = i;
       }
-      assert_true(itop >= 0 && isecond >= 0 && ibot >= 0 && iside >= 0);
-      assert_real_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, PETSC_FALSE, itop), 0.5 * 1000 * 9.81 * l0, 1e-9);
-      /* depth: the block's own top and second rows are the lattice's n_row, at l0/2 and 3 l0/2; halfway in n, l0 */
-      assert_real_equal(P.n[itop], k.n_row[0], 1e-9);
-      assert_real_equal(P.n[isecond], k.n_row[1], 1e-9);
-      assert_true(k.n_row[1] < k.n0 && k.n_row[0] < 0.8 * k.n_row[1]);
-      assert_real_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, PETSC_TRUE, itop), 0.5 * 1000 * 9.81 * l0, 1e-9);
-      assert_real_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, PETSC_TRUE, isecond), 1.5 * 1000 * 9.81 * l0, 1e-9);
-      P.n[isecond] = 0.5 * (k.n_row[0] + k.n_row[1]);
-      assert_real_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, PETSC_TRUE, isecond), 1.0 * 1000 * 9.81 * l0, 1e-9);
-      assert_real_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, PETSC_TRUE, ibot), 0, 0);
-      assert_real_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, PETSC_FALSE, ibot), 0, 0);
-      assert_real_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, PETSC_FALSE, iside), 0, 1e-9);
+      assert_true(itop >= 0 && ibot >= 0 && iside >= 0);
+      assert_real_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, itop), 0.5 * 1000 * 9.81 * l0, 1e-9);
+      assert_real_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, ibot), 0, 0);
+      assert_real_equal(MpsSurfacePressureHydrostatic(&k, &nb, &P, 1000, g, iside), 0, 1e-9);
     }
     T(PetscFree(count));
     T(MpsNeighboursDestroy(&nb));
