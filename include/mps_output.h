@@ -17,8 +17,10 @@ typedef struct {
 } MpsOutput;
 
 /* Checks that DIR can be written and holds no earlier run (unless
- * overwrite), creates it, records the options. Collective. */
-PetscErrorCode MpsOutputCreate(MPI_Comm, const char dir[], PetscBool overwrite, PetscBool resume, MpsOutput *);
+ * overwrite, which removes it), creates it, records the options; with resume,
+ * that DIR holds the run of sc that a restart at time t continues.
+ * Collective. */
+PetscErrorCode MpsOutputCreate(MPI_Comm, const char dir[], PetscBool overwrite, PetscBool resume, const MpsScene *sc, PetscReal t, MpsOutput *);
 /* Restart: keeps the rows of series.csv up to time t, then appends. */
 PetscErrorCode MpsOutputSeriesResume(MpsOutput *, PetscReal t);
 PetscErrorCode MpsOutputSeriesHeader(MpsOutput *, const MpsScene *);

@@ -433,7 +433,9 @@ PetscErrorCode MpsGeometryBounds(const MpsScene *sc, PetscReal lo[3], PetscReal 
     SolidBounds(w, sc->dim, sc->l0, a, b);
     for (PetscInt d = 0; d < sc->dim; d++) diag += (b[d] - a[d]) * (b[d] - a[d]);
     /* a moving wall sweeps its whole stroke: the grid must hold it */
-    if (w->motion >= 0) pad = w->motion == 2 ? PetscAbsReal(w->amplitude) * PetscSqrtReal(diag) : PetscAbsReal(w->amplitude);
+    PetscReal stroke = PetscAbsReal(w->amplitude);
+    for (PetscInt k = 0; k < w->nseries; k++) stroke = PetscMax(stroke, PetscAbsReal(w->series_q[k])); /* a series' largest excursion */
+    if (w->motion >= 0) pad = w->motion == 2 ? stroke * PetscSqrtReal(diag) : stroke;
     for (PetscInt d = 0; d < sc->dim; d++) {
       lo[d] = PetscMin(lo[d], a[d] - pad);
       hi[d] = PetscMax(hi[d], b[d] + pad);

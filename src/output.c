@@ -1,3 +1,4 @@
+#include <dirent.h>
 #include <errno.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -5,7 +6,18 @@
 #include <petscviewer.h>
 #include "mps_output.h"
 
-static const char *earlier[] = {"summary.json", "series.csv", "particles.xmf", "options.txt"};
+static const char *earlier[] = {"summary.json", "series.csv", "particles.xmf", "options.txt", "options_restart.txt"};
+
+/* A file of an earlier run numbered by the run (snapshots, checkpoints). */
+static PetscBool Numbered(const char *name)
+{
+  const char *pre[] = {"snap_", "checkpoint_"};
+  for (size_t i = 0; i < sizeof(pre) / sizeof(pre[0]); i++) {
+    const size_t n = strlen(pre[i]), l = strlen(name);
+    if (!strncmp(name, pre[i], n) && l > n + 3 && !strcmp(name + l - 3, ".h5")) return PETSC_TRUE;
+  }
+  return PETSC_FALSE;
+}
 
 static int MkdirP(const char *dir)
 {
@@ -23,14 +35,68 @@ static int MkdirP(const char *dir)
   return 0;
 }
 
+/* series.csv's header line, with its newline, as this scene writes it (a
+ * stream: its length grows with the probes and bodies; free() it). */
+static char *HeaderText(const MpsScene *sc)
+{
+  char  *txt = NULL;
+  size_t len = 0;
+  FILE  *f   = open_memstream(&txt, &len);
+  if (!f) return NULL;
+  fprintf(f, "t,dt,ksp_its,ksp_rnorm,n_particles%s", sc->noise_limit > 0 ? ",p_noise,p_zero" : "");
+  for (PetscInt q = 0; q < sc->nprobe; q++) {
+    const char *suffix[] = {"_p", "_eta", "_x", "_energy", "_kinetic"};
+    fprintf(f, ",%s%s", sc->probe[q].name, suffix[sc->probe[q].type]);
+  }
+  for (PetscInt b = 0; b < sc->nbody; b++) {
+    const char *n = sc->body[b].name;
+    if (sc->dim == 3) fprintf(f, ",%s_x,%s_y,%s_z,%s_roll,%s_pitch,%s_yaw,%s_fx,%s_fy,%s_fz,%s_mx,%s_my,%s_mz", n, n, n, n, n, n, n, n, n, n, n, n);
+    else fprintf(f, ",%s_x,%s_z,%s_roll,%s_fx,%s_fz,%s_m,%s_contact_fx,%s_contact_fz,%s_contact_m", n, n, n, n, n, n, n, n, n);
+  }
+  fprintf(f, "\n");
+  fclose(f);
+  return txt;
+}
+
+/* The checkpoint's time as its series row printed it. */
+static double RowTime(PetscReal t)
+{
+  char tstr[32];
+  snprintf(tstr, sizeof(tstr), "%.10g", (double)t);
+  return strtod(tstr, NULL);
+}
+
+/* The series a restart at time t would continue must be the one its run
+ * wrote: the columns this scene writes, and a row at the checkpoint's time
+ * (another run's rows after it would be cut, and its snapshots overwritten). */
+static void ResumeCheck(const char *path, const MpsScene *sc, PetscReal t, char *msg, size_t len)
+{
+  char  *want = HeaderText(sc), *line = NULL;
+  size_t cap  = 0;
+  FILE  *in   = fopen(path, "r");
+  int    row  = 0;
+  if (!want || !in) snprintf(msg, len, "cannot read '%s': %s", path, strerror(errno));
+  else if (getline(&line, &cap, in) <= 0 || strcmp(line, want))
+    snprintf(msg, len, "cannot restart into '%s': its columns are not those this scene writes (a probe or body added or removed, or pressure_noise_limit switched on or off, since the checkpoint?)", path);
+  else {
+    const double tc = RowTime(t);
+    while (!row && getline(&line, &cap, in) > 0) row = strtod(line, NULL) == tc;
+    if (!row) snprintf(msg, len, "cannot restart into '%s': it has no row at the checkpoint's time t = %.10g s, so it holds another run's series (restart into the output directory of the run that wrote the checkpoint)", path, (double)t);
+  }
+  if (in) fclose(in);
+  free(line);
+  free(want);
+}
+
 /* Rank 0 prepares the directory; every rank learns the verdict. */
-static void Prepare(const char *dir, PetscBool overwrite, PetscBool resume, char *msg, size_t len)
+static void Prepare(const char *dir, PetscBool overwrite, PetscBool resume, const MpsScene *sc, PetscReal t, char *msg, size_t len)
 {
   char path[PETSC_MAX_PATH_LEN + 64];
   msg[0] = 0;
-  if (resume) { /* a restart continues the run that is there */
+  if (resume) { /* a restart continues the run that is there, and only that one */
     snprintf(path, sizeof(path), "%s/series.csv", dir);
     if (access(path, W_OK)) snprintf(msg, len, "cannot restart into '%s': no writable series.csv of the earlier run there", dir);
+    else ResumeCheck(path, sc, t, msg, len);
     return;
   }
   for (size_t i = 0; i < sizeof(earlier) / sizeof(earlier[0]); i++) {
@@ -40,6 +106,14 @@ static void Prepare(const char *dir, PetscBool overwrite, PetscBool resume, char
       return;
     }
   }
+  DIR *dp = opendir(dir);
+  for (struct dirent *e; dp && !overwrite && (e = readdir(dp));)
+    if (Numbered(e->d_name)) {
+      snprintf(msg, len, "output directory '%s' holds an earlier run (%s); choose another directory or pass -overwrite", dir, e->d_name);
+      break;
+    }
+  if (dp) closedir(dp);
+  if (msg[0]) return;
   int err = MkdirP(dir);
   if (err) {
     snprintf(msg, len, "cannot create output directory '%s': %s", dir, strerror(err));
@@ -58,14 +132,17 @@ static void Prepare(const char *dir, PetscBool overwrite, PetscBool resume, char
       snprintf(path, sizeof(path), "%s/%s", dir, earlier[i]);
       remove(path);
     }
-    for (int k = 0;; k++) {
-      snprintf(path, sizeof(path), "%s/snap_%05d.h5", dir, k);
-      if (remove(path)) break;
-    }
+    DIR *d = opendir(dir); /* the snapshots and the checkpoints, which a restart could otherwise take for this run's */
+    for (struct dirent *e; d && (e = readdir(d));)
+      if (Numbered(e->d_name)) {
+        snprintf(path, sizeof(path), "%s/%s", dir, e->d_name);
+        remove(path);
+      }
+    if (d) closedir(d);
   }
 }
 
-PetscErrorCode MpsOutputCreate(MPI_Comm comm, const char dir[], PetscBool overwrite, PetscBool resume, MpsOutput *o)
+PetscErrorCode MpsOutputCreate(MPI_Comm comm, const char dir[], PetscBool overwrite, PetscBool resume, const MpsScene *sc, PetscReal t, MpsOutput *o)
 {
   PetscMPIInt rank;
   char        msg[PETSC_MAX_PATH_LEN + 256], path[PETSC_MAX_PATH_LEN + 32];
@@ -76,7 +153,7 @@ PetscErrorCode MpsOutputCreate(MPI_Comm comm, const char dir[], PetscBool overwr
   o->comm = comm;
   PetscCall(PetscStrncpy(o->dir, dir, sizeof(o->dir)));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  if (rank == 0) Prepare(dir, overwrite, resume, msg, sizeof(msg));
+  if (rank == 0) Prepare(dir, overwrite, resume, sc, t, msg, sizeof(msg));
   PetscCallMPI(MPI_Bcast(msg, sizeof(msg), MPI_CHAR, 0, comm));
   PetscCheck(!msg[0], PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "%s", msg);
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/%s", dir, resume ? "options_restart.txt" : "options.txt"));
@@ -89,7 +166,7 @@ PetscErrorCode MpsOutputCreate(MPI_Comm comm, const char dir[], PetscBool overwr
 PetscErrorCode MpsOutputSeriesHeader(MpsOutput *o, const MpsScene *sc)
 {
   PetscMPIInt rank;
-  char        path[PETSC_MAX_PATH_LEN + 32];
+  char        path[PETSC_MAX_PATH_LEN + 32], *txt;
 
   PetscFunctionBegin;
   PetscCallMPI(MPI_Comm_rank(o->comm, &rank));
@@ -97,17 +174,10 @@ PetscErrorCode MpsOutputSeriesHeader(MpsOutput *o, const MpsScene *sc)
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/series.csv", o->dir));
   o->series = fopen(path, "w");
   PetscCheck(o->series, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write '%s': %s", path, strerror(errno));
-  fprintf(o->series, "t,dt,ksp_its,ksp_rnorm,n_particles%s", sc->noise_limit > 0 ? ",p_noise,p_zero" : "");
-  for (PetscInt q = 0; q < sc->nprobe; q++) {
-    const char *suffix[] = {"_p", "_eta", "_x", "_energy", "_kinetic"};
-    fprintf(o->series, ",%s%s", sc->probe[q].name, suffix[sc->probe[q].type]);
-  }
-  for (PetscInt b = 0; b < sc->nbody; b++) {
-    const char *n = sc->body[b].name;
-    if (sc->dim == 3) fprintf(o->series, ",%s_x,%s_y,%s_z,%s_roll,%s_pitch,%s_yaw,%s_fx,%s_fy,%s_fz,%s_mx,%s_my,%s_mz", n, n, n, n, n, n, n, n, n, n, n, n);
-    else fprintf(o->series, ",%s_x,%s_z,%s_roll,%s_fx,%s_fz,%s_m,%s_contact_fx,%s_contact_fz,%s_contact_m", n, n, n, n, n, n, n, n, n);
-  }
-  fprintf(o->series, "\n");
+  txt = HeaderText(sc);
+  PetscCheck(txt, PETSC_COMM_SELF, PETSC_ERR_MEM, "cannot build the header of '%s'", path);
+  fputs(txt, o->series);
+  free(txt);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -127,10 +197,8 @@ PetscErrorCode MpsOutputSeriesResume(MpsOutput *o, PetscReal t)
   PetscCheck(in, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot read '%s': %s", path, strerror(errno));
   out = fopen(tmp, "w");
   PetscCheck(out, PETSC_COMM_SELF, PETSC_ERR_FILE_OPEN, "cannot write '%s': %s", tmp, strerror(errno));
-  {
-    char tstr[32]; /* the checkpoint's time as its row printed it: rows written after it go */
-    PetscCall(PetscSNPrintf(tstr, sizeof(tstr), "%.10g", (double)t));
-    const double tlast = strtod(tstr, NULL);
+  { /* the rows written after the checkpoint go */
+    const double tlast = RowTime(t);
     for (int first = 1; getline(&line, &cap, in) > 0; first = 0)
       if (first || strtod(line, NULL) <= tlast) fputs(line, out);
   }

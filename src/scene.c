@@ -147,13 +147,18 @@ static int EditDistance(const char *a, const char *b)
       int c = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
       if (d[i - 1][j] + 1 < c) c = d[i - 1][j] + 1;
       if (d[i][j - 1] + 1 < c) c = d[i][j - 1] + 1;
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < c) c = d[i - 2][j - 2] + 1; /* two letters swapped: one typo */
       d[i][j] = c;
     }
   return d[la][lb];
 }
 
-/* The schema key closest to an unknown one, with list indices kept. */
-static void Suggest(const char *key, char *out, size_t len)
+/* The driver's own options (main.c, sim.c), read before the scene's are checked. */
+static const char *driver[] = {"scene", "output_dir", "overwrite", "quiet", "restart", "checkpoint_every", "checkpoint_keep", "max_particles"};
+
+/* The schema key closest to an unknown one, with list indices kept, or on the
+ * command line (driver_too) the driver option, if that is closer. */
+static void Suggest(const char *key, PetscBool driver_too, char *out, size_t len)
 {
   int best = 4;
   out[0]   = 0;
@@ -177,6 +182,11 @@ static void Suggest(const char *key, char *out, size_t len)
       PetscCallAbort(PETSC_COMM_SELF, PetscStrncpy(out, cand, len));
     }
   }
+  for (size_t i = 0; driver_too && i < sizeof(driver) / sizeof(driver[0]); i++)
+    if (EditDistance(key, driver[i]) < best) {
+      best = EditDistance(key, driver[i]);
+      PetscCallAbort(PETSC_COMM_SELF, PetscStrncpy(out, driver[i], len));
+    }
 }
 
 static PetscBool ParseReal(const char *s, PetscReal *v)
@@ -252,7 +262,7 @@ static PetscErrorCode SetLeaf(const char *file, size_t line, const char *key, co
     const KeySpec *spec = FindSpec(key);
     if (!spec) {
       char sug[128];
-      Suggest(key, sug, sizeof(sug));
+      Suggest(key, PETSC_FALSE, sug, sizeof(sug));
       PetscCheck(PETSC_FALSE, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: unknown key '%s'%s%s%s", file, line, key, sug[0] ? " (did you mean '" : "", sug, sug[0] ? "'?)" : "");
     }
     PetscCall(CheckValue(file, line, spec, key, val));
@@ -321,7 +331,7 @@ static PetscErrorCode Flatten(const char *file, yaml_document_t *doc, yaml_node_
         PetscCheck(kq->type != YAML_SCALAR_NODE || strcmp((const char *)kq->data.scalar.value, ks), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' given twice", file, (size_t)k->start_mark.line + 1, ks);
       }
       if (!prefix[0] && !strcmp(ks, "petsc")) { /* PETSc options pass through unchecked */
-        PetscCheck(v->type == YAML_MAPPING_NODE, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: 'petsc' must be a map of PETSc options", file, line);
+        PetscCheck(v->type == YAML_MAPPING_NODE, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: 'petsc' must be a map of PETSc options", file, (size_t)k->start_mark.line + 1);
         PetscCall(Flatten(file, doc, v, "", PETSC_TRUE, depth + 1));
         continue;
       }
@@ -470,6 +480,29 @@ static PetscReal PolygonArea2(const PetscReal *v, PetscInt n)
   PetscReal a = 0;
   for (PetscInt i = 0, j = n - 1; i < n; j = i++) a += v[2 * j] * v[2 * i + 1] - v[2 * i] * v[2 * j + 1];
   return a;
+}
+
+/* A polygon's vertices [x, y], ... from key: at least 3, with an area, and no
+ * edge of zero length (a repeated vertex, or the first one repeated at the
+ * end, would give the edge's particles no normal). */
+static PetscErrorCode GetPolygon(const char *file, const char *key, PetscReal **vert, PetscInt *nvert)
+{
+  PetscReal *v;
+  PetscInt   n;
+
+  PetscFunctionBegin;
+  PetscCall(PetscMalloc1(4096, &v));
+  PetscCall(GetReals(file, key, -1, v, 4096, &n));
+  PetscCheck(n >= 6 && n % 2 == 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' needs at least 3 vertices [x, y]", file, key);
+  n /= 2;
+  for (PetscInt i = 0, j = n - 1; i < n; j = i++)
+    PetscCheck(v[2 * i] != v[2 * j] || v[2 * i + 1] != v[2 * j + 1], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': vertices %" PetscInt_FMT " and %" PetscInt_FMT " coincide (the polygon closes by itself: do not repeat the first vertex)", file, key, j, i);
+  PetscCheck(PetscAbsReal(PolygonArea2(v, n)) > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': the polygon has no area", file, key);
+  PetscCall(PetscMalloc1(2 * n, vert));
+  PetscCall(PetscArraycpy(*vert, v, 2 * n));
+  PetscCall(PetscFree(v));
+  *nvert = n;
+  PetscFunctionReturn(PETSC_SUCCESS);
 }
 
 /* The first key of the schema's list_#_* that entry idx of list has, or "" (any key: an entry's
@@ -744,18 +777,9 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     w->type = !strcmp(buf, "tank") ? MPS_SOLID_TANK : !strcmp(buf, "box") ? MPS_SOLID_BOX : MPS_SOLID_POLYGON;
     PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT, i));
     if (w->type == MPS_SOLID_POLYGON) {
-      PetscReal *v;
-      PetscInt   n;
       PetscCheck(s->dim == 2, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': 'walls_%" PetscInt_FMT "' is a polygon, which needs dimension 2", file, i);
-      PetscCall(PetscMalloc1(4096, &v));
       PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_vertices", i));
-      PetscCall(GetReals(file, key, -1, v, 4096, &n));
-      PetscCheck(n >= 6 && n % 2 == 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' needs at least 3 vertices [x, y]", file, key);
-      w->nvert = n / 2;
-      PetscCheck(PetscAbsReal(PolygonArea2(v, w->nvert)) > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': the polygon has no area", file, key);
-      PetscCall(PetscMalloc1(n, &w->vert));
-      PetscCall(PetscArraycpy(w->vert, v, n));
-      PetscCall(PetscFree(v));
+      PetscCall(GetPolygon(file, key, &w->vert, &w->nvert));
     } else PetscCall(GetBox(file, key, s->dim, w->min, w->max));
     PetscCall(PetscSNPrintf(key, sizeof(key), "walls_%" PetscInt_FMT "_wall_layers", i));
     PetscCall(GetInt(file, key, &w->wall_layers));
@@ -828,17 +852,8 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     if (b->type == MPS_SOLID_BOX) PetscCall(GetBox(file, key, s->dim, b->min, b->max));
     else {
       const PetscInt u = s->dim == 3 ? 1 : 0; /* the section's first axis: y in 3D, x in 2D */
-      PetscReal *v;
-      PetscInt   n;
-      PetscCall(PetscMalloc1(4096, &v));
       PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_vertices", i));
-      PetscCall(GetReals(file, key, -1, v, 4096, &n));
-      PetscCheck(n >= 6 && n % 2 == 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' needs at least 3 vertices [x, y]", file, key);
-      b->nvert = n / 2;
-      PetscCheck(PetscAbsReal(PolygonArea2(v, b->nvert)) > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': the polygon has no area", file, key);
-      PetscCall(PetscMalloc1(n, &b->vert));
-      PetscCall(PetscArraycpy(b->vert, v, n));
-      PetscCall(PetscFree(v));
+      PetscCall(GetPolygon(file, key, &b->vert, &b->nvert));
       for (PetscInt d = 0; d < 2; d++) { /* the bounding box: the section's, and the span in 3D */
         b->min[u + d] = b->max[u + d] = b->vert[d];
         for (PetscInt k = 1; k < b->nvert; k++) b->min[u + d] = PetscMin(b->min[u + d], b->vert[2 * k + d]), b->max[u + d] = PetscMax(b->max[u + d], b->vert[2 * k + d]);
@@ -927,6 +942,11 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscCall(GetString(file, key, buf, sizeof(buf)));
     b->opening_side = !strcmp(buf, "left") ? -1 : !strcmp(buf, "right") ? 1 : 0;
     PetscCheck(!b->opening_side || (b->shell && (b->type == MPS_SOLID_BOX || s->dim == 3) && b->opening_size > 0), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': an opening needs a shell (a box, or a 3D polygon) and a positive opening_size", file, key);
+    if (b->opening_side) { /* an opening that cuts no particle would leave the hull intact without a word */
+      const PetscReal height = b->max[s->dim - 1] - b->min[s->dim - 1];
+      PetscCheck(b->opening_size >= s->l0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'bodies_%" PetscInt_FMT "_opening_size' = %g must be at least the spacing %g (a narrower gap cuts no particle)", file, i, (double)b->opening_size, (double)s->l0);
+      PetscCheck(b->opening_bottom >= 0 && b->opening_bottom + s->l0 <= height, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'bodies_%" PetscInt_FMT "_opening_bottom' = %g must lie in [0, %g]: the opening starts above the body's bottom and at least a spacing below its top (the body is %g m high)", file, i, (double)b->opening_bottom, (double)(height - s->l0), (double)height);
+    }
   }
 
   PetscCall(CountEntries(file, "damping", "from", &s->ndamping));
@@ -1000,13 +1020,13 @@ PetscErrorCode MpsSceneCheckOptions(const char file[], const MpsScene *sc)
         }
       continue;
     }
-    Suggest(names[i], sug, sizeof(sug)); /* a typo: within one edit per 8 characters; else PETSc's own (-ppe_ksp_type, -nox), read later */
+    Suggest(names[i], PETSC_TRUE, sug, sizeof(sug)); /* a typo: within one edit per 8 characters; else PETSc's own (-ppe_ksp_type, -nox), read later */
     if (sug[0] && EditDistance(names[i], sug) <= 1 + (int)strlen(names[i]) / 8) PetscCall(PetscStrncpy(bad, names[i], sizeof(bad)));
     else sug[0] = 0;
   }
   PetscCall(PetscOptionsLeftRestore(NULL, &n, &names, &values));
   PetscCheck(!bad[0] || sug[0], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' belongs to entry %" PetscInt_FMT " of '%s', which has %" PetscInt_FMT " entr%s (numbered from 0, without gaps)", file, bad, idx, list, count, count == 1 ? "y" : "ies");
-  PetscCheck(!bad[0], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': option '-%s' is no scene key (did you mean '-%s'?)", file, bad, sug);
+  PetscCheck(!bad[0], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': option '-%s' is no scene key or mpsfloat option (did you mean '-%s'?)", file, bad, sug);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 

@@ -292,9 +292,11 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   /* grid over the particles with room above the fluid for splashes */
   PetscCall(MpsGeometryBounds(sc, lo, hi));
   const PetscReal h = PetscMax(s->k.re_n, s->k.re_lap);
+  PetscReal head = 0; /* the room added above [m] */
   for (PetscInt d = 0; d < sc->dim; d++) {
     lo[d] -= 2 * h;
-    hi[d] += 2 * h + (d == sc->dim - 1 ? sc->headroom * (hi[d] - lo[d]) : 0);
+    if (d == sc->dim - 1) head = sc->headroom * (hi[d] - lo[d]);
+    hi[d] += 2 * h + (d == sc->dim - 1 ? head : 0);
   }
   PetscReal maxp = 2e8; /* guard against a spacing typo that would fill memory */
   PetscCall(PetscOptionsGetReal(NULL, NULL, "-max_particles", &maxp, NULL));
@@ -303,6 +305,26 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
     PetscReal lattice = 1;
     for (PetscInt d = 0; d < sc->dim; d++) lattice *= (hi[d] - lo[d]) / sc->l0;
     PetscCheck(lattice < 50 * maxp, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'spacing' = %g makes a lattice of %.3g points over the domain, far more than -max_particles %g", file, (double)sc->l0, (double)lattice, (double)maxp);
+  }
+  for (PetscInt b = 0; b < sc->nbody; b++) { /* bodies do not widen the domain: one outside it is an input error */
+    const MpsBodySpec *bd = &sc->body[b];
+    PetscReal      r  = 0;
+    for (PetscInt d = 0; d < sc->dim; d++) r += 0.25 * PetscSqr(bd->max[d] - bd->min[d]);
+    for (PetscInt d = 0; d < sc->dim; d++) {
+      const PetscReal c = 0.5 * (bd->min[d] + bd->max[d]), e = bd->heel != 0 ? PetscSqrtReal(r) : 0.5 * (bd->max[d] - bd->min[d]); /* a heeled body within its circle */
+      PetscCheck(c - e >= lo[d] && c + e <= hi[d], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': body '%s' (bodies_%" PetscInt_FMT ") reaches %s the domain along axis %" PetscInt_FMT ", [%g, %g] m (the walls and the fluid, %g m around them and the headroom above): move it into the tank", file, bd->name, b, c - e < lo[d] ? "below" : "beyond", d, (double)lo[d], (double)hi[d], (double)(2 * h));
+    }
+  }
+  { /* the grid's limits (MpsGridSetUp), as input errors: the key to blame is headroom where the room above alone passes them */
+    PetscReal ncell = 1, nbare = 1;
+    for (PetscInt d = 0; d < sc->dim; d++) {
+      const PetscReal nc = PetscCeilReal((hi[d] - lo[d]) / h), n0 = d == sc->dim - 1 ? PetscCeilReal((hi[d] - lo[d] - head) / h) : nc;
+      const PetscBool room = (PetscBool)(n0 < (1 << 21));
+      ncell *= nc;
+      nbare *= n0;
+      PetscCheck(nc < (1 << 21), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' = %g makes %.3g cells of %g m along axis %" PetscInt_FMT ", more than the cell order's %d", file, room ? "headroom" : "spacing", (double)(room ? sc->headroom : sc->l0), (double)nc, (double)h, d, (1 << 21) - 1);
+    }
+    PetscCheck(ncell < 2e9, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' = %g makes %.3g cells of %g m, more than 2e9", file, nbare < 2e9 ? "headroom" : "spacing", (double)(nbare < 2e9 ? sc->headroom : sc->l0), (double)ncell, (double)h);
   }
   PetscCall(MpsGridSetUp(&s->grid, sc->dim, lo, hi, h));
   PetscCall(PetscCalloc2(s->grid.ncell, &s->owner, MPS_NCON * s->grid.ncell, &s->cellw));
@@ -328,17 +350,18 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   if (s->size > 1 && sc->ppe_reuse > 0) s->halo.slack = sc->halo_slack * h; /* particles may stay off their cells while the preconditioner is kept */
   if (restart) { /* everything is checked before the output directory is touched */
     PetscCall(MpsCheckpointRead(s, restart));
+    PetscCheck(sc->end_time > s->t * (1 + 1e-12), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'end_time' = %g is not after the time of checkpoint '%s', t = %.10g s: nothing to continue", file, (double)sc->end_time, restart, (double)s->t);
     if (!s->same_partition) PetscCall(Repartition(s)); /* another rank count */
     const PetscInt   ns = s->out.nsnap, cap = s->out.snap_cap;
     PetscReal *const st = s->out.snap_time;
     PetscInt *const  sn = s->out.snap_count;
-    PetscCall(MpsOutputCreate(comm, outdir, PETSC_FALSE, PETSC_TRUE, &s->out));
+    PetscCall(MpsOutputCreate(comm, outdir, PETSC_FALSE, PETSC_TRUE, sc, s->t, &s->out));
     s->out.nsnap      = ns;
     s->out.snap_cap   = cap;
     s->out.snap_time  = st;
     s->out.snap_count = sn;
   } else {
-    PetscCall(MpsOutputCreate(comm, outdir, overwrite, PETSC_FALSE, &s->out));
+    PetscCall(MpsOutputCreate(comm, outdir, overwrite, PETSC_FALSE, sc, 0, &s->out));
     gen.keep = PETSC_TRUE;
     PetscCall(MpsGeometryGenerate(sc, Visit, &gen));
     PetscCall(MpsRigidPlace(s->ngroup, s->rigid, &s->P)); /* initial velocities */

@@ -2,8 +2,10 @@
 column of series.csv to the last printed digit at 1 and at 2 ranks; a
 restart at another rank count agrees within solver tolerance; SIGTERM
 finishes the step, writes a checkpoint and stops (exit 3), and the run
-continues from it; damaged, truncated, foreign or mismatched checkpoints are
-refused with a clear message and leave the output untouched."""
+continues from it; damaged, truncated, foreign or mismatched checkpoints, an
+end before the checkpoint and an output directory that holds another run are
+refused with a clear message and leave the output untouched; -overwrite
+removes an earlier run's checkpoints."""
 import glob, json, os, shutil, signal, subprocess, sys, time
 import numpy as np
 from mpsrun import EXE, MPIEXEC, ROOT, series, at_times, check
@@ -66,13 +68,33 @@ cases = [("missing", os.path.abspath("no_such_checkpoint.h5"), [], "cannot read 
          ("another spacing", good, ["-spacing", "0.004"], "does not match the scene: key 'spacing'"),
          ("another scene", good, ["-scene", os.path.join(ROOT, "input/dam_break_3d.yaml")], "was written for scene"),
          ("another tank", good, ["-walls_0_max", "0.8,0.6"], "does not match the scene: the number of cells"),
-         ("another water column", good, ["-fluid_0_max", "0.146,0.3"], "does not match the scene: the particle count")]
+         ("another water column", good, ["-fluid_0_max", "0.146,0.3"], "does not match the scene: the particle count"),
+         ("an end before the checkpoint", good, ["-end_time", "0.05"], "key 'end_time' = 0.05 is not after the time of checkpoint")]
 for what, path, extra, expect in cases:
     r = mps(1, "-output_dir", d, "-end_time", 0.2, "-restart", path, *extra, expect=1)
     msg = next((l for l in r.stderr.splitlines() if "mpsfloat: error" in l), "")
     print(f"{what}: exit {r.returncode}: {msg}")
     ok &= check(r.returncode == 1 and expect in msg and path in msg, f"{what}: refused, naming the file")
+# the output directory must hold the run that wrote the checkpoint, with the columns this scene writes
+r = mps(1, "-output_dir", d, "-end_time", 0.3, "-restart", good, "-pressure_noise_limit", "0", expect=1)
+ok &= check(r.returncode == 1 and "its columns are not those this scene writes" in r.stderr, "noise columns switched off: refused")
+other = fresh("rs_foreign")
+ok &= check(mps(1, "-output_dir", other, "-end_time", 0.02).returncode == 0, "another run of the scene, to 0.02 s")
+other_before = open(os.path.join(other, "series.csv")).read()
+r = mps(1, "-output_dir", other, "-end_time", 0.3, "-restart", good, expect=1)
+ok &= check(r.returncode == 1 and "has no row at the checkpoint's time" in r.stderr, "restart into another run's directory: refused")
+ok &= check(open(os.path.join(other, "series.csv")).read() == other_before, "the other run's series was left untouched")
 ok &= check(open(os.path.join(d, "series.csv")).read() == before, "the output was left untouched")
+
+# an earlier run's checkpoints count as that run: refused without -overwrite, removed with it
+# (a restart could otherwise take one of them for the new run's)
+e = fresh("rs_earlier")
+os.makedirs(e)
+shutil.copy(good, e)
+r = mps(1, "-output_dir", e, "-end_time", 0.02, expect=1)
+ok &= check(r.returncode == 1 and "holds an earlier run (checkpoint_" in r.stderr, "a directory with a checkpoint: refused")
+ok &= check(mps(1, "-output_dir", e, "-end_time", 0.02, "-overwrite").returncode == 0, "-overwrite")
+ok &= check(not glob.glob(os.path.join(e, "checkpoint_*.h5")), "-overwrite removed the earlier run's checkpoint")
 
 # SIGTERM: checkpoint and stop, then continue
 s = fresh("rs_signal")

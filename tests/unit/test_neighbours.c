@@ -335,6 +335,16 @@ static void test_bounds_hold_stroke(void **state)
   w[1].motion = -1;
   T(MpsGeometryBounds(&s, lo, hi));
   assert_real_equal(hi[0], 0.14, 1e-12); /* the tank's right wall, 4 layers of 0.01 */
+  { /* a time series' largest excursion, whatever the amplitude key says */
+    PetscReal t[3] = {0, 1, 2}, q[3] = {0, -0.02, 0.07};
+    w[1].motion    = 0;
+    w[1].amplitude = 0;
+    w[1].nseries   = 3;
+    w[1].series_t  = t;
+    w[1].series_q  = q;
+    T(MpsGeometryBounds(&s, lo, hi));
+    assert_real_equal(hi[0], 0.19, 1e-12);
+  }
 }
 
 int main(int argc, char **argv)
