@@ -1018,6 +1018,8 @@ PetscErrorCode MpsSceneCheckOptions(const char file[], const MpsScene *sc)
           count = lists[l].n;
           PetscCall(PetscStrncpy(bad, names[i], sizeof(bad)));
         }
+      /* the value is ignored: say so (a type or motion overridden on the command line leaves the file's other fields unread, so no error) */
+      if (!bad[0]) PetscCall(PetscFPrintf(PETSC_COMM_WORLD, PETSC_STDERR, "mpsfloat: warning: scene '%s': key '%s' is not used here (it does not apply to this %s), its value '%s' is ignored\n", file, names[i], idx >= 0 ? "entry's type or motion" : "scene's choices", values[i] ? values[i] : ""));
       continue;
     }
     Suggest(names[i], PETSC_TRUE, sug, sizeof(sug)); /* a typo: within one edit per 8 characters; else PETSc's own (-ppe_ksp_type, -nox), read later */

@@ -1,7 +1,9 @@
 """Every shipped scene (input/*.yaml, input/stress/*.yaml) loads, generates
 its particles and takes its first steps on 2 ranks with status ok, nothing
 lost: no scene rots unnoticed (the 3D ones coarsened), and summary.json
-records the snapshot bytes written and the time the writes took."""
+records the snapshot bytes written and the time the writes took; every
+key a scene sets is read, and one that is not (it does not apply to the
+entry's type or motion) is named in a warning."""
 import glob, os, sys
 from mpsrun import ROOT, run, check
 
@@ -17,7 +19,11 @@ for path in scenes:
     s = run(rel, out, 2, *opts)
     print(f"{rel}: {s['particles']} particles, {s['steps']} steps, status {s['status']}")
     ok &= check(s["status"] == "ok" and s["particles_final"] == s["particles"] and s["steps"] >= 1, f"{rel}: first steps")
+    ok &= check("is not used here" not in s["_stderr"], f"{rel}: every key it sets is read")
     # two snapshots (t = 0 and the end) of 80 bytes per particle, with their write time
     ok &= check(s["snapshot_bytes"] == 2 * 80 * s["particles"] and s["snapshot_write_s"] > 0, f"{rel}: snapshot bytes and time recorded")
 ok &= check(len(scenes) >= 20, f"{len(scenes)} scenes found")
+# a key the scene's choices do not read (a still wall's amplitude) runs, with a warning that names it
+s = run("input/dam_break_2d.yaml", os.path.abspath("phys_scene_unused_key"), 1, "-end_time", 0.003, "-walls_0_amplitude", 0.1)
+ok &= check("key 'walls_0_amplitude' is not used here" in s["_stderr"] and "'0.1' is ignored" in s["_stderr"], "an unused key: warned")
 sys.exit(0 if ok else 1)
