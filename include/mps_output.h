@@ -24,6 +24,8 @@ PetscErrorCode MpsOutputCreate(MPI_Comm, const char dir[], PetscBool overwrite, 
 /* Restart: keeps the rows of series.csv up to time t, then appends. */
 PetscErrorCode MpsOutputSeriesResume(MpsOutput *, PetscReal t);
 PetscErrorCode MpsOutputSeriesHeader(MpsOutput *, const MpsScene *);
+/* An input error where two of series.csv's columns would share a name. */
+PetscErrorCode MpsOutputCheckColumns(const MpsScene *);
 PetscErrorCode MpsOutputSeriesRow(MpsOutput *, PetscReal t, PetscReal dt, PetscInt its, PetscReal rnorm, PetscInt64 np, PetscInt nvalue, const PetscReal value[]);
 PetscErrorCode MpsOutputSnapshot(MpsOutput *, const MpsScene *, const MpsParticles *, PetscReal t);
 PetscErrorCode MpsOutputDestroy(MpsOutput *);

@@ -58,6 +58,31 @@ static char *HeaderText(const MpsScene *sc)
   return txt;
 }
 
+PetscErrorCode MpsOutputCheckColumns(const MpsScene *sc)
+{
+  char *txt = HeaderText(sc), *save = NULL, **col;
+  PetscInt n = 0;
+
+  PetscFunctionBegin;
+  PetscCheck(txt, PETSC_COMM_SELF, PETSC_ERR_MEM, "cannot build series.csv's header");
+  txt[strcspn(txt, "\n")] = 0;
+  PetscCall(PetscMalloc1(strlen(txt) / 2 + 2, &col));
+  for (char *tok = strtok_r(txt, ",", &save); tok; tok = strtok_r(NULL, ",", &save)) {
+    for (PetscInt j = 0; j < n; j++)
+      if (!strcmp(col[j], tok)) {
+        char msg[256];
+        PetscCall(PetscSNPrintf(msg, sizeof(msg), "scene '%s': series.csv would hold column '%s' twice: a probe's name and a body's clash (keys probes_#_name, bodies_#_name); rename one", sc->file, tok));
+        PetscCall(PetscFree(col));
+        free(txt);
+        SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "%s", msg);
+      }
+    col[n++] = tok;
+  }
+  PetscCall(PetscFree(col));
+  free(txt);
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* The checkpoint's time as its series row printed it. */
 static double RowTime(PetscReal t)
 {

@@ -482,6 +482,21 @@ static PetscReal PolygonArea2(const PetscReal *v, PetscInt n)
   return a;
 }
 
+/* A body's or probe's name: it prefixes columns of series.csv, so a word
+ * (letters, digits, '_', '-', '.'), shorter than the name's room. */
+static PetscErrorCode GetName(const char *file, const char *key, char *name, size_t len)
+{
+  char buf[256];
+
+  PetscFunctionBegin;
+  PetscCall(GetString(file, key, buf, sizeof(buf)));
+  PetscCheck(buf[0] && strlen(buf) < len, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' must be a name of 1 to %zu characters, got '%s'", file, key, len - 1, buf);
+  for (const char *c = buf; *c; c++)
+    PetscCheck(isalnum((unsigned char)*c) || strchr("_-.", *c), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': name '%s' may hold only letters, digits, '_', '-' and '.' (it prefixes columns of series.csv)", file, key, buf);
+  PetscCall(PetscStrncpy(name, buf, len));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 /* A polygon's vertices [x, y], ... from key: at least 3, with an area, and no
  * edge of zero length (a repeated vertex, or the first one repeated at the
  * end, would give the edge's particles no normal). */
@@ -842,7 +857,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     MpsBodySpec *b = &s->body[i];
     PetscReal    dens;
     PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_name", i));
-    PetscCall(GetString(file, key, b->name, sizeof(b->name)));
+    PetscCall(GetName(file, key, b->name, sizeof(b->name)));
     for (PetscInt j = 0; j < i; j++) PetscCheck(strcmp(b->name, s->body[j].name), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': body name '%s' used twice (it prefixes the body's series columns)", file, key, b->name);
     PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_type", i));
     PetscCall(GetString(file, key, buf, sizeof(buf)));
@@ -968,7 +983,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     MpsProbe *p = &s->probe[i];
     PetscInt  n, want;
     PetscCall(PetscSNPrintf(key, sizeof(key), "probes_%" PetscInt_FMT "_name", i));
-    PetscCall(GetString(file, key, p->name, sizeof(p->name)));
+    PetscCall(GetName(file, key, p->name, sizeof(p->name)));
     for (PetscInt j = 0; j < i; j++) PetscCheck(strcmp(p->name, s->probe[j].name), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': probe name '%s' used twice", file, key, p->name);
     PetscCall(PetscSNPrintf(key, sizeof(key), "probes_%" PetscInt_FMT "_type", i));
     PetscCall(GetString(file, key, buf, sizeof(buf)));

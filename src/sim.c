@@ -344,6 +344,7 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   PetscCheck(s->ckpt_keep >= 1 && s->ckpt_keep <= 8, PETSC_COMM_SELF, PETSC_ERR_USER, "option -checkpoint_keep must lie in [1, 8], got %" PetscInt_FMT, s->ckpt_keep);
   PetscCheck(s->ckpt_every >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "option -checkpoint_every must not be negative, got %g", (double)s->ckpt_every);
   PetscCall(MpsSceneCheckOptions(file, sc));
+  PetscCall(MpsOutputCheckColumns(sc));
   s->t_out  = sc->output_interval;
   s->t_ckpt = s->ckpt_every;
   PetscCall(MpsHaloCreate(comm, &s->halo));
