@@ -155,6 +155,18 @@ PetscErrorCode MpsCheckpointRead(MpsSim *s, const char path[])
     PetscCall(MpsH5ReadSlice(file, path, "normal", H5T_NATIVE_DOUBLE, n, off, nloc, 3, P->nrm));
   }
   P->nown = (PetscInt)nloc;
+  { /* values that would index arrays or poison the run: each rank checks its slice, all stop together */
+    PetscInt bad = (double)n != state[10] ? 1 : !(state[7] >= 0 && state[7] < 1e8 && state[7] == PetscFloorReal(state[7])) ? 2 : 0;
+    for (PetscInt i = 0; i < P->nown && !bad; i++) {
+      if (P->kind[i] < MPS_FLUID || P->kind[i] > MPS_DUMMY) bad = 3;
+      else if (P->rigid && (P->group[i] < -1 || P->group[i] >= ng)) bad = 4;
+      for (int d = 0; d < 3 && !bad; d++)
+        if (!isfinite(P->x[3 * i + d]) || !isfinite(P->v[3 * i + d])) bad = 5;
+    }
+    const char *why[] = {"", "its particle arrays do not hold its particle count", "its snapshot count is not a count", "a particle's kind is out of range", "a particle's body or wall group is out of range", "a position or velocity is not finite"};
+    PetscCallMPI(MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPIU_INT, MPI_MAX, s->comm));
+    PetscCheck(!bad, PETSC_COMM_SELF, PETSC_ERR_USER, "checkpoint '%s' is damaged: %s", path, why[bad]);
+  }
   for (PetscInt i = 0; i < P->nown; i++) {
     P->n[i]    = 0;
     P->flag[i] = MPS_INNER;

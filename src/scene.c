@@ -304,6 +304,7 @@ static PetscErrorCode Flatten(const char *file, yaml_document_t *doc, yaml_node_
   } else if (node->type == YAML_SEQUENCE_NODE) {
     yaml_node_item_t *first = node->data.sequence.items.start;
     yaml_node_t      *n0    = first < node->data.sequence.items.top ? yaml_document_get_node(doc, *first) : NULL;
+    PetscCheck(n0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' is an empty list (leave the key out for none, or for its default)", file, line, prefix);
     if (n0 && n0->type == YAML_MAPPING_NODE) {
       int idx = 0;
       for (yaml_node_item_t *it = first; it < node->data.sequence.items.top; it++, idx++) {
@@ -376,6 +377,18 @@ PetscErrorCode MpsSceneLoad(const char file[])
   }
   ierr = Flatten(file, &doc, root, "", PETSC_FALSE, 0);
   yaml_document_delete(&doc);
+  if (!ierr) { /* one scene per file: a second document ('---') would be ignored */
+    const int loaded = yaml_parser_load(&parser, &doc);
+    const size_t line = (size_t)parser.problem_mark.line + 1;
+    yaml_node_t *more = loaded ? yaml_document_get_root_node(&doc) : NULL;
+    const size_t at   = more ? (size_t)more->start_mark.line + 1 : line;
+    if (loaded) yaml_document_delete(&doc);
+    if (!loaded || more) {
+      yaml_parser_delete(&parser);
+      fclose(fp);
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: a second YAML document: a scene file holds one scene (no '---' after the first)", file, at);
+    }
+  }
   yaml_parser_delete(&parser);
   fclose(fp);
   PetscCall(ierr);

@@ -33,6 +33,21 @@ PetscErrorCode MpsSimInstallSignals(void)
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
+/* A driver option's number, if given (PETSc's own parser would abort without naming the option). */
+static PetscErrorCode DriverNumber(const char *opt, PetscBool integer, PetscReal *v)
+{
+  char      buf[64], *end;
+  PetscBool set;
+
+  PetscFunctionBegin;
+  PetscCall(PetscOptionsGetString(NULL, NULL, opt, buf, sizeof(buf), &set));
+  if (!set) PetscFunctionReturn(PETSC_SUCCESS);
+  const double x = strtod(buf, &end);
+  PetscCheck(buf[0] && !*end && isfinite(x) && (!integer || (x == PetscFloorReal(x) && PetscAbsReal(x) < 2e9)), PETSC_COMM_SELF, PETSC_ERR_USER, "option %s expects %s, got '%s'", opt, integer ? "an integer" : "a number", buf);
+  *v = x;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 typedef struct {
   MpsSim   *sim;
   PetscBool keep; /* pass 2: keep own particles; pass 1: count cell weights */
@@ -299,7 +314,7 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
     hi[d] += 2 * h + (d == sc->dim - 1 ? head : 0);
   }
   PetscReal maxp = 2e8; /* guard against a spacing typo that would fill memory */
-  PetscCall(PetscOptionsGetReal(NULL, NULL, "-max_particles", &maxp, NULL));
+  PetscCall(DriverNumber("-max_particles", PETSC_FALSE, &maxp));
   PetscCheck(maxp > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "option -max_particles must be positive, got %g", (double)maxp);
   {
     PetscReal lattice = 1;
@@ -338,9 +353,12 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
     PetscCheck(s->nglobal0 > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s' makes no particle", file);
   }
   PetscCall(MpsDecompPartition(comm, &s->grid, s->cellw, s->owner));
-  PetscCall(PetscOptionsGetReal(NULL, NULL, "-checkpoint_every", &s->ckpt_every, NULL));
-  s->ckpt_keep = 2;
-  PetscCall(PetscOptionsGetInt(NULL, NULL, "-checkpoint_keep", &s->ckpt_keep, NULL));
+  PetscCall(DriverNumber("-checkpoint_every", PETSC_FALSE, &s->ckpt_every));
+  {
+    PetscReal keep = 2;
+    PetscCall(DriverNumber("-checkpoint_keep", PETSC_TRUE, &keep));
+    s->ckpt_keep = (PetscInt)keep;
+  }
   PetscCheck(s->ckpt_keep >= 1 && s->ckpt_keep <= 8, PETSC_COMM_SELF, PETSC_ERR_USER, "option -checkpoint_keep must lie in [1, 8], got %" PetscInt_FMT, s->ckpt_keep);
   PetscCheck(s->ckpt_every >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "option -checkpoint_every must not be negative, got %g", (double)s->ckpt_every);
   PetscCall(MpsSceneCheckOptions(file, sc));

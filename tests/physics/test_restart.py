@@ -6,7 +6,8 @@ continues from it; damaged, truncated, foreign or mismatched checkpoints, an
 end before the checkpoint and an output directory that holds another run are
 refused with a clear message and leave the output untouched; -overwrite
 removes an earlier run's checkpoints."""
-import glob, json, os, shutil, signal, subprocess, sys, time
+import glob, json, os, re, shutil, signal, subprocess, sys, time
+import h5py
 import numpy as np
 from mpsrun import EXE, MPIEXEC, ROOT, series, at_times, check
 
@@ -62,7 +63,16 @@ good = sorted(glob.glob(os.path.join(d, "checkpoint_*.h5")))[-1]
 trunc = os.path.abspath("rs_truncated.h5")
 with open(good, "rb") as f, open(trunc, "wb") as g:
     g.write(f.read()[: os.path.getsize(good) // 2])
+def damaged(name, dataset, index, value):
+    """A copy of the good checkpoint with one value of a dataset changed."""
+    path = os.path.abspath(name)
+    shutil.copy(good, path)
+    with h5py.File(path, "r+") as h:
+        h[dataset][index] = value
+    return path
 cases = [("missing", os.path.abspath("no_such_checkpoint.h5"), [], "cannot read checkpoint"),
+         ("a kind out of range", damaged("rs_bad_kind.h5", "kind", 5, 7), [], "is damaged: a particle's kind is out of range"),
+         ("a position not finite", damaged("rs_bad_position.h5", "position", (3, 1), float("nan")), [], "is damaged: a position or velocity is not finite"),
          ("truncated", trunc, [], "checkpoint"),
          ("not a checkpoint", os.path.join(d, "snap_00001.h5"), [], "is not an mpsfloat checkpoint"),
          ("another spacing", good, ["-spacing", "0.004"], "does not match the scene: key 'spacing'"),
@@ -114,7 +124,6 @@ ok &= check(0.6 <= ser["t"][-1] < 0.6 + 1e-3 and np.all(np.diff(ser["t"]) > 0), 
 
 # killed at any moment (SIGKILL, no chance to clean up): every snapshot the
 # XDMF index names is complete and readable
-import h5py, re
 k = fresh("rs_killed")
 p = subprocess.Popen([EXE] + BASE + ["-output_dir", k, "-end_time", "5", "-output_interval", "0.002"],
                      stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
