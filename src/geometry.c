@@ -352,6 +352,32 @@ static PetscBool InBody(const MpsBodySpec *b, const PetscReal cog[3], PetscReal 
   return (PetscBool)(MpsSolidDepth(&s, b->dim, u) > -0.5 * l0 * (1 - 1e-6));
 }
 
+/* A body's particle at x must lie outside the walls' particles and the other
+ * bodies: an overlap would start the run with particles on top of each other
+ * (min_distance) or a body locked in a wall. */
+static PetscErrorCode CheckBodyClear(const MpsScene *sc, PetscInt ib, const PetscReal x[3])
+{
+  const PetscReal eps = 1e-9 * sc->l0;
+
+  PetscFunctionBegin;
+  for (PetscInt w = 0; w < sc->nsolid; w++) {
+    const MpsSolid *s = &sc->solid[w];
+    const PetscReal depth = MpsSolidDepth(s, sc->dim, x);
+    PetscCheck(!(depth > eps && (s->type != MPS_SOLID_TANK || depth < (s->wall_layers + s->dummy_layers) * sc->l0)), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': body '%s' (bodies_%" PetscInt_FMT ") overlaps wall 'walls_%" PetscInt_FMT "' at (%g, %g, %g)", sc->file, sc->body[ib].name, ib, w, (double)x[0], (double)x[1], (double)x[2]);
+  }
+  for (PetscInt o = 0; o < sc->nbody; o++) {
+    PetscReal m, inert, cog[3], d[3], u[3];
+    if (o == ib) continue;
+    const MpsSolid s = MpsBodyOutline(&sc->body[o]);
+    MpsBodyProperties(&sc->body[o], &m, &inert, cog);
+    for (int k = 0; k < 3; k++) d[k] = x[k] - cog[k];
+    Rotate(sc->dim, -sc->body[o].heel, d, u);
+    for (int k = 0; k < 3; k++) u[k] += cog[k];
+    PetscCheck(!(MpsSolidDepth(&s, sc->dim, u) > eps), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': bodies '%s' (bodies_%" PetscInt_FMT ") and '%s' (bodies_%" PetscInt_FMT ") overlap at (%g, %g, %g)", sc->file, sc->body[ib].name, ib, sc->body[o].name, o, (double)x[0], (double)x[1], (double)x[2]);
+  }
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
 static PetscErrorCode GenerateBody(const MpsScene *sc, PetscInt ib, MpsLatticeVisitor visit, void *ctx, PetscInt64 *id)
 {
   const MpsBodySpec *b  = &sc->body[ib];
@@ -390,6 +416,7 @@ static PetscErrorCode GenerateBody(const MpsScene *sc, PetscInt ib, MpsLatticeVi
         else if (kind == MPS_WALL) OuterNormal(&s, b->dim, p, l0, n);
         Rotate(b->dim, b->heel, r0, x);
         for (int d = 0; d < 3; d++) x[d] += cog[d];
+        PetscCall(CheckBodyClear(sc, ib, x));
         PetscCall(visit(ctx, x, kind, (*id)++, ib, r0, n));
       }
   PetscFunctionReturn(PETSC_SUCCESS);
