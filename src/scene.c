@@ -252,12 +252,21 @@ static PetscErrorCode CheckValue(const char *file, size_t line, const KeySpec *s
 
 /* ---------- YAML -> options ---------- */
 
+/* The keys this scene file set, with the line of each: a key reached twice
+ * (walls_0_type flat and in a walls list) would keep its first value. */
+static PetscOptions seen;
+
 static PetscErrorCode SetLeaf(const char *file, size_t line, const char *key, const char *val, PetscBool passthrough)
 {
-  char      opt[300];
+  char      opt[300], first[32];
   PetscBool set;
 
   PetscFunctionBegin;
+  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%s", key));
+  PetscCall(PetscOptionsGetString(seen, NULL, opt, first, sizeof(first), &set));
+  PetscCheck(!set, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' given twice (first at line %s)", file, line, key, first);
+  PetscCall(PetscSNPrintf(first, sizeof(first), "%zu", line));
+  PetscCall(PetscOptionsSetValue(seen, opt, first));
   if (!passthrough) {
     const KeySpec *spec = FindSpec(key);
     if (!spec) {
@@ -375,7 +384,9 @@ PetscErrorCode MpsSceneLoad(const char file[])
     fclose(fp);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': not a YAML map of scene keys", file);
   }
+  PetscCall(PetscOptionsCreate(&seen));
   ierr = Flatten(file, &doc, root, "", PETSC_FALSE, 0);
+  PetscCall(PetscOptionsDestroy(&seen));
   yaml_document_delete(&doc);
   if (!ierr) { /* one scene per file: a second document ('---') would be ignored */
     const int loaded = yaml_parser_load(&parser, &doc);
