@@ -115,7 +115,7 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *);
  * ignored, and so is a key of a list entry the scene does not have
  * (-walls_5_type with two walls). PETSc's own options, not yet read then,
  * pass. */
-PetscErrorCode MpsSceneCheckOptions(const char file[], const MpsScene *);
+PetscErrorCode MpsSceneCheckOptions(MPI_Comm, const char file[], const MpsScene *);
 PetscErrorCode MpsSceneDestroy(MpsScene *);
 static inline const char *MpsGradientName(MpsGradientType t)
 {

@@ -1,3 +1,4 @@
+#include <unistd.h>
 #include <errno.h>
 #include "mps_checkpoint.h"
 #include "mps_h5.h"
@@ -80,6 +81,11 @@ PetscErrorCode MpsCheckpointWrite(MpsSim *s)
   MpsH5Call(H5Fclose(file));
   PetscCallMPI(MPI_Barrier(s->comm));
   if (s->rank == 0) {
+    /* the series' row at this time reaches the disk before the checkpoint exists: a restart after a kill checks for it */
+    if (s->out.series) {
+      fflush(s->out.series);
+      fsync(fileno(s->out.series));
+    }
     PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename '%s': %s", tmp, strerror(errno));
     /* keep the last K */
     if (s->nckpt == s->ckpt_keep) {

@@ -6,7 +6,7 @@
 #include <petscviewer.h>
 #include "mps_output.h"
 
-static const char *earlier[] = {"summary.json", "series.csv", "particles.xmf", "options.txt", "options_restart.txt"};
+static const char *earlier[] = {"summary.json", "series.csv", "particles.xmf", "options.txt", "options_restart.txt", "series.csv.tmp", "particles.xmf.tmp"};
 
 /* A file of an earlier run numbered by the run (snapshots, checkpoints). */
 static PetscBool Numbered(const char *name)
@@ -14,7 +14,7 @@ static PetscBool Numbered(const char *name)
   const char *pre[] = {"snap_", "checkpoint_"};
   for (size_t i = 0; i < sizeof(pre) / sizeof(pre[0]); i++) {
     const size_t n = strlen(pre[i]), l = strlen(name);
-    if (!strncmp(name, pre[i], n) && l > n + 3 && !strcmp(name + l - 3, ".h5")) return PETSC_TRUE;
+    if (!strncmp(name, pre[i], n) && ((l > n + 3 && !strcmp(name + l - 3, ".h5")) || (l > n + 7 && !strcmp(name + l - 7, ".h5.tmp")))) return PETSC_TRUE; /* .tmp: one a kill left half written */
   }
   return PETSC_FALSE;
 }
@@ -71,7 +71,7 @@ PetscErrorCode MpsOutputCheckColumns(const MpsScene *sc)
     for (PetscInt j = 0; j < n; j++)
       if (!strcmp(col[j], tok)) {
         char msg[256];
-        PetscCall(PetscSNPrintf(msg, sizeof(msg), "scene '%s': series.csv would hold column '%s' twice: a probe's name and a body's clash (keys probes_#_name, bodies_#_name); rename one", sc->file, tok));
+        PetscCall(PetscSNPrintf(msg, sizeof(msg), "scene '%s': series.csv would hold column '%s' twice: the names of two probes or bodies make it with their columns' suffixes (keys probes_#_name, bodies_#_name); rename one", sc->file, tok));
         PetscCall(PetscFree(col));
         free(txt);
         SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "%s", msg);
@@ -121,6 +121,7 @@ static void Prepare(const char *dir, PetscBool overwrite, PetscBool resume, cons
   if (resume) { /* a restart continues the run that is there, and only that one */
     snprintf(path, sizeof(path), "%s/series.csv", dir);
     if (access(path, W_OK)) snprintf(msg, len, "cannot restart into '%s': no writable series.csv of the earlier run there", dir);
+    else if (access(dir, W_OK | X_OK)) snprintf(msg, len, "cannot restart into '%s': the directory is not writable (the restart writes its options, snapshots and a new series there)", dir);
     else ResumeCheck(path, sc, t, msg, len);
     return;
   }
@@ -157,13 +158,21 @@ static void Prepare(const char *dir, PetscBool overwrite, PetscBool resume, cons
       snprintf(path, sizeof(path), "%s/%s", dir, earlier[i]);
       remove(path);
     }
-    DIR *d = opendir(dir); /* the snapshots and the checkpoints, which a restart could otherwise take for this run's */
-    for (struct dirent *e; d && (e = readdir(d));)
-      if (Numbered(e->d_name)) {
-        snprintf(path, sizeof(path), "%s/%s", dir, e->d_name);
+    for (int pass = 0; pass < 8; pass++) { /* the snapshots and the checkpoints, which a restart could otherwise take for this run's;
+                                              names are read first and removed after, a batch at a time, not while the directory is read */
+      char   *name[256];
+      size_t  n = 0;
+      DIR    *d = opendir(dir);
+      for (struct dirent *e; d && n < 256 && (e = readdir(d));)
+        if (Numbered(e->d_name) && (name[n] = strdup(e->d_name))) n++;
+      if (d) closedir(d);
+      for (size_t k = 0; k < n; k++) {
+        snprintf(path, sizeof(path), "%s/%s", dir, name[k]);
         remove(path);
+        free(name[k]);
       }
-    if (d) closedir(d);
+      if (n < 256) break;
+    }
   }
 }
 

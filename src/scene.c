@@ -253,8 +253,11 @@ static PetscErrorCode CheckValue(const char *file, size_t line, const KeySpec *s
 /* ---------- YAML -> options ---------- */
 
 /* The keys this scene file set, with the line of each: a key reached twice
- * (walls_0_type flat and in a walls list) would keep its first value. */
-static PetscOptions seen;
+ * (walls_0_type flat and in a walls list) would keep its first value. And
+ * the options given on the command line, which override the file's: asked
+ * here, not in PETSc's database, which would count the question as a use
+ * and hide the key from the check for keys no choice reads. */
+static PetscOptions seen, given;
 
 static PetscErrorCode SetLeaf(const char *file, size_t line, const char *key, const char *val, PetscBool passthrough)
 {
@@ -277,7 +280,7 @@ static PetscErrorCode SetLeaf(const char *file, size_t line, const char *key, co
     PetscCall(CheckValue(file, line, spec, key, val));
   }
   PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%s", key));
-  PetscCall(PetscOptionsHasName(NULL, NULL, opt, &set));
+  PetscCall(PetscOptionsHasName(given, NULL, opt, &set));
   if (!set) PetscCall(PetscOptionsSetValue(NULL, opt, val));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -384,9 +387,17 @@ PetscErrorCode MpsSceneLoad(const char file[])
     fclose(fp);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': not a YAML map of scene keys", file);
   }
+  {
+    char *all;
+    PetscCall(PetscOptionsGetAll(NULL, &all));
+    PetscCall(PetscOptionsCreate(&given));
+    PetscCall(PetscOptionsInsertString(given, all));
+    PetscCall(PetscFree(all));
+  }
   PetscCall(PetscOptionsCreate(&seen));
   ierr = Flatten(file, &doc, root, "", PETSC_FALSE, 0);
   PetscCall(PetscOptionsDestroy(&seen));
+  PetscCall(PetscOptionsDestroy(&given));
   yaml_document_delete(&doc);
   if (!ierr) { /* one scene per file: a second document ('---') would be ignored */
     const int loaded = yaml_parser_load(&parser, &doc);
@@ -395,9 +406,12 @@ PetscErrorCode MpsSceneLoad(const char file[])
     const size_t at   = more ? (size_t)more->start_mark.line + 1 : line;
     if (loaded) yaml_document_delete(&doc);
     if (!loaded || more) {
+      char msg[512];
+      if (loaded) PetscCall(PetscSNPrintf(msg, sizeof(msg), "scene '%s', line %zu: a second YAML document: a scene file holds one scene (no '---' after the first)", file, at));
+      else PetscCall(PetscSNPrintf(msg, sizeof(msg), "scene '%s', line %zu, column %zu: not valid YAML after the first document: %s", file, line, (size_t)parser.problem_mark.column + 1, parser.problem ? parser.problem : "syntax error"));
       yaml_parser_delete(&parser);
       fclose(fp);
-      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: a second YAML document: a scene file holds one scene (no '---' after the first)", file, at);
+      SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "%s", msg);
     }
   }
   yaml_parser_delete(&parser);
@@ -983,7 +997,8 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     PetscCheck(!b->opening_side || (b->shell && (b->type == MPS_SOLID_BOX || s->dim == 3) && b->opening_size > 0), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': an opening needs a shell (a box, or a 3D polygon) and a positive opening_size", file, key);
     if (b->opening_side) { /* an opening that cuts no particle would leave the hull intact without a word */
       const PetscReal height = b->max[s->dim - 1] - b->min[s->dim - 1];
-      PetscCheck(b->opening_size >= s->l0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'bodies_%" PetscInt_FMT "_opening_size' = %g must be at least the spacing %g (a narrower gap cuts no particle)", file, i, (double)b->opening_size, (double)s->l0);
+      const PetscReal row = (PetscFloorReal(b->opening_bottom / s->l0 - 0.5) + 1.5) * s->l0; /* the lowest row of the shell's particles, at (k + 1/2) l0 above the bottom, above the opening's lower edge */
+      PetscCheck(row < b->opening_bottom + b->opening_size, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': keys 'bodies_%" PetscInt_FMT "_opening_bottom' and 'opening_size': the opening from %g to %g m above the body's bottom holds no row of its particles (rows at (k + 1/2) l0, l0 = %g): it would cut nothing", file, i, (double)b->opening_bottom, (double)(b->opening_bottom + b->opening_size), (double)s->l0);
       PetscCheck(b->opening_bottom >= 0 && b->opening_bottom + s->l0 <= height, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'bodies_%" PetscInt_FMT "_opening_bottom' = %g must lie in [0, %g]: the opening starts above the body's bottom and at least a spacing below its top (the body is %g m high)", file, i, (double)b->opening_bottom, (double)(height - s->l0), (double)height);
     }
   }
@@ -1038,7 +1053,7 @@ static PetscInt EntryIndex(const char *key, char *list, size_t len)
   return (PetscInt)strtol(u + 1, NULL, 10);
 }
 
-PetscErrorCode MpsSceneCheckOptions(const char file[], const MpsScene *sc)
+PetscErrorCode MpsSceneCheckOptions(MPI_Comm comm, const char file[], const MpsScene *sc)
 {
   PetscInt n, idx = -1, count = 0;
   char   **names, **values, bad[128] = "", sug[128] = "", list[32] = "";
@@ -1058,7 +1073,7 @@ PetscErrorCode MpsSceneCheckOptions(const char file[], const MpsScene *sc)
           PetscCall(PetscStrncpy(bad, names[i], sizeof(bad)));
         }
       /* the value is ignored: say so (a type or motion overridden on the command line leaves the file's other fields unread, so no error) */
-      if (!bad[0]) PetscCall(PetscFPrintf(PETSC_COMM_WORLD, PETSC_STDERR, "mpsfloat: warning: scene '%s': key '%s' is not used here (it does not apply to this %s), its value '%s' is ignored\n", file, names[i], idx >= 0 ? "entry's type or motion" : "scene's choices", values[i] ? values[i] : ""));
+      if (!bad[0]) PetscCall(PetscFPrintf(comm, PETSC_STDERR, "mpsfloat: warning: scene '%s': key '%s' is not used here (it does not apply to this %s), its value '%s' is ignored\n", file, names[i], idx >= 0 ? "entry's type or motion" : "scene's choices", values[i] ? values[i] : ""));
       continue;
     }
     Suggest(names[i], PETSC_TRUE, sug, sizeof(sug)); /* a typo: within one edit per 8 characters; else PETSc's own (-ppe_ksp_type, -nox), read later */

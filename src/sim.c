@@ -61,6 +61,14 @@ static PetscErrorCode Visit(void *ctx, const PetscReal x[3], PetscInt kind, Pets
   const PetscReal v[3] = {0, 0, 0};
 
   PetscFunctionBegin;
+  if (cell < 0 && group >= 0 && group < s->scene.nbody) { /* bodies do not widen the domain (the walls and the fluid, 2h around them, the headroom above) */
+    char box[160] = "";
+    for (PetscInt d = 0; d < s->grid.dim; d++) {
+      const size_t n = strlen(box);
+      PetscCall(PetscSNPrintf(box + n, sizeof(box) - n, "%s[%g, %g]", d ? " x " : "", (double)s->grid.origin[d], (double)(s->grid.origin[d] + s->grid.nc[d] * s->grid.h)));
+    }
+    SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': body '%s' (bodies_%" PetscInt_FMT ") reaches outside the domain: its particle at (%g, %g, %g) lies beyond %s m, the walls and the fluid with their margin and the headroom: move it into the tank", s->scene.file, s->scene.body[group].name, group, (double)x[0], (double)x[1], (double)x[2], box);
+  }
   PetscCheck(cell >= 0, PETSC_COMM_SELF, PETSC_ERR_PLIB, "generated particle outside the grid");
   if (!g->keep) {
     MpsKindWeightsAdd(kind, &s->cellw[MPS_NCON * cell]);
@@ -300,6 +308,17 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   PetscCall(MpsSceneLoad(file));
   PetscCall(MpsSceneFromOptions(file, &s->scene));
   const MpsScene *sc = &s->scene;
+  /* the cheap checks first: a typo is reported before minutes of particle generation */
+  PetscReal maxp = 2e8, keep = 2; /* guard against a spacing typo that would fill memory */
+  PetscCall(DriverNumber("-max_particles", PETSC_FALSE, &maxp));
+  PetscCheck(maxp > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "option -max_particles must be positive, got %g", (double)maxp);
+  PetscCall(DriverNumber("-checkpoint_every", PETSC_FALSE, &s->ckpt_every));
+  PetscCall(DriverNumber("-checkpoint_keep", PETSC_TRUE, &keep));
+  s->ckpt_keep = (PetscInt)keep;
+  PetscCheck(s->ckpt_keep >= 1 && s->ckpt_keep <= 8, PETSC_COMM_SELF, PETSC_ERR_USER, "option -checkpoint_keep must lie in [1, 8], got %" PetscInt_FMT, s->ckpt_keep);
+  PetscCheck(s->ckpt_every >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "option -checkpoint_every must not be negative, got %g", (double)s->ckpt_every);
+  PetscCall(MpsSceneCheckOptions(comm, file, sc));
+  PetscCall(MpsOutputCheckColumns(sc));
   for (PetscInt b = 0; b < sc->nbody; b++) /* valid (a restart may run on), but likely not what was meant */
     if (sc->body[b].release > 0 && sc->body[b].release >= sc->end_time) PetscCall(PetscFPrintf(comm, PETSC_STDERR, "mpsfloat: warning: scene '%s': bodies_%" PetscInt_FMT "_release = %g s is not before end_time = %g s: the degrees of freedom in bodies_%" PetscInt_FMT "_fix stay held for the whole run\n", file, b, (double)sc->body[b].release, (double)sc->end_time, b));
   PetscCall(MpsOperatorConstantsSetUp(&s->k, sc->dim, sc->l0, sc->re_n * sc->l0, sc->re_lap * sc->l0, sc->hl));
@@ -313,33 +332,19 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
     if (d == sc->dim - 1) head = sc->headroom * (hi[d] - lo[d]);
     hi[d] += 2 * h + (d == sc->dim - 1 ? head : 0);
   }
-  PetscReal maxp = 2e8; /* guard against a spacing typo that would fill memory */
-  PetscCall(DriverNumber("-max_particles", PETSC_FALSE, &maxp));
-  PetscCheck(maxp > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "option -max_particles must be positive, got %g", (double)maxp);
-  {
-    PetscReal lattice = 1;
-    for (PetscInt d = 0; d < sc->dim; d++) lattice *= (hi[d] - lo[d]) / sc->l0;
-    PetscCheck(lattice < 50 * maxp, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'spacing' = %g makes a lattice of %.3g points over the domain, far more than -max_particles %g", file, (double)sc->l0, (double)lattice, (double)maxp);
-  }
-  for (PetscInt b = 0; b < sc->nbody; b++) { /* bodies do not widen the domain: one outside it is an input error */
-    const MpsBodySpec *bd = &sc->body[b];
-    PetscReal      r  = 0;
-    for (PetscInt d = 0; d < sc->dim; d++) r += 0.25 * PetscSqr(bd->max[d] - bd->min[d]);
+  { /* the lattice and the grid's limits (MpsGridSetUp) as input errors; the key to blame is headroom where the domain without the room above passes them */
+    PetscReal lattice = 1, bare = 1, ncell = 1, nbare = 1;
     for (PetscInt d = 0; d < sc->dim; d++) {
-      const PetscReal c = 0.5 * (bd->min[d] + bd->max[d]), e = bd->heel != 0 ? PetscSqrtReal(r) : 0.5 * (bd->max[d] - bd->min[d]); /* a heeled body within its circle */
-      PetscCheck(c - e >= lo[d] && c + e <= hi[d], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': body '%s' (bodies_%" PetscInt_FMT ") reaches %s the domain along axis %" PetscInt_FMT ", [%g, %g] m (the walls and the fluid, %g m around them and the headroom above): move it into the tank", file, bd->name, b, c - e < lo[d] ? "below" : "beyond", d, (double)lo[d], (double)hi[d], (double)(2 * h));
-    }
-  }
-  { /* the grid's limits (MpsGridSetUp), as input errors: the key to blame is headroom where the room above alone passes them */
-    PetscReal ncell = 1, nbare = 1;
-    for (PetscInt d = 0; d < sc->dim; d++) {
-      const PetscReal nc = PetscCeilReal((hi[d] - lo[d]) / h), n0 = d == sc->dim - 1 ? PetscCeilReal((hi[d] - lo[d] - head) / h) : nc;
+      const PetscReal ext = hi[d] - lo[d], ext0 = ext - (d == sc->dim - 1 ? head : 0), nc = PetscCeilReal(ext / h), n0 = PetscCeilReal(ext0 / h);
       const PetscBool room = (PetscBool)(n0 < (1 << 21));
+      lattice *= ext / sc->l0;
+      bare *= ext0 / sc->l0;
       ncell *= nc;
       nbare *= n0;
-      PetscCheck(nc < (1 << 21), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' = %g makes %.3g cells of %g m along axis %" PetscInt_FMT ", more than the cell order's %d", file, room ? "headroom" : "spacing", (double)(room ? sc->headroom : sc->l0), (double)nc, (double)h, d, (1 << 21) - 1);
+      PetscCheck(nc < (1 << 21), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' = %g makes %.3g cells of %g m along axis %" PetscInt_FMT ", more than the %d cells per axis the grid supports", file, room ? "headroom" : "spacing", (double)(room ? sc->headroom : sc->l0), (double)nc, (double)h, d, (1 << 21) - 1);
     }
-    PetscCheck(ncell < 2e9, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' = %g makes %.3g cells of %g m, more than 2e9", file, nbare < 2e9 ? "headroom" : "spacing", (double)(nbare < 2e9 ? sc->headroom : sc->l0), (double)ncell, (double)h);
+    PetscCheck(lattice < 50 * maxp, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' = %g makes a lattice of %.3g points over the domain, far more than -max_particles %g", file, bare < 50 * maxp ? "headroom" : "spacing", (double)(bare < 50 * maxp ? sc->headroom : sc->l0), (double)lattice, (double)maxp);
+    PetscCheck(ncell < 2e9, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' = %g makes %.3g cells of %g m, more than the 2e9 the grid supports", file, nbare < 2e9 ? "headroom" : "spacing", (double)(nbare < 2e9 ? sc->headroom : sc->l0), (double)ncell, (double)h);
   }
   PetscCall(MpsGridSetUp(&s->grid, sc->dim, lo, hi, h));
   PetscCall(PetscCalloc2(s->grid.ncell, &s->owner, MPS_NCON * s->grid.ncell, &s->cellw));
@@ -353,16 +358,6 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
     PetscCheck(s->nglobal0 > 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s' makes no particle", file);
   }
   PetscCall(MpsDecompPartition(comm, &s->grid, s->cellw, s->owner));
-  PetscCall(DriverNumber("-checkpoint_every", PETSC_FALSE, &s->ckpt_every));
-  {
-    PetscReal keep = 2;
-    PetscCall(DriverNumber("-checkpoint_keep", PETSC_TRUE, &keep));
-    s->ckpt_keep = (PetscInt)keep;
-  }
-  PetscCheck(s->ckpt_keep >= 1 && s->ckpt_keep <= 8, PETSC_COMM_SELF, PETSC_ERR_USER, "option -checkpoint_keep must lie in [1, 8], got %" PetscInt_FMT, s->ckpt_keep);
-  PetscCheck(s->ckpt_every >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "option -checkpoint_every must not be negative, got %g", (double)s->ckpt_every);
-  PetscCall(MpsSceneCheckOptions(file, sc));
-  PetscCall(MpsOutputCheckColumns(sc));
   s->t_out  = sc->output_interval;
   s->t_ckpt = s->ckpt_every;
   PetscCall(MpsHaloCreate(comm, &s->halo));

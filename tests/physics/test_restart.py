@@ -18,7 +18,7 @@ BASE = ["-scene", SCENE, "-spacing", "0.008", "-quiet", "-pressure_noise_limit",
 
 def mps(n, *opts, expect=0):
     cmd = [MPIEXEC, "-n", str(n), EXE] + BASE + [str(o) for o in opts]
-    r = subprocess.run(cmd, capture_output=True, text=True)
+    r = subprocess.run(cmd, capture_output=True, text=True, timeout=300)  # a rank left waiting would hang
     if r.returncode != expect:
         print(" ".join(cmd), "\n", r.stdout[-1500:], r.stderr[-1500:])
     return r
@@ -85,6 +85,13 @@ for what, path, extra, expect in cases:
     msg = next((l for l in r.stderr.splitlines() if "mpsfloat: error" in l), "")
     print(f"{what}: exit {r.returncode}: {msg}")
     ok &= check(r.returncode == 1 and expect in msg and path in msg, f"{what}: refused, naming the file")
+# damage in the last rank's slice on 2 ranks: every rank stops, none is left waiting
+with h5py.File(good, "r") as h:
+    last = len(h["kind"]) - 1
+path = damaged("rs_bad_kind_last.h5", "kind", last, 7)
+r = mps(2, "-output_dir", d, "-end_time", 0.3, "-restart", path, expect=1)
+ok &= check(r.returncode == 1 and "is damaged: a particle's kind is out of range" in r.stderr, "2 ranks, damage in rank 1's slice: refused")
+
 # the output directory must hold the run that wrote the checkpoint, with the columns this scene writes
 r = mps(1, "-output_dir", d, "-end_time", 0.3, "-restart", good, "-pressure_noise_limit", "0", expect=1)
 ok &= check(r.returncode == 1 and "its columns are not those this scene writes" in r.stderr, "noise columns switched off: refused")
@@ -121,6 +128,22 @@ ok &= check(rc == 3 and summ["status"] == "interrupted" and len(ck) == 1, "SIGTE
 ok &= check(mps(1, "-output_dir", s, "-end_time", 0.6, "-restart", ck[0]).returncode == 0, "the interrupted run continues")
 ser = series(s)
 ok &= check(0.6 <= ser["t"][-1] < 0.6 + 1e-3 and np.all(np.diff(ser["t"]) > 0), "series.csv complete, no duplicate or gap")
+
+# killed (SIGKILL) after a checkpoint, before any snapshot: the checkpoint's row of series.csv is on disk
+# (the restart checks for it), and the run continues from the checkpoint
+k = fresh("rs_killed_ckpt")
+p = subprocess.Popen([EXE] + BASE + ["-output_dir", k, "-end_time", "5", "-output_interval", "10", "-checkpoint_every", "0.02"],
+                     stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+t0 = time.time()
+while time.time() - t0 < 60 and not glob.glob(os.path.join(k, "checkpoint_*.h5")):
+    time.sleep(0.05)
+p.kill()
+p.wait()
+ck = sorted(glob.glob(os.path.join(k, "checkpoint_*.h5")))
+ok &= check(len(ck) >= 1 and mps(1, "-output_dir", k, "-end_time", 0.1, "-restart", ck[0]).returncode == 0,
+            "killed after a checkpoint: the run continues from it")
+ser = series(k)
+ok &= check(0.1 <= ser["t"][-1] < 0.1 + 1e-3 and np.all(np.diff(ser["t"]) > 0), "its series.csv complete, no duplicate or gap")
 
 # killed at any moment (SIGKILL, no chance to clean up): every snapshot the
 # XDMF index names is complete and readable

@@ -26,4 +26,16 @@ ok &= check(len(scenes) >= 20, f"{len(scenes)} scenes found")
 # a key the scene's choices do not read (a still wall's amplitude) runs, with a warning that names it
 s = run("input/dam_break_2d.yaml", os.path.abspath("phys_scene_unused_key"), 1, "-end_time", 0.003, "-walls_0_amplitude", 0.1)
 ok &= check("key 'walls_0_amplitude' is not used here" in s["_stderr"] and "'0.1' is ignored" in s["_stderr"], "an unused key: warned")
+# the file's polygon vertices, left unread when the command line makes the wall a box
+s = run("input/launching_2d.yaml", os.path.abspath("phys_scene_unused_file_key"), 1, "-end_time", 0.002,
+        "-walls_1_type", "box", "-walls_1_min", "0,0", "-walls_1_max", "0.3,0.05")
+ok &= check("key 'walls_1_vertices' is not used here" in s["_stderr"], "a file's key the command line's choice leaves unread: warned")
+# a key set in the file and on the command line, and read by neither (a front probe has no position)
+text = open(os.path.join(ROOT, "input/dam_break_2d.yaml")).read().replace("{name: front, type: front, axis: 0}",
+                                                                         "{name: front, type: front, axis: 0, at: [0.1]}")
+assert "at: [0.1]" in text
+both = os.path.abspath("phys_scene_unused_key_twice.yaml")
+open(both, "w").write(text)
+s = run(both, os.path.abspath("phys_scene_unused_key_twice"), 1, "-end_time", 0.003, "-probes_0_at", "0.2")
+ok &= check("key 'probes_0_at' is not used here" in s["_stderr"], "a key in the file and on the command line, unread: warned")
 sys.exit(0 if ok else 1)
