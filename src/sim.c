@@ -321,6 +321,8 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
   PetscCall(MpsOutputCheckColumns(sc));
   for (PetscInt b = 0; b < sc->nbody; b++) /* valid (a restart may run on), but likely not what was meant */
     if (sc->body[b].release > 0 && sc->body[b].release >= sc->end_time) PetscCall(PetscFPrintf(comm, PETSC_STDERR, "mpsfloat: warning: scene '%s': bodies_%" PetscInt_FMT "_release = %g s is not before end_time = %g s: the degrees of freedom in bodies_%" PetscInt_FMT "_fix stay held for the whole run\n", file, b, (double)sc->body[b].release, (double)sc->end_time, b));
+  for (PetscInt w = 0; w < sc->nsolid; w++) /* valid (a wall can stop), but perhaps a series cut short */
+    if (sc->solid[w].nseries && sc->solid[w].series_t[sc->solid[w].nseries - 1] < sc->end_time) PetscCall(PetscFPrintf(comm, PETSC_STDERR, "mpsfloat: warning: scene '%s': the series of walls_%" PetscInt_FMT "_series_file ends at t = %g s, before end_time = %g s: the wall holds its last value from then on\n", file, w, (double)sc->solid[w].series_t[sc->solid[w].nseries - 1], (double)sc->end_time));
   PetscCall(MpsOperatorConstantsSetUp(&s->k, sc->dim, sc->l0, sc->re_n * sc->l0, sc->re_lap * sc->l0, sc->hl));
 
   /* grid over the particles with room above the fluid for splashes */

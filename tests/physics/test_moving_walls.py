@@ -1,7 +1,8 @@
 """Prescribed wall motion at 2 ranks: every particle of a swaying tank is
 displaced by X(t) = A ramp(t) sin(2 pi t / T), every particle of a flap is
 rotated by theta(t) about its hinge, at every snapshot; the fluid stays in.
-A piston driven by a CSV time series follows it exactly (linear between rows)."""
+A piston driven by a CSV time series follows it exactly (linear between rows),
+and a run past the series' end is warned."""
 import os, sys
 import numpy as np
 from mpsrun import run, snapshots, check
@@ -53,4 +54,7 @@ for t, d in snaps[1:]:
 print(f"{piston.sum()} piston particles; max position error against the series {err:.2e} m")
 ok &= check(s["status"] == "ok" and piston.sum() > 20, "series: run finished, piston found")
 ok &= check(err < 1e-9, "series: the piston follows the time series exactly")
+ok &= check("walls_1_series_file ends" not in s["_stderr"], "series: no warning while it covers the run")
+s = run("tests/data/series_wall.yaml", out, 1, "-end_time", 0.52, "-output_interval", 1)
+ok &= check("the series of walls_1_series_file ends at t = 0.5 s, before end_time = 0.52 s" in s["_stderr"], "series: a run past its end is warned")
 sys.exit(0 if ok else 1)
