@@ -286,17 +286,18 @@ static PetscErrorCode SetLeaf(const char *file, size_t line, const char *key, co
 }
 
 /* Appends the scalars of a (possibly nested) sequence as a comma list. */
-static PetscErrorCode JoinScalars(const char *file, const char *key, yaml_document_t *doc, yaml_node_t *seq, char *buf, size_t len, int depth)
+static PetscErrorCode JoinScalars(const char *file, const char *key, yaml_document_t *doc, yaml_node_t *seq, char *buf, size_t len, int depth, size_t *count)
 {
   PetscFunctionBegin;
   PetscCheck(depth < 16, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' nests lists too deeply", file, (size_t)seq->start_mark.line + 1, key);
   for (yaml_node_item_t *it = seq->data.sequence.items.start; it < seq->data.sequence.items.top; it++) {
     yaml_node_t *n = yaml_document_get_node(doc, *it);
-    if (n->type == YAML_SEQUENCE_NODE) PetscCall(JoinScalars(file, key, doc, n, buf, len, depth + 1));
+    if (n->type == YAML_SEQUENCE_NODE) PetscCall(JoinScalars(file, key, doc, n, buf, len, depth + 1, count));
     else {
       PetscCheck(n->type == YAML_SCALAR_NODE, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' mixes maps into a list of values", file, (size_t)n->start_mark.line + 1, key);
       size_t l = strlen(buf);
-      PetscCheck(l + n->data.scalar.length + 2 < len, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' has too long a list", file, (size_t)n->start_mark.line + 1, key);
+      /* the count too: aliases of empty strings, nested, would make billions of items that add nothing to the length */
+      PetscCheck(l + n->data.scalar.length + 2 < len && ++*count < len / 2, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' has too long a list", file, (size_t)n->start_mark.line + 1, key);
       if (l) buf[l++] = ',';
       memcpy(buf + l, n->data.scalar.value, n->data.scalar.length);
       buf[l + n->data.scalar.length] = 0;
@@ -329,7 +330,8 @@ static PetscErrorCode Flatten(const char *file, yaml_document_t *doc, yaml_node_
     } else {
       char *buf;
       PetscCall(PetscCalloc1(65536, &buf));
-      PetscCall(JoinScalars(file, prefix, doc, node, buf, 65536, 0));
+      size_t count = 0;
+      PetscCall(JoinScalars(file, prefix, doc, node, buf, 65536, 0, &count));
       PetscCall(SetLeaf(file, line, prefix, buf, passthrough));
       PetscCall(PetscFree(buf));
     }
