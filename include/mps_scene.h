@@ -117,6 +117,15 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *);
  * pass. */
 PetscErrorCode MpsSceneCheckOptions(MPI_Comm, const char file[], const MpsScene *);
 PetscErrorCode MpsSceneDestroy(MpsScene *);
+/* Does the damage opening of body b cut the particle at height x_up (world
+ * coordinate along the vertical axis, body unheeled)? One rule for the
+ * generator and the scene's check that an opening cuts a row. */
+static inline PetscBool MpsOpeningCuts(const MpsBodySpec *b, PetscReal x_up)
+{
+  const PetscReal z = x_up - b->min[b->dim - 1];
+  return (PetscBool)(z > b->opening_bottom && z < b->opening_bottom + b->opening_size);
+}
+
 static inline const char *MpsGradientName(MpsGradientType t)
 {
   return t == MPS_GRADIENT_STANDARD ? "standard" : t == MPS_GRADIENT_SYMMETRIC ? "symmetric" : "corrected";

@@ -80,13 +80,17 @@ PetscErrorCode MpsCheckpointWrite(MpsSim *s)
   MpsH5Call(H5Fflush(file, H5F_SCOPE_GLOBAL));
   MpsH5Call(H5Fclose(file));
   PetscCallMPI(MPI_Barrier(s->comm));
-  if (s->rank == 0) {
-    /* the series' row at this time reaches the disk before the checkpoint exists: a restart after a kill checks for it */
-    if (s->out.series) {
-      fflush(s->out.series);
-      fsync(fileno(s->out.series));
+  { /* the series' row at this time is written out before the checkpoint exists (a restart after a kill checks for it); rank 0 alone
+     * writes and renames, and every rank learns how it went, so that none is left waiting in the next step */
+    char msg[PETSC_MAX_PATH_LEN + 128] = "";
+    if (s->rank == 0) {
+      if (s->out.series && (fflush(s->out.series) || fsync(fileno(s->out.series)))) snprintf(msg, sizeof(msg), "cannot write out series.csv before checkpoint '%s': %s", path, strerror(errno));
+      else if (rename(tmp, path)) snprintf(msg, sizeof(msg), "cannot rename '%s': %s", tmp, strerror(errno));
     }
-    PetscCheck(!rename(tmp, path), PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "cannot rename '%s': %s", tmp, strerror(errno));
+    PetscCallMPI(MPI_Bcast(msg, sizeof(msg), MPI_CHAR, 0, s->comm));
+    PetscCheck(!msg[0], PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "%s", msg);
+  }
+  if (s->rank == 0) {
     /* keep the last K */
     if (s->nckpt == s->ckpt_keep) {
       remove(s->ckpt_path[0]);

@@ -408,8 +408,7 @@ static PetscErrorCode GenerateBody(const MpsScene *sc, PetscInt ib, MpsLatticeVi
         if (b->opening_side) { /* the damage opening: a gap through the side of the shell (x; a 3D section's y) */
           const int       a    = b->dim == 3 && s.type == MPS_SOLID_POLYGON ? 1 : 0;
           const PetscBool side = b->opening_side > 0 ? (PetscBool)(p[a] > b->max[a] - T) : (PetscBool)(p[a] < b->min[a] + T);
-          const PetscReal z    = p[up] - b->min[up];
-          if (side && z > b->opening_bottom && z < b->opening_bottom + b->opening_size) continue;
+          if (side && MpsOpeningCuts(b, p[up])) continue;
         }
         PetscReal r0[3] = {p[0] - cog[0], p[1] - cog[1], p[2] - cog[2]}, n[3] = {0, 0, 0}, x[3];
         if (kind == MPS_WALL && inner) InnerNormal(&s, b->dim, p, n);

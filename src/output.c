@@ -6,7 +6,7 @@
 #include <petscviewer.h>
 #include "mps_output.h"
 
-static const char *earlier[] = {"summary.json", "series.csv", "particles.xmf", "options.txt", "options_restart.txt", "series.csv.tmp", "particles.xmf.tmp"};
+static const char *earlier[] = {"summary.json", "series.csv", "particles.xmf", "options.txt", "options_restart.txt", "series.csv.tmp", "particles.xmf.tmp", "summary.json.tmp"};
 
 /* A file of an earlier run numbered by the run (snapshots, checkpoints). */
 static PetscBool Numbered(const char *name)
@@ -158,20 +158,22 @@ static void Prepare(const char *dir, PetscBool overwrite, PetscBool resume, cons
       snprintf(path, sizeof(path), "%s/%s", dir, earlier[i]);
       remove(path);
     }
-    for (int pass = 0; pass < 8; pass++) { /* the snapshots and the checkpoints, which a restart could otherwise take for this run's;
-                                              names are read first and removed after, a batch at a time, not while the directory is read */
-      char   *name[256];
-      size_t  n = 0;
-      DIR    *d = opendir(dir);
+    for (size_t removed = 1; removed;) { /* the snapshots and the checkpoints, which a restart could otherwise take for this run's;
+                                           names are read first and removed after, a batch at a time, not while the directory is read */
+      char  *name[256];
+      size_t n = 0;
+      DIR   *d = opendir(dir);
       for (struct dirent *e; d && n < 256 && (e = readdir(d));)
         if (Numbered(e->d_name) && (name[n] = strdup(e->d_name))) n++;
       if (d) closedir(d);
+      removed = 0;
       for (size_t k = 0; k < n; k++) {
         snprintf(path, sizeof(path), "%s/%s", dir, name[k]);
-        remove(path);
+        if (!remove(path)) removed++;
+        else if (!msg[0]) snprintf(msg, len, "cannot remove the earlier run's '%s' (-overwrite): %s", path, strerror(errno));
         free(name[k]);
       }
-      if (n < 256) break;
+      if (msg[0]) return;
     }
   }
 }

@@ -252,24 +252,66 @@ static PetscErrorCode CheckValue(const char *file, size_t line, const KeySpec *s
 
 /* ---------- YAML -> options ---------- */
 
-/* The keys this scene file set, with the line of each: a key reached twice
- * (walls_0_type flat and in a walls list) would keep its first value. And
- * the options given on the command line, which override the file's: asked
- * here, not in PETSc's database, which would count the question as a use
- * and hide the key from the check for keys no choice reads. */
-static PetscOptions seen, given;
+/* Names looked up exactly (PETSc's own lookup would also match
+ * ppe_mg_levels_1_ksp_type to ppe_mg_levels_ksp_type, and count the
+ * question as a use): the keys this scene file set, with the line of each
+ * (a key reached twice, flat and in its list, would keep its first value),
+ * and the options given before the file was read (the command line, which
+ * overrides the file). A file's leaves are capped below the 512 options
+ * PETSc 3.18's database holds (with the command line's; the shipped scenes
+ * set at most 66), which also stops aliases of maps that would expand to
+ * millions. */
+#define MAX_LEAVES 400
+typedef struct {
+  char  **name;
+  size_t *line, n;
+} NameTable;
+static NameTable seen, given;
+static size_t    nvisit; /* nodes Flatten visited: empty maps, aliased, add no leaves */
+
+static ssize_t NameFind(const NameTable *t, const char *name)
+{
+  for (size_t i = 0; i < t->n; i++)
+    if (!strcmp(t->name[i], name)) return (ssize_t)i;
+  return -1;
+}
+
+static PetscErrorCode NameAdd(NameTable *t, const char *name, size_t line)
+{
+  PetscFunctionBegin;
+  PetscCall(PetscStrallocpy(name, &t->name[t->n]));
+  t->line[t->n++] = line;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode NameTableSetUp(NameTable *t, size_t cap)
+{
+  PetscFunctionBegin;
+  t->n = 0;
+  PetscCall(PetscCalloc2(cap, &t->name, cap, &t->line));
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
+
+static PetscErrorCode NameTableDestroy(NameTable *t)
+{
+  PetscFunctionBegin;
+  for (size_t i = 0; i < t->n; i++) PetscCall(PetscFree(t->name[i]));
+  PetscCall(PetscFree2(t->name, t->line));
+  t->n = 0;
+  PetscFunctionReturn(PETSC_SUCCESS);
+}
 
 static PetscErrorCode SetLeaf(const char *file, size_t line, const char *key, const char *val, PetscBool passthrough)
 {
-  char      opt[300], first[32];
+  char      opt[300];
   PetscBool set;
+  ssize_t   first;
 
   PetscFunctionBegin;
-  PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%s", key));
-  PetscCall(PetscOptionsGetString(seen, NULL, opt, first, sizeof(first), &set));
-  PetscCheck(!set, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' given twice (first at line %s)", file, line, key, first);
-  PetscCall(PetscSNPrintf(first, sizeof(first), "%zu", line));
-  PetscCall(PetscOptionsSetValue(seen, opt, first));
+  first = NameFind(&seen, key);
+  PetscCheck(first < 0, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%s' given twice (first at line %zu)", file, line, key, seen.line[first < 0 ? 0 : first]);
+  PetscCheck(seen.n < MAX_LEAVES, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: more than %d keys (PETSc's options database holds 512; aliases expanded?)", file, line, MAX_LEAVES);
+  PetscCall(NameAdd(&seen, key, line));
   if (!passthrough) {
     const KeySpec *spec = FindSpec(key);
     if (!spec) {
@@ -280,7 +322,7 @@ static PetscErrorCode SetLeaf(const char *file, size_t line, const char *key, co
     PetscCall(CheckValue(file, line, spec, key, val));
   }
   PetscCall(PetscSNPrintf(opt, sizeof(opt), "-%s", key));
-  PetscCall(PetscOptionsHasName(given, NULL, opt, &set));
+  set = (PetscBool)(NameFind(&given, key) >= 0);
   if (!set) PetscCall(PetscOptionsSetValue(NULL, opt, val));
   PetscFunctionReturn(PETSC_SUCCESS);
 }
@@ -311,6 +353,7 @@ static PetscErrorCode Flatten(const char *file, yaml_document_t *doc, yaml_node_
   PetscFunctionBegin;
   size_t line = (size_t)node->start_mark.line + 1;
   PetscCheck(depth < 16, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: maps nested too deeply", file, line);
+  PetscCheck(++nvisit < 50 * MAX_LEAVES, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: more than %d maps and lists (aliases expanded?)", file, line, 50 * MAX_LEAVES);
   PetscCheck(strlen(prefix) < 160, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s', line %zu: key '%.40s...' is too long", file, line, prefix);
   if (node->type == YAML_SCALAR_NODE) {
     PetscCall(SetLeaf(file, line, prefix, (const char *)node->data.scalar.value, passthrough));
@@ -389,17 +432,19 @@ PetscErrorCode MpsSceneLoad(const char file[])
     fclose(fp);
     SETERRQ(PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': not a YAML map of scene keys", file);
   }
-  {
-    char *all;
-    PetscCall(PetscOptionsGetAll(NULL, &all));
-    PetscCall(PetscOptionsCreate(&given));
-    PetscCall(PetscOptionsInsertString(given, all));
-    PetscCall(PetscFree(all));
+  { /* what is unused now is what the command line (or PETSC_OPTIONS) gives for the scene: the driver's and PETSc's own options were read already */
+    PetscInt n;
+    char   **names, **values;
+    PetscCall(PetscOptionsLeftGet(NULL, &n, &names, &values));
+    PetscCall(NameTableSetUp(&given, (size_t)n + 1));
+    for (PetscInt i = 0; i < n; i++) PetscCall(NameAdd(&given, names[i], 0));
+    PetscCall(PetscOptionsLeftRestore(NULL, &n, &names, &values));
   }
-  PetscCall(PetscOptionsCreate(&seen));
+  PetscCall(NameTableSetUp(&seen, MAX_LEAVES));
+  nvisit = 0;
   ierr = Flatten(file, &doc, root, "", PETSC_FALSE, 0);
-  PetscCall(PetscOptionsDestroy(&seen));
-  PetscCall(PetscOptionsDestroy(&given));
+  PetscCall(NameTableDestroy(&seen));
+  PetscCall(NameTableDestroy(&given));
   yaml_document_delete(&doc);
   if (!ierr) { /* one scene per file: a second document ('---') would be ignored */
     const int loaded = yaml_parser_load(&parser, &doc);
@@ -924,6 +969,8 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
         PetscCheck(span[1] > span[0], PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' must be [x0, x1] with x1 > x0", file, key);
       } else PetscCheck(!strcmp(buf, "none"), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s' is for 3D polygons only", file, key);
     }
+    for (PetscInt d = 0; d < s->dim; d++) /* its lattice is counted in PetscInt: a body this large lies outside any tank anyway */
+      PetscCheck((b->max[d] - b->min[d]) / s->l0 < 1e7, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': body 'bodies_%" PetscInt_FMT "' is %g spacings across along axis %" PetscInt_FMT ", more than 1e7", file, i, (double)((b->max[d] - b->min[d]) / s->l0), d);
 #define BODY_INT(field, name, lo) \
   do { \
     PetscCall(PetscSNPrintf(key, sizeof(key), "bodies_%" PetscInt_FMT "_" name, i)); \
@@ -998,10 +1045,12 @@ PetscErrorCode MpsSceneFromOptions(const char file[], MpsScene *s)
     b->opening_side = !strcmp(buf, "left") ? -1 : !strcmp(buf, "right") ? 1 : 0;
     PetscCheck(!b->opening_side || (b->shell && (b->type == MPS_SOLID_BOX || s->dim == 3) && b->opening_size > 0), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key '%s': an opening needs a shell (a box, or a 3D polygon) and a positive opening_size", file, key);
     if (b->opening_side) { /* an opening that cuts no particle would leave the hull intact without a word */
-      const PetscReal height = b->max[s->dim - 1] - b->min[s->dim - 1];
-      const PetscReal row = (PetscFloorReal(b->opening_bottom / s->l0 - 0.5) + 1.5) * s->l0; /* the lowest row of the shell's particles, at (k + 1/2) l0 above the bottom, above the opening's lower edge */
-      PetscCheck(row < b->opening_bottom + b->opening_size, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': keys 'bodies_%" PetscInt_FMT "_opening_bottom' and 'opening_size': the opening from %g to %g m above the body's bottom holds no row of its particles (rows at (k + 1/2) l0, l0 = %g): it would cut nothing", file, i, (double)b->opening_bottom, (double)(b->opening_bottom + b->opening_size), (double)s->l0);
+      const PetscInt  up = s->dim - 1;
+      const PetscReal height = b->max[up] - b->min[up];
+      PetscBool       cuts   = PETSC_FALSE;
       PetscCheck(b->opening_bottom >= 0 && b->opening_bottom + s->l0 <= height, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'bodies_%" PetscInt_FMT "_opening_bottom' = %g must lie in [0, %g]: the opening starts above the body's bottom and at least a spacing below its top (the body is %g m high)", file, i, (double)b->opening_bottom, (double)(height - s->l0), (double)height);
+      for (PetscInt k = 0; !cuts && (k + 0.5) * s->l0 < height; k++) cuts = MpsOpeningCuts(b, b->min[up] + (k + 0.5) * s->l0); /* the rows as the generator places them */
+      PetscCheck(cuts, PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': keys 'bodies_%" PetscInt_FMT "_opening_bottom' and 'opening_size': the opening from %g to %g m above the body's bottom holds no row of its particles (rows at (k + 1/2) l0, l0 = %g): it would cut nothing", file, i, (double)b->opening_bottom, (double)(b->opening_bottom + b->opening_size), (double)s->l0);
     }
   }
 

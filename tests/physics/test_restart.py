@@ -140,10 +140,13 @@ while time.time() - t0 < 60 and not glob.glob(os.path.join(k, "checkpoint_*.h5")
 p.kill()
 p.wait()
 ck = sorted(glob.glob(os.path.join(k, "checkpoint_*.h5")))
-ok &= check(len(ck) >= 1 and mps(1, "-output_dir", k, "-end_time", 0.1, "-restart", ck[0]).returncode == 0,
-            "killed after a checkpoint: the run continues from it")
+with h5py.File(ck[-1], "r") as h:   # the newest: its row is the one the stdio buffer could still hold
+    t_ck = float(h.attrs["state"][0])
+end = t_ck + 0.05
+ok &= check(mps(1, "-output_dir", k, "-end_time", end, "-restart", ck[-1]).returncode == 0,
+            f"killed after a checkpoint (t = {t_ck:.4f} s): the run continues from it")
 ser = series(k)
-ok &= check(0.1 <= ser["t"][-1] < 0.1 + 1e-3 and np.all(np.diff(ser["t"]) > 0), "its series.csv complete, no duplicate or gap")
+ok &= check(end <= ser["t"][-1] < end + 1e-3 and np.all(np.diff(ser["t"]) > 0), "its series.csv complete, no duplicate or gap")
 
 # killed at any moment (SIGKILL, no chance to clean up): every snapshot the
 # XDMF index names is complete and readable
