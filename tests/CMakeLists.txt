@@ -52,6 +52,7 @@ foreach(c ${MPS_BAD_CASES})
   add_test(NAME bad_input_${n} COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input/run_case.sh ${c})
   set_tests_properties(bad_input_${n} PROPERTIES ENVIRONMENT "${MPS_ENV}" LABELS "input")
 endforeach()
+set_tests_properties(bad_input_bad_input_two_ranks PROPERTIES PROCESSORS 2)
 
 # The fuzz corpus (tests/fuzz/: odd and malformed scenes found or written by
 # hand) under an AddressSanitizer + UBSan build of its own: no input may crash
