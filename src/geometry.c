@@ -341,21 +341,21 @@ static void Rotate(PetscInt dim, PetscReal th, const PetscReal *a, PetscReal *b)
   b[k] = a[k];
 }
 
-/* Is x (world) within half a spacing of body b or inside it? Such fluid is displaced. */
-static PetscBool InBody(const MpsBodySpec *b, const PetscReal cog[3], PetscReal l0, const PetscReal x[3])
+/* How deep x (world) lies inside body b (heeled about its centre of gravity cog); negative outside. */
+static PetscReal BodyDepth(const MpsBodySpec *b, const PetscReal cog[3], const PetscReal x[3])
 {
   PetscReal d[3], u[3];
   MpsSolid  s = MpsBodyOutline(b);
   for (int k = 0; k < 3; k++) d[k] = x[k] - cog[k];
   Rotate(b->dim, -b->heel, d, u);
   for (int k = 0; k < 3; k++) u[k] += cog[k];
-  return (PetscBool)(MpsSolidDepth(&s, b->dim, u) > -0.5 * l0 * (1 - 1e-6));
+  return MpsSolidDepth(&s, b->dim, u);
 }
 
 /* A body's particle at x must lie outside the walls' particles and the other
  * bodies: an overlap would start the run with particles on top of each other
  * (min_distance) or a body locked in a wall. */
-static PetscErrorCode CheckBodyClear(const MpsScene *sc, PetscInt ib, const PetscReal x[3])
+static PetscErrorCode CheckBodyClear(const MpsScene *sc, PetscInt ib, const PetscReal cog[][3], const PetscReal x[3])
 {
   const PetscReal eps = 1e-9 * sc->l0;
 
@@ -365,28 +365,20 @@ static PetscErrorCode CheckBodyClear(const MpsScene *sc, PetscInt ib, const Pets
     const PetscReal depth = MpsSolidDepth(s, sc->dim, x);
     PetscCheck(!(depth > eps && (s->type != MPS_SOLID_TANK || depth < (s->wall_layers + s->dummy_layers) * sc->l0)), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': body '%s' (bodies_%" PetscInt_FMT ") overlaps wall 'walls_%" PetscInt_FMT "' at (%g, %g, %g)", sc->file, sc->body[ib].name, ib, w, (double)x[0], (double)x[1], (double)x[2]);
   }
-  for (PetscInt o = 0; o < sc->nbody; o++) {
-    PetscReal m, inert, cog[3], d[3], u[3];
-    if (o == ib) continue;
-    const MpsSolid s = MpsBodyOutline(&sc->body[o]);
-    MpsBodyProperties(&sc->body[o], &m, &inert, cog);
-    for (int k = 0; k < 3; k++) d[k] = x[k] - cog[k];
-    Rotate(sc->dim, -sc->body[o].heel, d, u);
-    for (int k = 0; k < 3; k++) u[k] += cog[k];
-    PetscCheck(!(MpsSolidDepth(&s, sc->dim, u) > eps), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': bodies '%s' (bodies_%" PetscInt_FMT ") and '%s' (bodies_%" PetscInt_FMT ") overlap at (%g, %g, %g)", sc->file, sc->body[ib].name, ib, sc->body[o].name, o, (double)x[0], (double)x[1], (double)x[2]);
-  }
+  for (PetscInt o = 0; o < sc->nbody; o++)
+    PetscCheck(o == ib || !(BodyDepth(&sc->body[o], cog[o], x) > eps), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': bodies '%s' (bodies_%" PetscInt_FMT ") and '%s' (bodies_%" PetscInt_FMT ") overlap at (%g, %g, %g)", sc->file, sc->body[ib].name, ib, sc->body[o].name, o, (double)x[0], (double)x[1], (double)x[2]);
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
-static PetscErrorCode GenerateBody(const MpsScene *sc, PetscInt ib, MpsLatticeVisitor visit, void *ctx, PetscInt64 *id)
+/* Body ib's particles; cogs: every body's centre of gravity. */
+static PetscErrorCode GenerateBody(const MpsScene *sc, PetscInt ib, const PetscReal cogs[][3], MpsLatticeVisitor visit, void *ctx, PetscInt64 *id)
 {
   const MpsBodySpec *b  = &sc->body[ib];
   const MpsSolid     s  = MpsBodyOutline(b);
-  const PetscReal    l0 = sc->l0, T = b->shell * l0, wl = b->wall_layers * l0;
-  PetscReal          lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0}, m, inert, cog[3];
+  const PetscReal    l0 = sc->l0, T = b->shell * l0, wl = b->wall_layers * l0, *cog = cogs[ib];
+  PetscReal          lo[3] = {0, 0, 0}, hi[3] = {0, 0, 0};
 
   PetscFunctionBegin;
-  MpsBodyProperties(b, &m, &inert, cog);
   for (int d = 0; d < b->dim; d++) lo[d] = b->min[d], hi[d] = b->max[d]; /* polygons: their bounding box */
   const PetscInt ni = (PetscInt)PetscCeilReal((hi[0] - lo[0]) / l0), nj = (PetscInt)PetscCeilReal((hi[1] - lo[1]) / l0);
   const PetscInt nk = b->dim == 3 ? (PetscInt)PetscCeilReal((hi[2] - lo[2]) / l0) : 1;
@@ -415,7 +407,7 @@ static PetscErrorCode GenerateBody(const MpsScene *sc, PetscInt ib, MpsLatticeVi
         else if (kind == MPS_WALL) OuterNormal(&s, b->dim, p, l0, n);
         Rotate(b->dim, b->heel, r0, x);
         for (int d = 0; d < 3; d++) x[d] += cog[d];
-        PetscCall(CheckBodyClear(sc, ib, x));
+        PetscCall(CheckBodyClear(sc, ib, cogs, x));
         PetscCall(visit(ctx, x, kind, (*id)++, ib, r0, n));
       }
   PetscFunctionReturn(PETSC_SUCCESS);
@@ -552,7 +544,7 @@ PetscErrorCode MpsGeometryGenerate(const MpsScene *sc, MpsLatticeVisitor visit, 
         }
         if (fluid) {
           for (PetscInt b = 0; b < sc->nbody; b++)
-            if (InBody(&sc->body[b], cog[b], l0, x)) fluid = PETSC_FALSE; /* displaced by a body */
+            if (BodyDepth(&sc->body[b], cog[b], x) > -0.5 * l0 * (1 - 1e-6)) fluid = PETSC_FALSE; /* within half a spacing of a body or inside it: displaced */
           if (!fluid) continue;
           kind = MPS_FLUID;
         }
@@ -564,6 +556,6 @@ PetscErrorCode MpsGeometryGenerate(const MpsScene *sc, MpsLatticeVisitor visit, 
           for (int d = 0; d < 3; d++) r0[d] = x[d] - sc->solid[solid].hinge[d];
         PetscCall(visit(ctx, x, kind, id++, grp, r0, zero));
       }
-  for (PetscInt b = 0; b < sc->nbody; b++) PetscCall(GenerateBody(sc, b, visit, ctx, &id));
+  for (PetscInt b = 0; b < sc->nbody; b++) PetscCall(GenerateBody(sc, b, (const PetscReal(*)[3])cog, visit, ctx, &id));
   PetscFunctionReturn(PETSC_SUCCESS);
 }

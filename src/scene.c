@@ -182,11 +182,13 @@ static void Suggest(const char *key, PetscBool driver_too, char *out, size_t len
       PetscCallAbort(PETSC_COMM_SELF, PetscStrncpy(out, cand, len));
     }
   }
-  for (size_t i = 0; driver_too && i < sizeof(driver) / sizeof(driver[0]); i++)
-    if (EditDistance(key, driver[i]) < best) {
-      best = EditDistance(key, driver[i]);
+  for (size_t i = 0; driver_too && i < sizeof(driver) / sizeof(driver[0]); i++) {
+    const int d = EditDistance(key, driver[i]);
+    if (d < best) {
+      best = d;
       PetscCallAbort(PETSC_COMM_SELF, PetscStrncpy(out, driver[i], len));
     }
+  }
 }
 
 static PetscBool ParseReal(const char *s, PetscReal *v)
