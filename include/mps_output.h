@@ -9,6 +9,7 @@ typedef struct {
   MPI_Comm  comm;
   char      dir[PETSC_MAX_PATH_LEN];
   FILE     *series; /* rank 0 */
+  char     *row;    /* rank 0: the text of series.csv's last row, which a checkpoint keeps to know its run's directory by */
   PetscInt  nsnap;
   PetscReal *snap_time;
   PetscInt  *snap_count;
@@ -18,9 +19,10 @@ typedef struct {
 
 /* Checks that DIR can be written and holds no earlier run (unless
  * overwrite, which removes it), creates it, records the options; with resume,
- * that DIR holds the run of sc that a restart at time t continues.
- * Collective. */
-PetscErrorCode MpsOutputCreate(MPI_Comm, const char dir[], PetscBool overwrite, PetscBool resume, const MpsScene *sc, PetscReal t, MpsOutput *);
+ * that DIR holds the run of sc that a restart at time t continues: one whose
+ * series.csv has this scene's columns and, where the checkpoint kept it
+ * (row, else NULL), the very row it wrote at time t. Collective. */
+PetscErrorCode MpsOutputCreate(MPI_Comm, const char dir[], PetscBool overwrite, PetscBool resume, const MpsScene *sc, PetscReal t, const char *row, MpsOutput *);
 /* Restart: keeps the rows of series.csv up to time t, then appends. */
 PetscErrorCode MpsOutputSeriesResume(MpsOutput *, PetscReal t);
 PetscErrorCode MpsOutputSeriesHeader(MpsOutput *, const MpsScene *);

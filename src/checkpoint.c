@@ -52,6 +52,18 @@ PetscErrorCode MpsCheckpointWrite(MpsSim *s)
   PetscCall(StringType(&st128, sizeof(name)));
   PetscCall(MpsH5WriteAttr(file, "scene", st128, 1, name));
   MpsH5Call(H5Tclose(st128));
+  { /* series.csv's row at this time, the same on every rank (attributes are written collectively): a restart finds its run's directory by it */
+    int   n   = s->rank == 0 && s->out.row ? (int)strlen(s->out.row) : 0;
+    char *row = NULL;
+    PetscCallMPI(MPI_Bcast(&n, 1, MPI_INT, 0, s->comm));
+    PetscCall(PetscCalloc1(n + 1, &row));
+    if (s->rank == 0 && n) PetscCall(PetscMemcpy(row, s->out.row, n));
+    PetscCallMPI(MPI_Bcast(row, n, MPI_CHAR, 0, s->comm));
+    PetscCall(StringType(&stopt, (size_t)n + 1));
+    PetscCall(MpsH5WriteAttr(file, "series_row", stopt, 1, row));
+    MpsH5Call(H5Tclose(stopt));
+    PetscCall(PetscFree(row));
+  }
   PetscCall(PetscOptionsGetAll(NULL, &opts));
   PetscCall(StringType(&stopt, strlen(opts) + 1));
   PetscCall(MpsH5WriteAttr(file, "options", stopt, 1, opts));
@@ -137,6 +149,23 @@ PetscErrorCode MpsCheckpointRead(MpsSim *s, const char path[])
   PetscCall(MpsH5ReadAttr(file, path, "scene", st128, 1, name));
   MpsH5Call(H5Tclose(st128));
   PetscCheck(!strcmp(name, s->scene.name), PETSC_COMM_SELF, PETSC_ERR_USER, "checkpoint '%s' was written for scene '%s', not '%s'", path, name, s->scene.name);
+  free(s->out.row); /* the series row the checkpoint's run wrote at its time (none in a checkpoint older than this check) */
+  s->out.row = NULL;
+  if (H5Aexists(file, "series_row") > 0) {
+    hid_t   at, ty;
+    size_t  n;
+    MpsH5Call(at = H5Aopen(file, "series_row", H5P_DEFAULT));
+    MpsH5Call(ty = H5Aget_type(at));
+    n = H5Tget_size(ty);
+    MpsH5Call(H5Tclose(ty));
+    MpsH5Call(H5Aclose(at));
+    PetscCheck(n > 0 && n < (size_t)1 << 24, PETSC_COMM_SELF, PETSC_ERR_USER, "checkpoint '%s' is damaged: its series row has %zu bytes", path, n);
+    s->out.row = (char *)calloc(n + 1, 1);
+    PetscCheck(s->out.row, PETSC_COMM_SELF, PETSC_ERR_MEM, "checkpoint '%s': no memory for its series row", path);
+    PetscCall(StringType(&st128, n));
+    PetscCall(MpsH5ReadAttr(file, path, "series_row", st128, 1, s->out.row));
+    MpsH5Call(H5Tclose(st128));
+  }
   PetscCall(Match(path, "key 'dimension'", dim, (double)s->scene.dim));
   PetscCall(Match(path, "key 'spacing'", l0, (double)s->scene.l0));
   PetscCall(Match(path, "the number of cells", ncell, (double)s->grid.ncell));

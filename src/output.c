@@ -94,19 +94,24 @@ static double RowTime(PetscReal t)
 /* The series a restart at time t would continue must be the one its run
  * wrote: the columns this scene writes, and a row at the checkpoint's time
  * (another run's rows after it would be cut, and its snapshots overwritten). */
-static void ResumeCheck(const char *path, const MpsScene *sc, PetscReal t, char *msg, size_t len)
+static void ResumeCheck(const char *path, const MpsScene *sc, PetscReal t, const char *want_row, char *msg, size_t len)
 {
   char  *want = HeaderText(sc), *line = NULL;
   size_t cap  = 0;
   FILE  *in   = fopen(path, "r");
-  int    row  = 0;
+  int    row = 0, same = 0;
   if (!want || !in) snprintf(msg, len, "cannot read '%s': %s", path, strerror(errno));
   else if (getline(&line, &cap, in) <= 0 || strcmp(line, want))
     snprintf(msg, len, "cannot restart into '%s': its columns are not those this scene writes (a probe or body added or removed, or pressure_noise_limit switched on or off, since the checkpoint?)", path);
   else {
     const double tc = RowTime(t);
-    while (!row && getline(&line, &cap, in) > 0) row = strtod(line, NULL) == tc;
+    while (!same && getline(&line, &cap, in) > 0)
+      if (strtod(line, NULL) == tc) {
+        row  = 1;
+        same = !want_row || !strcmp(line, want_row);
+      }
     if (!row) snprintf(msg, len, "cannot restart into '%s': it has no row at the checkpoint's time t = %.10g s, so it holds another run's series (restart into the output directory of the run that wrote the checkpoint)", path, (double)t);
+    else if (!same) snprintf(msg, len, "cannot restart into '%s': its row at the checkpoint's time t = %.10g s is not the checkpoint's: another run of the same scene and steps wrote it (restart into the output directory of the run that wrote the checkpoint)", path, (double)t);
   }
   if (in) fclose(in);
   free(line);
@@ -114,7 +119,7 @@ static void ResumeCheck(const char *path, const MpsScene *sc, PetscReal t, char 
 }
 
 /* Rank 0 prepares the directory; every rank learns the verdict. */
-static void Prepare(const char *dir, PetscBool overwrite, PetscBool resume, const MpsScene *sc, PetscReal t, char *msg, size_t len)
+static void Prepare(const char *dir, PetscBool overwrite, PetscBool resume, const MpsScene *sc, PetscReal t, const char *row, char *msg, size_t len)
 {
   char path[PETSC_MAX_PATH_LEN + 64];
   msg[0] = 0;
@@ -122,7 +127,7 @@ static void Prepare(const char *dir, PetscBool overwrite, PetscBool resume, cons
     snprintf(path, sizeof(path), "%s/series.csv", dir);
     if (access(path, W_OK)) snprintf(msg, len, "cannot restart into '%s': no writable series.csv of the earlier run there", dir);
     else if (access(dir, W_OK | X_OK)) snprintf(msg, len, "cannot restart into '%s': the directory is not writable (the restart writes its options, snapshots and a new series there)", dir);
-    else ResumeCheck(path, sc, t, msg, len);
+    else ResumeCheck(path, sc, t, row, msg, len);
     return;
   }
   for (size_t i = 0; i < sizeof(earlier) / sizeof(earlier[0]); i++) {
@@ -178,10 +183,10 @@ static void Prepare(const char *dir, PetscBool overwrite, PetscBool resume, cons
   }
 }
 
-PetscErrorCode MpsOutputCreate(MPI_Comm comm, const char dir[], PetscBool overwrite, PetscBool resume, const MpsScene *sc, PetscReal t, MpsOutput *o)
+PetscErrorCode MpsOutputCreate(MPI_Comm comm, const char dir[], PetscBool overwrite, PetscBool resume, const MpsScene *sc, PetscReal t, const char *row, MpsOutput *o)
 {
   PetscMPIInt rank;
-  char        msg[PETSC_MAX_PATH_LEN + 256], path[PETSC_MAX_PATH_LEN + 32];
+  char        msg[PETSC_MAX_PATH_LEN + 512], path[PETSC_MAX_PATH_LEN + 32];
   PetscViewer v;
 
   PetscFunctionBegin;
@@ -189,7 +194,7 @@ PetscErrorCode MpsOutputCreate(MPI_Comm comm, const char dir[], PetscBool overwr
   o->comm = comm;
   PetscCall(PetscStrncpy(o->dir, dir, sizeof(o->dir)));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  if (rank == 0) Prepare(dir, overwrite, resume, sc, t, msg, sizeof(msg));
+  if (rank == 0) Prepare(dir, overwrite, resume, sc, t, row, msg, sizeof(msg));
   PetscCallMPI(MPI_Bcast(msg, sizeof(msg), MPI_CHAR, 0, comm));
   PetscCheck(!msg[0], PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "%s", msg);
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/%s", dir, resume ? "options_restart.txt" : "options.txt"));
@@ -249,11 +254,21 @@ PetscErrorCode MpsOutputSeriesResume(MpsOutput *o, PetscReal t)
 
 PetscErrorCode MpsOutputSeriesRow(MpsOutput *o, PetscReal t, PetscReal dt, PetscInt its, PetscReal rnorm, PetscInt64 np, PetscInt nv, const PetscReal v[])
 {
+  char  *txt = NULL;
+  size_t len = 0;
+  FILE  *f;
+
   PetscFunctionBegin;
   if (!o->series) PetscFunctionReturn(PETSC_SUCCESS);
-  fprintf(o->series, "%.10g,%.6g,%" PetscInt_FMT ",%.6g,%" PetscInt64_FMT, (double)t, (double)dt, its, (double)rnorm, np);
-  for (PetscInt q = 0; q < nv; q++) fprintf(o->series, ",%.8g", (double)v[q]);
-  fprintf(o->series, "\n");
+  f = open_memstream(&txt, &len);
+  PetscCheck(f, PETSC_COMM_SELF, PETSC_ERR_MEM, "cannot build a row of '%s/series.csv'", o->dir);
+  fprintf(f, "%.10g,%.6g,%" PetscInt_FMT ",%.6g,%" PetscInt64_FMT, (double)t, (double)dt, its, (double)rnorm, np);
+  for (PetscInt q = 0; q < nv; q++) fprintf(f, ",%.8g", (double)v[q]);
+  fprintf(f, "\n");
+  fclose(f);
+  fputs(txt, o->series);
+  free(o->row);
+  o->row = txt;
   PetscFunctionReturn(PETSC_SUCCESS);
 }
 
@@ -344,6 +359,8 @@ PetscErrorCode MpsOutputDestroy(MpsOutput *o)
   PetscFunctionBegin;
   if (o->series) fclose(o->series);
   o->series = NULL;
+  free(o->row);
+  o->row = NULL;
   PetscCall(PetscFree(o->snap_time));
   PetscCall(PetscFree(o->snap_count));
   PetscFunctionReturn(PETSC_SUCCESS);

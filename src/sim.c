@@ -371,13 +371,15 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
     const PetscInt   ns = s->out.nsnap, cap = s->out.snap_cap;
     PetscReal *const st = s->out.snap_time;
     PetscInt *const  sn = s->out.snap_count;
-    PetscCall(MpsOutputCreate(comm, outdir, PETSC_FALSE, PETSC_TRUE, sc, s->t, &s->out));
+    char *const      row = s->out.row;
+    PetscCall(MpsOutputCreate(comm, outdir, PETSC_FALSE, PETSC_TRUE, sc, s->t, row, &s->out));
+    s->out.row        = row;
     s->out.nsnap      = ns;
     s->out.snap_cap   = cap;
     s->out.snap_time  = st;
     s->out.snap_count = sn;
   } else {
-    PetscCall(MpsOutputCreate(comm, outdir, overwrite, PETSC_FALSE, sc, 0, &s->out));
+    PetscCall(MpsOutputCreate(comm, outdir, overwrite, PETSC_FALSE, sc, 0, NULL, &s->out));
     gen.keep = PETSC_TRUE;
     PetscCall(MpsGeometryGenerate(sc, Visit, &gen));
     PetscCall(MpsRigidPlace(s->ngroup, s->rigid, &s->P)); /* initial velocities */

@@ -3,9 +3,10 @@ column of series.csv to the last printed digit at 1 and at 2 ranks; a
 restart at another rank count agrees within solver tolerance; SIGTERM
 finishes the step, writes a checkpoint and stops (exit 3), and the run
 continues from it; damaged, truncated, foreign or mismatched checkpoints, an
-end before the checkpoint and an output directory that holds another run are
-refused with a clear message and leave the output untouched; -overwrite
-removes an earlier run's checkpoints."""
+end before the checkpoint and an output directory that holds another run
+(another run of the same scene and steps too) are refused with a clear
+message and leave the output untouched; -overwrite removes an earlier run's
+checkpoints."""
 import glob, json, os, re, shutil, signal, subprocess, sys, time
 import h5py
 import numpy as np
@@ -102,6 +103,28 @@ r = mps(1, "-output_dir", other, "-end_time", 0.3, "-restart", good, expect=1)
 ok &= check(r.returncode == 1 and "has no row at the checkpoint's time" in r.stderr, "restart into another run's directory: refused")
 ok &= check(open(os.path.join(other, "series.csv")).read() == other_before, "the other run's series was left untouched")
 ok &= check(open(os.path.join(d, "series.csv")).read() == before, "the output was left untouched")
+# two runs of the same scene with the same fixed steps (a parameter study): the directory of the other
+# one has a row at the checkpoint's time too, but not the checkpoint's row
+fixed = ["-end_time", 0.06, "-dt_max", 0.0004]
+x, y = fresh("rs_study_a"), fresh("rs_study_b")
+ok &= check(mps(1, "-output_dir", x, *fixed, "-checkpoint_every", 0.05).returncode == 0, "parameter study: run a")
+ok &= check(mps(1, "-output_dir", y, *fixed, "-gravity", "0,-9.8").returncode == 0, "parameter study: run b, another gravity")
+ck = sorted(glob.glob(os.path.join(x, "checkpoint_*.h5")))[-1]
+with h5py.File(ck, "r") as h:
+    tck = float(h.attrs["state"][0])
+ra, rb = (next(l for l in open(os.path.join(q, "series.csv")) if l[0].isdigit() and float(l.split(",")[0]) == float(f"{tck:.10g}")) for q in (x, y))
+ok &= check(ra.split(",")[0] == rb.split(",")[0] and ra != rb, f"both have a row at the checkpoint's time t = {tck:.6g} s, with other values")
+y_before = open(os.path.join(y, "series.csv")).read()
+r = mps(1, "-output_dir", y, "-end_time", 0.1, "-restart", ck, expect=1)
+ok &= check(r.returncode == 1 and "is not the checkpoint's" in r.stderr and y in r.stderr, "restart into the other run's directory: refused, naming it")
+ok &= check(open(os.path.join(y, "series.csv")).read() == y_before, "the other run's series was left untouched")
+ok &= check(mps(1, "-output_dir", x, "-end_time", 0.1, "-restart", ck, "-gravity", "0,-9.8").returncode == 0,
+            "the checkpoint's own directory, with an option changed for the rest of the run: continues")
+old = os.path.abspath("rs_no_row.h5")   # a checkpoint written before it kept its row: the other checks only
+shutil.copy(ck, old)
+with h5py.File(old, "r+") as h:
+    del h.attrs["series_row"]
+ok &= check(mps(1, "-output_dir", y, "-end_time", 0.1, "-restart", old).returncode == 0, "a checkpoint without its row: the older checks only")
 
 # an earlier run's checkpoints count as that run: refused without -overwrite, removed with it
 # (a restart could otherwise take one of them for the new run's)
