@@ -59,9 +59,11 @@ PetscErrorCode MpsCheckpointWrite(MpsSim *s)
     PetscCall(PetscCalloc1(n + 1, &row));
     if (s->rank == 0 && n) PetscCall(PetscMemcpy(row, s->out.row, n));
     PetscCallMPI(MPI_Bcast(row, n, MPI_CHAR, 0, s->comm));
-    PetscCall(StringType(&stopt, (size_t)n + 1));
-    PetscCall(MpsH5WriteAttr(file, "series_row", stopt, 1, row));
-    MpsH5Call(H5Tclose(stopt));
+    if (n) {
+      PetscCall(StringType(&stopt, (size_t)n + 1));
+      PetscCall(MpsH5WriteAttr(file, "series_row", stopt, 1, row));
+      MpsH5Call(H5Tclose(stopt));
+    }
     PetscCall(PetscFree(row));
   }
   PetscCall(PetscOptionsGetAll(NULL, &opts));
@@ -151,20 +153,28 @@ PetscErrorCode MpsCheckpointRead(MpsSim *s, const char path[])
   PetscCheck(!strcmp(name, s->scene.name), PETSC_COMM_SELF, PETSC_ERR_USER, "checkpoint '%s' was written for scene '%s', not '%s'", path, name, s->scene.name);
   free(s->out.row); /* the series row the checkpoint's run wrote at its time (none in a checkpoint older than this check) */
   s->out.row = NULL;
-  if (H5Aexists(file, "series_row") > 0) {
-    hid_t   at, ty;
-    size_t  n;
-    MpsH5Call(at = H5Aopen(file, "series_row", H5P_DEFAULT));
-    MpsH5Call(ty = H5Aget_type(at));
-    n = H5Tget_size(ty);
-    MpsH5Call(H5Tclose(ty));
-    MpsH5Call(H5Aclose(at));
-    PetscCheck(n > 0 && n < (size_t)1 << 24, PETSC_COMM_SELF, PETSC_ERR_USER, "checkpoint '%s' is damaged: its series row has %zu bytes", path, n);
-    s->out.row = (char *)calloc(n + 1, 1);
-    PetscCheck(s->out.row, PETSC_COMM_SELF, PETSC_ERR_MEM, "checkpoint '%s': no memory for its series row", path);
-    PetscCall(StringType(&st128, n));
-    PetscCall(MpsH5ReadAttr(file, path, "series_row", st128, 1, s->out.row));
-    MpsH5Call(H5Tclose(st128));
+  {
+    htri_t has;
+    H5E_BEGIN_TRY { has = H5Aexists(file, "series_row"); }
+    H5E_END_TRY;
+    PetscCheck(has >= 0, PETSC_COMM_SELF, PETSC_ERR_USER, "checkpoint '%s' is damaged: its attributes cannot be read", path);
+    if (has) {
+      hid_t  at, ty;
+      size_t n = 0;
+      int    fixed;
+      MpsH5Call(at = H5Aopen(file, "series_row", H5P_DEFAULT));
+      MpsH5Call(ty = H5Aget_type(at));
+      fixed = H5Tget_class(ty) == H5T_STRING && H5Tis_variable_str(ty) == 0;
+      if (fixed) n = H5Tget_size(ty);
+      MpsH5Call(H5Tclose(ty));
+      MpsH5Call(H5Aclose(at));
+      PetscCheck(fixed && n > 1 && n < (size_t)1 << 24, PETSC_COMM_SELF, PETSC_ERR_USER, "checkpoint '%s' is damaged: its series row is not a string of a row's size", path);
+      s->out.row = (char *)calloc(n + 1, 1);
+      PetscCheck(s->out.row, PETSC_COMM_SELF, PETSC_ERR_MEM, "checkpoint '%s': no memory for its series row", path);
+      PetscCall(StringType(&st128, n));
+      PetscCall(MpsH5ReadAttr(file, path, "series_row", st128, 1, s->out.row));
+      MpsH5Call(H5Tclose(st128));
+    }
   }
   PetscCall(Match(path, "key 'dimension'", dim, (double)s->scene.dim));
   PetscCall(Match(path, "key 'spacing'", l0, (double)s->scene.l0));

@@ -46,6 +46,11 @@ for n in (1, 2):
     ok &= check(same, f"np{n}: series.csv identical to the last digit")
     pa, pb = (json.load(open(os.path.join(d, "summary.json")))["pressure_noise"] for d in (a, b))
     ok &= check(pa == pb, f"np{n}: the pressure noise's running mean continues through the restart ({pa})")
+    # a checkpoint that the restarted run wrote (its series row from after the restart) continues too
+    new = sorted(set(glob.glob(os.path.join(b, "checkpoint_*.h5"))) - set(ck))
+    ok &= check(len(new) >= 1 and mps(n, "-output_dir", b, "-end_time", 0.2, "-restart", new[0], "-checkpoint_every", 0.05).returncode == 0,
+                f"np{n}: restart from the restarted run's checkpoint ({[os.path.basename(c) for c in new]})")
+    ok &= check(open(os.path.join(a, "series.csv")).read() == open(os.path.join(b, "series.csv")).read(), f"np{n}: series.csv identical again")
 
 # another rank count: the 1-rank checkpoint continued on 2 ranks
 c = os.path.abspath("rs_other")
@@ -71,9 +76,17 @@ def damaged(name, dataset, index, value):
     with h5py.File(path, "r+") as h:
         h[dataset][index] = value
     return path
+def bad_row():
+    """A copy of the good checkpoint whose series row h5py rewrote as a variable-length string."""
+    path = os.path.abspath("rs_bad_row.h5")
+    shutil.copy(good, path)
+    with h5py.File(path, "r+") as h:
+        h.attrs["series_row"] = "0.1,0.0004\n"
+    return path
 cases = [("missing", os.path.abspath("no_such_checkpoint.h5"), [], "cannot read checkpoint"),
          ("a kind out of range", damaged("rs_bad_kind.h5", "kind", 5, 7), [], "is damaged: a particle's kind is out of range"),
          ("a position not finite", damaged("rs_bad_position.h5", "position", (3, 1), float("nan")), [], "is damaged: a position or velocity is not finite"),
+         ("a series row not of the checkpoint's kind", bad_row(), [], "is damaged: its series row is not a string"),
          ("truncated", trunc, [], "checkpoint"),
          ("not a checkpoint", os.path.join(d, "snap_00001.h5"), [], "is not an mpsfloat checkpoint"),
          ("another spacing", good, ["-spacing", "0.004"], "does not match the scene: key 'spacing'"),
@@ -112,8 +125,8 @@ ok &= check(mps(1, "-output_dir", y, *fixed, "-gravity", "0,-9.8").returncode ==
 ck = sorted(glob.glob(os.path.join(x, "checkpoint_*.h5")))[-1]
 with h5py.File(ck, "r") as h:
     tck = float(h.attrs["state"][0])
-ra, rb = (next(l for l in open(os.path.join(q, "series.csv")) if l[0].isdigit() and float(l.split(",")[0]) == float(f"{tck:.10g}")) for q in (x, y))
-ok &= check(ra.split(",")[0] == rb.split(",")[0] and ra != rb, f"both have a row at the checkpoint's time t = {tck:.6g} s, with other values")
+ra, rb = (next((l for l in open(os.path.join(q, "series.csv")) if l[0].isdigit() and float(l.split(",")[0]) == float(f"{tck:.10g}")), "") for q in (x, y))
+ok &= check(ra and rb and ra.split(",")[0] == rb.split(",")[0] and ra != rb, f"both have a row at the checkpoint's time t = {tck:.6g} s, with other values")
 y_before = open(os.path.join(y, "series.csv")).read()
 r = mps(1, "-output_dir", y, "-end_time", 0.1, "-restart", ck, expect=1)
 ok &= check(r.returncode == 1 and "is not the checkpoint's" in r.stderr and y in r.stderr, "restart into the other run's directory: refused, naming it")
