@@ -20,9 +20,10 @@ typedef struct {
 /* Checks that DIR can be written and holds no earlier run (unless
  * overwrite, which removes it), creates it, records the options; with resume,
  * that DIR holds the run of sc that a restart at time t continues: one whose
- * series.csv has this scene's columns and, where the checkpoint kept it
- * (row, else NULL), the very row it wrote at time t. Collective. */
-PetscErrorCode MpsOutputCreate(MPI_Comm, const char dir[], PetscBool overwrite, PetscBool resume, const MpsScene *sc, PetscReal t, const char *row, MpsOutput *);
+ * series.csv has this scene's columns and, where the checkpoint kept one,
+ * the very row it wrote at time t. A resumed output keeps the snapshot list
+ * and the row that MpsCheckpointRead put in it. Collective. */
+PetscErrorCode MpsOutputCreate(MPI_Comm, const char dir[], PetscBool overwrite, PetscBool resume, const MpsScene *sc, PetscReal t, MpsOutput *);
 /* Restart: keeps the rows of series.csv up to time t, then appends. */
 PetscErrorCode MpsOutputSeriesResume(MpsOutput *, PetscReal t);
 PetscErrorCode MpsOutputSeriesHeader(MpsOutput *, const MpsScene *);

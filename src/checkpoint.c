@@ -151,9 +151,7 @@ PetscErrorCode MpsCheckpointRead(MpsSim *s, const char path[])
   PetscCall(MpsH5ReadAttr(file, path, "scene", st128, 1, name));
   MpsH5Call(H5Tclose(st128));
   PetscCheck(!strcmp(name, s->scene.name), PETSC_COMM_SELF, PETSC_ERR_USER, "checkpoint '%s' was written for scene '%s', not '%s'", path, name, s->scene.name);
-  free(s->out.row); /* the series row the checkpoint's run wrote at its time (none in a checkpoint older than this check) */
-  s->out.row = NULL;
-  {
+  { /* the series row the checkpoint's run wrote at its time (none in a checkpoint older than this check) */
     htri_t has;
     H5E_BEGIN_TRY { has = H5Aexists(file, "series_row"); }
     H5E_END_TRY;

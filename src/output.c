@@ -183,18 +183,27 @@ static void Prepare(const char *dir, PetscBool overwrite, PetscBool resume, cons
   }
 }
 
-PetscErrorCode MpsOutputCreate(MPI_Comm comm, const char dir[], PetscBool overwrite, PetscBool resume, const MpsScene *sc, PetscReal t, const char *row, MpsOutput *o)
+PetscErrorCode MpsOutputCreate(MPI_Comm comm, const char dir[], PetscBool overwrite, PetscBool resume, const MpsScene *sc, PetscReal t, MpsOutput *o)
 {
   PetscMPIInt rank;
   char        msg[PETSC_MAX_PATH_LEN + 512], path[PETSC_MAX_PATH_LEN + 32];
   PetscViewer v;
+  MpsOutput   kept;
 
   PetscFunctionBegin;
+  if (resume) kept = *o;
   PetscCall(PetscMemzero(o, sizeof(*o)));
+  if (resume) { /* what the checkpoint brought */
+    o->nsnap      = kept.nsnap;
+    o->snap_cap   = kept.snap_cap;
+    o->snap_time  = kept.snap_time;
+    o->snap_count = kept.snap_count;
+    o->row        = kept.row;
+  }
   o->comm = comm;
   PetscCall(PetscStrncpy(o->dir, dir, sizeof(o->dir)));
   PetscCallMPI(MPI_Comm_rank(comm, &rank));
-  if (rank == 0) Prepare(dir, overwrite, resume, sc, t, row, msg, sizeof(msg));
+  if (rank == 0) Prepare(dir, overwrite, resume, sc, t, o->row, msg, sizeof(msg));
   PetscCallMPI(MPI_Bcast(msg, sizeof(msg), MPI_CHAR, 0, comm));
   PetscCheck(!msg[0], PETSC_COMM_SELF, PETSC_ERR_FILE_WRITE, "%s", msg);
   PetscCall(PetscSNPrintf(path, sizeof(path), "%s/%s", dir, resume ? "options_restart.txt" : "options.txt"));

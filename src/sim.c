@@ -368,18 +368,9 @@ PetscErrorCode MpsSimCreate(MPI_Comm comm, const char file[], const char outdir[
     PetscCall(MpsCheckpointRead(s, restart));
     PetscCheck(sc->end_time > s->t * (1 + 1e-12), PETSC_COMM_SELF, PETSC_ERR_USER, "scene '%s': key 'end_time' = %g is not after the time of checkpoint '%s', t = %.10g s: nothing to continue", file, (double)sc->end_time, restart, (double)s->t);
     if (!s->same_partition) PetscCall(Repartition(s)); /* another rank count */
-    const PetscInt   ns = s->out.nsnap, cap = s->out.snap_cap;
-    PetscReal *const st = s->out.snap_time;
-    PetscInt *const  sn = s->out.snap_count;
-    char *const      row = s->out.row;
-    PetscCall(MpsOutputCreate(comm, outdir, PETSC_FALSE, PETSC_TRUE, sc, s->t, row, &s->out));
-    s->out.row        = row;
-    s->out.nsnap      = ns;
-    s->out.snap_cap   = cap;
-    s->out.snap_time  = st;
-    s->out.snap_count = sn;
+    PetscCall(MpsOutputCreate(comm, outdir, PETSC_FALSE, PETSC_TRUE, sc, s->t, &s->out));
   } else {
-    PetscCall(MpsOutputCreate(comm, outdir, overwrite, PETSC_FALSE, sc, 0, NULL, &s->out));
+    PetscCall(MpsOutputCreate(comm, outdir, overwrite, PETSC_FALSE, sc, 0, &s->out));
     gen.keep = PETSC_TRUE;
     PetscCall(MpsGeometryGenerate(sc, Visit, &gen));
     PetscCall(MpsRigidPlace(s->ngroup, s->rigid, &s->P)); /* initial velocities */
