@@ -1,8 +1,10 @@
 #!/usr/bin/env python3
 """Validation of mpsfloat: 2D dam break (Koshizuka & Oka 1996 geometry)
 against Martin & Moyce (1952) and the K&O experiment (the surge front, and
-Martin & Moyce's residual column at the back wall), and the 2D hydrostatic
-tank against p = rho g (H - y), each at three resolutions. Writes
+Martin & Moyce's residual column at the back wall), the 2D hydrostatic
+tank against p = rho g (H - y), and the same dam break in 3D (the column
+extruded across a narrow tank) against the same references and against the
+2D run at its spacing, each at three resolutions. Writes
 DOCS/validation.md and DOCS/img/validation_*.png. Every number in the report
 comes from the runs made (or reused with --reuse) by this script."""
 import argparse
@@ -19,6 +21,9 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 DAM_SCENE = "input/dam_break_2d.yaml"
+DAM3_SCENE = "input/dam_break_3d.yaml"
+# the 2D scene's residual-column gauge, on the 3D tank's mid-span (the 3D scene has two probes)
+COLUMN_3D = {"probes_2_name": "column", "probes_2_type": "gauge", "probes_2_at": "0.006,0.05"}
 HYD_SCENE = "input/hydrostatic_2d.yaml"
 Z_CUT = 3.9          # compare only until the simulated front reaches Z = 3.9 (wall at Z = 4)
 MARGIN = 3           # hydrostatic interior: this many l0 from the free surface and the side walls
@@ -81,12 +86,12 @@ def dam_case(args, spacing, extra=None, scene=DAM_SCENE, name="dam"):
     else:
         T_cut, reached = float(T[-1]), False
     c = {"spacing": spacing, "summary": s, "T": T, "Z": Z, "T_cut": T_cut, "reached": reached,
-         "t_cut": T_cut / np.sqrt(2 * g / L), "L": L, "g": g, "Z0": float(Z[0])}
+         "t_cut": T_cut / np.sqrt(2 * g / L), "L": L, "g": g, "Z0": float(Z[0]), "out": out}
     for key, name in (("mm", REF_MM), ("ko", REF_KO)):
         _, ref = M.read_reference(name)
         c[key] = front_errors(T, Z, ref["T"], ref["Z"], T_cut)
     if "column_eta" in ser:   # the residual column: the highest particle at the back wall
-        H = hi[1] - lo[1]
+        H = hi[-1] - lo[-1]   # the column's height: the last axis is the vertical one
         c["tau"], c["eta"] = ser["t"] * np.sqrt(g / L), ser["column_eta"] / H
         _, ref = M.read_reference(REF_COL)
         c["col"] = front_errors(c["tau"], c["eta"], ref["tau"], ref["eta"], float(c["tau"][-1]), shift=False)
@@ -276,6 +281,50 @@ def plot_hydro(hyd, args, path):
     plt.close(fig)
 
 
+def front_difference(a, b):
+    """RMS of the 3D front minus the 2D one (Z) at the 2D run's samples up to both runs' T_cut."""
+    T_end = min(a["T_cut"], b["T_cut"])
+    sel = b["T"] <= T_end
+    return float(np.sqrt(np.mean((np.interp(b["T"][sel], a["T"], a["Z"]) - b["Z"][sel]) ** 2)))
+
+
+def plot_3d(dam3, twin, path):
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.8))
+    for k, (c, d) in enumerate(zip(dam3, twin)):
+        col = f"C{k}"
+        a1.plot(c["T"], c["Z"], "-", color=col, lw=1.4, label=f"3D, l0 = {c['spacing'] * 1000:g} mm")
+        a1.plot(d["T"], d["Z"], "--", color=col, lw=1.0, label=f"2D, l0 = {d['spacing'] * 1000:g} mm")
+    _, mm = M.read_reference(REF_MM)
+    _, ko = M.read_reference(REF_KO)
+    a1.plot(mm["T"], mm["Z"], "ks", mfc="none", label="Martin & Moyce 1952, experiment")
+    a1.plot(ko["T"], ko["Z"], "r^", mfc="none", label="Koshizuka & Oka 1996, experiment")
+    a1.axhline(Z_CUT, color="k", lw=0.6, ls=":")
+    a1.set_xlabel("T = t √(2g/L)")
+    a1.set_ylabel("Z = x_front / L")
+    a1.set_xlim(0, max(c["T"][-1] for c in dam3))
+    a1.set_ylim(0.9, 4.2)
+    a1.grid(alpha=0.3)
+    a1.legend(fontsize=7, loc="lower right")
+    a1.set_title("surge front, 3D (solid) and 2D (dashed), no time shift")
+    for cases, mark, lab in ((dam3, "o-", "3D"), (twin, "s--", "2D")):
+        w = [c["summary"]["wall_time_s"] for c in cases]
+        a2.loglog(w, [c["mm"]["rms"] for c in cases], "k" + mark, mfc="none" if lab == "2D" else None,
+                  label=f"{lab}: front RMS vs Martin & Moyce")
+        a2.loglog(w, [c["col"]["rms"] for c in cases], "m" + mark, mfc="none" if lab == "2D" else None,
+                  label=f"{lab}: residual column RMS of η")
+        for c, x in zip(cases, w):
+            a2.annotate(f"{c['spacing'] * 1000:g} mm", (x, c["mm"]["rms"]), fontsize=7,
+                        textcoords="offset points", xytext=(4, 4))
+    a2.set_xlabel("wall-clock time [s]")
+    a2.set_ylabel("error (Z = x/L; η = h/(2L))")
+    a2.set_title("error against run time")
+    a2.grid(alpha=0.3, which="both")
+    a2.legend(fontsize=7)
+    fig.tight_layout()
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+
+
 # ------------------------------------------------------------------ report
 def spacings(cases):
     return ", ".join(f"{c['spacing']:g}" for c in cases)
@@ -287,7 +336,7 @@ def order(e_coarse, e_fine, h_coarse, h_fine):
     return f"{np.log(e_coarse / e_fine) / np.log(h_coarse / h_fine):.2f}"
 
 
-def report(args, dam, hyd, mach, path, imgrel):
+def report(args, dam, hyd, dam3, twin, mach, path, imgrel):
     F = M.fmt
     L = []
     P = L.append
@@ -299,8 +348,9 @@ def report(args, dam, hyd, mach, path, imgrel):
         ["ranks", args.ranks], ["git revision", f"`{mach['git']}`"], ["MPI", mach["mpi"]],
         ["PETSc", dam[0]["summary"].get("petsc_version", "?").strip()],
         ["solver revision in summary.json", f"`{dam[0]['summary'].get('git_revision', '?')}`"]]))
-    P("\n" + M.revisions_note([c["summary"] for c in dam + hyd]))
-    oc = [c["summary"].get("_other_cores", np.nan) for c in dam + hyd]
+    runs = dam + hyd + dam3 + twin
+    P("\n" + M.revisions_note([c["summary"] for c in runs]))
+    oc = [c["summary"].get("_other_cores", np.nan) for c in runs]
     P("\nThe machine is shared (2 cores, other jobs run at the same time), so wall times are indicative. "
       "CPU used by other jobs during each run (busy CPU of the machine minus our run's, per second of wall "
       "time), in the order of the tables: " + ", ".join(F(x, ".2f") for x in oc) + " cores.\n")
@@ -439,19 +489,52 @@ def report(args, dam, hyd, mach, path, imgrel):
         P("Observed order between successive resolutions: " + "; ".join(o) + ".\n")
     P(f"![hydrostatic pressure](img/{imgrel['hydro']})\n")
 
-    P("## 3. Error against cost\n")
+    P("## 3. Dam break in 3D\n")
+    P(f"Scene `{DAM3_SCENE}`: the same column (L = {dam3[0]['L']:g} m, 2L high) extruded across a tank "
+      "0.1 m wide, with the 2D scene's numerics (inviscid, collision model, Courant 0.2, dt_max 1 ms, the same "
+      "radii) and 2 wall and 2 dummy layers on every side (the 2D scene: 1 and 3). The flow is two-dimensional, "
+      "so the experiment's front and column are the reference as in 2D; the side walls are frictionless, as "
+      "MPS walls are without viscosity. Runs to "
+      f"t = {args.dam_end:g} s with `-spacing` {spacings(dam3)} on {args.ranks} ranks, the column's gauge "
+      "(`column`) placed on the tank's mid-span; beside each, the 2D scene at the same spacing. Errors as in "
+      "section 1 (front: no time shift, up to T_cut; column: up to the run's end). *3D − 2D* is the RMS "
+      "difference of the two fronts in Z at the 2D run's samples up to the earlier T_cut: what the third "
+      "dimension's operators (kernel sums over a sphere, walls on four sides) change.\n")
+    rows = []
+    for c, d in zip(dam3, twin):
+        s3, s2 = c["summary"], d["summary"]
+        rows.append([f"{c['spacing']:g}", s3["particles"], s3["steps"], F(s3["wall_time_s"]), F(c["T_cut"], ".3f"),
+                     f"{F(c['mm']['rms'], '.3f')} ({c['mm']['n']})",
+                     f"{F(c['mm']['rms_shift'], '.3f')} (ΔT = {c['mm']['shift']:+.2f})",
+                     f"{F(c['ko']['rms'], '.3f')} ({c['ko']['n']})", F(c["col"]["rms"], ".3f"),
+                     s2["particles"], F(s2["wall_time_s"]), f"{F(d['mm']['rms'], '.3f')} ({d['mm']['n']})",
+                     f"{F(d['ko']['rms'], '.3f')} ({d['ko']['n']})", F(d["col"]["rms"], ".3f"),
+                     F(front_difference(c, d), ".3f"), s3["status"] + " / " + s2["status"]])
+    P(M.md_table(["spacing [m]", "3D: particles", "steps", "wall time [s]", "T_cut", "RMS vs M&M (points)",
+                  "RMS vs M&M, best shift", "RMS vs K&O exp (points)", "column RMS vs M&M",
+                  "2D: particles", "wall time [s]", "RMS vs M&M", "RMS vs K&O exp", "column RMS vs M&M",
+                  "3D − 2D front RMS", "status 3D / 2D"], rows))
+    P("\nK&O's own MPS curve reads " + F(km["mm"]["rms"], ".3f") + " against Martin & Moyce and "
+      + F(km["ko"]["rms"], ".3f") + " against their experiment over its window (section 1's last row).\n")
+    if len(dam3) > 1:
+        o = [f"{dam3[i]['spacing']:g} → {dam3[i + 1]['spacing']:g} m: "
+             f"{order(dam3[i]['mm']['rms'], dam3[i + 1]['mm']['rms'], dam3[i]['spacing'], dam3[i + 1]['spacing'])}"
+             for i in range(len(dam3) - 1)]
+        P("Observed order of the 3D front's RMS error against Martin & Moyce: " + "; ".join(o) + ".\n")
+    P(f"![3D dam break](img/{imgrel['dam3d']})\n")
+
+    P("## 4. Error against cost\n")
     P(f"![error vs wall time](img/{imgrel['cost']})\n")
     P("Wall time is `wall_time_s` of summary.json (time loop only, set-up excluded), on "
       f"{args.ranks} ranks of the machine above.\n")
     P("## Reproduce\n")
-    P("```\nscripts/validate            # full cases (a few minutes on a quiet machine; the 2 mm dam break is the longest)\n"
+    P("```\nscripts/validate            # full cases (about 15 minutes on a quiet machine; the 5 mm 3D dam break is the longest)\n"
       "scripts/validate --quick    # small cases, report under out/validate_quick/docs\n"
       "scripts/validate --reuse    # rebuild the report from finished runs in out/validate\n```\n")
     P("Runs made:\n")
     P("```")
-    for c in dam + hyd:
-        P(c["summary"].get("_command") or open(os.path.join(
-            args.workdir, ("dam_" if c in dam else "hydro_") + f"{c['spacing']:g}", "command.txt")).read().strip())
+    for c in runs:
+        P(c["summary"].get("_command") or open(os.path.join(c["out"], "command.txt")).read().strip())
     P("```\n")
     with open(path, "w") as f:
         f.write("\n".join(L))
@@ -466,10 +549,10 @@ def main():
     ap.add_argument("--reuse", action="store_true", help="reuse finished runs made with the same command")
     args = ap.parse_args()
     if args.quick:
-        dam_sp, hyd_sp = [0.016, 0.008], [0.03, 0.02]
+        dam_sp, hyd_sp, dam3_sp = [0.016, 0.008], [0.03, 0.02], [0.02, 0.014]
         args.dam_end, args.hyd_end, args.hyd_interval, args.window = 0.3, 1.0, 0.02, (0.5, 1.0)
     else:
-        dam_sp, hyd_sp = [0.008, 0.004, 0.002], [0.02, 0.01, 0.005]
+        dam_sp, hyd_sp, dam3_sp = [0.008, 0.004, 0.002], [0.02, 0.01, 0.005], [0.01, 0.007, 0.005]
         # a snapshot every step (the scene's dt_max): the tank's pressure swings by 10 % of hydrostatic
         # and more, and a mean of every tenth step moved by up to 2 % of rho g H between runs
         args.dam_end, args.hyd_end, args.hyd_interval, args.window = 0.3, 2.0, 0.002, (1.0, 2.0)
@@ -481,21 +564,28 @@ def main():
 
     dam = [dam_case(args, s) for s in dam_sp]
     hyd = [hydro_case(args, s) for s in hyd_sp]
+    dam3 = [dam_case(args, s, COLUMN_3D, DAM3_SCENE, "dam3d") for s in dam3_sp]
+    twin = [dam_case(args, s, name="dam2d") for s in dam3_sp]
     imgs = {"front": "validation_front.png", "column": "validation_column.png", "hydro": "validation_hydrostatic.png",
-            "cost": "validation_error_vs_walltime.png"}
+            "cost": "validation_error_vs_walltime.png", "dam3d": "validation_dam_break_3d.png"}
     plot_front(dam, os.path.join(docs, "img", imgs["front"]))
     plot_column(dam, os.path.join(docs, "img", imgs["column"]))
     plot_hydro(hyd, args, os.path.join(docs, "img", imgs["hydro"]))
     plot_error_walltime(dam, hyd, os.path.join(docs, "img", imgs["cost"]))
-    report(args, dam, hyd, mach, os.path.join(docs, "validation.md"), imgs)
+    plot_3d(dam3, twin, os.path.join(docs, "img", imgs["dam3d"]))
+    report(args, dam, hyd, dam3, twin, mach, os.path.join(docs, "validation.md"), imgs)
     M.log(f"wrote {os.path.join(docs, 'validation.md')} and {len(imgs)} images in {os.path.join(docs, 'img')}")
     for c in dam:
         M.log(f"dam {c['spacing']:g}: RMS vs M&M {c['mm']['rms']:.3f}, vs K&O {c['ko']['rms']:.3f}, "
               f"column {c['col']['rms']:.3f}, wall {c['summary']['wall_time_s']:.1f} s")
+    for c, d in zip(dam3, twin):
+        M.log(f"dam 3D {c['spacing']:g}: RMS vs M&M {c['mm']['rms']:.3f} (2D {d['mm']['rms']:.3f}), column "
+              f"{c['col']['rms']:.3f} (2D {d['col']['rms']:.3f}), 3D - 2D {front_difference(c, d):.3f}, "
+              f"wall {c['summary']['wall_time_s']:.1f} s")
     for c in hyd:
         M.log(f"hydro {c['spacing']:g}: (a) {100 * c['e_avg']:.2f} % (one snapshot {100 * c['e_inst_last']:.1f} %), "
               f"(b) {100 * c['e_probe']:+.2f} %, wall {c['summary']['wall_time_s']:.1f} s")
-    bad = [c for c in dam + hyd if c["summary"]["status"] != "ok"]
+    bad = [c for c in dam + hyd + dam3 + twin if c["summary"]["status"] != "ok"]
     return 1 if bad else 0
 
 
