@@ -353,6 +353,25 @@ def study_parser(doc, name):
     return ap
 
 
+def finish_axes(ax, xlabel, ylabel, title=None, legend=8, log=False):
+    """Labels, grid (on both tick levels if log) and legend (font size; 0: none) as the studies' plots have them."""
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    if title:
+        ax.set_title(title)
+    ax.grid(alpha=0.3, which="both" if log else "major")
+    if legend:
+        ax.legend(fontsize=legend)
+
+
+def save_figure(fig, path, dpi=110):
+    import matplotlib.pyplot as plt
+    fig.tight_layout()
+    os.makedirs(os.path.dirname(os.path.abspath(path)), exist_ok=True)
+    fig.savefig(path, dpi=dpi)
+    plt.close(fig)
+
+
 def error_plot(path, pts, names, goal, ylabel):
     """Error against wall time, log-log, as the studies draw it: pts {group label: [(wall [s], error a,
     error b, spacing [m])]}; error a solid with each spacing marked, error b dashed in the same colour;

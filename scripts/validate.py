@@ -174,7 +174,7 @@ def hydro_case(args, spacing, extra=None):
             "e_inst_last": inst[-1], "e_inst_mean": float(np.mean(inst)), "t_last": snaps[-1]["time"],
             "pb_mean": pb_mean, "pb_std": pb_std, "pb_std_early": pb_std_early, "pb_ref": pb_ref, "y_probe": y_probe,
             "e_probe": (pb_mean - pb_ref) / pb_ref, "level_mean": level_mean, "vmax": vmax, "vrms": float(np.sqrt(np.mean(v2))),
-            "profile": (ym[interior], pm[interior]), "series": (t, pb), "y_bed": y_bed}
+            "profile": (ym[interior], pm[interior]), "series": (t, pb), "y_bed": y_bed, "out": out}
 
 
 # ------------------------------------------------------------------- plots
@@ -243,14 +243,8 @@ def plot_error_walltime(dam, hyd, path):
     for c, x in zip(hyd, w):
         a2.annotate(f"{c['spacing'] * 1000:g} mm", (x, c["e_avg"]), fontsize=8,
                     textcoords="offset points", xytext=(4, 4))
-    a2.set_xlabel("wall-clock time [s]")
-    a2.set_ylabel("relative pressure error")
-    a2.set_title("hydrostatic tank")
-    a2.grid(alpha=0.3, which="both")
-    a2.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    M.finish_axes(a2, "wall-clock time [s]", "relative pressure error", "hydrostatic tank", log=True)
+    M.save_figure(fig, path, 120)
 
 
 def plot_hydro(hyd, args, path):
@@ -299,13 +293,10 @@ def plot_3d(dam3, twin, path):
     a1.plot(mm["T"], mm["Z"], "ks", mfc="none", label="Martin & Moyce 1952, experiment")
     a1.plot(ko["T"], ko["Z"], "r^", mfc="none", label="Koshizuka & Oka 1996, experiment")
     a1.axhline(Z_CUT, color="k", lw=0.6, ls=":")
-    a1.set_xlabel("T = t √(2g/L)")
-    a1.set_ylabel("Z = x_front / L")
     a1.set_xlim(0, max(c["T"][-1] for c in dam3))
     a1.set_ylim(0.9, 4.2)
-    a1.grid(alpha=0.3)
+    M.finish_axes(a1, "T = t √(2g/L)", "Z = x_front / L", "surge front, 3D (solid) and 2D (dashed), no time shift", 0)
     a1.legend(fontsize=7, loc="lower right")
-    a1.set_title("surge front, 3D (solid) and 2D (dashed), no time shift")
     for cases, mark, lab in ((dam3, "o-", "3D"), (twin, "s--", "2D")):
         w = [c["summary"]["wall_time_s"] for c in cases]
         a2.loglog(w, [c["mm"]["rms"] for c in cases], "k" + mark, mfc="none" if lab == "2D" else None,
@@ -315,14 +306,8 @@ def plot_3d(dam3, twin, path):
         for c, x in zip(cases, w):
             a2.annotate(f"{c['spacing'] * 1000:g} mm", (x, c["mm"]["rms"]), fontsize=7,
                         textcoords="offset points", xytext=(4, 4))
-    a2.set_xlabel("wall-clock time [s]")
-    a2.set_ylabel("error (Z = x/L; η = h/(2L))")
-    a2.set_title("error against run time")
-    a2.grid(alpha=0.3, which="both")
-    a2.legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
+    M.finish_axes(a2, "wall-clock time [s]", "error (Z = x/L; η = h/(2L))", "error against run time", 7, log=True)
+    M.save_figure(fig, path, 120)
 
 
 # ------------------------------------------------------------------ report
@@ -528,7 +513,7 @@ def report(args, dam, hyd, dam3, twin, mach, path, imgrel):
     P("Wall time is `wall_time_s` of summary.json (time loop only, set-up excluded), on "
       f"{args.ranks} ranks of the machine above.\n")
     P("## Reproduce\n")
-    P("```\nscripts/validate            # full cases (about 15 minutes on a quiet machine; the 5 mm 3D dam break is the longest)\n"
+    P("```\nscripts/validate            # full cases (about 12 minutes on a quiet machine; the 5 mm 3D dam break is the longest)\n"
       "scripts/validate --quick    # small cases, report under out/validate_quick/docs\n"
       "scripts/validate --reuse    # rebuild the report from finished runs in out/validate\n```\n")
     P("Runs made:\n")
