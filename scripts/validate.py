@@ -24,6 +24,8 @@ DAM_SCENE = "input/dam_break_2d.yaml"
 DAM3_SCENE = "input/dam_break_3d.yaml"
 # the 2D scene's residual-column gauge, on the 3D tank's mid-span (the 3D scene has two probes)
 COLUMN_3D = {"probes_2_name": "column", "probes_2_type": "gauge", "probes_2_at": "0.006,0.05"}
+# the 3D scene's walls on the 2D scene: its layers, and the wall clamp (auto turns it on in 3D, off here)
+WALLS_3D = {"wall_clamp": "on", "walls_0_wall_layers": 2, "walls_0_dummy_layers": 2}
 HYD_SCENE = "input/hydrostatic_2d.yaml"
 Z_CUT = 3.9          # compare only until the simulated front reaches Z = 3.9 (wall at Z = 4)
 MARGIN = 3           # hydrostatic interior: this many l0 from the free surface and the side walls
@@ -276,10 +278,11 @@ def plot_hydro(hyd, args, path):
 
 
 def front_difference(a, b):
-    """RMS of the 3D front minus the 2D one (Z) at the 2D run's samples up to both runs' T_cut."""
+    """The 3D front minus the 2D one (Z) at the 2D run's samples up to both runs' T_cut: (RMS, mean)."""
     T_end = min(a["T_cut"], b["T_cut"])
     sel = b["T"] <= T_end
-    return float(np.sqrt(np.mean((np.interp(b["T"][sel], a["T"], a["Z"]) - b["Z"][sel]) ** 2)))
+    d = np.interp(b["T"][sel], a["T"], a["Z"]) - b["Z"][sel]
+    return float(np.sqrt(np.mean(d ** 2))), float(np.mean(d))
 
 
 def plot_3d(dam3, twin, path):
@@ -321,7 +324,7 @@ def order(e_coarse, e_fine, h_coarse, h_fine):
     return f"{np.log(e_coarse / e_fine) / np.log(h_coarse / h_fine):.2f}"
 
 
-def report(args, dam, hyd, dam3, twin, mach, path, imgrel):
+def report(args, dam, hyd, dam3, twin, twinw, mach, path, imgrel):
     F = M.fmt
     L = []
     P = L.append
@@ -333,7 +336,7 @@ def report(args, dam, hyd, dam3, twin, mach, path, imgrel):
         ["ranks", args.ranks], ["git revision", f"`{mach['git']}`"], ["MPI", mach["mpi"]],
         ["PETSc", dam[0]["summary"].get("petsc_version", "?").strip()],
         ["solver revision in summary.json", f"`{dam[0]['summary'].get('git_revision', '?')}`"]]))
-    runs = dam + hyd + dam3 + twin
+    runs = dam + hyd + dam3 + twin + twinw
     P("\n" + M.revisions_note([c["summary"] for c in runs]))
     oc = [c["summary"].get("_other_cores", np.nan) for c in runs]
     P("\nThe machine is shared (2 cores, other jobs run at the same time), so wall times are indicative. "
@@ -477,35 +480,46 @@ def report(args, dam, hyd, dam3, twin, mach, path, imgrel):
     P("## 3. Dam break in 3D\n")
     P(f"Scene `{DAM3_SCENE}`: the same column (L = {dam3[0]['L']:g} m, 2L high) extruded across a tank "
       "0.1 m wide, with the 2D scene's numerics (inviscid, collision model, Courant 0.2, dt_max 1 ms, the same "
-      "radii) and 2 wall and 2 dummy layers on every side (the 2D scene: 1 and 3). The flow is two-dimensional, "
-      "so the experiment's front and column are the reference as in 2D; the side walls are frictionless, as "
-      "MPS walls are without viscosity. Runs to "
+      "radii) but its own walls: 2 wall and 2 dummy layers on every side (the 2D scene: 1 and 3), and the wall "
+      "clamp, which `wall_clamp: auto` turns on in 3D and leaves off in this 2D scene. The flow is "
+      "two-dimensional, so the experiment's front and column are the reference as in 2D; the side walls are "
+      "frictionless, as MPS walls are without viscosity. Runs to "
       f"t = {args.dam_end:g} s with `-spacing` {spacings(dam3)} on {args.ranks} ranks, the column's gauge "
-      "(`column`) placed on the tank's mid-span; beside each, the 2D scene at the same spacing. Errors as in "
+      "(`column`) placed on the tank's mid-span. Beside each, two 2D runs at the same spacing: the 2D scene as "
+      "it is (section 1's), and the same with the 3D scene's walls (`"
+      + " ".join(f"-{k} {v}" for k, v in WALLS_3D.items()) + "`). Errors as in "
       "section 1 (front: no time shift, up to T_cut; column: up to the run's end). *3D − 2D* is the RMS "
-      "difference of the two fronts in Z at the 2D run's samples up to the earlier T_cut: what the third "
+      "difference of the 3D front and a 2D one in Z at the 2D run's samples up to the earlier T_cut, and in "
+      "brackets its mean (positive: 3D ahead); against the 2D run with the same walls it is what the third "
       "dimension's operators (kernel sums over a sphere, walls on four sides) change.\n")
     rows = []
-    for c, d in zip(dam3, twin):
+    for c, d, e in zip(dam3, twin, twinw):
         s3, s2 = c["summary"], d["summary"]
+        dd, de = front_difference(c, d), front_difference(c, e)
         rows.append([f"{c['spacing']:g}", s3["particles"], s3["steps"], F(s3["wall_time_s"]), F(c["T_cut"], ".3f"),
                      f"{F(c['mm']['rms'], '.3f')} ({c['mm']['n']})",
                      f"{F(c['mm']['rms_shift'], '.3f')} (ΔT = {c['mm']['shift']:+.2f})",
                      f"{F(c['ko']['rms'], '.3f')} ({c['ko']['n']})", F(c["col"]["rms"], ".3f"),
                      s2["particles"], F(s2["wall_time_s"]), f"{F(d['mm']['rms'], '.3f')} ({d['mm']['n']})",
-                     f"{F(d['ko']['rms'], '.3f')} ({d['ko']['n']})", F(d["col"]["rms"], ".3f"),
-                     F(front_difference(c, d), ".3f"), s3["status"] + " / " + s2["status"]])
+                     f"{F(d['mm']['rms_shift'], '.3f')} (ΔT = {d['mm']['shift']:+.2f})", F(d["col"]["rms"], ".3f"),
+                     f"{F(e['mm']['rms'], '.3f')} ({e['mm']['n']})", F(e["col"]["rms"], ".3f"),
+                     f"{dd[0]:.3f} ({dd[1]:+.3f})", f"{de[0]:.3f} ({de[1]:+.3f})",
+                     " / ".join(x["summary"]["status"] for x in (c, d, e))])
     P(M.md_table(["spacing [m]", "3D: particles", "steps", "wall time [s]", "T_cut", "RMS vs M&M (points)",
                   "RMS vs M&M, best shift", "RMS vs K&O exp (points)", "column RMS vs M&M",
-                  "2D: particles", "wall time [s]", "RMS vs M&M", "RMS vs K&O exp", "column RMS vs M&M",
-                  "3D − 2D front RMS", "status 3D / 2D"], rows))
+                  "2D: particles", "wall time [s]", "RMS vs M&M", "RMS vs M&M, best shift", "column RMS vs M&M",
+                  "2D, 3D's walls: RMS vs M&M", "column RMS vs M&M",
+                  "3D − 2D front RMS (mean)", "3D − 2D with 3D's walls", "status 3D / 2D / 2D, 3D's walls"], rows))
     P("\nK&O's own MPS curve reads " + F(km["mm"]["rms"], ".3f") + " against Martin & Moyce and "
       + F(km["ko"]["rms"], ".3f") + " against their experiment over its window (section 1's last row).\n")
     if len(dam3) > 1:
         o = [f"{dam3[i]['spacing']:g} → {dam3[i + 1]['spacing']:g} m: "
              f"{order(dam3[i]['mm']['rms'], dam3[i + 1]['mm']['rms'], dam3[i]['spacing'], dam3[i + 1]['spacing'])}"
              for i in range(len(dam3) - 1)]
-        P("Observed order of the 3D front's RMS error against Martin & Moyce: " + "; ".join(o) + ".\n")
+        P("Observed order of the 3D front's RMS error against Martin & Moyce: " + "; ".join(o) + ". As in 2D "
+          "the unshifted error is mostly a time offset (the best shift leaves "
+          f"{min(c['mm']['rms_shift'] for c in dam3):.3f}-{max(c['mm']['rms_shift'] for c in dam3):.3f}), so "
+          "these orders say little.\n")
     P(f"![3D dam break](img/{imgrel['dam3d']})\n")
 
     P("## 4. Error against cost\n")
@@ -551,6 +565,7 @@ def main():
     hyd = [hydro_case(args, s) for s in hyd_sp]
     dam3 = [dam_case(args, s, COLUMN_3D, DAM3_SCENE, "dam3d") for s in dam3_sp]
     twin = [dam_case(args, s, name="dam2d") for s in dam3_sp]
+    twinw = [dam_case(args, s, WALLS_3D, name="dam2d_walls3d") for s in dam3_sp]
     imgs = {"front": "validation_front.png", "column": "validation_column.png", "hydro": "validation_hydrostatic.png",
             "cost": "validation_error_vs_walltime.png", "dam3d": "validation_dam_break_3d.png"}
     plot_front(dam, os.path.join(docs, "img", imgs["front"]))
@@ -558,19 +573,19 @@ def main():
     plot_hydro(hyd, args, os.path.join(docs, "img", imgs["hydro"]))
     plot_error_walltime(dam, hyd, os.path.join(docs, "img", imgs["cost"]))
     plot_3d(dam3, twin, os.path.join(docs, "img", imgs["dam3d"]))
-    report(args, dam, hyd, dam3, twin, mach, os.path.join(docs, "validation.md"), imgs)
+    report(args, dam, hyd, dam3, twin, twinw, mach, os.path.join(docs, "validation.md"), imgs)
     M.log(f"wrote {os.path.join(docs, 'validation.md')} and {len(imgs)} images in {os.path.join(docs, 'img')}")
     for c in dam:
         M.log(f"dam {c['spacing']:g}: RMS vs M&M {c['mm']['rms']:.3f}, vs K&O {c['ko']['rms']:.3f}, "
               f"column {c['col']['rms']:.3f}, wall {c['summary']['wall_time_s']:.1f} s")
-    for c, d in zip(dam3, twin):
+    for c, d, e in zip(dam3, twin, twinw):
         M.log(f"dam 3D {c['spacing']:g}: RMS vs M&M {c['mm']['rms']:.3f} (2D {d['mm']['rms']:.3f}), column "
-              f"{c['col']['rms']:.3f} (2D {d['col']['rms']:.3f}), 3D - 2D {front_difference(c, d):.3f}, "
-              f"wall {c['summary']['wall_time_s']:.1f} s")
+              f"{c['col']['rms']:.3f} (2D {d['col']['rms']:.3f}), 3D - 2D {front_difference(c, d)[0]:.3f}, "
+              f"with the 3D walls {front_difference(c, e)[0]:.3f}, wall {c['summary']['wall_time_s']:.1f} s")
     for c in hyd:
         M.log(f"hydro {c['spacing']:g}: (a) {100 * c['e_avg']:.2f} % (one snapshot {100 * c['e_inst_last']:.1f} %), "
               f"(b) {100 * c['e_probe']:+.2f} %, wall {c['summary']['wall_time_s']:.1f} s")
-    bad = [c for c in dam + hyd + dam3 + twin if c["summary"]["status"] != "ok"]
+    bad = [c for c in dam + hyd + dam3 + twin + twinw if c["summary"]["status"] != "ok"]
     return 1 if bad else 0
 
 

@@ -40,6 +40,8 @@ endforeach()
 # The study scripts' analysis on closed-form data (no solver run).
 add_test(NAME physics_wave_analysis COMMAND ${MPS_PYTHON} ${MPS_PHYS}/test_wave_analysis.py)
 set_tests_properties(physics_wave_analysis PROPERTIES ENVIRONMENT "${MPS_ENV}" LABELS "physics")
+add_test(NAME physics_reference_data COMMAND ${MPS_PYTHON} ${MPS_PHYS}/test_reference_data.py)
+set_tests_properties(physics_reference_data PROPERTIES ENVIRONMENT "${MPS_ENV}" LABELS "physics")
 
 # The quick subset of the stress suite (scripts/stress runs all of it).
 add_test(NAME stress_quick COMMAND ${MPS_PYTHON} ${CMAKE_SOURCE_DIR}/scripts/stress.py --quick --workdir ${CMAKE_CURRENT_BINARY_DIR}/stress_quick)
