@@ -4,7 +4,7 @@ against Martin & Moyce (1952) and the K&O experiment (the surge front, and
 Martin & Moyce's residual column at the back wall), the 2D hydrostatic
 tank against p = rho g (H - y), and the same dam break in 3D (the column
 extruded across a narrow tank) against the same references and against the
-2D run at its spacing, each at three resolutions. Writes
+2D runs at its spacing, each at three resolutions. Writes
 DOCS/validation.md and DOCS/img/validation_*.png. Every number in the report
 comes from the runs made (or reused with --reuse) by this script."""
 import argparse
