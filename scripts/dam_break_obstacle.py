@@ -34,7 +34,7 @@ END = 2.0          # [s]
 
 def options(sp, end):
     o = {"spacing": sp, "end_time": end, "output_interval": 0.5}
-    for k, (name, x) in enumerate(STATIONS.items()):
+    for k, (name, x) in enumerate(STATIONS.items()):   # after the scene's seven probes
         o.update({f"probes_{7 + k}_name": f"top{name[1]}", f"probes_{7 + k}_type": "gauge",
                   f"probes_{7 + k}_at": f"{x:g},0.5"})
     return o
