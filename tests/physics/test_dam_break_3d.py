@@ -32,6 +32,7 @@ out2 = os.path.abspath("phys_dam_break_3d_as_2d")
 s2 = run("input/dam_break_2d.yaml", out2, 1, "-spacing", L0, "-end_time", T_END, "-output_interval", 0.05,
          "-wall_clamp", "on", "-walls_0_wall_layers", 2, "-walls_0_dummy_layers", 2)
 ser2 = series(out2)
+ok &= check(s2["status"] == "ok", "the 2D run finished")
 scale = np.sqrt(2 * g / L)
 T3, Z3, T2, Z2 = ser["t"] * scale, ser["front_x"] / L, ser2["t"] * scale, ser2["front_x"] / L
 ok &= check((Z2 >= 3.9).any() and (Z3 >= 3.9).any(), "both fronts reach Z = 3.9")
