@@ -67,7 +67,7 @@ def measure(out, ref, end):
     # a run that stopped early is compared over the time it ran; the report gives each run's window
     sel = ref["t"] <= min(end, float(t[-1])) + 1e-9
     tr = ref["t"][sel]
-    r = {"t": t, "tr": tr, "t1": float(tr[-1])}
+    r = {"t": t, "t1": float(tr[-1])}
     for name in STATIONS:
         for kind, col in (("vol", f"{name}_eta"), ("top", f"top{name[1]}_eta")):
             h = heights(ser, col)
@@ -75,7 +75,6 @@ def measure(out, ref, end):
             r[f"{kind}_{name}"] = h
             r[f"rms_{kind}_{name}"] = float(np.sqrt(np.mean(d ** 2)) / H0)
         r[f"arr_{name}"] = arrival(t, r[f"vol_{name}"])
-        r[f"arr_ref_{name}"] = arrival(ref["t"], ref[name])
     for kind in ("vol", "top"):
         r[f"rms_{kind}"] = float(np.mean([r[f"rms_{kind}_{n}"] for n in STATIONS]))
     return r
@@ -122,6 +121,7 @@ def main():
     com, ref = M.read_reference(REF)
     for c in cases:
         c["m"] = measure(c["out"], ref, end)
+    arr_ref = {n: arrival(ref["t"], ref[n]) for n in ("H3", "H2")}   # the experiment's, once
     plot_heights(cases, ref, os.path.join(docs, "img", "dam_break_obstacle.png"))
     plot_cost(cases, os.path.join(docs, "img", "dam_break_obstacle_cost.png"))
 
@@ -156,13 +156,12 @@ def main():
         rows.append([f"{1000 * c['sp']:g}", s["particles"], s["steps"], F(s["wall_time_s"], ".0f"), f"0-{m['t1']:.2f}"]
                     + [f"{100 * m[f'rms_vol_{n}']:.1f} / {100 * m[f'rms_top_{n}']:.1f}" for n in STATIONS]
                     + [f"{100 * m['rms_vol']:.1f} / {100 * m['rms_top']:.1f}"]
-                    + [f"{F(m[f'arr_{n}'], '.3f')} ({F(m[f'arr_{n}'] - m[f'arr_ref_{n}'], '+.3f')})" for n in ("H3", "H2")]
+                    + [f"{F(m[f'arr_{n}'], '.3f')} ({F(m[f'arr_{n}'] - arr_ref[n], '+.3f')})" for n in ("H3", "H2")]
                     + [s["status"]])
-    m0 = cases[0]["m"]
     L.append(M.md_table(["l0 [mm]", "particles", "steps", "wall [s]", "window [s]"]
                         + [f"{n}: RMS [% of H0], volume / highest" for n in STATIONS]
-                        + ["mean of the four", f"arrival at H3 [s] (vs {F(m0['arr_ref_H3'], '.3f')})",
-                           f"arrival at H2 [s] (vs {F(m0['arr_ref_H2'], '.3f')})", "status"], rows) + "\n")
+                        + ["mean of the four", f"arrival at H3 [s] (vs {F(arr_ref['H3'], '.3f')})",
+                           f"arrival at H2 [s] (vs {F(arr_ref['H2'], '.3f')})", "status"], rows) + "\n")
     if len(cases) > 1:
         o = [f"{1000 * a['sp']:g} → {1000 * b['sp']:g} mm: "
              f"{np.log(a['m']['rms_vol'] / b['m']['rms_vol']) / np.log(a['sp'] / b['sp']):.2f}"
@@ -184,8 +183,8 @@ def main():
         m = c["m"]
         M.log(f"{1000 * c['sp']:g} mm: mean RMS {100 * m['rms_vol']:.1f} % (highest {100 * m['rms_top']:.1f} %), "
               + ", ".join(f"{n} {100 * m[f'rms_vol_{n}']:.1f}" for n in STATIONS)
-              + f"; arrival H3 {m['arr_H3']:.3f} (exp {m['arr_ref_H3']:.3f}), H2 {m['arr_H2']:.3f} "
-              f"(exp {m['arr_ref_H2']:.3f}); wall {c['s']['wall_time_s']:.0f} s")
+              + f"; arrival H3 {m['arr_H3']:.3f} (exp {arr_ref['H3']:.3f}), H2 {m['arr_H2']:.3f} "
+              f"(exp {arr_ref['H2']:.3f}); wall {c['s']['wall_time_s']:.0f} s")
     return 0 if all(c["s"]["status"] == "ok" for c in cases) else 1
 
 
